@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+project(amloc VERSION 0.1.0 LANGUAGES CXX C)
+
+# One Release build runs on any x86-64: Highway dispatches at run time, so no -march.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(AMLOC_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(AMLOC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(hwy REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(kernels)
+add_subdirectory(engine)
+if(EXISTS ${PROJECT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+
+if(AMLOC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AMLOC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(bench)
+  endif()
+endif()

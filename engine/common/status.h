@@ -1,0 +1,62 @@
+// Error values for recoverable failures: a bad map, a malformed log line, a
+// refused grid. Each error names the file, line and field at fault.
+#ifndef AMLOC_ENGINE_COMMON_STATUS_H_
+#define AMLOC_ENGINE_COMMON_STATUS_H_
+
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace amloc {
+
+// What went wrong and where: `file:line: field: message` (parts left empty are omitted).
+struct Error {
+  std::string file;
+  int line = 0;  // 1-based; 0 when the error is not tied to a line.
+  std::string field;
+  std::string message;
+
+  // Returns the error as one human-readable line.
+  std::string ToString() const;
+};
+
+// Returns an error that only carries a message.
+Error MakeError(std::string message);
+// Returns an error located at `file`, `line` (0 = none) and `field` (may be empty).
+Error MakeError(std::string file, int line, std::string field, std::string message);
+
+// Either a value or an Error. Accessing the wrong alternative is a programming error.
+template <typename T>
+class Result {
+ public:
+  Result(T value) : value_(std::move(value)) {}          // NOLINT: implicit by design.
+  Result(Error error) : error_(std::move(error)) {}      // NOLINT: implicit by design.
+
+  bool ok() const { return value_.has_value(); }
+  const T& value() const& { return *value_; }
+  T& value() & { return *value_; }
+  T&& value() && { return std::move(*value_); }
+  const Error& error() const { return error_; }
+
+ private:
+  std::optional<T> value_;
+  Error error_;
+};
+
+// Success or an Error, for operations without a result value.
+class Status {
+ public:
+  Status() = default;
+  Status(Error error) : failed_(true), error_(std::move(error)) {}  // NOLINT: implicit.
+
+  bool ok() const { return !failed_; }
+  const Error& error() const { return error_; }
+
+ private:
+  bool failed_ = false;
+  Error error_;
+};
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_COMMON_STATUS_H_
