@@ -18,9 +18,9 @@ enum class LogFormat { kAuto, kCarmen, kWean };
 
 // Counts of what a reader has seen so far.
 struct LogStats {
-  std::int64_t lines = 0;           // lines read, blank and comment lines included
-  std::int64_t records = 0;         // records returned
-  std::int64_t malformed = 0;       // lines returned as errors
+  std::int64_t lines = 0;      // lines read, blank and comment lines included
+  std::int64_t records = 0;    // records returned
+  std::int64_t malformed = 0;  // lines returned as errors
   std::map<std::string, std::int64_t> skipped_by_type;  // unknown message types
 };
 

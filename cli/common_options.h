@@ -1,0 +1,33 @@
+// Command-line options shared by the commands that compute: map and grid,
+// sensor and its model, motion noise, backend and threads.
+#ifndef AMLOC_CLI_COMMON_OPTIONS_H_
+#define AMLOC_CLI_COMMON_OPTIONS_H_
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/app/localize_run.h"
+
+namespace amloc::cli {
+
+// Option values as typed, converted into LocalizeOptions by Resolve.
+struct CommonOptions {
+  std::string sensor = "laser";
+  std::string backend = "auto";
+  double memory_limit_gb = 0;
+};
+
+// Adds --map, --xy-res, --angles, --sensor, --beams, model and noise parameters,
+// --backend, --threads and --memory-limit-gb to `command`, bound to `options`.
+void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw);
+
+// Copies the textual choices into `options`; returns an error for a bad choice.
+Status Resolve(const CommonOptions& raw, LocalizeOptions& options);
+
+// Prints "amloc: error: …" on stderr and returns the exit code 1.
+int ReportError(const Error& error);
+
+}  // namespace amloc::cli
+
+#endif  // AMLOC_CLI_COMMON_OPTIONS_H_

@@ -1,0 +1,134 @@
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/common_options.h"
+
+namespace amloc::cli {
+namespace {
+
+struct LocalizeArgs {
+  LocalizeOptions options;
+  CommonOptions raw;
+  std::string format = "auto";
+  bool quiet = false;
+};
+
+// Prints a progress line on stderr at most twice a second (and every warning).
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet) : quiet_(quiet), tty_(isatty(fileno(stderr))) {}
+
+  void operator()(const LocalizeProgress& p) {
+    if (p.stage == LocalizeProgress::Stage::kWarning) {
+      EndLine();
+      std::fprintf(stderr, "amloc: warning: %s\n", p.message.c_str());
+      return;
+    }
+    if (quiet_) return;
+    if (p.stage == LocalizeProgress::Stage::kModel) {
+      std::fprintf(stderr, "amloc: %s\n", p.message.c_str());
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (p.step > 1 && now - last_ < std::chrono::milliseconds(500)) return;
+    last_ = now;
+    char error[48] = "";
+    if (p.error_xy_m) std::snprintf(error, sizeof(error), "  error %.2f m", *p.error_xy_m);
+    std::fprintf(stderr, "%supdate %d  t=%.1f s  entropy %.3f%s%s", tty_ ? "\r" : "", p.step, p.time,
+                 p.entropy, error, tty_ ? "   " : "\n");
+    open_line_ = tty_;
+  }
+  // Finishes a progress line left open on a terminal.
+  void EndLine() {
+    if (open_line_) std::fputc('\n', stderr);
+    open_line_ = false;
+  }
+
+ private:
+  bool quiet_, tty_;
+  bool open_line_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+int RunLocalizeCommand(LocalizeArgs& args) {
+  Status resolved = Resolve(args.raw, args.options);
+  if (!resolved.ok()) return ReportError(resolved.error());
+  args.options.log_format = args.format == "carmen" ? LogFormat::kCarmen
+                            : args.format == "wean" ? LogFormat::kWean
+                                                    : LogFormat::kAuto;
+  if (!args.options.png_dir.empty() && ::mkdir(args.options.png_dir.c_str(), 0755) != 0 &&
+      errno != EEXIST) {
+    return ReportError(MakeError(args.options.png_dir, 0, "--png", "cannot create directory"));
+  }
+  auto printer = std::make_shared<ProgressPrinter>(args.quiet);
+  Result<nlohmann::json> summary =
+      RunLocalize(args.options, [printer](const LocalizeProgress& p) { (*printer)(p); });
+  printer->EndLine();
+  if (!summary.ok()) return ReportError(summary.error());
+  const nlohmann::json& s = summary.value();
+  std::printf("updates %d  final (%.3f, %.3f, %.1f deg)  entropy %.3f\n", s["steps"].get<int>(),
+              s["final"]["x"].get<double>(), s["final"]["y"].get<double>(),
+              s["final"]["theta"].get<double>() * 180.0 / 3.14159265358979,
+              s["final"]["entropy"].get<double>());
+  if (!s["first_within_step"].is_null()) {
+    std::printf("first within tolerance at update %d, %.1f%% of updates within after it",
+                s["first_within_step"].get<int>(),
+                100.0 * s["fraction_within_after_first"].get<double>());
+    if (!s["converged_step"].is_null()) {
+      std::printf(", converged from update %d", s["converged_step"].get<int>());
+    }
+    std::printf("\n");
+  } else if (!s["error_final"].is_null()) {
+    std::printf("never within tolerance of the reference poses\n");
+  }
+  std::printf("%.1f ms per update on %s, grid %d x %d x %d, peak RSS %.0f MB\n",
+              s["timing"]["per_update_ms"].get<double>(), s["backend"].get<std::string>().c_str(),
+              s["grid"]["nx"].get<int>(), s["grid"]["ny"].get<int>(), s["grid"]["ntheta"].get<int>(),
+              s["peak_rss_mb"].get<double>());
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner AddLocalizeCommand(CLI::App& app) {
+  auto args = std::make_shared<LocalizeArgs>();
+  CLI::App* command = app.add_subcommand(
+      "localize", "Passive global localization over a recorded log, from a uniform prior");
+  AddCommonOptions(*command, args->options, args->raw);
+  command->add_option("--log", args->options.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--format", args->format, "Log format")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "carmen", "wean"}));
+  command->add_option("--poses", args->options.poses_csv, "Write one CSV row per sensor update");
+  command->add_option("--summary", args->options.summary_json, "Write the run's summary JSON");
+  command->add_option("--belief-out", args->options.belief_out, "Write the final belief (.npy + .json)");
+  command->add_option("--belief", args->options.prior_belief, "Start from this belief (.npy) instead of uniform")
+      ->check(CLI::ExistingFile);
+  command->add_option("--png", args->options.png_dir, "Write belief pictures into this directory");
+  command->add_option("--png-every", args->options.png_every,
+                      "Picture at updates 1-5, every N-th and the last")
+      ->capture_default_str();
+  command->add_option("--max-steps", args->options.max_steps, "Stop after N updates (0 = whole log)")
+      ->capture_default_str();
+  command->add_option("--tolerance-xy", args->options.tolerance.xy_m, "Within tolerance: metres")
+      ->capture_default_str();
+  command->add_option("--tolerance-theta", args->options.tolerance.theta_deg,
+                      "Within tolerance: degrees")
+      ->capture_default_str();
+  command->add_flag("--strict", args->options.strict, "Stop at the first malformed log line");
+  command->add_flag("--quiet", args->quiet, "No progress lines");
+  return [args, command]() -> int {
+    if (!*command) return -1;
+    return RunLocalizeCommand(*args);
+  };
+}
+
+}  // namespace amloc::cli

@@ -1,0 +1,40 @@
+#include "engine/app/localization_metrics.h"
+
+#include <algorithm>
+
+namespace amloc {
+
+LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors, const Tolerance& tolerance) {
+  LocalizationMetrics m;
+  const auto within = [&](const StepError& e) {
+    return e.xy_m && e.theta_deg && *e.xy_m <= tolerance.xy_m && *e.theta_deg <= tolerance.theta_deg;
+  };
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (errors[i].xy_m) ++m.steps_with_truth;
+    if (!m.first_within_step && within(errors[i])) m.first_within_step = static_cast<int>(i) + 1;
+  }
+  if (!m.first_within_step) return m;
+  int counted = 0, inside = 0;
+  std::vector<double> after;
+  for (std::size_t i = *m.first_within_step - 1; i < errors.size(); ++i) {
+    if (!errors[i].xy_m) continue;
+    ++counted;
+    inside += within(errors[i]);
+    after.push_back(*errors[i].xy_m);
+  }
+  m.fraction_within_after_first = counted > 0 ? static_cast<double>(inside) / counted : 0.0;
+  std::sort(after.begin(), after.end());
+  if (!after.empty()) {
+    const std::size_t h = after.size() / 2;
+    m.median_error_xy_m = after.size() % 2 ? after[h] : 0.5 * (after[h - 1] + after[h]);
+  }
+  // Converged: the last run of in-tolerance updates reaches the end of the log.
+  for (std::size_t i = errors.size(); i-- > 0;) {
+    if (!errors[i].xy_m) continue;
+    if (!within(errors[i])) break;
+    m.converged_step = static_cast<int>(i) + 1;
+  }
+  return m;
+}
+
+}  // namespace amloc

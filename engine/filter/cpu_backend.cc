@@ -1,0 +1,219 @@
+#include "engine/filter/cpu_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "kernels/belief_kernels.h"
+
+namespace amloc {
+namespace {
+
+int Wrap(int i, int n) { return ((i % n) + n) % n; }
+
+bool RowIsZero(const float* row, int nx) {
+  return std::all_of(row, row + nx, [](float v) { return v == 0.0f; });
+}
+
+// Runs `body(it)` for every slice in parallel, one slice per task.
+template <typename Body>
+void ForEachSlice(tbb::task_arena& arena, int slices, const Body& body) {
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, slices, 1), [&](const tbb::blocked_range<int>& r) {
+      for (int it = r.begin(); it != r.end(); ++it) body(it);
+    });
+  });
+}
+
+}  // namespace
+
+CpuBackend::CpuBackend(std::shared_ptr<const RangeTableSet> tables,
+                       const AlignedBuffer<std::uint8_t>& free_mask, int threads)
+    : tables_(std::move(tables)),
+      free_mask_(free_mask),
+      geometry_(tables_->geometry),
+      arena_(threads > 0 ? threads : tbb::task_arena::automatic),
+      belief_(geometry_),
+      scratch_(geometry_),
+      spans_(geometry_.ntheta()),
+      scratch_spans_(geometry_.ntheta()),
+      slice_sums_(geometry_.ntheta(), 0.0) {}
+
+std::string CpuBackend::Describe() const {
+  return std::string("cpu ") + kernels::ActiveTargetName() + " x" +
+         std::to_string(arena_.max_concurrency()) + " threads";
+}
+
+void CpuBackend::SetBelief(const Belief& belief) {
+  std::memcpy(belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
+  for (int it = 0; it < geometry_.ntheta(); ++it) {
+    Span span{0, geometry_.ny() - 1};
+    while (!span.empty() && RowIsZero(belief_.Row(it, span.first), geometry_.nx())) ++span.first;
+    while (!span.empty() && RowIsZero(belief_.Row(it, span.last), geometry_.nx())) --span.last;
+    spans_[it] = span;
+  }
+}
+
+double CpuBackend::SumSlices() const {
+  double total = 0;
+  for (double s : slice_sums_) total += s;
+  return total;
+}
+
+void CpuBackend::Renormalize(double total) {
+  const int nx = geometry_.nx();
+  const std::size_t stride = geometry_.row_stride();
+  const float factor = static_cast<float>(1.0 / total);
+  ForEachSlice(arena_, geometry_.ntheta(), [&](int it) {
+    Span& span = spans_[it];
+    if (span.empty()) return;
+    if (slice_sums_[it] == 0) {
+      std::memset(belief_.Row(it, span.first), 0, span.rows() * stride * sizeof(float));
+      span = Span{};
+      return;
+    }
+    kernels::Scale(belief_.Row(it, span.first), span.rows() * stride, factor);
+    while (!span.empty() && RowIsZero(belief_.Row(it, span.first), nx)) ++span.first;
+    while (!span.empty() && RowIsZero(belief_.Row(it, span.last), nx)) --span.last;
+  });
+}
+
+UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
+  if (plan.identity) return UpdateResult{1.0};
+  const int n = geometry_.ntheta(), ny = geometry_.ny(), nx = geometry_.nx();
+  const std::size_t stride = geometry_.row_stride();
+  // A whole run of rows can be shifted along x in one call when the row padding
+  // (zeros) absorbs the shift; otherwise each row is shifted on its own.
+  const std::ptrdiff_t padding = static_cast<std::ptrdiff_t>(stride) - nx;
+  tbb::enumerable_thread_specific<AlignedBuffer<float>> y_pass(
+      [&] { return AlignedBuffer<float>(geometry_.slice_stride()); });
+
+  // Phase 1, per source slice: the separable shift-and-blur, y first, then x.
+  ForEachSlice(arena_, n, [&](int it) {
+    const Span in = spans_[it];
+    const ShiftKernel& ky = plan.y_kernels[it];
+    const ShiftKernel& kx = plan.x_kernels[it];
+    const int taps_y = static_cast<int>(ky.weights.size());
+    Span out{std::max(0, in.first + ky.first), std::min(ny - 1, in.last + ky.first + taps_y - 1)};
+    if (in.empty() || out.empty()) {
+      scratch_spans_[it] = Span{};
+      return;
+    }
+    float* between = y_pass.local().data();
+    std::memset(between + out.first * stride, 0, out.rows() * stride * sizeof(float));
+    for (int j = 0; j < taps_y; ++j) {
+      const int s = ky.first + j;
+      const int first = std::max(out.first, in.first + s), last = std::min(out.last, in.last + s);
+      if (first > last) continue;
+      kernels::AddShiftedScaled(belief_.Row(it, first - s), between + first * stride,
+                                (last - first + 1) * stride, 0, ky.weights[j]);
+    }
+    float* shifted = scratch_.Row(it, out.first);
+    const float* source = between + out.first * stride;
+    std::memset(shifted, 0, out.rows() * stride * sizeof(float));
+    for (std::size_t j = 0; j < kx.weights.size(); ++j) {
+      const std::ptrdiff_t s = kx.first + static_cast<std::ptrdiff_t>(j);
+      if (std::abs(s) <= padding) {
+        kernels::AddShiftedScaled(source, shifted, out.rows() * stride, s, kx.weights[j]);
+      } else {
+        for (int r = 0; r < out.rows(); ++r) {
+          kernels::AddShiftedScaled(source + r * stride, shifted + r * stride, nx, s, kx.weights[j]);
+        }
+      }
+    }
+    scratch_spans_[it] = out;
+  });
+  // Phase 2, per output slice: mix the shifted slices over θ, drop the mass on
+  // non-free cells (and in the row padding), and sum the slice.
+  ForEachSlice(arena_, n, [&](int it) {
+    Span& span = spans_[it];
+    if (!span.empty()) std::memset(belief_.Row(it, span.first), 0, span.rows() * stride * sizeof(float));
+    span = Span{ny, -1};
+    for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
+      const Span& src = scratch_spans_[Wrap(it - plan.theta.first - static_cast<int>(j), n)];
+      if (src.empty()) continue;
+      span.first = std::min(span.first, src.first);
+      span.last = std::max(span.last, src.last);
+    }
+    slice_sums_[it] = 0;
+    if (span.empty()) {
+      span = Span{};
+      return;
+    }
+    float* out = belief_.Row(it, span.first);
+    std::memset(out, 0, span.rows() * stride * sizeof(float));
+    for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
+      const int source = Wrap(it - plan.theta.first - static_cast<int>(j), n);
+      const Span& src = scratch_spans_[source];
+      if (src.empty()) continue;
+      kernels::AddShiftedScaled(scratch_.Row(source, src.first), belief_.Row(it, src.first),
+                                src.rows() * stride, 0, plan.theta.weights[j]);
+    }
+    kernels::ApplyMask(out, free_mask_.data() + span.first * stride, span.rows() * stride);
+    slice_sums_[it] = kernels::Sum(out, span.rows() * stride);
+  });
+  const double total = SumSlices();
+  Renormalize(total > 0 ? total : 1.0);
+  return UpdateResult{total};
+}
+
+UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
+  if (beams.empty()) return UpdateResult{1.0};
+  const int n = geometry_.ntheta();
+  const std::size_t stride = geometry_.row_stride();
+  std::vector<float> slice_max(n, -std::numeric_limits<float>::infinity());
+  // Phase A: the scan's log-likelihood per cell, and its maximum where Bel > 0.
+  ForEachSlice(arena_, n, [&](int it) {
+    const Span& span = spans_[it];
+    if (span.empty()) return;
+    const std::size_t count = span.rows() * stride;
+    float* acc = scratch_.Row(it, span.first);
+    std::memset(acc, 0, count * sizeof(float));
+    for (const BeamLikelihood& beam : beams) {
+      const RangeTable& table = tables_->tables[beam.table];
+      const std::size_t at = geometry_.Index((it + beam.offset) % n, span.first, 0);
+      if (table.wide()) {
+        kernels::AddLookup(table.bins16.data() + at, beam.log_likelihood, count, acc);
+      } else {
+        kernels::AddLookup(table.bins8.data() + at, beam.log_likelihood, count, acc);
+      }
+    }
+    slice_max[it] = kernels::MaxWherePositive(acc, belief_.Row(it, span.first), count);
+  });
+  const float offset = *std::max_element(slice_max.begin(), slice_max.end());
+  if (!std::isfinite(offset)) return UpdateResult{0.0};
+  // Phase B: Bel ← Bel · exp(log-likelihood − max), and each slice's sum.
+  ForEachSlice(arena_, n, [&](int it) {
+    const Span& span = spans_[it];
+    slice_sums_[it] = 0;
+    if (span.empty()) return;
+    const std::size_t count = span.rows() * stride;
+    float* bel = belief_.Row(it, span.first);
+    kernels::MultiplyByExp(bel, scratch_.Row(it, span.first), count, offset);
+    slice_sums_[it] = kernels::Sum(bel, count);
+  });
+  const double total = SumSlices();
+  Renormalize(total > 0 ? total : 1.0);
+  return UpdateResult{total};
+}
+
+double CpuBackend::Entropy() {
+  const int n = geometry_.ntheta();
+  std::vector<double> terms(n, 0.0);
+  ForEachSlice(arena_, n, [&](int it) {
+    const Span& span = spans_[it];
+    if (!span.empty()) {
+      terms[it] = kernels::EntropySum(belief_.Row(it, span.first), span.rows() * geometry_.row_stride());
+    }
+  });
+  double entropy = 0;
+  for (double t : terms) entropy += t;
+  return entropy;
+}
+
+}  // namespace amloc

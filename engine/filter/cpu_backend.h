@@ -1,0 +1,62 @@
+// The CPU backend: Highway kernels (kernels/) threaded over θ slices with oneTBB.
+// Each kernel call covers a run of whole rows of a slice (rows are contiguous,
+// padding included), so calls are long. Per slice the backend keeps the span of
+// rows that may hold mass; rows outside are exactly zero and skipped, which
+// changes no result (0 stays 0 under every update) and makes a concentrated
+// belief cheap.
+#ifndef AMLOC_ENGINE_FILTER_CPU_BACKEND_H_
+#define AMLOC_ENGINE_FILTER_CPU_BACKEND_H_
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "engine/filter/filter_backend.h"
+#include "engine/sensor/range_table.h"
+
+namespace amloc {
+
+class CpuBackend : public FilterBackend {
+ public:
+  // A backend over `tables.geometry` with `free_mask` ([y][x], row stride, 1 = free)
+  // and `threads` worker threads (0 = all cores).
+  CpuBackend(std::shared_ptr<const RangeTableSet> tables, const AlignedBuffer<std::uint8_t>& free_mask,
+             int threads);
+
+  std::string Describe() const override;
+  void SetBelief(const Belief& belief) override;
+  const Belief& GetBelief() override { return belief_; }
+  UpdateResult ApplyMotion(const MotionPlan& plan) override;
+  UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
+  double Entropy() override;
+
+ private:
+  // Rows [first, last] of a slice; empty when first > last.
+  struct Span {
+    int first = 0;
+    int last = -1;
+    bool empty() const { return first > last; }
+    int rows() const { return last - first + 1; }
+  };
+
+  // Scales every slice by 1/total and trims zero rows off the ends of each span.
+  void Renormalize(double total);
+  // Returns Σ slice_sums_ in slice order.
+  double SumSlices() const;
+
+  std::shared_ptr<const RangeTableSet> tables_;
+  AlignedBuffer<std::uint8_t> free_mask_;
+  GridGeometry geometry_;
+  tbb::task_arena arena_;
+  Belief belief_;
+  Belief scratch_;                          // motion: shifted slices; sensor: log-likelihoods
+  std::vector<Span> spans_;          // per slice of belief_
+  std::vector<Span> scratch_spans_;  // per slice of scratch_ during a motion update
+  std::vector<double> slice_sums_;   // per slice, for fixed-order reductions
+};
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_FILTER_CPU_BACKEND_H_

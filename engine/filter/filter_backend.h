@@ -1,0 +1,51 @@
+// The interface a compute backend implements for the Markov filter. The belief
+// lives inside the backend (on a GPU it stays resident on the device); the filter
+// sends plans and readings and asks for small results.
+#ifndef AMLOC_ENGINE_FILTER_FILTER_BACKEND_H_
+#define AMLOC_ENGINE_FILTER_FILTER_BACKEND_H_
+
+#include <string>
+#include <vector>
+
+#include "engine/filter/motion_model.h"
+#include "engine/grid/belief.h"
+
+namespace amloc {
+
+// The likelihood of one beam's reading: the filter looks up, at each cell, the
+// expected range bin of table `table` at slice (it + offset) mod ntheta, and
+// multiplies Bel by exp(log_likelihood[bin]).
+struct BeamLikelihood {
+  int table = 0;
+  int offset = 0;
+  const float* log_likelihood = nullptr;  // |D| entries
+};
+
+// What a measurement or motion update did to the belief's total mass.
+struct UpdateResult {
+  // Σ Bel after the update and before renormalisation, relative to before (for the
+  // sensor update, scaled by exp(−max log-likelihood)); 0 means the belief died.
+  double mass_kept = 1;
+};
+
+class FilterBackend {
+ public:
+  virtual ~FilterBackend() = default;
+
+  // Returns a short description of what runs, e.g. "cpu AVX3 ×2 threads".
+  virtual std::string Describe() const = 0;
+  // Replaces the belief (its geometry must be the backend's).
+  virtual void SetBelief(const Belief& belief) = 0;
+  // Returns the current belief (copied back from the device where there is one).
+  virtual const Belief& GetBelief() = 0;
+  // Applies a motion plan: shift, blur, rotate, remove mass on non-free cells, renormalise.
+  virtual UpdateResult ApplyMotion(const MotionPlan& plan) = 0;
+  // Multiplies Bel by the product of the beams' likelihoods and renormalises.
+  virtual UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) = 0;
+  // Returns H(Bel) = −Σ Bel ln Bel (eq. 3), accumulated in double in a fixed order.
+  virtual double Entropy() = 0;
+};
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_FILTER_FILTER_BACKEND_H_

@@ -1,0 +1,81 @@
+#include "engine/filter/pose_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace amloc {
+namespace {
+
+struct Peak {
+  float value = -1;
+  std::size_t index = 0;
+};
+
+// Returns the largest cell, first in index order on ties, searching slices in parallel.
+Peak FindPeak(const Belief& belief) {
+  const GridGeometry& g = belief.geometry();
+  std::vector<Peak> per_slice(g.ntheta());
+  tbb::parallel_for(tbb::blocked_range<int>(0, g.ntheta(), 1), [&](const tbb::blocked_range<int>& r) {
+    for (int it = r.begin(); it != r.end(); ++it) {
+      Peak best;
+      for (int iy = 0; iy < g.ny(); ++iy) {
+        const float* row = belief.Row(it, iy);
+        for (int ix = 0; ix < g.nx(); ++ix) {
+          if (row[ix] > best.value) best = Peak{row[ix], g.Index(it, iy, ix)};
+        }
+      }
+      per_slice[it] = best;
+    }
+  });
+  Peak best;
+  for (const Peak& p : per_slice) {
+    if (p.value > best.value) best = p;
+  }
+  return best;
+}
+
+}  // namespace
+
+PoseEstimate EstimatePose(const Belief& belief, const ModeWindow& window) {
+  const GridGeometry& g = belief.geometry();
+  const Peak peak = FindPeak(belief);
+  PoseEstimate est;
+  est.cell_it = static_cast<int>(peak.index / g.slice_stride());
+  est.cell_iy = static_cast<int>(peak.index % g.slice_stride() / g.row_stride());
+  est.cell_ix = static_cast<int>(peak.index % g.row_stride());
+  const int rxy = static_cast<int>(std::floor(window.radius_xy / g.xy_res()));
+  const int rth = std::min(static_cast<int>(std::floor(window.radius_theta / g.theta_res())),
+                           (g.ntheta() - 1) / 2);
+  const double peak_theta = g.BinTheta(est.cell_it);
+  // Moments relative to the peak cell, θ as the signed bin difference (on the circle).
+  double mass = 0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (int dt = -rth; dt <= rth; ++dt) {
+    const int it = ((est.cell_it + dt) % g.ntheta() + g.ntheta()) % g.ntheta();
+    for (int iy = std::max(0, est.cell_iy - rxy); iy <= std::min(g.ny() - 1, est.cell_iy + rxy); ++iy) {
+      for (int ix = std::max(0, est.cell_ix - rxy); ix <= std::min(g.nx() - 1, est.cell_ix + rxy); ++ix) {
+        const double dx = (ix - est.cell_ix) * g.xy_res(), dy = (iy - est.cell_iy) * g.xy_res();
+        if (dx * dx + dy * dy > window.radius_xy * window.radius_xy + 1e-12) continue;
+        const double w = belief.At(it, iy, ix);
+        if (w == 0) continue;
+        const Eigen::Vector3d d(dx, dy, dt * g.theta_res());
+        mass += w;
+        mean += w * d;
+        second += w * d * d.transpose();
+      }
+    }
+  }
+  mean /= mass;
+  est.mode_mass = mass;
+  est.covariance = second / mass - mean * mean.transpose();
+  est.pose = Pose2{g.CellCenterX(est.cell_ix) + mean.x(), g.CellCenterY(est.cell_iy) + mean.y(),
+                   WrapAngle(peak_theta + mean.z())};
+  return est;
+}
+
+}  // namespace amloc

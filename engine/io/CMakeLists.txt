@@ -1,0 +1,13 @@
+# File formats: .npy arrays, belief files with JSON sidecars, PNG pictures and plots.
+add_library(amloc_io
+  atomic_file.cc
+  npy.cc
+  belief_io.cc
+  png_image.cc
+  bitmap_font.cc
+  belief_picture.cc
+  plot.cc
+)
+target_link_libraries(amloc_io
+  PUBLIC amloc_common nlohmann_json::nlohmann_json
+  PRIVATE PNG::PNG ZLIB::ZLIB)

@@ -1,0 +1,41 @@
+// A minimal line-plot renderer for experiment results: x/y series with an
+// optional ±band (e.g. one standard deviation), numeric ticks, title, axis
+// labels, linear or log axes.
+#ifndef AMLOC_ENGINE_IO_PLOT_H_
+#define AMLOC_ENGINE_IO_PLOT_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "engine/io/png_image.h"
+
+namespace amloc {
+
+struct PlotSeries {
+  std::string label;         // legend entry; empty = not in the legend
+  std::vector<double> x, y;  // same length; non-finite points (or ≤ 0 on a log axis) are skipped
+  std::vector<double> band;  // empty, or one half-width per point: shades y ± band
+  std::optional<Rgb> color;  // default: the palette colour of the series' index
+};
+
+struct PlotOptions {
+  std::string title, x_label, y_label;
+  bool log_x = false, log_y = false;
+  int width = 800, height = 500;
+  int font_scale = 2;  // pixels per font pixel (the font is 5×7)
+  bool legend = true;
+};
+
+// Returns the plot of `series` as an image. Errors: no plottable point, series
+// whose x, y (and band) lengths differ, an image too small for its margins.
+Result<RgbImage> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptions& options);
+
+// Renders the plot and writes it to `path` as PNG (atomically).
+Status WritePlotPng(const std::string& path, const std::vector<PlotSeries>& series,
+                    const PlotOptions& options);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_IO_PLOT_H_

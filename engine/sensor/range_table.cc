@@ -1,0 +1,119 @@
+#include "engine/sensor/range_table.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "engine/sensor/ray_cast.h"
+
+namespace amloc {
+namespace {
+
+bool SameMount(const BeamMount& a, const BeamMount& b) {
+  constexpr double kTolerance = 1e-9;
+  return std::fabs(a.mount.x - b.mount.x) < kTolerance &&
+         std::fabs(a.mount.y - b.mount.y) < kTolerance &&
+         std::fabs(WrapAngle(a.mount.theta - b.mount.theta)) < kTolerance &&
+         std::fabs(a.cone_width - b.cone_width) < kTolerance;
+}
+
+// Fills `table` by casting, for every free cell, the canonical beam at every heading.
+void CastTable(const GridMap& grid_map, const RangeBinning& binning, RangeTable& table) {
+  const GridGeometry& g = grid_map.geometry;
+  const OccupancyMap& map = *grid_map.map;
+  const BeamMount& beam = table.canonical_mount;
+  const int n = g.ntheta();
+  const double bin_width = g.theta_res();
+  // Sub-rays per angle bin so that a cone is sampled at least every quarter cone.
+  const int rays_per_bin =
+      beam.cone_width > 0 ? std::max(1, static_cast<int>(std::ceil(bin_width / (beam.cone_width / 4))))
+                          : 1;
+  const double ray_step = bin_width / rays_per_bin;
+  const int half_cone_rays =
+      beam.cone_width > 0 ? static_cast<int>(std::floor(beam.cone_width / 2 / ray_step + 1e-9)) : 0;
+  const int profile_size = n * rays_per_bin;
+  const double max_range = binning.max_range;
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, g.ny(), 1), [&](const tbb::blocked_range<int>& rows) {
+    std::vector<double> profile(profile_size);
+    for (int iy = rows.begin(); iy != rows.end(); ++iy) {
+      const double cy = g.CellCenterY(iy);
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        if (!grid_map.IsFree(ix, iy)) continue;
+        const double cx = g.CellCenterX(ix);
+        for (int j = 0; j < profile_size; ++j) {
+          const double heading = j * ray_step;
+          const double c = std::cos(heading), s = std::sin(heading);
+          const double ox = cx + c * beam.mount.x - s * beam.mount.y;
+          const double oy = cy + s * beam.mount.x + c * beam.mount.y;
+          profile[j] = CastRay(map, ox, oy, heading + beam.mount.theta, max_range);
+        }
+        for (int it = 0; it < n; ++it) {
+          double range = max_range;
+          for (int d = -half_cone_rays; d <= half_cone_rays; ++d) {
+            const int j = ((it * rays_per_bin + d) % profile_size + profile_size) % profile_size;
+            range = std::min(range, profile[j]);
+          }
+          const int bin = binning.BinOf(range);
+          const std::size_t index = g.Index(it, iy, ix);
+          if (table.wide()) {
+            table.bins16[index] = static_cast<std::uint16_t>(bin);
+          } else {
+            table.bins8[index] = static_cast<std::uint8_t>(bin);
+          }
+        }
+      }
+    }
+  });
+}
+
+}  // namespace
+
+RangeTableSet PlanRangeTables(const GridGeometry& g, const SensorRig& rig) {
+  RangeTableSet set;
+  set.geometry = g;
+  set.binning = rig.binning;
+  const int n = g.ntheta();
+  for (const BeamMount& beam : rig.beams) {
+    long offset = std::lround(beam.mount.theta / g.theta_res());
+    const double back = -offset * g.theta_res();
+    const double c = std::cos(back), s = std::sin(back);
+    BeamMount canonical{Pose2{c * beam.mount.x - s * beam.mount.y,
+                              s * beam.mount.x + c * beam.mount.y,
+                              WrapAngle(beam.mount.theta + back)},
+                        beam.cone_width};
+    offset = ((offset % n) + n) % n;
+    int index = -1;
+    for (std::size_t t = 0; t < set.tables.size(); ++t) {
+      if (SameMount(set.tables[t].canonical_mount, canonical)) index = static_cast<int>(t);
+    }
+    if (index < 0) {
+      RangeTable table;
+      table.canonical_mount = canonical;
+      set.tables.push_back(std::move(table));
+      index = static_cast<int>(set.tables.size()) - 1;
+    }
+    set.beam_table.push_back(index);
+    set.beam_offset.push_back(static_cast<int>(offset));
+  }
+  return set;
+}
+
+RangeTableSet BuildRangeTables(const GridMap& grid_map, const SensorRig& rig) {
+  RangeTableSet set = PlanRangeTables(grid_map.geometry, rig);
+  const GridGeometry& g = grid_map.geometry;
+  const bool wide = rig.binning.num_bins() > 256;
+  for (RangeTable& table : set.tables) {
+    if (wide) {
+      table.bins16 = AlignedBuffer<std::uint16_t>(g.padded_size());
+    } else {
+      table.bins8 = AlignedBuffer<std::uint8_t>(g.padded_size());
+    }
+    CastTable(grid_map, rig.binning, table);
+  }
+  return set;
+}
+
+}  // namespace amloc

@@ -1,0 +1,43 @@
+// Plain scalar twins of the kernels in belief_kernels.h: the same signatures and
+// contracts, written as the simplest loops. They are the references the tests
+// compare every compiled SIMD target against, and the baseline the benchmarks
+// report speed-ups over. Not for production use: they are deliberately unoptimized.
+#ifndef AMLOC_KERNELS_REFERENCE_KERNELS_H_
+#define AMLOC_KERNELS_REFERENCE_KERNELS_H_
+
+#include <cstddef>
+#include <cstdint>
+
+namespace amloc::kernels::reference {
+
+// dst[i] += weight · src[i − shift] for every i in [0, n) with 0 ≤ i − shift < n.
+void AddShiftedScaled(const float* src, float* dst, std::size_t n, std::ptrdiff_t shift,
+                      float weight);
+
+// row[i] = 0 where mask[i] == 0.
+void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n);
+
+// Returns Σ row[i], accumulated in double from i = 0 upwards.
+double Sum(const float* row, std::size_t n);
+
+// row[i] *= factor.
+void Scale(float* row, std::size_t n, float factor);
+
+// Returns Σ −p[i]·ln p[i] over p[i] > 0, each term and the sum in double (std::log).
+double EntropySum(const float* p, std::size_t n);
+
+// acc[i] += table[bins[i]].
+void AddLookup(const std::uint8_t* bins, const float* table, std::size_t n, float* acc);
+// acc[i] += table[bins[i]] for 16-bit bins.
+void AddLookup(const std::uint16_t* bins, const float* table, std::size_t n, float* acc);
+
+// Returns max values[i] over i with weights[i] > 0, or −infinity when there is none.
+float MaxWherePositive(const float* values, const float* weights, std::size_t n);
+
+// bel[i] *= std::exp(log_lik[i] − offset) in float; results below kFlushToZero
+// become 0.
+void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset);
+
+}  // namespace amloc::kernels::reference
+
+#endif  // AMLOC_KERNELS_REFERENCE_KERNELS_H_

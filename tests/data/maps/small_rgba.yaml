@@ -1,0 +1,6 @@
+image: small_rgba.png
+resolution: 1.0
+origin: [0.0, 0.0, 0.0]
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

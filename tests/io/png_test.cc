@@ -1,0 +1,215 @@
+#include <png.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "engine/io/belief_picture.h"
+#include "engine/io/png_image.h"
+#include "tests/io/io_test_util.h"
+
+namespace amloc {
+namespace {
+
+using testing::ReadBytes;
+using testing::TempDir;
+
+// A PNG decoded by libpng's simplified reader (independent of our writer).
+struct Decoded {
+  bool ok = false;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  Rgb At(int x, int y) const {
+    const std::uint8_t* p = &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+    return {p[0], p[1], p[2]};
+  }
+};
+
+Decoded DecodePng(const std::string& path) {
+  Decoded d;
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return d;
+  image.format = PNG_FORMAT_RGB;
+  d.rgb.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, d.rgb.data(), 0, nullptr)) return d;
+  d.ok = true;
+  d.width = static_cast<int>(image.width);
+  d.height = static_cast<int>(image.height);
+  return d;
+}
+
+// Saves `image` under $AMLOC_IO_TEST_OUT when set, for looking at by eye.
+void MaybeKeep(const RgbImage& image, const std::string& name) {
+  if (const char* out = std::getenv("AMLOC_IO_TEST_OUT"))
+    WritePng(std::string(out) + "/" + name, image);
+}
+
+// A hand-built grid map of nx × ny cells whose border ring is occupied.
+GridMap BorderMap(int nx, int ny, int ntheta) {
+  GridMap m;
+  m.geometry = GridGeometry::Create(0, 0, 0.1, nx, ny, ntheta).value();
+  m.free = AlignedBuffer<std::uint8_t>(m.geometry.slice_stride());
+  for (int iy = 1; iy + 1 < ny; ++iy) {
+    for (int ix = 1; ix + 1 < nx; ++ix) m.free[iy * m.geometry.row_stride() + ix] = 1;
+  }
+  m.free_cells = static_cast<std::size_t>(nx - 2) * (ny - 2);
+  return m;
+}
+
+TEST_CASE("PNG written and re-read with libpng has the size and pixel colours drawn") {
+  TempDir dir;
+  RgbImage image(37, 21, {10, 20, 30});
+  image.FillRect(5, 4, 3, 2, {255, 0, 0});
+  image.SetPixel(36, 20, {0, 255, 0});
+  image.SetPixel(40, 40, {1, 2, 3});  // clipped, no effect
+  const std::string path = dir.File("x.png");
+  REQUIRE(WritePng(path, image).ok());
+  CHECK_FALSE(std::filesystem::exists(path + ".tmp"));
+  const std::string bytes = ReadBytes(path);
+  REQUIRE(bytes.size() > 26);
+  CHECK(bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  CHECK(bytes[24] == 8);  // bit depth
+  CHECK(bytes[25] == 2);  // colour type RGB
+
+  const Decoded d = DecodePng(path);
+  REQUIRE(d.ok);
+  CHECK(d.width == 37);
+  CHECK(d.height == 21);
+  CHECK(d.At(0, 0) == Rgb{10, 20, 30});
+  CHECK(d.At(5, 4) == Rgb{255, 0, 0});
+  CHECK(d.At(7, 5) == Rgb{255, 0, 0});
+  CHECK(d.At(8, 5) == Rgb{10, 20, 30});
+  CHECK(d.At(7, 6) == Rgb{10, 20, 30});
+  CHECK(d.At(36, 20) == Rgb{0, 255, 0});
+  CHECK(d.rgb == image.pixels());
+}
+
+TEST_CASE("PNG writer errors name the file") {
+  TempDir dir;
+  const std::string path = dir.File("no_such_dir/x.png");
+  Status s = WritePng(path, RgbImage(4, 4));
+  REQUIRE_FALSE(s.ok());
+  CHECK(s.error().file == path);
+  CHECK_FALSE(WritePng(dir.File("empty.png"), RgbImage()).ok());
+}
+
+TEST_CASE("lines and circles cover the expected pixels") {
+  RgbImage image(40, 40);
+  image.DrawLine(2, 3, 12, 3, kBlack);
+  for (int x = 2; x <= 12; ++x) CHECK(image.Get(x, 3) == kBlack);
+  CHECK(image.Get(13, 3) == kWhite);
+  CHECK(image.Get(7, 4) == kWhite);
+  image.DrawLine(20, 20, 30, 30, kBlack);
+  for (int i = 0; i <= 10; ++i) CHECK(image.Get(20 + i, 20 + i) == kBlack);
+  CHECK(image.Get(21, 20) == kWhite);
+
+  RgbImage ring(40, 40);
+  ring.DrawCircle(20, 20, 8, kBlack);
+  CHECK(ring.Get(28, 20) == kBlack);
+  CHECK(ring.Get(20, 12) == kBlack);
+  CHECK(ring.Get(20, 20) == kWhite);
+  CHECK(ring.Get(31, 20) == kWhite);
+  RgbImage disc(40, 40);
+  disc.DrawCircle(20, 20, 8, kBlack, 1, true);
+  CHECK(disc.Get(20, 20) == kBlack);
+  CHECK(disc.Get(26, 20) == kBlack);
+  CHECK(disc.Get(29, 20) == kWhite);
+}
+
+TEST_CASE("belief picture puts a delta belief's dark block at its cell, top row = highest y") {
+  const int nx = 10, ny = 6, scale = 8;
+  const GridMap map = BorderMap(nx, ny, 4);
+  Belief b(map.geometry);
+  b.At(2, 1, 3) = 1.0f;  // θ bin 2, row iy = 1, column ix = 3
+  BeliefPictureOptions options;
+  options.scale = scale;
+  Result<RgbImage> r = RenderBeliefPicture(b, map, options);
+  REQUIRE(r.ok());
+  const RgbImage& image = r.value();
+  REQUIRE(image.width() == nx * scale);
+  REQUIRE(image.height() == ny * scale);
+  MaybeKeep(image, "delta.png");
+  // Cell (3, 1) is the second row from the bottom: image rows (ny − 2)·scale ….
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const int ix = x / scale, iy = ny - 1 - y / scale;
+      const Rgb expected = !map.IsFree(ix, iy)    ? kPictureObstacle
+                           : (ix == 3 && iy == 1) ? kBlack
+                                                  : kWhite;
+      if (image.Get(x, y) != expected) FAIL("pixel " << x << ", " << y);
+    }
+  }
+  int px = 0, py = 0;
+  BeliefPicturePixel(3, 1, ny, scale, &px, &py);
+  CHECK(px == 28);
+  CHECK(py == 36);
+  CHECK(image.Get(px, py) == kBlack);
+
+  options.scale = 0;  // automatic: the longer side near 800 pixels
+  Result<RgbImage> big = RenderBeliefPicture(b, map, options);
+  REQUIRE(big.ok());
+  CHECK(big.value().width() == 800);
+  CHECK(big.value().height() == 480);
+}
+
+TEST_CASE("belief picture shades on a log scale and reduces θ by max or sum") {
+  const GridMap map = BorderMap(12, 8, 4);
+  Belief b(map.geometry);
+  for (int it = 0; it < 4; ++it) b.At(it, 2, 2) = 0.1f;  // spread over θ: sum 0.4, max 0.1
+  b.At(0, 5, 8) = 0.3f;                                  // one heading: sum 0.3, max 0.3
+  b.At(0, 4, 5) = 0.003f;                                // 100× below the max-peak
+  BeliefPictureOptions options;
+  options.scale = 4;
+  const auto grey = [&](const RgbImage& im, int ix, int iy) {
+    int px = 0, py = 0;
+    BeliefPicturePixel(ix, iy, 8, 4, &px, &py);
+    return static_cast<int>(im.Get(px, py).r);
+  };
+  const RgbImage max_image = RenderBeliefPicture(b, map, options).value();
+  CHECK(grey(max_image, 8, 5) == 0);
+  CHECK(grey(max_image, 2, 2) > 0);
+  CHECK(grey(max_image, 5, 4) == Approx(128).margin(2));  // 2 of 4 decades below: half dark
+  options.reduction = ThetaReduction::kSum;
+  const RgbImage sum_image = RenderBeliefPicture(b, map, options).value();
+  CHECK(grey(sum_image, 2, 2) == 0);
+  CHECK(grey(sum_image, 8, 5) > 0);
+  CHECK(grey(sum_image, 6, 6) == 255);
+}
+
+TEST_CASE("belief picture draws truth and estimate markers in the grid frame") {
+  const GridMap map = BorderMap(20, 12, 8);
+  Belief b(map.geometry);
+  b.At(0, 6, 10) = 1.0f;
+  BeliefPictureOptions options;
+  options.scale = 10;
+  options.truth = Pose2{0.55, 0.35, 0.0};         // centre of cell (5, 3), heading +x
+  options.estimate = Pose2{1.45, 0.85, kPi / 2};  // centre of cell (14, 8), heading +y
+  const RgbImage image = RenderBeliefPicture(b, map, options).value();
+  MaybeKeep(image, "markers.png");
+  const int radius = 15;  // max(6, 1.5·scale)
+  // Truth centre at pixel (55, (12 − 3.5)·10 = 85); its tick runs to the right.
+  CHECK(image.Get(55 + radius, 85) == kPictureTruth);
+  CHECK(image.Get(55, 85 - radius) == kPictureTruth);
+  CHECK(image.Get(55 + 2 * radius - 1, 85) == kPictureTruth);
+  CHECK(image.Get(55 - 2 * radius + 3, 85) != kPictureTruth);
+  // Estimate centre at (145, 35); heading +y points up the image.
+  CHECK(image.Get(145 - radius, 35) == kPictureEstimate);
+  CHECK(image.Get(145, 35 - 2 * radius + 1) == kPictureEstimate);
+  CHECK(image.Get(145, 35 + radius + 5) != kPictureEstimate);
+}
+
+TEST_CASE("belief picture refuses a map of another size") {
+  const GridMap map = BorderMap(10, 6, 4);
+  const GridGeometry other = GridGeometry::Create(0, 0, 0.1, 11, 6, 4).value();
+  Result<RgbImage> r = RenderBeliefPicture(Belief(other), map);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().field == "map");
+}
+
+}  // namespace
+}  // namespace amloc

@@ -1,0 +1,1 @@
+amloc_add_test(kernels_test SOURCES belief_kernels_test.cc LIBS amloc_kernels)

@@ -1,0 +1,424 @@
+// Every kernel of belief_kernels.h, on every SIMD target compiled into the binary
+// and supported by this CPU, against the scalar reference in reference_kernels.h.
+#include "kernels/belief_kernels.h"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "hwy/highway.h"
+#include "kernels/reference_kernels.h"
+
+namespace amloc::kernels {
+namespace {
+
+namespace ref = reference;
+
+const std::size_t kSizes[] = {0, 1, 2, 3, 7, 8, 15, 16, 17, 31, 32, 33, 63, 100, 1000, 4099};
+constexpr double kFloatEps = 1.0 / (1 << 23);            // 2^-23
+constexpr double kDoubleEps = 1.0 / 9007199254740992.0;  // 2^-53
+
+// Restores normal dispatch when it goes out of scope, also when a REQUIRE throws.
+struct DispatchReset {
+  ~DispatchReset() { hwy::SetSupportedTargetsForTest(0); }
+};
+
+// Calls body() once per compiled and supported target, with dispatch forced to it.
+template <class Body>
+void ForEachTarget(Body&& body) {
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  REQUIRE_FALSE(targets.empty());
+  DispatchReset reset;
+  for (const std::int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    const std::string name = hwy::TargetName(target);
+    INFO("SIMD target " << name);
+    REQUIRE(std::string(ActiveTargetName()) == name);
+    body();
+  }
+}
+
+std::vector<float> RandomFloats(std::mt19937& rng, std::size_t n, float lo, float hi) {
+  std::uniform_real_distribution<float> dist(lo, hi);
+  std::vector<float> v(n);
+  for (float& x : v) x = dist(rng);
+  return v;
+}
+
+// Sets about `fraction` of the elements to zero.
+void SprinkleZeros(std::mt19937& rng, std::vector<float>& v, double fraction) {
+  std::bernoulli_distribution zero(fraction);
+  for (float& x : v) {
+    if (zero(rng)) x = 0.0f;
+  }
+}
+
+std::uint32_t Bits(float x) {
+  std::uint32_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+std::uint64_t Bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+TEST_CASE("dispatch switches to each compiled target and back") {
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  REQUIRE_FALSE(targets.empty());
+  const std::string best = hwy::TargetName(targets.front());  // lowest bit is best
+  CHECK(std::string(ActiveTargetName()) == best);
+  std::vector<std::string> seen;
+  ForEachTarget([&] { seen.push_back(ActiveTargetName()); });
+  CHECK(seen.size() == targets.size());
+  CHECK(std::set<std::string>(seen.begin(), seen.end()).size() == seen.size());
+  CHECK(std::string(ActiveTargetName()) == best);
+}
+
+TEST_CASE("AddShiftedScaled matches the reference for every shift") {
+  std::mt19937 rng(1);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      const auto sn = static_cast<std::ptrdiff_t>(n);
+      const std::vector<float> src = RandomFloats(rng, n, -1.0f, 1.0f);
+      const std::vector<float> dst0 = RandomFloats(rng, n, -1.0f, 1.0f);
+      const float weight = RandomFloats(rng, 1, 0.01f, 2.0f)[0];
+      const std::ptrdiff_t shifts[] = {-sn - 5, -sn, -sn + 1, -17,    -7, -1,    0,
+                                       1,       3,   16,      sn - 1, sn, sn + 9};
+      for (const std::ptrdiff_t shift : shifts) {
+        INFO("n " << n << " shift " << shift);
+        std::vector<float> got = dst0;
+        std::vector<float> want = dst0;
+        AddShiftedScaled(src.data(), got.data(), n, shift, weight);
+        ref::AddShiftedScaled(src.data(), want.data(), n, shift, weight);
+        for (std::ptrdiff_t i = 0; i < sn; ++i) {
+          INFO("i " << i);
+          const std::ptrdiff_t j = i - shift;
+          if (j < 0 || j >= sn) {
+            REQUIRE(Bits(got[i]) == Bits(dst0[i]));  // outside the valid range: untouched
+          } else {
+            // A fused multiply-add rounds once, the reference twice.
+            const double bound =
+                2 * kFloatEps * (std::fabs(dst0[i]) + std::fabs(weight * src[j])) + 1e-38;
+            REQUIRE(std::fabs(double(got[i]) - double(want[i])) <= bound);
+          }
+        }
+      }
+    }
+  });
+}
+
+TEST_CASE("AddShiftedScaled with a delta source moves the delta") {
+  ForEachTarget([] {
+    std::vector<float> src(100, 0.0f), dst(100, 0.0f);
+    src[40] = 1.0f;
+    AddShiftedScaled(src.data(), dst.data(), 100, 13, 0.5f);
+    AddShiftedScaled(src.data(), dst.data(), 100, -40, 0.25f);
+    AddShiftedScaled(src.data(), dst.data(), 100, 60, 9.0f);  // lands past the end
+    for (int i = 0; i < 100; ++i) {
+      INFO("i " << i);
+      CHECK(dst[i] == (i == 53 ? 0.5f : i == 0 ? 0.25f : 0.0f));
+    }
+  });
+}
+
+TEST_CASE("ApplyMask zeroes exactly the masked elements") {
+  std::mt19937 rng(2);
+  std::uniform_int_distribution<int> byte(0, 255);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      std::vector<std::uint8_t> mask(n);
+      for (auto& m : mask) m = byte(rng) < 80 ? 0 : static_cast<std::uint8_t>(byte(rng) | 1);
+      std::vector<float> got = RandomFloats(rng, n, -1.0f, 1.0f);
+      std::vector<float> want = got;
+      ApplyMask(got.data(), mask.data(), n);
+      ref::ApplyMask(want.data(), mask.data(), n);
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+    }
+  });
+}
+
+TEST_CASE("Scale matches the reference bit for bit") {
+  std::mt19937 rng(3);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      std::vector<float> got = RandomFloats(rng, n, -10.0f, 10.0f);
+      std::vector<float> want = got;
+      Scale(got.data(), n, 1.0f / 3.0f);
+      ref::Scale(want.data(), n, 1.0f / 3.0f);
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+    }
+  });
+}
+
+TEST_CASE("Sum matches the reference within n·2^-53 and repeats bit for bit") {
+  std::mt19937 rng(4);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      for (const bool mixed_sign : {false, true}) {
+        INFO("n " << n << " mixed sign " << mixed_sign);
+        // One element of slack in front lets the same values sit at another address.
+        std::vector<float> buf = RandomFloats(rng, n + 1, mixed_sign ? -1.0f : 0.0f, 1.0f);
+        buf[0] = 0.0f;
+        if (n > 2) buf[n / 2] = 3e7f;  // dynamic range: float accumulation would lose it
+        const float* row = buf.data() + 1;
+        double abs_sum = 0.0;
+        for (std::size_t i = 0; i < n; ++i) abs_sum += std::fabs(row[i]);
+        const double got = Sum(row, n);
+        const double want = ref::Sum(row, n);
+        REQUIRE(std::fabs(got - want) <= 2.0 * double(n + 1) * kDoubleEps * abs_sum);
+        REQUIRE(Bits(Sum(row, n)) == Bits(got));
+        std::vector<float> moved(row, row + n);
+        REQUIRE(Bits(Sum(moved.data(), n)) == Bits(got));
+      }
+    }
+  });
+}
+
+TEST_CASE("Sum of small integers is exact") {
+  ForEachTarget([] {
+    std::vector<float> row(4099);
+    for (std::size_t i = 0; i < row.size(); ++i) row[i] = float(i % 7);
+    double want = 0.0;
+    for (float x : row) want += x;
+    CHECK(Sum(row.data(), row.size()) == want);
+    CHECK(Sum(row.data(), 0) == 0.0);
+  });
+}
+
+TEST_CASE("EntropySum matches the reference within 1e-6 per term") {
+  std::mt19937 rng(5);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      for (const float hi : {1.0f, 1e-3f, 1e-20f}) {
+        INFO("n " << n << " values up to " << hi);
+        std::vector<float> buf = RandomFloats(rng, n + 1, 0.0f, hi);
+        SprinkleZeros(rng, buf, 0.25);
+        const float* p = buf.data() + 1;
+        double abs_terms = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (p[i] > 0.0f) abs_terms += std::fabs(double(p[i]) * std::log(double(p[i])));
+        }
+        const double got = EntropySum(p, n);
+        const double want = ref::EntropySum(p, n);
+        REQUIRE(std::isfinite(got));
+        REQUIRE(std::fabs(got - want) <= 1e-6 * abs_terms + 1e-300);
+        REQUIRE(Bits(EntropySum(p, n)) == Bits(got));
+        std::vector<float> moved(p, p + n);
+        REQUIRE(Bits(EntropySum(moved.data(), n)) == Bits(got));
+      }
+    }
+  });
+}
+
+TEST_CASE("EntropySum edge cases: zeros; ones; tiny values; uniform") {
+  ForEachTarget([] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      const std::vector<float> zeros(n, 0.0f);
+      CHECK(Bits(EntropySum(zeros.data(), n)) == Bits(0.0));  // 0·ln 0 = 0, no NaN
+      const std::vector<float> ones(n, 1.0f);
+      CHECK(EntropySum(ones.data(), n) == 0.0);
+      if (n == 0) continue;
+      // A uniform belief over n cells has entropy ln n.
+      const std::vector<float> uniform(n, 1.0f / float(n));
+      const double u = double(1.0f / float(n));
+      CHECK(std::fabs(EntropySum(uniform.data(), n) - (-double(n) * u * std::log(u))) <=
+            1e-6 * double(n) * std::fabs(u * std::log(u)) + 1e-300);
+      // Tiny but normal values, and values around kFlushToZero, with zeros between.
+      std::vector<float> tiny(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const float vals[] = {0.0f, kFlushToZero, 1.2e-38f, 3e-31f, 0.999999f, 0.5f};
+        tiny[i] = vals[i % 6];
+      }
+      const double want = ref::EntropySum(tiny.data(), n);
+      CHECK(std::fabs(EntropySum(tiny.data(), n) - want) <= 1e-6 * std::fabs(want) + 1e-300);
+    }
+  });
+}
+
+TEST_CASE("AddLookup with 8-bit bins matches the reference bit for bit") {
+  std::mt19937 rng(6);
+  std::uniform_int_distribution<int> bin(0, 255);
+  const std::vector<float> table = RandomFloats(rng, 256, -30.0f, 0.0f);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      std::vector<std::uint8_t> bins(n);
+      for (auto& b : bins) b = static_cast<std::uint8_t>(bin(rng));
+      if (n > 1) bins[0] = 255, bins[n - 1] = 0;
+      std::vector<float> got = RandomFloats(rng, n, -50.0f, 0.0f);
+      std::vector<float> want = got;
+      AddLookup(bins.data(), table.data(), n, got.data());
+      ref::AddLookup(bins.data(), table.data(), n, want.data());
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+    }
+  });
+}
+
+TEST_CASE("AddLookup with 16-bit bins reaches the whole 65536-entry table") {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> bin(0, 65535);
+  std::vector<float> table(65536);
+  for (std::size_t k = 0; k < table.size(); ++k) table[k] = -0.001f * float(k) - 0.5f;
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      std::vector<std::uint16_t> bins(n);
+      for (auto& b : bins) b = static_cast<std::uint16_t>(bin(rng));
+      for (std::size_t i = 0; i < n; i += 3) bins[i] = 65535;  // sign-extension would break
+      if (n > 1) bins[1] = 0;
+      std::vector<float> got(n, 1.0f);
+      std::vector<float> want = got;
+      AddLookup(bins.data(), table.data(), n, got.data());
+      ref::AddLookup(bins.data(), table.data(), n, want.data());
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+    }
+  });
+}
+
+// Small tables take the in-register permute path: cover every unit boundary, with
+// the table allocated at exactly max bin + 1 entries.
+template <typename Bin>
+void CheckSmallTables(std::mt19937& rng) {
+  for (const int entries :
+       {1, 2, 4, 5, 8, 9, 15, 16, 17, 31, 32, 33, 48, 63, 64, 65, 96, 100, 127, 128, 129, 200}) {
+    std::uniform_int_distribution<int> bin(0, entries - 1);
+    const std::vector<float> table = RandomFloats(rng, std::size_t(entries), -30.0f, 0.0f);
+    for (const std::size_t n : kSizes) {
+      INFO("entries " << entries << " n " << n << " bin bytes " << sizeof(Bin));
+      std::vector<Bin> bins(n);
+      for (auto& b : bins) b = static_cast<Bin>(bin(rng));
+      if (n > 0) bins[n / 2] = static_cast<Bin>(entries - 1);
+      std::vector<float> got = RandomFloats(rng, n, -50.0f, 0.0f);
+      std::vector<float> want = got;
+      AddLookup(bins.data(), table.data(), n, got.data());
+      ref::AddLookup(bins.data(), table.data(), n, want.data());
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+    }
+  }
+}
+
+TEST_CASE("AddLookup with small tables matches the reference bit for bit") {
+  std::mt19937 rng(10);
+  ForEachTarget([&] {
+    CheckSmallTables<std::uint8_t>(rng);
+    CheckSmallTables<std::uint16_t>(rng);
+  });
+}
+
+TEST_CASE("MaxWherePositive matches the reference and is −inf without positive weights") {
+  std::mt19937 rng(8);
+  const float kNegInf = -std::numeric_limits<float>::infinity();
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      const std::vector<float> values = RandomFloats(rng, n, -100.0f, -1.0f);
+      std::vector<float> weights = RandomFloats(rng, n, -1.0f, 1.0f);
+      SprinkleZeros(rng, weights, 0.3);
+      CHECK(MaxWherePositive(values.data(), weights.data(), n) ==
+            ref::MaxWherePositive(values.data(), weights.data(), n));
+
+      const std::vector<float> zeros(n, 0.0f);
+      CHECK(MaxWherePositive(values.data(), zeros.data(), n) == kNegInf);
+      const std::vector<float> negative(n, -1.0f);
+      CHECK(MaxWherePositive(values.data(), negative.data(), n) == kNegInf);
+      // A single positive weight, at each end, in the vector body and the remainder.
+      for (const std::size_t k : {std::size_t{0}, n / 2, n - 1}) {
+        if (n == 0) break;
+        INFO("only weight " << k);
+        std::vector<float> one = zeros;
+        one[k] = 1e-30f;
+        CHECK(MaxWherePositive(values.data(), one.data(), n) == values[k]);
+      }
+    }
+  });
+}
+
+// Checks MultiplyByExp against the reference on one input: relative error ≤ 1e-6
+// where both are non-zero, disagreement on the flush only right at kFlushToZero,
+// and never a NaN, an infinity or a subnormal.
+void CheckMultiplyByExp(const std::vector<float>& bel0, const std::vector<float>& log_lik,
+                        float offset) {
+  const std::size_t n = bel0.size();
+  std::vector<float> got = bel0;
+  std::vector<float> want = bel0;
+  MultiplyByExp(got.data(), log_lik.data(), n, offset);
+  ref::MultiplyByExp(want.data(), log_lik.data(), n, offset);
+  for (std::size_t i = 0; i < n; ++i) {
+    INFO("i " << i << " bel " << bel0[i] << " log_lik " << log_lik[i] << " got " << got[i]
+              << " want " << want[i]);
+    REQUIRE(std::isfinite(got[i]));
+    REQUIRE((got[i] == 0.0f || got[i] >= kFlushToZero));
+    if (got[i] != 0.0f && want[i] != 0.0f) {
+      REQUIRE(std::fabs(double(got[i]) - double(want[i])) <= 1e-6 * double(want[i]));
+    } else if (got[i] != want[i]) {
+      REQUIRE(std::max(got[i], want[i]) <= kFlushToZero * (1.0 + 2e-6));
+    }
+  }
+}
+
+TEST_CASE("MultiplyByExp matches the reference on random inputs") {
+  std::mt19937 rng(9);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      for (const float offset : {0.0f, 5.25f, -40.0f}) {
+        INFO("n " << n << " offset " << offset);
+        std::vector<float> bel = RandomFloats(rng, n, 0.0f, 1.0f);
+        SprinkleZeros(rng, bel, 0.1);
+        const std::vector<float> log_lik = RandomFloats(rng, n, offset - 120.0f, offset);
+        CheckMultiplyByExp(bel, log_lik, offset);
+      }
+    }
+  });
+}
+
+TEST_CASE("MultiplyByExp with very negative log-likelihoods and at the flush threshold") {
+  const float kInf = std::numeric_limits<float>::infinity();
+  const float special[] = {-kInf,  -1e30f, -1000.0f, -200.0f, -104.5f, -88.0f, -87.4f,
+                           -87.2f, -80.0f, -69.1f,   -69.0f,  -20.0f,  -1e-7f, 0.0f};
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      std::vector<float> bel(n), log_lik(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        log_lik[i] = special[i % 14];
+        bel[i] = (i / 14) % 2 ? 1.0f : 0.75f;
+      }
+      CheckMultiplyByExp(bel, log_lik, 0.0f);
+      // exp(0) = 1: products equal to bel, so bel around kFlushToZero tests the cut.
+      for (std::size_t i = 0; i < n; ++i) {
+        const float around[] = {kFlushToZero, std::nextafter(kFlushToZero, 0.0f),
+                                std::nextafter(kFlushToZero, 1.0f), 2e-30f, 5e-31f};
+        bel[i] = around[i % 5];
+        log_lik[i] = 0.0f;
+      }
+      std::vector<float> got = bel;
+      MultiplyByExp(got.data(), log_lik.data(), n, 0.0f);
+      for (std::size_t i = 0; i < n; ++i) {
+        INFO("bel " << bel[i]);
+        CHECK(Bits(got[i]) == Bits(bel[i] < kFlushToZero ? 0.0f : bel[i]));
+      }
+      // Products landing near kFlushToZero through the exponential itself.
+      for (std::size_t i = 0; i < n; ++i) {
+        bel[i] = 0.5f;
+        log_lik[i] = float(std::log(2e-30)) + 1e-5f * float(int(i % 21) - 10);
+      }
+      CheckMultiplyByExp(bel, log_lik, 0.0f);
+    }
+  });
+}
+
+}  // namespace
+}  // namespace amloc::kernels
