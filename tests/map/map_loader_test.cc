@@ -61,7 +61,7 @@ TEST_CASE("ROS map: geometry and top image row is the highest y", "[map][ros]") 
   CHECK(m.At(4, 0) == kU);
 }
 
-TEST_CASE("ROS map: negate inverts occupancy; image path may be absolute", "[map][ros]") {
+TEST_CASE("ROS map: negate inverts occupancy, image path may be absolute", "[map][ros]") {
   ScratchDir dir;
   for (const std::string negate : {"1", "true"}) {
     const std::string yaml =
@@ -104,7 +104,7 @@ TEST_CASE("ROS map: raw mode reads percent occupancy, above 100 unknown", "[map]
   }
 }
 
-TEST_CASE("ROS map: trinary and scale agree; transparent pixels are unknown", "[map][ros]") {
+TEST_CASE("ROS map: trinary and scale agree, transparent pixels are unknown", "[map][ros]") {
   ScratchDir dir;
   PngSpec spec;
   spec.width = 4;
