@@ -70,6 +70,32 @@ void AddShiftedScaled(const float* HWY_RESTRICT src, float* HWY_RESTRICT dst, st
 }
 
 // ---------------------------------------------------------------------------
+// WeightedSum
+
+template <class D>
+HWY_INLINE void WeightedSumStep(D d, const float* const* HWY_RESTRICT sources,
+                                const float* HWY_RESTRICT weights, std::size_t count,
+                                std::size_t i, float* HWY_RESTRICT dst) {
+  auto sum = hn::Zero(d);
+  for (std::size_t k = 0; k < count; ++k) {
+    sum = hn::MulAdd(hn::Set(d, weights[k]), hn::LoadU(d, sources[k] + i), sum);
+  }
+  hn::StoreU(sum, d, dst + i);
+}
+
+void WeightedSum(const float* const* HWY_RESTRICT sources, const float* HWY_RESTRICT weights,
+                 std::size_t count, std::size_t n, float* HWY_RESTRICT dst) {
+  const hn::ScalableTag<float> d;
+  const std::size_t N = hn::Lanes(d);
+  std::size_t i = 0;
+  // The sum stays in a register across all sources: each source is read once and
+  // dst written once, instead of `count` read-modify-write passes over dst.
+  for (; i + N <= n; i += N) WeightedSumStep(d, sources, weights, count, i, dst);
+  const hn::CappedTag<float, 1> d1;
+  for (; i < n; ++i) WeightedSumStep(d1, sources, weights, count, i, dst);
+}
+
+// ---------------------------------------------------------------------------
 // ApplyMask
 
 void ApplyMask(float* HWY_RESTRICT row, const std::uint8_t* HWY_RESTRICT mask, std::size_t n) {
@@ -411,6 +437,7 @@ HWY_AFTER_NAMESPACE();
 namespace amloc::kernels {
 
 HWY_EXPORT(AddShiftedScaled);
+HWY_EXPORT(WeightedSum);
 HWY_EXPORT(ApplyMask);
 HWY_EXPORT(Sum);
 HWY_EXPORT(Scale);
@@ -424,6 +451,11 @@ HWY_EXPORT(TargetNameOfThisCode);
 void AddShiftedScaled(const float* src, float* dst, std::size_t n, std::ptrdiff_t shift,
                       float weight) {
   HWY_DYNAMIC_DISPATCH(AddShiftedScaled)(src, dst, n, shift, weight);
+}
+
+void WeightedSum(const float* const* sources, const float* weights, std::size_t count,
+                 std::size_t n, float* dst) {
+  HWY_DYNAMIC_DISPATCH(WeightedSum)(sources, weights, count, n, dst);
 }
 
 void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n) {

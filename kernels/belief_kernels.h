@@ -25,6 +25,12 @@ inline constexpr float kFlushToZero = 1e-30f;
 void AddShiftedScaled(const float* src, float* dst, std::size_t n, std::ptrdiff_t shift,
                       float weight);
 
+// dst[i] = Σ_k weights[k] · sources[k][i] for i in [0, n), summed in order k = 0, 1, …
+// (overwrites dst). One pass instead of `count` accumulations; `dst` must not
+// overlap any source. count = 0 stores zeros.
+void WeightedSum(const float* const* sources, const float* weights, std::size_t count,
+                 std::size_t n, float* dst);
+
 // row[i] = 0 where mask[i] == 0; other elements are unchanged.
 void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n);
 

@@ -43,6 +43,15 @@ double EntropySum(const float* p, std::size_t n) {
   return total;
 }
 
+void WeightedSum(const float* const* sources, const float* weights, std::size_t count,
+                 std::size_t n, float* dst) {
+  for (std::size_t i = 0; i < n; ++i) {
+    float sum = 0.0f;
+    for (std::size_t k = 0; k < count; ++k) sum += weights[k] * sources[k][i];
+    dst[i] = sum;
+  }
+}
+
 void AddLookup(const std::uint8_t* bins, const float* table, std::size_t n, float* acc) {
   for (std::size_t i = 0; i < n; ++i) acc[i] += table[bins[i]];
 }

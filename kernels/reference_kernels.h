@@ -27,6 +27,8 @@ void Scale(float* row, std::size_t n, float factor);
 double EntropySum(const float* p, std::size_t n);
 
 // acc[i] += table[bins[i]].
+void WeightedSum(const float* const* sources, const float* weights, std::size_t count,
+                 std::size_t n, float* dst);
 void AddLookup(const std::uint8_t* bins, const float* table, std::size_t n, float* acc);
 // acc[i] += table[bins[i]] for 16-bit bins.
 void AddLookup(const std::uint16_t* bins, const float* table, std::size_t n, float* acc);

@@ -14,6 +14,9 @@
 namespace amloc {
 namespace {
 
+// Cells per lookup chunk: 16 KiB of sums, well inside a 32 KiB L1 data cache.
+constexpr std::size_t kLookupChunk = 4096;
+
 int Wrap(int i, int n) { return ((i % n) + n) % n; }
 
 bool RowIsZero(const float* row, int nx) {
@@ -129,31 +132,56 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
     scratch_spans_[it] = out;
   });
   // Phase 2, per output slice: mix the shifted slices over θ, drop the mass on
-  // non-free cells (and in the row padding), and sum the slice.
+  // non-free cells (and in the row padding), and sum the slice. Output slices are
+  // handed out in contiguous runs, so neighbouring outputs reuse their sources
+  // from cache.
   ForEachSlice(arena_, n, [&](int it) {
-    Span& span = spans_[it];
-    if (!span.empty()) std::memset(belief_.Row(it, span.first), 0, span.rows() * stride * sizeof(float));
-    span = Span{ny, -1};
+    std::vector<const float*> rows;
+    std::vector<float> weights;
+    Span mixed{ny, -1};
     for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
       const Span& src = scratch_spans_[Wrap(it - plan.theta.first - static_cast<int>(j), n)];
       if (src.empty()) continue;
-      span.first = std::min(span.first, src.first);
-      span.last = std::max(span.last, src.last);
+      mixed.first = std::min(mixed.first, src.first);
+      mixed.last = std::max(mixed.last, src.last);
+    }
+    // Rows that held mass before and are not rewritten now must become zero.
+    Span& span = spans_[it];
+    for (int iy = span.first; iy <= span.last; ++iy) {
+      if (iy < mixed.first || iy > mixed.last) std::memset(belief_.Row(it, iy), 0, stride * sizeof(float));
     }
     slice_sums_[it] = 0;
-    if (span.empty()) {
+    if (mixed.empty()) {
       span = Span{};
       return;
     }
-    float* out = belief_.Row(it, span.first);
-    std::memset(out, 0, span.rows() * stride * sizeof(float));
+    span = mixed;
+    // Split the rows where the set of contributing slices changes, and mix each
+    // piece in one pass.
+    std::vector<int> cuts{mixed.first, mixed.last + 1};
     for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
-      const int source = Wrap(it - plan.theta.first - static_cast<int>(j), n);
-      const Span& src = scratch_spans_[source];
+      const Span& src = scratch_spans_[Wrap(it - plan.theta.first - static_cast<int>(j), n)];
       if (src.empty()) continue;
-      kernels::AddShiftedScaled(scratch_.Row(source, src.first), belief_.Row(it, src.first),
-                                src.rows() * stride, 0, plan.theta.weights[j]);
+      cuts.push_back(src.first);
+      cuts.push_back(src.last + 1);
     }
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+      const int first = cuts[c], last = cuts[c + 1] - 1;
+      rows.clear();
+      weights.clear();
+      for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
+        const int source = Wrap(it - plan.theta.first - static_cast<int>(j), n);
+        const Span& src = scratch_spans_[source];
+        if (src.empty() || src.first > first || src.last < last) continue;
+        rows.push_back(scratch_.Row(source, first));
+        weights.push_back(plan.theta.weights[j]);
+      }
+      kernels::WeightedSum(rows.data(), weights.data(), rows.size(), (last - first + 1) * stride,
+                           belief_.Row(it, first));
+    }
+    float* out = belief_.Row(it, span.first);
     kernels::ApplyMask(out, free_mask_.data() + span.first * stride, span.rows() * stride);
     slice_sums_[it] = kernels::Sum(out, span.rows() * stride);
   });
@@ -174,13 +202,17 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
     const std::size_t count = span.rows() * stride;
     float* acc = scratch_.Row(it, span.first);
     std::memset(acc, 0, count * sizeof(float));
-    for (const BeamLikelihood& beam : beams) {
-      const RangeTable& table = tables_->tables[beam.table];
-      const std::size_t at = geometry_.Index((it + beam.offset) % n, span.first, 0);
-      if (table.wide()) {
-        kernels::AddLookup(table.bins16.data() + at, beam.log_likelihood, count, acc);
-      } else {
-        kernels::AddLookup(table.bins8.data() + at, beam.log_likelihood, count, acc);
+    // Beam by beam over chunks that stay in the L1 cache while every beam adds in.
+    for (std::size_t chunk = 0; chunk < count; chunk += kLookupChunk) {
+      const std::size_t length = std::min(kLookupChunk, count - chunk);
+      for (const BeamLikelihood& beam : beams) {
+        const RangeTable& table = tables_->tables[beam.table];
+        const std::size_t at = geometry_.Index((it + beam.offset) % n, span.first, 0) + chunk;
+        if (table.wide()) {
+          kernels::AddLookup(table.bins16.data() + at, beam.log_likelihood, length, acc + chunk);
+        } else {
+          kernels::AddLookup(table.bins8.data() + at, beam.log_likelihood, length, acc + chunk);
+        }
       }
     }
     slice_max[it] = kernels::MaxWherePositive(acc, belief_.Row(it, span.first), count);
@@ -200,6 +232,17 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
   const double total = SumSlices();
   Renormalize(total > 0 ? total : 1.0);
   return UpdateResult{total};
+}
+
+double CpuBackend::Normalize() {
+  ForEachSlice(arena_, geometry_.ntheta(), [&](int it) {
+    const Span& span = spans_[it];
+    slice_sums_[it] =
+        span.empty() ? 0.0 : kernels::Sum(belief_.Row(it, span.first), span.rows() * geometry_.row_stride());
+  });
+  const double total = SumSlices();
+  Renormalize(total > 0 ? total : 1.0);
+  return total;
 }
 
 double CpuBackend::Entropy() {

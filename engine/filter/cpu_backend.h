@@ -25,11 +25,13 @@ class CpuBackend : public FilterBackend {
   CpuBackend(std::shared_ptr<const RangeTableSet> tables, const AlignedBuffer<std::uint8_t>& free_mask,
              int threads);
 
+  bool Supports(BackendOp) const override { return true; }
   std::string Describe() const override;
   void SetBelief(const Belief& belief) override;
   const Belief& GetBelief() override { return belief_; }
   UpdateResult ApplyMotion(const MotionPlan& plan) override;
   UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
+  double Normalize() override;
   double Entropy() override;
 
  private:

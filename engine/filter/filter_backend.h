@@ -28,9 +28,15 @@ struct UpdateResult {
   double mass_kept = 1;
 };
 
+// The operations a backend may offer; the scheduling layer asks before it routes one.
+enum class BackendOp { kMotion, kBeams, kNormalize, kEntropy };
+
 class FilterBackend {
  public:
   virtual ~FilterBackend() = default;
+
+  // Returns whether this backend implements `op` (every op of a CPU backend).
+  virtual bool Supports(BackendOp op) const = 0;
 
   // Returns a short description of what runs, e.g. "cpu AVX3 ×2 threads".
   virtual std::string Describe() const = 0;
@@ -42,6 +48,8 @@ class FilterBackend {
   virtual UpdateResult ApplyMotion(const MotionPlan& plan) = 0;
   // Multiplies Bel by the product of the beams' likelihoods and renormalises.
   virtual UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) = 0;
+  // Divides Bel by its total mass and returns that mass (0 leaves an empty belief).
+  virtual double Normalize() = 0;
   // Returns H(Bel) = −Σ Bel ln Bel (eq. 3), accumulated in double in a fixed order.
   virtual double Entropy() = 0;
 };
