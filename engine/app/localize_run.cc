@@ -90,6 +90,7 @@ class LocalizeSession {
   double model_seconds_ = 0;
   ReadingCounts readings_;
   std::vector<StepError> errors_;
+  std::vector<double> mode_masses_;
   Pose2 last_world_;
   PoseEstimate last_estimate_;
   std::optional<Pose2> last_truth_grid_;
@@ -175,6 +176,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
     error.theta_deg = RadiansToDegrees(HeadingDistance(world, *scan.truth));
   }
   errors_.push_back(error);
+  mode_masses_.push_back(estimate.mode_mass);
   last_world_ = world;
   last_entropy_ = entropy;
   if (poses_.is_open()) {
@@ -225,6 +227,23 @@ Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ig
   } else {
     summary["error_final"] = nullptr;
   }
+  // Without truth, whether the belief collapsed to one mode: the first update with
+  // at least kCollapsedMass inside the estimate's mode window, and how often after.
+  constexpr double kCollapsedMass = 0.9;
+  std::optional<int> collapsed;
+  int collapsed_after = 0;
+  for (std::size_t i = 0; i < mode_masses_.size(); ++i) {
+    const bool one_mode = mode_masses_[i] >= kCollapsedMass;
+    if (!collapsed && one_mode) collapsed = static_cast<int>(i) + 1;
+    if (collapsed) collapsed_after += one_mode;
+  }
+  summary["mode"] = {
+      {"mass_threshold", kCollapsedMass},
+      {"first_collapsed_step", OptionalInt(collapsed)},
+      {"fraction_collapsed_after_first",
+       collapsed ? nlohmann::json(static_cast<double>(collapsed_after) /
+                                  (static_cast<int>(mode_masses_.size()) - *collapsed + 1))
+                 : nlohmann::json(nullptr)}};
   summary["tolerance"] = {{"xy_m", options_.tolerance.xy_m},
                           {"theta_deg", options_.tolerance.theta_deg}};
   summary["timing"] = {{"total_s", SecondsSince(start_)},

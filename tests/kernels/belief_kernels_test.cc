@@ -131,6 +131,31 @@ TEST_CASE("AddShiftedScaled with a delta source moves the delta") {
   });
 }
 
+TEST_CASE("WeightedSum matches the reference and overwrites dst") {
+  std::mt19937 rng(11);
+  ForEachTarget([&] {
+    for (std::size_t count : {0u, 1u, 3u, 14u}) {
+      for (std::size_t n : kSizes) {
+        std::vector<std::vector<float>> rows(count);
+        std::vector<const float*> sources;
+        for (auto& row : rows) {
+          row = RandomFloats(rng, n, 0.0f, 1.0f);
+          sources.push_back(row.data());
+        }
+        const std::vector<float> weights = RandomFloats(rng, count, 0.0f, 1.0f);
+        std::vector<float> got(n, 123.0f), want(n, -5.0f);
+        WeightedSum(sources.data(), weights.data(), count, n, got.data());
+        ref::WeightedSum(sources.data(), weights.data(), count, n, want.data());
+        INFO("count " << count << " n " << n);
+        for (std::size_t i = 0; i < n; ++i) {
+          // Fused multiply-adds round once per term instead of twice.
+          REQUIRE(got[i] == Approx(want[i]).epsilon(4 * count * kFloatEps).margin(1e-30));
+        }
+      }
+    }
+  });
+}
+
 TEST_CASE("ApplyMask zeroes exactly the masked elements") {
   std::mt19937 rng(2);
   std::uniform_int_distribution<int> byte(0, 255);

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages amloc builds, tests and benchmarks with; only
+# the missing ones, so it is quick (and needs no network) on a ready machine.
+set -euo pipefail
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev libtbb-dev libhwy-dev
+  libbenchmark-dev catch2
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
+  libvulkan-dev glslang-tools mesa-vulkan-drivers
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+fi
