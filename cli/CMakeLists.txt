@@ -1,7 +1,9 @@
 add_executable(amloc
   main.cc
   common_options.cc
+  entropy_command.cc
   localize_command.cc
   model_command.cc
+  simulate_command.cc
 )
-target_link_libraries(amloc PRIVATE amloc_app CLI11::CLI11)
+target_link_libraries(amloc PRIVATE amloc_app amloc_sim CLI11::CLI11)

@@ -15,6 +15,10 @@ using CommandRunner = std::function<int()>;
 CommandRunner AddLocalizeCommand(CLI::App& app);
 // `amloc model`: export D, M and the geometry.
 CommandRunner AddModelCommand(CLI::App& app);
+// `amloc entropy`: expected entropy of each sensor from a saved belief.
+CommandRunner AddEntropyCommand(CLI::App& app);
+// `amloc simulate`: a simulated robot writing a log or serving a live stream.
+CommandRunner AddSimulateCommand(CLI::App& app);
 
 }  // namespace amloc::cli
 

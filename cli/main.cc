@@ -9,7 +9,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "amloc 0.1.0");
   std::vector<amloc::cli::CommandRunner> commands{amloc::cli::AddLocalizeCommand(app),
-                                                  amloc::cli::AddModelCommand(app)};
+                                                  amloc::cli::AddModelCommand(app),
+                                                  amloc::cli::AddEntropyCommand(app),
+                                                  amloc::cli::AddSimulateCommand(app)};
   CLI11_PARSE(app, argc, argv);
   for (const auto& run : commands) {
     const int code = run();

@@ -2,6 +2,7 @@
 # target and HWY_DYNAMIC_DISPATCH picks one at run time, so no -march is needed.
 add_library(amloc_kernels
   belief_kernels.cc
+  histogram_kernels.cc
   reference_kernels.cc
 )
 target_include_directories(amloc_kernels PUBLIC ${PROJECT_SOURCE_DIR})

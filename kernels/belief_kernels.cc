@@ -160,25 +160,27 @@ void Scale(float* HWY_RESTRICT row, std::size_t n, float factor) {
 // ---------------------------------------------------------------------------
 // EntropySum
 
-// p·ln p per lane in float, 0 where p <= 0 (log is evaluated on 1 there).
+// p·ln p per lane, 0 where p <= 0 (log is evaluated on 1 there).
 template <class D>
 HWY_INLINE hn::Vec<D> PLogP(D d, hn::Vec<D> p) {
   const auto positive = hn::Gt(p, hn::Zero(d));
-  const auto safe = hn::IfThenElse(positive, p, hn::Set(d, 1.0f));
+  const auto safe = hn::IfThenElse(positive, p, hn::Set(d, 1.0));
   return hn::Mul(safe, hn::Log(d, safe));
 }
 
-// Adds the float lanes of v, widened to double, to lo (lower half) and hi (upper).
+// Adds p·ln p of the float lanes of v, widened to double, to lo (lower half) and
+// hi (upper half).
 template <class DF, class VD>
-HWY_INLINE void AddAsDouble(DF /*df*/, hn::Vec<DF> v, VD& lo, VD& hi) {
+HWY_INLINE void AddPLogP(DF /*df*/, hn::Vec<DF> v, VD& lo, VD& hi) {
 #if HWY_TARGET == HWY_SCALAR
   (void)hi;
-  lo = hn::Add(lo, hn::PromoteTo(hn::Rebind<double, DF>(), v));
+  const hn::Rebind<double, DF> dd;
+  lo = hn::Add(lo, PLogP(dd, hn::PromoteTo(dd, v)));
 #else
   const hn::Half<DF> dh;
   const hn::Repartition<double, DF> dd;
-  lo = hn::Add(lo, hn::PromoteTo(dd, hn::LowerHalf(dh, v)));
-  hi = hn::Add(hi, hn::PromoteTo(dd, hn::UpperHalf(dh, v)));
+  lo = hn::Add(lo, PLogP(dd, hn::PromoteTo(dd, hn::LowerHalf(dh, v))));
+  hi = hn::Add(hi, PLogP(dd, hn::PromoteTo(dd, hn::UpperHalf(dh, v))));
 #endif
 }
 
@@ -190,26 +192,22 @@ double EntropySum(const float* HWY_RESTRICT p, std::size_t n) {
   const hn::Repartition<double, decltype(df)> dd;
 #endif
   const std::size_t N = hn::Lanes(df);
-  // Two float vectors per iteration feed four double accumulators: two Log
-  // evaluations overlap and no accumulator waits on the previous add's latency.
-  auto acc0 = hn::Zero(dd);
-  auto acc1 = hn::Zero(dd);
-  auto acc2 = hn::Zero(dd);
-  auto acc3 = hn::Zero(dd);
+  // Four accumulators: the logarithm's latency is hidden by independent chains.
+  auto acc0 = hn::Zero(dd), acc1 = hn::Zero(dd), acc2 = hn::Zero(dd), acc3 = hn::Zero(dd);
   std::size_t i = 0;
   for (; i + 2 * N <= n; i += 2 * N) {
-    AddAsDouble(df, PLogP(df, hn::LoadU(df, p + i)), acc0, acc1);
-    AddAsDouble(df, PLogP(df, hn::LoadU(df, p + i + N)), acc2, acc3);
+    AddPLogP(df, hn::LoadU(df, p + i), acc0, acc1);
+    AddPLogP(df, hn::LoadU(df, p + i + N), acc2, acc3);
   }
-  for (; i + N <= n; i += N) AddAsDouble(df, PLogP(df, hn::LoadU(df, p + i)), acc0, acc1);
+  for (; i + N <= n; i += N) AddPLogP(df, hn::LoadU(df, p + i), acc0, acc1);
   const auto acc = hn::Add(hn::Add(acc0, acc1), hn::Add(acc2, acc3));
   HWY_ALIGN double lanes[hn::MaxLanes(dd)];
   hn::Store(acc, dd, lanes);
-  double total = 0.0;
+  double total = 0;
   for (std::size_t k = 0; k < hn::Lanes(dd); ++k) total += lanes[k];
-  const hn::CappedTag<float, 1> d1;
+  const hn::CappedTag<double, 1> d1;
   for (; i < n; ++i) {
-    total += static_cast<double>(hn::GetLane(PLogP(d1, hn::LoadU(d1, p + i))));
+    total += hn::GetLane(PLogP(d1, hn::Set(d1, static_cast<double>(p[i]))));
   }
   return 0.0 - total;  // +0 rather than −0 for an all-zero row
 }

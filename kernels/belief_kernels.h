@@ -41,8 +41,9 @@ double Sum(const float* row, std::size_t n);
 // row[i] *= factor.
 void Scale(float* row, std::size_t n, float factor);
 
-// Returns Σ −p[i]·ln p[i] over p[i] > 0 (0·ln 0 = 0), accumulated in double in a
-// fixed order. Each term has relative error ≤ 1e-6 (float logarithm).
+// Returns Σ −p[i]·ln p[i] over p[i] > 0 (0·ln 0 = 0), each term and the sum in
+// double, in a fixed order. Each term has relative error ≤ 1e-15 (double
+// logarithm), so expected entropies built on it agree to 1e-9 and better.
 double EntropySum(const float* p, std::size_t n);
 
 // acc[i] += table[bins[i]]. Every bins[i] must index into `table`.

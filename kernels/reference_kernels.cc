@@ -75,4 +75,18 @@ void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset
   }
 }
 
+void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,
+                         double* hist) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (values[i] != 0.0f) hist[bins[i]] += values[i];
+  }
+}
+
+void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::size_t n,
+                         double* hist) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (values[i] != 0.0f) hist[bins[i]] += values[i];
+  }
+}
+
 }  // namespace amloc::kernels::reference

@@ -40,6 +40,12 @@ float MaxWherePositive(const float* values, const float* weights, std::size_t n)
 // become 0.
 void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset);
 
+// hist[bins[i]] += values[i] in double, in index order, skipping zero values.
+void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,
+                         double* hist);
+void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::size_t n,
+                         double* hist);
+
 }  // namespace amloc::kernels::reference
 
 #endif  // AMLOC_KERNELS_REFERENCE_KERNELS_H_

@@ -14,6 +14,8 @@
 #include "engine/io/belief_picture.h"
 #include "engine/io/png_image.h"
 #include "engine/map/map_loader.h"
+#include "engine/net/interrupt.h"
+#include "engine/net/tcp_link.h"
 #include "kernels/belief_kernels.h"
 
 namespace amloc {
@@ -68,7 +70,8 @@ class LocalizeSession {
 
   Status Prepare(std::shared_ptr<GridMap> grid_map, const ScanEvent& first_scan);
   Status Process(const ScanEvent& scan);
-  Result<nlohmann::json> Finish(const LogStats& log_stats, int ignored_other_kind);
+  Result<nlohmann::json> Finish(const LogStats& log_stats, int ignored_other_kind,
+                                const std::string& stopped_reason = "");
 
  private:
   void Warn(const std::string& message) {
@@ -208,10 +211,13 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   return Status();
 }
 
-Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ignored_other_kind) {
+Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ignored_other_kind,
+                                               const std::string& stopped_reason) {
   const LocalizationMetrics metrics = ComputeMetrics(errors_, options_.tolerance);
   const GridGeometry& g = grid_map_->geometry;
   nlohmann::json summary;
+  summary["complete"] = stopped_reason.empty();
+  if (!stopped_reason.empty()) summary["stopped"] = stopped_reason;
   summary["steps"] = step_;
   summary["final"] = {{"x", last_world_.x},
                       {"y", last_world_.y},
@@ -266,7 +272,7 @@ Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ig
                          {"not_finite", readings_.not_finite},
                          {"non_positive", readings_.non_positive},
                          {"beyond_max", readings_.beyond_max}};
-  summary["log"] = {{"file", options_.log_path},
+  summary["log"] = {{"file", options_.connect.empty() ? options_.log_path : options_.connect},
                     {"lines", log_stats.lines},
                     {"records", log_stats.records},
                     {"malformed_lines", log_stats.malformed},
@@ -302,12 +308,32 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
   if (!map.ok()) return map.error();
   Result<GridMap> grid =
       BuildGridMap(std::make_shared<OccupancyMap>(std::move(map).value()), options.xy_res, options.angles);
-  if (!grid.ok()) return grid.error();
+  if (!grid.ok()) {
+    Error error = grid.error();
+    if (error.file.empty()) error.file = options.map_path;
+    return error;
+  }
   auto grid_map = std::make_shared<GridMap>(std::move(grid).value());
 
-  Result<std::unique_ptr<LogReader>> opened = LogReader::Open(options.log_path, options.log_format);
+  // A live robot, or a log file.
+  TcpLineSource* link = nullptr;
+  std::unique_ptr<LogReader> live_reader;
+  if (!options.connect.empty()) {
+    Result<HostPort> address = ParseHostPort(options.connect, "--connect");
+    if (!address.ok()) return address.error();
+    LinkTimeouts timeouts;
+    timeouts.stall_s = options.stall_timeout_s;
+    Result<std::unique_ptr<TcpLineSource>> connected = TcpLineSource::Connect(address.value(), timeouts);
+    if (!connected.ok()) return connected.error();
+    link = connected.value().get();
+    live_reader = std::make_unique<LogReader>(std::move(connected).value(), LogFormat::kCarmen);
+  }
+  Result<std::unique_ptr<LogReader>> opened =
+      live_reader ? Result<std::unique_ptr<LogReader>>(std::move(live_reader))
+                  : LogReader::Open(options.log_path, options.log_format);
   if (!opened.ok()) return opened.error();
   LogReader& reader = *opened.value();
+  std::string stopped;  // why the run ended early, if it did
   ScanAssembler assembler(options.sensor);
   LocalizeSession session(options, progress);
   bool prepared = false;
@@ -326,6 +352,10 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
   const auto more = [&] { return options.max_steps <= 0 || steps < options.max_steps; };
 
   while (more()) {
+    if (InterruptRequested()) {
+      stopped = "interrupted";
+      break;
+    }
     Result<std::optional<LogRecord>> next = reader.Next();
     if (!next.ok()) {
       if (options.strict) return next.error();
@@ -343,11 +373,21 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
     }
     if (!next.value()) break;
   }
-  if (!prepared) {
-    return MakeError(options.log_path, 0, "",
-                     "no " + SensorKindName(options.sensor) + " scans in the log");
+  if (stopped.empty() && link != nullptr && !link->status().ok()) {
+    stopped = link->status().error().message;
   }
-  return session.Finish(reader.stats(), assembler.ignored_other_kind());
+  if (stopped.empty() && InterruptRequested()) stopped = "interrupted";
+  const std::string source = options.connect.empty() ? options.log_path : options.connect;
+  if (!prepared) {
+    return MakeError(source, 0, "",
+                     stopped.empty() ? "no " + SensorKindName(options.sensor) + " scans in the log"
+                                     : stopped + " before the first scan");
+  }
+  Result<nlohmann::json> summary = session.Finish(reader.stats(), assembler.ignored_other_kind(), stopped);
+  if (!summary.ok() || stopped.empty()) return summary;
+  return MakeError(source, 0, "",
+                   stopped + "; stopped after " + std::to_string(steps) +
+                       " updates, partial outputs written (summary marked incomplete)");
 }
 
 }  // namespace amloc

@@ -24,6 +24,9 @@ namespace amloc {
 struct LocalizeOptions {
   std::string map_path;
   std::string log_path;
+  // A live robot's HOST:PORT (docs/protocol.md); when set it replaces log_path.
+  std::string connect;
+  double stall_timeout_s = 10;  // live robot: silent this long counts as lost
   LogFormat log_format = LogFormat::kAuto;
   SensorKind sensor = SensorKind::kLaser;
   double xy_res = 0.1;
@@ -61,7 +64,8 @@ using ProgressCallback = std::function<void(const LocalizeProgress&)>;
 // Runs the localization and returns its summary (the JSON also written to
 // options.summary_json). Errors: unreadable map or log, a refused grid, a log
 // without scans of the chosen sensor, a malformed line under `strict`, an output
-// that cannot be written.
+// that cannot be written. A run cut short (SIGINT/SIGTERM, a lost or stalled live
+// robot) writes its outputs with "complete": false and then returns an error.
 Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const ProgressCallback& progress);
 
 }  // namespace amloc

@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "kernels/belief_kernels.h"
+#include "kernels/histogram_kernels.h"
 
 namespace amloc {
 namespace {
@@ -257,6 +258,87 @@ double CpuBackend::Entropy() {
   double entropy = 0;
   for (double t : terms) entropy += t;
   return entropy;
+}
+
+std::vector<double> CpuBackend::RangeHistogram(const RangeTable& table, int offset, int num_bins) {
+  const int n = geometry_.ntheta();
+  const std::size_t stride = geometry_.row_stride();
+  std::vector<std::vector<double>> per_slice(n);
+  ForEachSlice(arena_, n, [&](int it) {
+    const Span& span = spans_[it];
+    if (span.empty()) return;
+    per_slice[it].assign(num_bins, 0.0);
+    const std::size_t at = geometry_.Index((it + offset) % n, span.first, 0);
+    const float* bel = belief_.Row(it, span.first);
+    const std::size_t count = span.rows() * stride;
+    if (table.wide()) {
+      kernels::AccumulateHistogram(table.bins16.data() + at, bel, count, per_slice[it].data());
+    } else {
+      kernels::AccumulateHistogram(table.bins8.data() + at, bel, count, per_slice[it].data());
+    }
+  });
+  std::vector<double> histogram(num_bins, 0.0);
+  for (const std::vector<double>& h : per_slice) {
+    for (std::size_t d = 0; d < h.size(); ++d) histogram[d] += h[d];
+  }
+  return histogram;
+}
+
+double CpuBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
+                                             const std::vector<double>& likelihood, int num_bins) {
+  const int n = geometry_.ntheta(), nx = geometry_.nx();
+  const std::size_t bins = static_cast<std::size_t>(num_bins);
+  // P(s | d) and ln P(s | d) by column, so the inner loop over s runs contiguously.
+  std::vector<double> column(bins * bins), log_column(bins * bins);
+  for (std::size_t s = 0; s < bins; ++s) {
+    for (std::size_t d = 0; d < bins; ++d) {
+      const double p = likelihood[s * bins + d];
+      column[d * bins + s] = p;
+      log_column[d * bins + s] = p > 0 ? std::log(p) : 0.0;
+    }
+  }
+  // Per slice and reading s: Σ_l q and Σ_l q ln q with q = P(s | d(l)) Bel(l),
+  // where ln q = ln P(s | d) + ln Bel(l) so each cell takes one logarithm.
+  std::vector<std::vector<double>> mass(n), q_log_q(n);
+  ForEachSlice(arena_, n, [&](int it) {
+    const Span& span = spans_[it];
+    if (span.empty()) return;
+    mass[it].assign(bins, 0.0);
+    q_log_q[it].assign(bins, 0.0);
+    double* m = mass[it].data();
+    double* h = q_log_q[it].data();
+    for (int iy = span.first; iy <= span.last; ++iy) {
+      const float* bel = belief_.Row(it, iy);
+      const std::size_t at = geometry_.Index((it + offset) % n, iy, 0);
+      for (int ix = 0; ix < nx; ++ix) {
+        const double b = bel[ix];
+        if (b == 0) continue;
+        const double log_b = std::log(b);
+        const std::size_t d = table.wide() ? table.bins16[at + ix] : table.bins8[at + ix];
+        const double* p = column.data() + d * bins;
+        const double* log_p = log_column.data() + d * bins;
+        for (std::size_t s = 0; s < bins; ++s) {
+          const double q = p[s] * b;
+          m[s] += q;
+          h[s] += q * (log_p[s] + log_b);
+        }
+      }
+    }
+  });
+  // Σ_s p(s) H(Bel_s) with p(s) H(Bel_s) = (m_s ln m_s − Σ_l q ln q) / T, where
+  // m_s = Σ_l q and T = Σ_s m_s = Σ Bel normalises the belief in double.
+  double expected = 0, total = 0;
+  for (std::size_t s = 0; s < bins; ++s) {
+    double m_s = 0, q_s = 0;
+    for (int it = 0; it < n; ++it) {
+      if (mass[it].empty()) continue;
+      m_s += mass[it][s];
+      q_s += q_log_q[it][s];
+    }
+    total += m_s;
+    if (m_s > 0) expected += m_s * std::log(m_s) - q_s;
+  }
+  return total > 0 ? expected / total : 0.0;
 }
 
 }  // namespace amloc

@@ -33,6 +33,9 @@ class CpuBackend : public FilterBackend {
   UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
   double Normalize() override;
   double Entropy() override;
+  std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
+  double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
+                                   const std::vector<double>& likelihood, int num_bins) override;
 
  private:
   // Rows [first, last] of a slice; empty when first > last.

@@ -9,6 +9,7 @@
 
 #include "engine/filter/motion_model.h"
 #include "engine/grid/belief.h"
+#include "engine/sensor/range_table.h"
 
 namespace amloc {
 
@@ -23,13 +24,14 @@ struct BeamLikelihood {
 
 // What a measurement or motion update did to the belief's total mass.
 struct UpdateResult {
-  // Σ Bel after the update and before renormalisation, relative to before (for the
-  // sensor update, scaled by exp(−max log-likelihood)); 0 means the belief died.
+  // Σ Bel after the update and before renormalisation (for the sensor update, with
+  // the likelihoods scaled by exp(−max log-likelihood)); for a normalised input
+  // belief this is the share of mass kept. 0 means the belief died.
   double mass_kept = 1;
 };
 
 // The operations a backend may offer; the scheduling layer asks before it routes one.
-enum class BackendOp { kMotion, kBeams, kNormalize, kEntropy };
+enum class BackendOp { kMotion, kBeams, kNormalize, kEntropy, kRangeHistogram, kExhaustiveEntropy };
 
 class FilterBackend {
  public:
@@ -52,6 +54,17 @@ class FilterBackend {
   virtual double Normalize() = 0;
   // Returns H(Bel) = −Σ Bel ln Bel (eq. 3), accumulated in double in a fixed order.
   virtual double Entropy() = 0;
+  // Returns A_d = Σ Bel(l) over the cells l whose expected bin in `table` at slice
+  // (it + offset) mod ntheta is d, for d < num_bins: the input of the exact
+  // expected entropy, accumulated in double in a fixed order. The default runs
+  // plain loops over GetBelief() on the host; backends override it to go faster.
+  virtual std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins);
+  // Returns E[H] = Σ_s p(s) H(Bel_s) by the literal double sum over readings s and
+  // cells l (eq. 6), with P(s | d) = likelihood[s · num_bins + d] and Bel
+  // normalised in double: the reference the fast methods are checked against.
+  // O(|L|·|S|). The default is plain loops over GetBelief() on the host.
+  virtual double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
+                                           const std::vector<double>& likelihood, int num_bins);
 };
 
 }  // namespace amloc

@@ -64,6 +64,8 @@ class MarkovFilter {
   // Number of times the belief died (no mass left) and was reset to uniform.
   int resets() const { return resets_; }
 
+  // Returns the backend holding the belief, for further operations on it.
+  FilterBackend& backend() { return *backend_; }
   const GridMap& grid_map() const { return *grid_map_; }
   const SensorModel& model() const { return *model_; }
   const OdometryNoise& noise() const { return noise_; }

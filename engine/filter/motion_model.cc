@@ -16,6 +16,10 @@ OdometryIncrement IncrementBetween(const Pose2& from, const Pose2& to) {
 }
 
 ShiftKernel MakeShiftKernel(double shift, double sigma) {
+  // A shift within rounding of a whole cell (cos π · 1.4 / 0.1 = −14.000000000000002)
+  // is that whole cell, not a 1e-15 tap on the neighbour.
+  const double nearest = std::round(shift);
+  if (std::fabs(shift - nearest) < 1e-9) shift = nearest;
   const int base = static_cast<int>(std::floor(shift));
   const double frac = shift - base;
   std::vector<double> gauss{1.0};

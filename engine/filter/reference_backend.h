@@ -1,5 +1,6 @@
 // The reference backend: the filter's arithmetic as plain scalar loops over the
-// whole dense grid, one thread, no skipping. Slow; it is what the fast backends
+// whole dense grid, one thread, no skipping (its expected-entropy sums are the
+// FilterBackend defaults, plain loops too). Slow; it is what the fast backends
 // are tested and benchmarked against.
 #ifndef AMLOC_ENGINE_FILTER_REFERENCE_BACKEND_H_
 #define AMLOC_ENGINE_FILTER_REFERENCE_BACKEND_H_

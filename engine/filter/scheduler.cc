@@ -1,8 +1,41 @@
 #include "engine/filter/scheduler.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #include "engine/filter/cpu_backend.h"
 
+#ifdef AMLOC_HAVE_VULKAN
+#include "engine/vulkan/device.h"
+#include "engine/vulkan/vulkan_backend.h"
+#endif
+
 namespace amloc {
+namespace {
+
+// Returns whether the environment variable `name` is set and not "0"/"" etc.
+bool EnvSet(const char* name) {
+  const char* value = std::getenv(name);
+  if (value == nullptr) return false;
+  for (const char* off : {"", "0", "false", "off", "no"}) {
+    if (std::strcmp(value, off) == 0) return false;
+  }
+  return true;
+}
+
+#ifdef AMLOC_HAVE_VULKAN
+// Returns whether the machine has a real GPU with a Vulkan driver.
+bool HasVulkanGpu() {
+  Result<std::vector<vulkan::PhysicalDeviceInfo>> devices = vulkan::ListPhysicalDevices();
+  if (!devices.ok()) return false;
+  for (const vulkan::PhysicalDeviceInfo& device : devices.value()) {
+    if (device.is_gpu() && device.has_compute_queue) return true;
+  }
+  return false;
+}
+#endif
+
+}  // namespace
 
 Result<BackendKind> ParseBackendKind(const std::string& name) {
   if (name == "auto") return BackendKind::kAuto;
@@ -15,10 +48,45 @@ BackendChoice CreateBackend(const BackendRequest& request,
                             std::shared_ptr<const RangeTableSet> tables,
                             const AlignedBuffer<std::uint8_t>& free_mask) {
   BackendChoice choice;
-  if (request.kind == BackendKind::kVulkan) {
+  const bool vulkan_off = EnvSet("AMLOC_NO_VULKAN");
+  if (request.kind == BackendKind::kVulkan && vulkan_off) {
+    choice.warning = "AMLOC_NO_VULKAN is set; running on the CPU";
+  }
+#ifdef AMLOC_HAVE_VULKAN
+  const bool want_vulkan =
+      !vulkan_off && (request.kind == BackendKind::kVulkan ||
+                      (request.kind == BackendKind::kAuto &&
+                       tables->geometry.cells() >= kVulkanAutoMinCells && HasVulkanGpu()));
+  if (want_vulkan) {
+    vulkan::VulkanBackendOptions options;
+    options.device.allow_cpu =
+        request.kind == BackendKind::kVulkan && request.vulkan_allow_cpu_device;
+    Result<std::unique_ptr<vulkan::VulkanBackend>> backend =
+        vulkan::VulkanBackend::Create(tables, free_mask, options);
+    if (backend.ok()) {
+      for (BackendOp op : {BackendOp::kMotion, BackendOp::kBeams, BackendOp::kNormalize,
+                           BackendOp::kEntropy}) {
+        if (!backend.value()->Supports(op)) {
+          backend = MakeError("vulkan: the backend lacks an operation the filter needs");
+          break;
+        }
+      }
+    }
+    if (backend.ok()) {
+      choice.backend = std::move(backend).value();
+      choice.kind = BackendKind::kVulkan;
+      choice.name = choice.backend->Describe();
+      return choice;
+    }
+    choice.warning = backend.error().ToString() + "; running on the CPU";
+  }
+#else
+  if (request.kind == BackendKind::kVulkan && !vulkan_off) {
     choice.warning = "this build has no Vulkan backend; running on the CPU";
   }
+#endif
   choice.backend = std::make_unique<CpuBackend>(std::move(tables), free_mask, request.threads);
+  choice.kind = BackendKind::kCpu;
   choice.name = choice.backend->Describe();
   return choice;
 }

@@ -3,6 +3,7 @@
 #ifndef AMLOC_ENGINE_FILTER_SCHEDULER_H_
 #define AMLOC_ENGINE_FILTER_SCHEDULER_H_
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -17,19 +18,30 @@ enum class BackendKind { kAuto, kCpu, kVulkan };
 // Returns the kind named "auto", "cpu" or "vulkan", or an error naming the field.
 Result<BackendKind> ParseBackendKind(const std::string& name);
 
+// Grids of at least this many cells gain from a GPU; `auto` keeps smaller ones on the CPU.
+inline constexpr std::size_t kVulkanAutoMinCells = 1000000;
+
 struct BackendRequest {
   BackendKind kind = BackendKind::kAuto;
-  int threads = 0;  // 0 = all cores
+  int threads = 0;  // 0 = all cores (CPU backend)
+  // Lets kVulkan run on a CPU implementation of Vulkan (Mesa's lavapipe), as the
+  // environment variable AMLOC_VULKAN_ALLOW_CPU=1 does; for tests. `auto` never does.
+  bool vulkan_allow_cpu_device = false;
 };
 
 struct BackendChoice {
   std::unique_ptr<FilterBackend> backend;
-  std::string name;     // what runs, e.g. "cpu AVX3 x2 threads"
+  BackendKind kind = BackendKind::kCpu;  // what runs: kCpu or kVulkan
+  std::string name;     // what runs, e.g. "cpu AVX3 x2 threads" or "vulkan <device> (…)"
   std::string warning;  // set when the request could not be met as asked
 };
 
-// Returns the backend for `request` over `tables` and `free_mask`. A Vulkan request
-// in a build or on a machine without Vulkan falls back to the CPU with a warning.
+// Returns the backend for `request` over `tables` and `free_mask`.
+// kCpu: the CPU backend. kVulkan: the Vulkan backend on the best GPU; any Vulkan
+// failure (a build without it, no device, out of device memory, a lost device
+// while setting up) falls back to the CPU with a warning. kAuto: Vulkan only on a
+// real (discrete or integrated) GPU and for grids of ≥ kVulkanAutoMinCells cells,
+// else the CPU. The environment variable AMLOC_NO_VULKAN=1 switches Vulkan off.
 BackendChoice CreateBackend(const BackendRequest& request,
                             std::shared_ptr<const RangeTableSet> tables,
                             const AlignedBuffer<std::uint8_t>& free_mask);

@@ -1,6 +1,7 @@
 #include "engine/grid/grid_geometry.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/common/pose.h"
@@ -26,9 +27,14 @@ Result<GridGeometry> GridGeometry::Create(double origin_x, double origin_y, doub
   }
   const double cells = static_cast<double>(nx) * ny * ntheta;
   if (cells > 2147483648.0) {
+    // The belief and its scratch copy alone take 8 bytes a cell.
+    char detail[160];
+    std::snprintf(detail, sizeof(detail),
+                  " (its belief alone would need %.1f GiB); --xy-res %.3g would stay under it",
+                  cells * 8 / 1073741824.0, xy_res * std::sqrt(cells / 2147483648.0) * 1.05);
     return MakeError("", 0, "size",
                      "grid of " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
-                         std::to_string(ntheta) + " cells exceeds the 2^31-cell limit");
+                         std::to_string(ntheta) + " cells exceeds the 2^31-cell limit" + detail);
   }
   GridGeometry g;
   g.origin_x_ = origin_x;

@@ -1,0 +1,35 @@
+// `amloc entropy`: the expected entropy of reading each sensor of the rig once,
+// from a saved belief, by a chosen method (optionally validated against the
+// exhaustive sum), with the same tables `amloc model` exports.
+#ifndef AMLOC_ENGINE_APP_ENTROPY_RUN_H_
+#define AMLOC_ENGINE_APP_ENTROPY_RUN_H_
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/app/localize_run.h"
+#include "engine/entropy/entropy_scheduler.h"
+
+namespace amloc {
+
+struct EntropyOptions {
+  LocalizeOptions model;  // map, sensor, beam model, backend (the grid comes from the belief)
+  std::string belief_path;
+  std::string log_path;  // laser beam angles from this log's first scan (else 180 beams)
+  EntropyRequest request;
+  std::string json_path;
+};
+
+// Returns the report as JSON (`method`, `prior_entropy`, `sensors` [{`index`,
+// `expected_entropy`}], `best`, `time_ms`, `backend`, and `validation` when asked)
+// and writes it to options.json_path when set. Errors: unreadable map, belief or
+// log; a belief whose grid differs from the map's at the belief's resolution.
+Result<nlohmann::json> RunEntropy(const EntropyOptions& options);
+
+// Returns the report as the JSON object described above.
+nlohmann::json EntropyReportJson(const EntropyReport& report);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_APP_ENTROPY_RUN_H_

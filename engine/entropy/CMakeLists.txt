@@ -1,0 +1,6 @@
+add_library(amloc_entropy
+  entropy_scheduler.cc
+  expected_entropy.cc
+  gaussian_mixture.cc
+)
+target_link_libraries(amloc_entropy PUBLIC amloc_filter)

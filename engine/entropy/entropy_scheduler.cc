@@ -1,0 +1,118 @@
+#include "engine/entropy/entropy_scheduler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace amloc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+int ArgMin(const std::vector<int>& sensors, const std::vector<double>& values) {
+  if (values.empty()) return -1;
+  return sensors[std::min_element(values.begin(), values.end()) - values.begin()];
+}
+
+// E_k[H] for each sensor by one method (the prior entropy already known).
+std::vector<double> RunMethod(EntropyMethod method, FilterBackend& backend, const GridMap& grid_map,
+                              const SensorModel& model, const std::vector<int>& sensors,
+                              double prior_entropy, const MixtureParams& mixture_params) {
+  const RangeTableSet& tables = *model.tables;
+  const LikelihoodTable& likelihood = model.likelihood;
+  const int bins = likelihood.num_bins();
+  std::vector<double> expected;
+  switch (method) {
+    case EntropyMethod::kExhaustive:
+      for (int k : sensors) {
+        expected.push_back(backend.ExhaustiveExpectedEntropy(
+            tables.tables[tables.beam_table[k]], tables.beam_offset[k], likelihood.probabilities(), bins));
+      }
+      break;
+    case EntropyMethod::kExact:
+      for (int k : sensors) {
+        std::vector<double> mass =
+            backend.RangeHistogram(tables.tables[tables.beam_table[k]], tables.beam_offset[k], bins);
+        const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
+        if (total > 0) {
+          for (double& m : mass) m /= total;
+        }
+        expected.push_back(prior_entropy - MutualInformation(mass, likelihood));
+      }
+      break;
+    case EntropyMethod::kGaussian: {
+      // I(D; S) evaluated on the sampled mixture, E[H] = H(Bel) − I.
+      const std::vector<GaussianComponent> mixture =
+          FitGaussianMixture(backend.GetBelief(), mixture_params);
+      std::vector<WeightedCell> cells = SampleMixture(mixture, grid_map.geometry, mixture_params);
+      cells.erase(std::remove_if(cells.begin(), cells.end(),
+                                 [&](const WeightedCell& c) { return !grid_map.IsFree(c.ix, c.iy); }),
+                  cells.end());
+      double total = 0;
+      for (const WeightedCell& c : cells) total += c.weight;
+      for (int k : sensors) {
+        std::vector<double> mass(bins, 0.0);
+        for (const WeightedCell& c : cells) mass[tables.ExpectedBin(k, c.it, c.iy, c.ix)] += c.weight / total;
+        expected.push_back(cells.empty() ? prior_entropy : prior_entropy - MutualInformation(mass, likelihood));
+      }
+      break;
+    }
+  }
+  return expected;
+}
+
+}  // namespace
+
+EntropyReport ComputeExpectedEntropies(FilterBackend& backend, const GridMap& grid_map,
+                                       const SensorModel& model, const EntropyRequest& request) {
+  EntropyReport report;
+  report.method = request.method;
+  report.sensors = request.sensors;
+  if (report.sensors.empty()) {
+    report.sensors.resize(model.rig.beams.size());
+    std::iota(report.sensors.begin(), report.sensors.end(), 0);
+  }
+  const BackendOp op = request.method == EntropyMethod::kExhaustive ? BackendOp::kExhaustiveEntropy
+                                                                     : BackendOp::kRangeHistogram;
+  report.ran_on = request.method == EntropyMethod::kGaussian || !backend.Supports(op)
+                      ? "host"
+                      : backend.Describe();
+  const Clock::time_point start = Clock::now();
+  // H of the belief normalised in double: H = H_raw / T + ln T with T = Σ Bel, so
+  // that float rounding of the stored belief's sum does not reach the result.
+  const RangeTableSet& tables = *model.tables;
+  const std::vector<double> any_mass = backend.RangeHistogram(
+      tables.tables[tables.beam_table[report.sensors.front()]], 0, model.likelihood.num_bins());
+  const double total = std::accumulate(any_mass.begin(), any_mass.end(), 0.0);
+  report.prior_entropy = total > 0 ? backend.Entropy() / total + std::log(total) : 0.0;
+  report.expected_entropy = RunMethod(request.method, backend, grid_map, model, report.sensors,
+                                      report.prior_entropy, request.mixture);
+  report.time_ms = MillisecondsSince(start);
+  report.best = ArgMin(report.sensors, report.expected_entropy);
+
+  if (request.validate) {
+    EntropyValidation v;
+    const Clock::time_point reference_start = Clock::now();
+    v.exhaustive = RunMethod(EntropyMethod::kExhaustive, backend, grid_map, model, report.sensors,
+                             report.prior_entropy, request.mixture);
+    v.exhaustive_ms = MillisecondsSince(reference_start);
+    for (std::size_t i = 0; i < v.exhaustive.size(); ++i) {
+      const double deviation = std::fabs(report.expected_entropy[i] - v.exhaustive[i]);
+      v.max_abs_deviation = std::max(v.max_abs_deviation, deviation);
+      if (v.exhaustive[i] != 0) {
+        v.max_rel_deviation = std::max(v.max_rel_deviation, deviation / std::fabs(v.exhaustive[i]));
+      }
+    }
+    v.exhaustive_best = ArgMin(report.sensors, v.exhaustive);
+    v.best_agrees = v.exhaustive_best == report.best;
+    report.validation = v;
+  }
+  return report;
+}
+
+}  // namespace amloc

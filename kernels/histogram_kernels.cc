@@ -1,0 +1,65 @@
+// Highway implementation of histogram_kernels.h.
+#include "kernels/histogram_kernels.h"
+
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/histogram_kernels.cc"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
+// clang-format on
+
+HWY_BEFORE_NAMESPACE();
+namespace amloc::kernels::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <typename Bin>
+HWY_INLINE void AccumulateHistogramT(const Bin* HWY_RESTRICT bins, const float* HWY_RESTRICT values,
+                                     std::size_t n, double* HWY_RESTRICT hist) {
+  const hn::ScalableTag<float> d;
+  const std::size_t N = hn::Lanes(d);
+  const auto zero = hn::Zero(d);
+  std::size_t i = 0;
+  for (; i + N <= n; i += N) {
+    // A vector of zero mass adds nothing: skip it without touching the histogram.
+    if (hn::AllTrue(d, hn::Eq(hn::LoadU(d, values + i), zero))) continue;
+    for (std::size_t j = i; j < i + N; ++j) {
+      if (values[j] != 0.0f) hist[bins[j]] += values[j];
+    }
+  }
+  for (; i < n; ++i) {
+    if (values[i] != 0.0f) hist[bins[i]] += values[i];
+  }
+}
+
+void AccumulateHistogram8(const std::uint8_t* HWY_RESTRICT bins, const float* HWY_RESTRICT values,
+                          std::size_t n, double* HWY_RESTRICT hist) {
+  AccumulateHistogramT(bins, values, n, hist);
+}
+
+void AccumulateHistogram16(const std::uint16_t* HWY_RESTRICT bins,
+                           const float* HWY_RESTRICT values, std::size_t n,
+                           double* HWY_RESTRICT hist) {
+  AccumulateHistogramT(bins, values, n, hist);
+}
+
+}  // namespace amloc::kernels::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace amloc::kernels {
+
+HWY_EXPORT(AccumulateHistogram8);
+HWY_EXPORT(AccumulateHistogram16);
+
+void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,
+                         double* hist) {
+  HWY_DYNAMIC_DISPATCH(AccumulateHistogram8)(bins, values, n, hist);
+}
+
+void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::size_t n,
+                         double* hist) {
+  HWY_DYNAMIC_DISPATCH(AccumulateHistogram16)(bins, values, n, hist);
+}
+
+}  // namespace amloc::kernels
+#endif  // HWY_ONCE

@@ -1,0 +1,26 @@
+// The kernel of the exact expected entropy: the belief mass per expected-range
+// bin, A_d = Σ_{i: bins[i] = d} values[i] (DESIGN.md §1).
+//
+// Dispatched at run time like belief_kernels.h. A scatter-add has no profitable
+// SIMD form on these targets; the vector code skips runs of zero mass a whole
+// vector at a time (most of a concentrated belief) and adds the rest in scalar
+// order, so every target gives the reference's bits.
+#ifndef AMLOC_KERNELS_HISTOGRAM_KERNELS_H_
+#define AMLOC_KERNELS_HISTOGRAM_KERNELS_H_
+
+#include <cstddef>
+#include <cstdint>
+
+namespace amloc::kernels {
+
+// hist[bins[i]] += values[i] in double, in index order, skipping zero values.
+// Every bins[i] must index into `hist`.
+void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,
+                         double* hist);
+// hist[bins[i]] += values[i] for 16-bit bins.
+void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::size_t n,
+                         double* hist);
+
+}  // namespace amloc::kernels
+
+#endif  // AMLOC_KERNELS_HISTOGRAM_KERNELS_H_

@@ -1,0 +1,85 @@
+# The `amloc` command line: help, error reporting (exit status, file:line: field),
+# the memory refusal, and the files `localize` and `model` write. Each test runs the
+# real binary through a cmake -P script that checks exit status and output.
+if(NOT TARGET amloc)
+  return()
+endif()
+
+set(AMLOC_CLI_MAP ${PROJECT_SOURCE_DIR}/maps/intel/intel.yaml)
+set(AMLOC_CLI_LOG ${AMLOC_TEST_DATA_DIR}/intel_head.log.gz)
+set(AMLOC_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# amloc_cli_test(NAME EXPECT zero|nonzero ARGS … [STDOUT regex…] [STDERR regex…]
+#                [STDERR_NOT regex]): runs amloc ARGS and checks it (run_amloc.cmake).
+function(amloc_cli_test name)
+  cmake_parse_arguments(ARG "" "EXPECT;STDERR_NOT" "ARGS;STDOUT;STDERR" ${ARGN})
+  string(REPLACE ";" "|" args "${ARG_ARGS}")
+  set(defs -DAMLOC=$<TARGET_FILE:amloc> "-DARGS=${args}" -DEXPECT=${ARG_EXPECT}
+      -DWORK_DIR=${AMLOC_CLI_WORK}/${name})
+  set(i 1)
+  foreach(regex ${ARG_STDOUT})
+    list(APPEND defs "-DSTDOUT_${i}=${regex}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+  set(i 1)
+  foreach(regex ${ARG_STDERR})
+    list(APPEND defs "-DSTDERR_${i}=${regex}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+  if(ARG_STDERR_NOT)
+    list(APPEND defs "-DSTDERR_NOT=${ARG_STDERR_NOT}")
+  endif()
+  add_test(NAME "cli: ${name}"
+           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_amloc.cmake)
+endfunction()
+
+amloc_cli_test(help EXPECT zero ARGS --help
+  STDOUT "localize" "model")
+amloc_cli_test(localize_help EXPECT zero ARGS localize --help
+  STDOUT "--map" "--strict" "--memory-limit-gb")
+amloc_cli_test(model_help EXPECT zero ARGS model --help
+  STDOUT "--out" "--sensor")
+amloc_cli_test(no_subcommand EXPECT nonzero ARGS --xy-res 0.1)
+
+# A map YAML without `resolution`: the error names the file and the field.
+amloc_cli_test(map_missing_field EXPECT nonzero
+  ARGS localize --map ${AMLOC_TEST_DATA_DIR}/engine/no_resolution.yaml --log ${AMLOC_CLI_LOG} --quiet
+  STDERR "amloc: error: [^\n]*no_resolution\\.yaml[^\n]*: resolution: ")
+# … and a malformed value is located to its line.
+amloc_cli_test(map_bad_field EXPECT nonzero
+  ARGS localize --map ${AMLOC_TEST_DATA_DIR}/engine/bad_resolution.yaml --log ${AMLOC_CLI_LOG} --quiet
+  STDERR "bad_resolution\\.yaml:3: resolution: must be a number")
+
+# A malformed log line: --strict stops naming file:line and field …
+amloc_cli_test(log_strict EXPECT nonzero
+  ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_TEST_DATA_DIR}/engine/malformed.log
+       --xy-res 0.4 --angles 36 --strict --quiet
+  STDERR "amloc: error: [^\n]*malformed\\.log:23: FLASER r4: ")
+# … without it the line is skipped with a warning and the run completes.
+amloc_cli_test(log_lenient EXPECT zero
+  ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_TEST_DATA_DIR}/engine/malformed.log
+       --xy-res 0.4 --angles 36 --quiet
+  STDERR "warning: skipped: [^\n]*malformed\\.log:23: FLASER r4"
+  STDOUT "updates 1 "
+  STDERR_NOT "error")
+
+# Grids that do not fit are refused before anything large is allocated: with the
+# memory they need and a coarser grid that would fit …
+amloc_cli_test(grid_over_memory EXPECT nonzero
+  ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_CLI_LOG} --xy-res 0.02
+       --memory-limit-gb 0.1 --quiet
+  STDERR "needs [0-9.]+ GiB, over the limit of 0\\.10 GiB" "--xy-res [0-9.]+")
+# … and an absurd one by the grid's size (more than 2^31 cells).
+amloc_cli_test(grid_absurd EXPECT nonzero
+  ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_CLI_LOG} --xy-res 0.0001
+       --memory-limit-gb 0.1 --quiet
+  STDERR "amloc: error: [^\n]*grid of [0-9]+ x [0-9]+ x 360 cells")
+
+add_test(NAME "cli: model_sonar"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${AMLOC_CLI_MAP}
+                 -DWORK_DIR=${AMLOC_CLI_WORK}/model_sonar
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_model.cmake)
+add_test(NAME "cli: localize_outputs"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${AMLOC_CLI_MAP}
+                 -DLOG=${AMLOC_CLI_LOG} -DWORK_DIR=${AMLOC_CLI_WORK}/localize_outputs
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_localize.cmake)

@@ -1,0 +1,50 @@
+# `amloc localize` on the Intel log head writes a CSV row per update and a summary
+# JSON with the documented fields (cmake -P script).
+#
+#   -DAMLOC=<program> -DMAP=<map yaml> -DLOG=<log> -DWORK_DIR=<output folder>
+cmake_minimum_required(VERSION 3.22)
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(
+  COMMAND "${AMLOC}" localize --map "${MAP}" --log "${LOG}" --xy-res 0.2 --angles 72
+          --sensor laser --beams 24 --threads 2 --poses "${WORK_DIR}/poses.csv"
+          --summary "${WORK_DIR}/summary.json" --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "amloc localize failed (${rc})\n${out}\n${err}")
+endif()
+if(NOT out MATCHES "updates 60 " OR NOT out MATCHES "first within tolerance at update")
+  message(FATAL_ERROR "unexpected stdout:\n${out}")
+endif()
+
+file(STRINGS "${WORK_DIR}/poses.csv" rows)
+list(LENGTH rows n)
+list(GET rows 0 header)
+if(NOT header STREQUAL "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used")
+  message(FATAL_ERROR "poses.csv header: ${header}")
+endif()
+if(NOT n EQUAL 61)
+  message(FATAL_ERROR "poses.csv has ${n} lines, expected a header and 60 rows")
+endif()
+list(GET rows 60 last)
+if(NOT last MATCHES "^60,")
+  message(FATAL_ERROR "poses.csv last row: ${last}")
+endif()
+
+file(READ "${WORK_DIR}/summary.json" json)
+foreach(path "steps" "final;x" "final;y" "final;theta" "final;entropy" "first_within_step"
+        "fraction_within_after_first" "converged_step" "error_final;xy_m"
+        "error_final;theta_deg" "timing;total_s" "timing;per_update_ms" "grid;nx" "grid;ny"
+        "grid;ntheta" "grid;xy_res" "grid;cells" "backend")
+  string(JSON value ERROR_VARIABLE missing GET "${json}" ${path})
+  if(missing)
+    message(FATAL_ERROR "summary.json lacks ${path}: ${missing}")
+  endif()
+endforeach()
+string(JSON steps GET "${json}" steps)
+string(JSON first GET "${json}" first_within_step)
+string(JSON ntheta GET "${json}" grid ntheta)
+if(NOT steps EQUAL 60 OR NOT ntheta EQUAL 72 OR first GREATER 10)
+  message(FATAL_ERROR "summary.json: steps ${steps}, ntheta ${ntheta}, first_within_step ${first}")
+endif()

@@ -1,0 +1,7 @@
+# A ROS map YAML whose resolution is not a number (line 3).
+image: ../maps/small.pgm
+resolution: fast
+origin: [1.0, -2.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

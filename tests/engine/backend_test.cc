@@ -1,0 +1,191 @@
+// The CPU backend against the scalar reference backend, on random and on sparse
+// beliefs (the CPU backend skips rows outside each slice's span of mass), and the
+// CPU backend's determinism across thread counts and runs.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/filter/cpu_backend.h"
+#include "engine/filter/reference_backend.h"
+#include "engine/sensor/beam_model.h"
+#include "tests/engine/engine_test_util.h"
+
+namespace amloc {
+namespace {
+
+// nx = 37: rows padded to 48 floats, 11 floats of padding.
+constexpr int kNx = 37, kNy = 23, kNt = 24;
+
+// Hand-built plans whose shifts exceed the row padding both ways, and large turns.
+std::vector<MotionPlan> Plans(const GridGeometry& g) {
+  std::vector<MotionPlan> plans;
+  plans.push_back(PlanMotion({2.0, 1.7, -0.7}, OdometryNoise(), g));    // 17 cells, noisy
+  plans.push_back(PlanMotion({-0.4, 0.25, 0.1}, OdometryNoise(), g));   // within the padding
+  plans.push_back(PlanMotion({0, 0, -kPi * 0.9}, OdometryNoise(), g));  // a large turn
+  MotionPlan wide;
+  for (int it = 0; it < g.ntheta(); ++it) {
+    const bool even = it % 2 == 0;
+    wide.x_kernels.push_back(MakeShiftKernel(even ? 15.3 : -13.6, 0.8));
+    wide.y_kernels.push_back(MakeShiftKernel(even ? -7.6 : 9.2, it % 3 == 0 ? 0.0 : 1.1));
+  }
+  wide.theta = MakeShiftKernel(10.4, 1.3);
+  plans.push_back(wide);
+  MotionPlan exact = wide;
+  for (int it = 0; it < g.ntheta(); ++it) {
+    exact.x_kernels[it] = MakeShiftKernel(it % 2 == 0 ? -12 : 13, 0);  // ±(padding + 1, 2)
+    exact.y_kernels[it] = MakeShiftKernel(it % 2 == 0 ? 3 : -4, 0);
+  }
+  exact.theta = MakeShiftKernel(-13, 0);
+  plans.push_back(exact);
+  return plans;
+}
+
+// Returns a belief with mass only in a few rows of a few slices, and in the first
+// and last rows.
+Belief SparseBelief(const GridGeometry& g, const AlignedBuffer<std::uint8_t>& mask) {
+  Belief b(g);
+  auto put = [&](int it, int iy, int ix, float v) {
+    if (mask[iy * g.row_stride() + ix]) b.At(it, iy, ix) = v;
+  };
+  for (int iy = 5; iy <= 7; ++iy) {
+    for (int ix = 0; ix < g.nx(); ++ix) put(3, iy, ix, 0.5f + 0.01f * ix);
+  }
+  for (int ix = 10; ix < 14; ++ix) put(17, 12, ix, 2.0f);
+  put(20, g.ny() - 1, g.nx() - 1, 1.0f);
+  put(0, 0, 0, 1.0f);
+  put(0, g.ny() - 1, 5, 0.7f);
+  put(9, 0, g.nx() - 2, 0.3f);
+  const double total = test::Mass(b);
+  for (std::size_t i = 0; i < g.padded_size(); ++i) b.data()[i] /= static_cast<float>(total);
+  return b;
+}
+
+// The beams of one reading per sensor, readings drawn at random.
+std::vector<BeamLikelihood> Beams(const RangeTableSet& tables, const LikelihoodTable& lt, int count,
+                                  std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> reading(0, lt.num_bins() - 1);
+  std::vector<BeamLikelihood> beams;
+  for (int k = 0; k < count; ++k) {
+    beams.push_back({tables.beam_table[k], tables.beam_offset[k], lt.LogRow(reading(rng))});
+  }
+  return beams;
+}
+
+// Checks that both backends hold the same belief and entropy.
+void CheckSame(FilterBackend& reference, FilterBackend& cpu) {
+  CHECK(test::MaxRelativeDifference(reference.GetBelief(), cpu.GetBelief()) <= 1e-5);
+  CHECK(cpu.Entropy() == Approx(reference.Entropy()).epsilon(1e-6));
+}
+
+TEST_CASE("CpuBackend agrees with ReferenceBackend") {
+  const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
+  const auto mask = test::RandomMask(g, 0.85, 21);
+  const bool wide_bins = GENERATE(false, true);
+  const RangeBinning binning = wide_bins ? RangeBinning{0.1, 30.0} : RangeBinning{0.1, 6.5};
+  auto tables = test::RandomTables(g, mask, binning, 3, 24, 22);
+  REQUIRE(tables->tables[0].wide() == wide_bins);
+  const LikelihoodTable lt(binning, BeamModelParams());
+  const int sparse = GENERATE(0, 1);
+  const Belief start = sparse ? SparseBelief(g, mask) : test::RandomBelief(g, mask, 23);
+  INFO((sparse ? "sparse" : "random") << " belief, " << binning.num_bins() << " bins");
+  ReferenceBackend reference(tables, mask);
+  CpuBackend cpu(tables, mask, 2);
+  reference.SetBelief(start);
+  cpu.SetBelief(start);
+  CheckSame(reference, cpu);
+
+  const std::vector<MotionPlan> plans = Plans(g);
+  for (std::size_t p = 0; p < plans.size(); ++p) {
+    INFO("plan " << p);
+    const double kept_ref = reference.ApplyMotion(plans[p]).mass_kept;
+    const double kept_cpu = cpu.ApplyMotion(plans[p]).mass_kept;
+    CHECK(kept_ref > 0);
+    CHECK(kept_cpu == Approx(kept_ref).epsilon(1e-5));
+    CheckSame(reference, cpu);
+    const int count = p % 2 == 0 ? 24 : 1;
+    INFO(count << " beams");
+    const std::vector<BeamLikelihood> beams = Beams(*tables, lt, count, 30 + p);
+    const double lik_ref = reference.ApplyBeams(beams).mass_kept;
+    const double lik_cpu = cpu.ApplyBeams(beams).mass_kept;
+    CHECK(lik_ref > 0);
+    CHECK(lik_cpu == Approx(lik_ref).epsilon(1e-5));
+    CheckSame(reference, cpu);
+  }
+  SECTION("Normalize returns the mass and rescales to 1") {
+    Belief heavy = cpu.GetBelief();
+    for (std::size_t i = 0; i < g.padded_size(); ++i) heavy.data()[i] *= 3.0f;
+    reference.SetBelief(heavy);
+    cpu.SetBelief(heavy);
+    CHECK(reference.Normalize() == Approx(3).epsilon(1e-5));
+    CHECK(cpu.Normalize() == Approx(3).epsilon(1e-5));
+    CHECK(test::Mass(cpu.GetBelief()) == Approx(1).epsilon(1e-6));
+    CheckSame(reference, cpu);
+  }
+}
+
+TEST_CASE("CpuBackend on a belief with no mass: nothing is kept") {
+  const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
+  const auto mask = test::RandomMask(g, 0.85, 21);
+  auto tables = test::RandomTables(g, mask, RangeBinning{0.1, 6.5}, 1, 1, 22);
+  const LikelihoodTable lt(tables->binning, BeamModelParams());
+  CpuBackend cpu(tables, mask, 2);
+  ReferenceBackend reference(tables, mask);
+  for (FilterBackend* b :
+       {static_cast<FilterBackend*>(&cpu), static_cast<FilterBackend*>(&reference)}) {
+    b->SetBelief(Belief(g));
+    CHECK(b->Normalize() == 0);
+    CHECK(b->ApplyBeams(Beams(*tables, lt, 1, 1)).mass_kept == 0);
+    CHECK(b->ApplyMotion(Plans(g)[0]).mass_kept == 0);
+    CHECK(b->Entropy() == 0);
+  }
+}
+
+struct Trace {
+  Belief belief;
+  std::vector<double> numbers;  // mass kept and entropies, in order
+};
+
+// Runs a fixed sequence of updates on a CPU backend with `threads` threads.
+Trace RunSequence(int threads, bool sparse) {
+  const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
+  const auto mask = test::RandomMask(g, 0.85, 41);
+  auto tables = test::RandomTables(g, mask, RangeBinning{0.1, 6.5}, 3, 24, 42);
+  const LikelihoodTable lt(tables->binning, BeamModelParams());
+  CpuBackend cpu(tables, mask, threads);
+  cpu.SetBelief(sparse ? SparseBelief(g, mask) : test::RandomBelief(g, mask, 43));
+  Trace trace;
+  const std::vector<MotionPlan> plans = Plans(g);
+  for (std::size_t p = 0; p < plans.size(); ++p) {
+    trace.numbers.push_back(cpu.ApplyMotion(plans[p]).mass_kept);
+    trace.numbers.push_back(cpu.Entropy());
+    trace.numbers.push_back(cpu.ApplyBeams(Beams(*tables, lt, p % 2 ? 1 : 24, 50 + p)).mass_kept);
+    trace.numbers.push_back(cpu.Entropy());
+  }
+  trace.numbers.push_back(cpu.Normalize());
+  trace.belief = cpu.GetBelief();
+  return trace;
+}
+
+TEST_CASE("CpuBackend is deterministic across thread counts and runs") {
+  const bool sparse = GENERATE(false, true);
+  INFO((sparse ? "sparse" : "random") << " belief");
+  const Trace one = RunSequence(1, sparse);
+  const Trace two = RunSequence(2, sparse);
+  const Trace again = RunSequence(2, sparse);
+  const std::size_t bytes = one.belief.geometry().padded_size() * sizeof(float);
+  CHECK(std::memcmp(one.belief.data(), two.belief.data(), bytes) == 0);
+  CHECK(std::memcmp(two.belief.data(), again.belief.data(), bytes) == 0);
+  REQUIRE(one.numbers.size() == two.numbers.size());
+  for (std::size_t i = 0; i < one.numbers.size(); ++i) {
+    INFO("number " << i);
+    CHECK(one.numbers[i] == two.numbers[i]);
+    CHECK(two.numbers[i] == again.numbers[i]);
+  }
+}
+
+}  // namespace
+}  // namespace amloc
