@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "engine/net/interrupt.h"
 
 namespace amloc::cli {
 namespace {
@@ -16,6 +17,8 @@ struct LocalizeArgs {
   LocalizeOptions options;
   CommonOptions raw;
   std::string format = "auto";
+  std::string sensing = "all";
+  std::string entropy_method = "exact";
   bool quiet = false;
 };
 
@@ -59,6 +62,15 @@ class ProgressPrinter {
 int RunLocalizeCommand(LocalizeArgs& args) {
   Status resolved = Resolve(args.raw, args.options);
   if (!resolved.ok()) return ReportError(resolved.error());
+  if (args.options.log_path.empty() == args.options.connect.empty()) {
+    return ReportError(MakeError("", 0, "--log", "give either --log FILE or --connect HOST:PORT"));
+  }
+  Result<SensingPolicy> sensing = ParseSensingPolicy(args.sensing);
+  if (!sensing.ok()) return ReportError(sensing.error());
+  args.options.sensing = sensing.value();
+  Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
+  if (!method.ok()) return ReportError(method.error());
+  args.options.sensing_method = method.value();
   args.options.log_format = args.format == "carmen" ? LogFormat::kCarmen
                             : args.format == "wean" ? LogFormat::kWean
                                                     : LogFormat::kAuto;
@@ -66,6 +78,7 @@ int RunLocalizeCommand(LocalizeArgs& args) {
       errno != EEXIST) {
     return ReportError(MakeError(args.options.png_dir, 0, "--png", "cannot create directory"));
   }
+  InstallInterruptHandler();  // SIGINT/SIGTERM: write what we have, then exit non-zero
   auto printer = std::make_shared<ProgressPrinter>(args.quiet);
   Result<nlohmann::json> summary =
       RunLocalize(args.options, [printer](const LocalizeProgress& p) { (*printer)(p); });
@@ -102,8 +115,13 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       "localize", "Passive global localization over a recorded log, from a uniform prior");
   AddCommonOptions(*command, args->options, args->raw);
   command->add_option("--log", args->options.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
-      ->required()
       ->check(CLI::ExistingFile);
+  command->add_option("--connect", args->options.connect,
+                      "Instead of --log: a live robot's HOST:PORT streaming CARMEN lines");
+  command->add_option("--stall-timeout", args->options.stall_timeout_s,
+                      "Live robot: seconds of silence after which it counts as lost")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command->add_option("--format", args->format, "Log format")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "carmen", "wean"}));
@@ -122,6 +140,15 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--tolerance-theta", args->options.tolerance.theta_deg,
                       "Within tolerance: degrees")
+      ->capture_default_str();
+  command->add_option("--active-sensing", args->sensing,
+                      "Read one beam per scan: entropy (min expected entropy) or random")
+      ->check(CLI::IsMember({"all", "entropy", "random"}));
+  command->add_option("--entropy-method", args->entropy_method,
+                      "Expected entropy for --active-sensing entropy: exact, gaussian or exhaustive")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
+  command->add_option("--seed", args->options.seed, "Seed of --active-sensing random")
       ->capture_default_str();
   command->add_flag("--strict", args->options.strict, "Stop at the first malformed log line");
   command->add_flag("--quiet", args->quiet, "No progress lines");

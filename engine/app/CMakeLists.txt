@@ -1,4 +1,5 @@
 add_library(amloc_app
+  beam_selector.cc
   localization_metrics.cc
   localize_run.cc
   entropy_run.cc

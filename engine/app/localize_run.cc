@@ -66,7 +66,9 @@ bool PictureDue(int step, int every) { return step <= 5 || (every > 0 && step % 
 class LocalizeSession {
  public:
   LocalizeSession(const LocalizeOptions& options, const ProgressCallback& progress)
-      : options_(options), progress_(progress) {}
+      : options_(options),
+        progress_(progress),
+        selector_(options.sensing, options.sensing_method, options.seed) {}
 
   Status Prepare(std::shared_ptr<GridMap> grid_map, const ScanEvent& first_scan);
   Status Process(const ScanEvent& scan);
@@ -85,6 +87,7 @@ class LocalizeSession {
   std::shared_ptr<const GridMap> grid_map_;
   std::shared_ptr<const SensorModel> model_;
   std::unique_ptr<MarkovFilter> filter_;
+  BeamSelector selector_;
   std::string backend_name_;
   std::ofstream poses_;
   Pose2 previous_odom_;
@@ -141,7 +144,7 @@ Status LocalizeSession::Prepare(std::shared_ptr<GridMap> grid_map, const ScanEve
   if (!options_.poses_csv.empty()) {
     poses_.open(options_.poses_csv);
     if (!poses_) return MakeError(options_.poses_csv, 0, "", "cannot open for writing");
-    poses_ << "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used\n";
+    poses_ << "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor\n";
   }
   return Status();
 }
@@ -162,7 +165,24 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   const Clock::time_point update_start = Clock::now();
   if (step_ > 1) filter_->Predict(IncrementBetween(previous_odom_, scan.odom));
   previous_odom_ = scan.odom;
-  const ReadingCounts counts = filter_->Correct(RigReadings(model_->rig, scan));
+  const std::vector<double> readings = RigReadings(model_->rig, scan);
+  int sensor = -1;  // every beam
+  ReadingCounts counts;
+  if (selector_.policy() == SensingPolicy::kAllBeams) {
+    counts = filter_->Correct(readings);
+  } else {
+    // Only beams that returned a reading can be chosen: a no-reading teaches nothing.
+    std::vector<int> candidates;
+    for (std::size_t k = 0; k < readings.size(); ++k) {
+      if (ClassifyReading(readings[k], model_->rig.binning) == ReadingClass::kValid) {
+        candidates.push_back(static_cast<int>(k));
+      }
+    }
+    if (!candidates.empty()) {
+      sensor = selector_.Choose(*filter_, candidates);
+      counts = filter_->CorrectBeam(sensor, readings[sensor]);
+    }
+  }
   const double entropy = filter_->Entropy();
   const PoseEstimate estimate = filter_->Estimate();
   filter_seconds_ += SecondsSince(update_start);
@@ -193,7 +213,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
     } else {
       poses_ << ",";
     }
-    std::snprintf(row, sizeof(row), ",%.6f,%d\n", estimate.mode_mass, counts.used);
+    std::snprintf(row, sizeof(row), ",%.6f,%d,%d\n", estimate.mode_mass, counts.used, sensor);
     poses_ << row << std::flush;
     if (!poses_) return MakeError(options_.poses_csv, 0, "", "write failed");
   }
@@ -279,6 +299,9 @@ Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ig
                     {"skipped_by_type", log_stats.skipped_by_type},
                     {"other_sensor_scans", ignored_other_kind}};
   summary["resets"] = filter_->resets();
+  summary["active_sensing"] = {{"policy", SensingPolicyName(options_.sensing)},
+                               {"method", EntropyMethodName(options_.sensing_method)},
+                               {"seed", options_.seed}};
   summary["peak_rss_mb"] = PeakResidentBytes() / 1048576.0;
   summary["map"] = options_.map_path;
 

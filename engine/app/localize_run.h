@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/app/beam_selector.h"
 #include "engine/app/localization_metrics.h"
 #include "engine/common/status.h"
 #include "engine/filter/motion_model.h"
@@ -41,6 +42,11 @@ struct LocalizeOptions {
   int max_steps = 0;                     // 0 = the whole log
   bool strict = false;                   // stop at the first malformed line
   std::string prior_belief;              // .npy to start from instead of uniform
+  // Active sensing: one beam per scan, chosen by expected entropy or at random
+  // (a faithful replay: the robot could have read any beam of the scan).
+  SensingPolicy sensing = SensingPolicy::kAllBeams;
+  EntropyMethod sensing_method = EntropyMethod::kExact;
+  std::uint64_t seed = 1;
   // Outputs; empty = not written.
   std::string poses_csv;
   std::string summary_json;

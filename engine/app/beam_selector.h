@@ -1,0 +1,49 @@
+// Active sensing (paper §4.2): which single beam to read next — the one with the
+// lowest expected entropy of the next belief, or one at random (the passive
+// baseline).
+#ifndef AMLOC_ENGINE_APP_BEAM_SELECTOR_H_
+#define AMLOC_ENGINE_APP_BEAM_SELECTOR_H_
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "engine/entropy/entropy_scheduler.h"
+#include "engine/filter/markov_filter.h"
+
+namespace amloc {
+
+enum class SensingPolicy {
+  kAllBeams,  // passive: every beam of every scan
+  kEntropy,   // one beam per step, the minimum expected entropy
+  kRandom,    // one beam per step, uniformly at random
+};
+
+// Returns the policy named "all", "entropy" or "random", or an error.
+Result<SensingPolicy> ParseSensingPolicy(const std::string& name);
+// Returns the policy's name.
+std::string SensingPolicyName(SensingPolicy policy);
+
+class BeamSelector {
+ public:
+  // A selector for `policy`, ranking by `method`, drawing random choices from `seed`.
+  BeamSelector(SensingPolicy policy, EntropyMethod method, std::uint64_t seed)
+      : policy_(policy), method_(method), random_(seed) {}
+
+  // Returns the sensor to read among `candidates` (non-empty), given the filter's
+  // current belief.
+  int Choose(MarkovFilter& filter, const std::vector<int>& candidates);
+  SensingPolicy policy() const { return policy_; }
+  EntropyMethod method() const { return method_; }
+
+ private:
+  SensingPolicy policy_;
+  EntropyMethod method_;
+  std::mt19937_64 random_;
+};
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_APP_BEAM_SELECTOR_H_
