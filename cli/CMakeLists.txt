@@ -2,6 +2,7 @@ add_executable(amloc
   main.cc
   common_options.cc
   entropy_command.cc
+  experiment_command.cc
   localize_command.cc
   model_command.cc
   simulate_command.cc

@@ -17,6 +17,8 @@ CommandRunner AddLocalizeCommand(CLI::App& app);
 CommandRunner AddModelCommand(CLI::App& app);
 // `amloc entropy`: expected entropy of each sensor from a saved belief.
 CommandRunner AddEntropyCommand(CLI::App& app);
+// `amloc experiment …`: the paper's experiments.
+CommandRunner AddExperimentCommand(CLI::App& app);
 // `amloc simulate`: a simulated robot writing a log or serving a live stream.
 CommandRunner AddSimulateCommand(CLI::App& app);
 

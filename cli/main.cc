@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   std::vector<amloc::cli::CommandRunner> commands{amloc::cli::AddLocalizeCommand(app),
                                                   amloc::cli::AddModelCommand(app),
                                                   amloc::cli::AddEntropyCommand(app),
+                                                  amloc::cli::AddExperimentCommand(app),
                                                   amloc::cli::AddSimulateCommand(app)};
   CLI11_PARSE(app, argc, argv);
   for (const auto& run : commands) {

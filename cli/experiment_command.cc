@@ -1,0 +1,74 @@
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/common_options.h"
+#include "engine/app/sensing_experiment.h"
+
+namespace amloc::cli {
+namespace {
+
+struct SensingExperimentArgs {
+  SensingExperimentOptions options;
+  CommonOptions raw;
+  std::string entropy_method = "exact";
+};
+
+int RunSensingExperimentCommand(SensingExperimentArgs& args) {
+  args.raw.sensor = "sonar";
+  Status resolved = Resolve(args.raw, args.options.model);
+  if (!resolved.ok()) return ReportError(resolved.error());
+  Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
+  if (!method.ok()) return ReportError(method.error());
+  args.options.model.sensing_method = method.value();
+  int last_run = 0;
+  Result<nlohmann::json> summary = RunSensingExperiment(
+      args.options, [&](int run, const std::string& policy, int step) {
+        if (run != last_run || step == args.options.steps) {
+          std::fprintf(stderr, "amloc: run %d/%d %s, %d readings\n", run, args.options.runs,
+                       policy.c_str(), step);
+          last_run = run;
+        }
+      });
+  if (!summary.ok()) return ReportError(summary.error());
+  const nlohmann::json& s = summary.value();
+  const int last = args.options.steps;
+  std::printf("after %d readings, mean over %d runs:\n", last, args.options.runs);
+  for (const char* policy : {"entropy", "random"}) {
+    std::printf("  %-8s entropy %.3f nats  L1 error %.2f m, %.1f deg\n", policy,
+                s[policy]["entropy_mean"][last].get<double>(), s[policy]["l1_xy_mean"][last].get<double>(),
+                s[policy]["l1_theta_mean"][last].get<double>());
+  }
+  std::printf("wrote %s/{entropy,random}.csv, entropy.png, error_xy.png, error_theta.png, summary.json\n",
+              args.options.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner AddExperimentCommand(CLI::App& app) {
+  auto sensing = std::make_shared<SensingExperimentArgs>();
+  CLI::App* experiment = app.add_subcommand("experiment", "The paper's experiments");
+  experiment->require_subcommand(1);
+  CLI::App* command = experiment->add_subcommand(
+      "active-sensing", "Figs. 15-16: one sonar reading per step, by expected entropy or at random");
+  AddCommonOptions(*command, sensing->options.model, sensing->raw);
+  command->add_option("--runs", sensing->options.runs, "Runs, each from a random true pose")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--steps", sensing->options.steps, "Sonar readings per run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--seed", sensing->options.seed, "Seed of the start poses, motion and noise")
+      ->capture_default_str();
+  command->add_option("--entropy-method", sensing->entropy_method, "exact, gaussian or exhaustive")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
+  command->add_option("--out", sensing->options.out_dir, "Output directory")->required();
+  return [sensing, command]() -> int {
+    if (!*command) return -1;
+    return RunSensingExperimentCommand(*sensing);
+  };
+}
+
+}  // namespace amloc::cli
