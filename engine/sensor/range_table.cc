@@ -11,8 +11,10 @@
 namespace amloc {
 namespace {
 
+// Mounts within 0.1 mm and 1e-4 rad share a table: logs print sonar poses rounded,
+// and that rounding must not split a ring into one table per sonar.
 bool SameMount(const BeamMount& a, const BeamMount& b) {
-  constexpr double kTolerance = 1e-9;
+  constexpr double kTolerance = 1e-4;
   return std::fabs(a.mount.x - b.mount.x) < kTolerance &&
          std::fabs(a.mount.y - b.mount.y) < kTolerance &&
          std::fabs(WrapAngle(a.mount.theta - b.mount.theta)) < kTolerance &&

@@ -1,0 +1,115 @@
+#include "engine/sim/clearance_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace amloc {
+namespace {
+
+// One-dimensional squared distance transform of `f` (n samples) into `d`.
+void DistanceTransform1d(const std::vector<double>& f, int n, std::vector<double>& d,
+                         std::vector<int>& v, std::vector<double>& z) {
+  const double inf = std::numeric_limits<double>::infinity();
+  int k = 0;
+  v[0] = 0;
+  z[0] = -inf;
+  z[1] = inf;
+  for (int q = 1; q < n; ++q) {
+    if (f[q] == inf) continue;
+    while (true) {
+      if (f[v[k]] == inf) {  // only possible for the first parabola
+        v[k] = q;
+        z[k] = -inf;
+        z[k + 1] = inf;
+        break;
+      }
+      const double s =
+          ((f[q] + q * static_cast<double>(q)) - (f[v[k]] + v[k] * static_cast<double>(v[k]))) /
+          (2.0 * (q - v[k]));
+      if (s <= z[k]) {
+        if (k == 0) {
+          v[0] = q;
+          z[0] = -inf;
+          z[1] = inf;
+          break;
+        }
+        --k;
+        continue;
+      }
+      ++k;
+      v[k] = q;
+      z[k] = s;
+      z[k + 1] = inf;
+      break;
+    }
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double diff = q - v[k];
+    d[q] = f[v[k]] == inf ? inf : diff * diff + f[v[k]];
+  }
+}
+
+}  // namespace
+
+ClearanceMap::ClearanceMap(std::shared_ptr<const OccupancyMap> map) : map_(std::move(map)) {
+  // Pad by one pixel of blocked border so "outside the map" is blocked too.
+  const int w = map_->width + 2, h = map_->height + 2;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> grid(static_cast<std::size_t>(w) * h, inf);
+  for (int row = 0; row < h; ++row) {
+    for (int col = 0; col < w; ++col) {
+      if (map_->At(col - 1, row - 1) != CellState::kFree)
+        grid[static_cast<std::size_t>(row) * w + col] = 0;
+    }
+  }
+  const int n = std::max(w, h);
+  std::vector<double> f(n), d(n), z(n + 1);
+  std::vector<int> v(n);
+  for (int col = 0; col < w; ++col) {
+    for (int row = 0; row < h; ++row) f[row] = grid[static_cast<std::size_t>(row) * w + col];
+    DistanceTransform1d(f, h, d, v, z);
+    for (int row = 0; row < h; ++row) grid[static_cast<std::size_t>(row) * w + col] = d[row];
+  }
+  for (int row = 0; row < h; ++row) {
+    for (int col = 0; col < w; ++col) f[col] = grid[static_cast<std::size_t>(row) * w + col];
+    DistanceTransform1d(f, w, d, v, z);
+    for (int col = 0; col < w; ++col) grid[static_cast<std::size_t>(row) * w + col] = d[col];
+  }
+  distance_.resize(static_cast<std::size_t>(map_->width) * map_->height);
+  for (int row = 0; row < map_->height; ++row) {
+    for (int col = 0; col < map_->width; ++col) {
+      distance_[static_cast<std::size_t>(row) * map_->width + col] = static_cast<float>(
+          std::sqrt(grid[static_cast<std::size_t>(row + 1) * w + col + 1]) * map_->resolution);
+    }
+  }
+}
+
+Pose2 ClearanceMap::WorldToMap(const Pose2& world) const {
+  const double c = std::cos(map_->origin_yaw), s = std::sin(map_->origin_yaw);
+  const double dx = world.x - map_->origin_x, dy = world.y - map_->origin_y;
+  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(world.theta - map_->origin_yaw)};
+}
+
+Pose2 ClearanceMap::MapToWorld(const Pose2& p) const {
+  const double c = std::cos(map_->origin_yaw), s = std::sin(map_->origin_yaw);
+  return {map_->origin_x + c * p.x - s * p.y, map_->origin_y + s * p.x + c * p.y,
+          WrapAngle(p.theta + map_->origin_yaw)};
+}
+
+double ClearanceMap::At(double x, double y) const {
+  const Pose2 p = WorldToMap(Pose2{x, y, 0});
+  const double res = map_->resolution;
+  const int col = static_cast<int>(std::floor(p.x / res));
+  const int row = static_cast<int>(std::floor(p.y / res));
+  if (map_->At(col, row) != CellState::kFree) return 0.0;
+  const double centre_dist = distance_[static_cast<std::size_t>(row) * map_->width + col];
+  const double offset = std::hypot(p.x - (col + 0.5) * res, p.y - (row + 0.5) * res);
+  // Any point of a blocked pixel B is at least |P − centre(B)| − res/√2 from P, and
+  // |P − centre(B)| ≥ centre_dist − offset: a lower bound on the true clearance.
+  return std::max(0.0, centre_dist - res * 0.7071067811865476 - offset);
+}
+
+}  // namespace amloc

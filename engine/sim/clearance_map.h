@@ -1,0 +1,42 @@
+// Distance from every map pixel to the nearest pixel that is not free: the
+// simulator's collision check (a round robot of radius r fits at a point whose
+// clearance exceeds r).
+#ifndef AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
+#define AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
+
+#include <memory>
+#include <vector>
+
+#include "engine/common/pose.h"
+#include "engine/map/occupancy_map.h"
+
+namespace amloc {
+
+class ClearanceMap {
+ public:
+  // Computes the exact Euclidean distance transform of `map` (Felzenszwalb and
+  // Huttenlocher 2012) between pixel centres; pixels outside the map count as blocked.
+  explicit ClearanceMap(std::shared_ptr<const OccupancyMap> map);
+
+  // Returns a lower bound on the clearance in metres at the world point (x, y): the
+  // distance to the nearest point of a blocked pixel is at least the distance between
+  // pixel centres minus half a pixel diagonal minus the point's offset from its own
+  // pixel centre. 0 where the point's pixel is blocked.
+  double At(double x, double y) const;
+  // Returns whether a disc of `radius` metres centred at the world point fits.
+  bool Fits(double x, double y, double radius) const { return At(x, y) >= radius; }
+  // Returns the world point (x, y) in the map's frame (metres from pixel (0, 0)'s corner).
+  Pose2 WorldToMap(const Pose2& world) const;
+  // Returns a map-frame pose in the world.
+  Pose2 MapToWorld(const Pose2& map_pose) const;
+  const OccupancyMap& map() const { return *map_; }
+  const std::shared_ptr<const OccupancyMap>& shared_map() const { return map_; }
+
+ private:
+  std::shared_ptr<const OccupancyMap> map_;
+  std::vector<float> distance_;  // metres between pixel centres, row-major
+};
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_

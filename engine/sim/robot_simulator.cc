@@ -1,0 +1,192 @@
+#include "engine/sim/robot_simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "engine/sim/carmen_lines.h"
+
+namespace amloc {
+namespace {
+
+// Returns the pose after driving the arc (v, w) for `t` seconds from `p`.
+Pose2 Arc(const Pose2& p, double v, double w, double t) {
+  if (std::fabs(w) < 1e-9) {
+    return {p.x + v * t * std::cos(p.theta), p.y + v * t * std::sin(p.theta), p.theta};
+  }
+  const double theta = p.theta + w * t;
+  const double r = v / w;
+  return {p.x + r * (std::sin(theta) - std::sin(p.theta)),
+          p.y - r * (std::cos(theta) - std::cos(p.theta)), WrapAngle(theta)};
+}
+
+std::int64_t StepsPer(double period, double step) {
+  return static_cast<std::int64_t>(std::llround(period / step));
+}
+
+std::string Number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", v);
+  return buffer;
+}
+
+}  // namespace
+
+RobotSimulator::RobotSimulator(std::shared_ptr<const OccupancyMap> map, const SimConfig& config)
+    : config_(config),
+      clearance_(std::move(map)),
+      sonar_rig_(MakeSonarRing(config.sonar)),
+      rng_(config.seed),
+      truth_(config.start) {
+  odom_every_ = StepsPer(config.odom_period_s, config.step_s);
+  scan_every_ = StepsPer(config.scan_period_s, config.step_s);
+  stats_.min_clearance_m = clearance_.At(truth_.x, truth_.y);
+}
+
+Result<std::unique_ptr<RobotSimulator>> RobotSimulator::Create(
+    std::shared_ptr<const OccupancyMap> map, const SimConfig& config) {
+  if (!(config.step_s > 0)) return MakeError("", 0, "step_s", "must be positive");
+  for (const auto& [name, period] :
+       {std::pair<const char*, double>{"odom_period_s", config.odom_period_s},
+        {"scan_period_s", config.scan_period_s}}) {
+    const double ratio = period / config.step_s;
+    if (!(ratio >= 1) || std::fabs(ratio - std::round(ratio)) > 1e-6) {
+      return MakeError("", 0, name,
+                       "must be a positive multiple of the step (" + Number(config.step_s) + " s)");
+    }
+  }
+  auto sim = std::unique_ptr<RobotSimulator>(new RobotSimulator(std::move(map), config));
+  const Pose2& s = config.start;
+  if (!sim->clearance_.Fits(s.x, s.y, config.robot.radius)) {
+    return MakeError("", 0, "start",
+                     "no room for the robot (radius " + Number(config.robot.radius) + " m) at " +
+                         Number(s.x) + ", " + Number(s.y) + " (clearance " +
+                         Number(sim->clearance_.At(s.x, s.y)) + " m)");
+  }
+  return sim;
+}
+
+std::vector<std::string> RobotSimulator::HeaderLines() const {
+  const OccupancyMap& map = clearance_.map();
+  std::vector<std::string> lines{
+      "# amloc simulated robot log: CARMEN format, metres and radians",
+      "# map " + map.source + ", seed " + std::to_string(config_.seed) + ", controller " +
+          (controller_ ? controller_->Describe() : std::string("none")),
+      "# TRUEPOS follows each range line: the true pose in the map's world frame; odometry "
+      "starts at 0 0 0",
+      FormatParamLine("robot_radius", Number(config_.robot.radius)),
+      FormatParamLine("robot_max_speed", Number(config_.robot.max_speed)),
+      FormatParamLine("sim_seed", std::to_string(config_.seed)),
+      FormatParamLine("sim_start", Number(config_.start.x) + "," + Number(config_.start.y) + "," +
+                                       Number(config_.start.theta)),
+  };
+  if (config_.sensor == SensorKind::kSonar) {
+    lines.push_back(FormatParamLine("sonar_count", std::to_string(config_.sonar.count)));
+    lines.push_back(FormatParamLine("sonar_max_range", Number(config_.sonar.max_range)));
+    lines.push_back(FormatParamLine("sonar_cone", Number(config_.sonar.cone_width)));
+  } else {
+    lines.push_back(FormatParamLine("laser_max_range", Number(config_.laser.max_range)));
+  }
+  return lines;
+}
+
+void RobotSimulator::SetController(std::unique_ptr<Controller> controller) {
+  controller_ = std::move(controller);
+}
+
+void RobotSimulator::Step(std::vector<std::string>& lines) {
+  const double dt = config_.step_s;
+  const RobotSpec& robot = config_.robot;
+  ControlContext context{truth_, odom_, velocity_, time(), &clearance_, &robot};
+  Velocity desired = controller_ ? controller_->Command(context) : Velocity{};
+  if (controller_ && controller_->Finished()) desired = {};
+  const Velocity safe = SafeVelocity(desired, context);
+  // Acceleration limits.
+  Velocity next;
+  next.v =
+      velocity_.v + std::clamp(safe.v - velocity_.v, -robot.max_accel * dt, robot.max_accel * dt);
+  next.w = velocity_.w +
+           std::clamp(safe.w - velocity_.w, -robot.max_turn_accel * dt, robot.max_turn_accel * dt);
+  // A braking robot that still faces the obstacle stops hard (the bumper).
+  Pose2 moved = Arc(truth_, next.v, next.w, dt);
+  if (!clearance_.Fits(moved.x, moved.y, robot.radius)) {
+    ++stats_.emergency_stops;
+    next.v = 0;
+    moved = Arc(truth_, 0, next.w, dt);
+  }
+  // True increment in the robot frame: forward distance and rotation.
+  const double c = std::cos(truth_.theta), s = std::sin(truth_.theta);
+  const double dx = moved.x - truth_.x, dy = moved.y - truth_.y;
+  const double trans = c * dx + s * dy;
+  const double drift = -s * dx + c * dy;  // sideways (only from arc curvature)
+  const double rot = WrapAngle(moved.theta - truth_.theta);
+  truth_ = moved;
+  velocity_ = next;
+  stats_.distance_m += std::hypot(dx, dy);
+  stats_.turned_rad += std::fabs(rot);
+  stats_.min_clearance_m = std::min(stats_.min_clearance_m, clearance_.At(truth_.x, truth_.y));
+
+  // Encoders: the same increment with random and systematic error.
+  const OdometryError& e = config_.odometry;
+  const double abs_trans = std::fabs(trans), abs_rot = std::fabs(rot);
+  const double trans_noise = rng_.Gaussian(e.trans_sigma_per_sqrt_m * std::sqrt(abs_trans));
+  const double rot_noise =
+      rng_.Gaussian(std::sqrt(e.rot_sigma_per_sqrt_rad * e.rot_sigma_per_sqrt_rad * abs_rot +
+                              e.rot_sigma_per_sqrt_m * e.rot_sigma_per_sqrt_m * abs_trans));
+  const double o_trans = trans * (1 + e.trans_scale_bias) + trans_noise;
+  const double o_rot = rot + rot_noise + e.rot_bias_per_m * abs_trans;
+  // (trans, drift) is the displacement in the robot frame before the step.
+  const double oc = std::cos(odom_.theta), os = std::sin(odom_.theta);
+  const double o_drift = trans != 0 ? drift * o_trans / trans : 0.0;
+  odom_ = {odom_.x + o_trans * oc - o_drift * os, odom_.y + o_trans * os + o_drift * oc,
+           WrapAngle(odom_.theta + o_rot)};
+  odom_velocity_ = {o_trans / dt, o_rot / dt};
+
+  ++steps_;
+  stats_.time_s = time();
+  if (steps_ % scan_every_ == 0) {
+    EmitScan(lines);
+  } else if (steps_ % odom_every_ == 0) {
+    lines.push_back(
+        FormatOdomLine(odom_, odom_velocity_.v, odom_velocity_.w, time(), config_.host));
+  }
+}
+
+void RobotSimulator::EmitScan(std::vector<std::string>& lines) {
+  const double t = time();
+  lines.push_back(FormatOdomLine(odom_, odom_velocity_.v, odom_velocity_.w, t, config_.host));
+  const OccupancyMap& map = clearance_.map();
+  if (config_.sensor == SensorKind::kSonar) {
+    const std::size_t n = sonar_rig_.beams.size();
+    std::vector<double> ranges(n, -1.0);
+    std::vector<Pose2> mounts(n);
+    const double max_range = config_.sonar.max_range;
+    for (std::size_t k = 0; k < n; ++k) {
+      mounts[k] = sonar_rig_.beams[k].mount;
+      const double truth_range = TrueSonarRange(map, SensorWorldPose(truth_, mounts[k]),
+                                                sonar_rig_.beams[k].cone_width, max_range);
+      // Draw the noise of every sonar, read or not, so a seed gives the same world.
+      const double reading = NoisySonarRange(truth_range, max_range, config_.sonar_noise, rng_);
+      if (only_sonar_next_ < 0 || static_cast<std::size_t>(only_sonar_next_) == k)
+        ranges[k] = reading;
+    }
+    only_sonar_next_ = -1;
+    lines.push_back(FormatSonarLine(config_.sonar.cone_width, ranges, mounts, t, config_.host));
+  } else {
+    const SimLaserSpec& laser = config_.laser;
+    const Pose2 laser_world = Compose(truth_, laser.mount);
+    std::vector<double> ranges(static_cast<std::size_t>(laser.beams));
+    for (int i = 0; i < laser.beams; ++i) {
+      Pose2 ray = laser_world;
+      ray.theta = laser_world.theta - kPi / 2 + i * kPi / laser.beams;
+      const double truth_range = TrueSonarRange(map, ray, 0.0, laser.max_range);
+      ranges[static_cast<std::size_t>(i)] =
+          NoisyLaserRange(truth_range, laser.max_range, config_.laser_noise, rng_);
+    }
+    lines.push_back(FormatFlaserLine(ranges, Compose(odom_, laser.mount), odom_, t, config_.host));
+  }
+  lines.push_back(FormatTruePosLine(truth_, odom_, t, config_.host));
+  ++stats_.scans;
+}
+
+}  // namespace amloc

@@ -1,0 +1,5 @@
+amloc_add_test(sim_test
+  SOURCES sim_random_test.cc clearance_map_test.cc robot_simulator_test.cc localize_sim_test.cc
+  LIBS amloc_sim amloc_app amloc_logs)
+target_compile_definitions(sim_test PRIVATE AMLOC_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+                                            AMLOC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")

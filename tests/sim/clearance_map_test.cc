@@ -1,0 +1,54 @@
+#include "engine/sim/clearance_map.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <memory>
+
+#include "sim_test_util.h"
+
+namespace amloc {
+namespace {
+
+// A 40 x 20 pixel map at 0.1 m: free inside, one-pixel wall around, and one
+// occupied pixel at column 30, row 10.
+std::shared_ptr<OccupancyMap> BoxMap() {
+  auto map = std::make_shared<OccupancyMap>();
+  map->width = 40;
+  map->height = 20;
+  map->resolution = 0.1;
+  map->origin_x = -1.0;
+  map->origin_y = 2.0;
+  map->cells.assign(40 * 20, CellState::kFree);
+  for (int r = 0; r < 20; ++r) {
+    for (int c = 0; c < 40; ++c) {
+      if (r == 0 || c == 0 || r == 19 || c == 39) map->cells[r * 40 + c] = CellState::kOccupied;
+    }
+  }
+  map->cells[10 * 40 + 30] = CellState::kOccupied;
+  return map;
+}
+
+TEST_CASE("ClearanceMap is a safe lower bound of the distance to blocked pixels") {
+  auto map = BoxMap();
+  ClearanceMap clearance(map);
+  // World (0.05, 3.05) is the centre of pixel (10, 10): the nearest blocked pixel
+  // is in the top wall (row 19), centres 0.9 m apart.
+  CHECK(clearance.At(0.05, 3.05) == Approx(0.9 - 0.1 * std::sqrt(0.5)).margin(1e-6));
+  // 2 cm off the centre, the bound shrinks by those 2 cm.
+  CHECK(clearance.At(0.07, 3.05) == Approx(0.9 - 0.1 * std::sqrt(0.5) - 0.02).margin(1e-6));
+  // Inside a wall pixel or outside the map: no room.
+  CHECK(clearance.At(-0.95, 3.05) == 0.0);
+  CHECK(clearance.At(-2.0, 3.05) == 0.0);
+  // Next to the single occupied pixel (column 30 = world x 2.0–2.1).
+  CHECK(clearance.At(1.75, 3.05) == Approx(0.3 - 0.1 * std::sqrt(0.5)).margin(1e-6));
+  // The bound never overstates: every disc that Fits is free pixel by pixel.
+  for (double x = -0.9; x < 2.9; x += 0.037) {
+    for (double y = 2.1; y < 3.9; y += 0.041) {
+      const double room = clearance.At(x, y);
+      if (room > 0.02) CHECK(test::DiscIsFree(*map, x, y, room - 1e-9));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace amloc

@@ -1,0 +1,71 @@
+// Simulated runs localize: the corridor along a path that passes the obstacle,
+// the office along a path that enters a room (coarse grids so the tests are fast).
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/app/localize_run.h"
+#include "engine/sim/simulate_run.h"
+
+namespace amloc {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  return std::string(AMLOC_TEST_TMP_DIR) + "/" + name;
+}
+
+// Simulates `waypoints` from `start` in maps/MAP and localizes the log from a uniform prior.
+nlohmann::json SimulateAndLocalize(const std::string& map_name, Pose2 start,
+                                   const std::string& waypoints, std::uint64_t seed) {
+  SimulateOptions sim;
+  sim.map_path = std::string(AMLOC_MAPS_DIR) + "/" + map_name + ".yaml";
+  sim.start = start;
+  sim.controller = ControllerKind::kWaypoints;
+  sim.waypoints = ParsePoints(waypoints, "waypoints").value();
+  sim.config.seed = seed;
+  sim.duration_s = 200;
+  sim.out_log = TempPath(map_name + "_sim_" + std::to_string(seed) + ".log");
+  Result<SimulateResult> simulated = RunSimulate(sim, nullptr);
+  REQUIRE(simulated.ok());
+  CHECK(simulated.value().stats.emergency_stops == 0);
+
+  LocalizeOptions options;
+  options.map_path = sim.map_path;
+  options.log_path = sim.out_log;
+  options.sensor = SensorKind::kSonar;
+  options.xy_res = 0.2;
+  options.angles = 72;
+  options.backend.threads = 2;
+  Result<nlohmann::json> summary = RunLocalize(options, nullptr);
+  REQUIRE(summary.ok());
+  std::remove(sim.out_log.c_str());
+  return summary.value();
+}
+
+TEST_CASE("A simulated robot localizes in the corridor along a path passing the obstacle") {
+  // From the middle, heading west, then back east past the obstacle (x 13.1–13.9, south).
+  const nlohmann::json s =
+      SimulateAndLocalize("corridor", Pose2{9.0, 2.8, kPi}, "6,2.8 6,1.4 19,1.4", 5);
+  INFO(s.dump(1));
+  CHECK(s["complete"] == true);
+  REQUIRE(!s["error_final"].is_null());
+  CHECK(s["error_final"]["xy_m"].get<double>() < 0.5);
+  CHECK(s["error_final"]["theta_deg"].get<double>() < 15.0);
+  REQUIRE(!s["converged_step"].is_null());
+  CHECK(s["fraction_within_after_first"].get<double>() > 0.8);
+}
+
+TEST_CASE("A simulated robot localizes in the office along a path entering a room") {
+  // Along the corridor, through room D's 0.9 m door (x 14) and back out.
+  const nlohmann::json s = SimulateAndLocalize("office", Pose2{10.0, 5.15, 0.0},
+                                               "14,5.15 14,7.6 15,8 14,7.3 14,5.15 11,5.15", 8);
+  INFO(s.dump(1));
+  REQUIRE(!s["error_final"].is_null());
+  CHECK(s["error_final"]["xy_m"].get<double>() < 0.5);
+  CHECK(s["error_final"]["theta_deg"].get<double>() < 15.0);
+  REQUIRE(!s["converged_step"].is_null());
+}
+
+}  // namespace
+}  // namespace amloc
