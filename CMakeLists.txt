@@ -24,6 +24,23 @@ find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# The Vulkan compute backend: on by default where the Vulkan SDK pieces are found.
+find_package(Vulkan QUIET)
+find_program(AMLOC_GLSLANG_VALIDATOR glslangValidator)
+if(Vulkan_FOUND AND AMLOC_GLSLANG_VALIDATOR)
+  set(_amloc_vulkan_default ON)
+else()
+  set(_amloc_vulkan_default OFF)
+endif()
+option(AMLOC_WITH_VULKAN "Build the Vulkan compute backend (needs Vulkan and glslangValidator)"
+       ${_amloc_vulkan_default})
+if(AMLOC_WITH_VULKAN)
+  if(NOT Vulkan_FOUND OR NOT AMLOC_GLSLANG_VALIDATOR)
+    message(FATAL_ERROR "AMLOC_WITH_VULKAN needs the Vulkan headers/loader and glslangValidator")
+  endif()
+  add_subdirectory(shaders)
+endif()
+
 add_subdirectory(kernels)
 add_subdirectory(engine)
 if(EXISTS ${PROJECT_SOURCE_DIR}/cli/CMakeLists.txt)

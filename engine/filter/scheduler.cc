@@ -64,8 +64,8 @@ BackendChoice CreateBackend(const BackendRequest& request,
     Result<std::unique_ptr<vulkan::VulkanBackend>> backend =
         vulkan::VulkanBackend::Create(tables, free_mask, options);
     if (backend.ok()) {
-      for (BackendOp op : {BackendOp::kMotion, BackendOp::kBeams, BackendOp::kNormalize,
-                           BackendOp::kEntropy}) {
+      for (BackendOp op :
+           {BackendOp::kMotion, BackendOp::kBeams, BackendOp::kNormalize, BackendOp::kEntropy}) {
         if (!backend.value()->Supports(op)) {
           backend = MakeError("vulkan: the backend lacks an operation the filter needs");
           break;

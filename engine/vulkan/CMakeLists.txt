@@ -1,0 +1,19 @@
+# The Vulkan compute backend (built only with AMLOC_WITH_VULKAN; see the top level).
+if(NOT AMLOC_WITH_VULKAN)
+  return()
+endif()
+
+add_library(amloc_vulkan
+  buffers.cc
+  commands.cc
+  device.cc
+  pipelines.cc
+  vk_status.cc
+  vulkan_backend.cc
+)
+# amloc_vulkan implements amloc_filter's FilterBackend and amloc_filter's scheduler
+# creates it: a cycle of two static libraries, which CMake links as such.
+target_link_libraries(amloc_vulkan PUBLIC amloc_common amloc_sensor amloc_filter Vulkan::Vulkan
+                                   PRIVATE amloc_shaders)
+# Vulkan structs are initialised as {VK_STRUCTURE_TYPE_…} with the rest zero.
+target_compile_options(amloc_vulkan PRIVATE -Wno-missing-field-initializers)

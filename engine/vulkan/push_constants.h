@@ -1,0 +1,71 @@
+// The push-constant structs of the filter shaders, declared once here and mirrored
+// field for field in shaders/push_constants.glsl (std430: 4-byte scalars, no gaps).
+#ifndef AMLOC_ENGINE_VULKAN_PUSH_CONSTANTS_H_
+#define AMLOC_ENGINE_VULKAN_PUSH_CONSTANTS_H_
+
+#include <cstdint>
+
+namespace amloc::vulkan {
+
+// The belief's padded layout and the workgroup tiling of one θ slice.
+struct GridPush {
+  std::uint32_t nx = 0;
+  std::uint32_t ny = 0;
+  std::uint32_t ntheta = 0;
+  std::uint32_t row_stride = 0;
+  std::uint32_t slice_stride = 0;
+  std::uint32_t groups_x = 0;   // workgroups per slice
+  std::uint32_t step_rows = 0;  // workgroup size / row_stride
+  std::uint32_t step_cols = 0;  // workgroup size % row_stride
+};
+static_assert(sizeof(GridPush) == 32, "mirror of GridPush in push_constants.glsl");
+
+// The log-likelihood pass over one run of beams that share a range table.
+struct BeamPush {
+  GridPush grid;
+  std::uint32_t first_beam = 0;
+  std::uint32_t beam_count = 0;
+  std::uint32_t num_bins = 0;
+  std::uint32_t accumulate = 0;  // 0: the first run starts from 0
+};
+static_assert(sizeof(BeamPush) == 48, "mirror of BeamPush in push_constants.glsl");
+
+// The scaling pass.
+struct ScalePush {
+  GridPush grid;
+  float factor = 1;
+  std::uint32_t use_result = 0;  // 1: the factor of the last reduction instead
+  std::uint32_t pad0 = 0;
+  std::uint32_t pad1 = 0;
+};
+static_assert(sizeof(ScalePush) == 48, "mirror of ScalePush in push_constants.glsl");
+
+// The final single-workgroup reductions.
+struct ReducePush {
+  std::uint32_t count = 0;  // partials to reduce
+  std::uint32_t mode = 0;   // ReduceMode
+  std::uint32_t pad0 = 0;
+  std::uint32_t pad1 = 0;
+};
+static_assert(sizeof(ReducePush) == 16, "mirror of ReducePush in push_constants.glsl");
+
+// REDUCE_MODE_* of push_constants.glsl.
+enum ReduceMode : std::uint32_t { kReduceNormalize = 0, kReduceBeams = 1, kReduceEntropy = 2 };
+
+// The result buffer (binding 6) as the reductions leave it.
+struct ResultBlock {
+  double total = 0;
+  double entropy = 0;
+  float factor = 1;
+  float max_value = 0;
+  std::uint32_t pad0 = 0;
+  std::uint32_t pad1 = 0;
+};
+static_assert(sizeof(ResultBlock) == 32, "mirror of the result block in common.glsl");
+
+// The largest push-constant struct (the size of the pipeline layout's range).
+inline constexpr std::uint32_t kMaxPushBytes = 48;
+
+}  // namespace amloc::vulkan
+
+#endif  // AMLOC_ENGINE_VULKAN_PUSH_CONSTANTS_H_

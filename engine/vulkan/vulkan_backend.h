@@ -1,0 +1,159 @@
+// The Vulkan compute backend of the Markov filter: the FilterBackend operations as
+// GLSL compute shaders (shaders/), with the belief resident on the device.
+//
+// What crosses the bus: the range tables and the free mask once at construction;
+// per update only the motion plan or the beams' log-likelihood rows go up and the
+// few bytes of the reduction results come down. SetBelief uploads; GetBelief
+// downloads only when the device's belief changed since the last download.
+//
+// Reductions accumulate per workgroup in a fixed order, then in one workgroup
+// (double where the device has shaderFloat64, else float partials summed on the
+// host in double), so every result repeats bit for bit from run to run.
+//
+// The arithmetic is the ReferenceBackend's (reference_backend.cc) element by
+// element; results differ from it only by float rounding (exp/log and summation
+// order).
+#ifndef AMLOC_ENGINE_VULKAN_VULKAN_BACKEND_H_
+#define AMLOC_ENGINE_VULKAN_VULKAN_BACKEND_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "engine/filter/filter_backend.h"
+#include "engine/sensor/range_table.h"
+#include "engine/vulkan/buffers.h"
+#include "engine/vulkan/commands.h"
+#include "engine/vulkan/device.h"
+#include "engine/vulkan/pipelines.h"
+#include "engine/vulkan/push_constants.h"
+
+namespace amloc::vulkan {
+
+struct VulkanBackendOptions {
+  VulkanDeviceOptions device;
+  // Use float partial sums and host double accumulation even where the device has
+  // shaderFloat64 (the path of devices without it; for tests).
+  bool force_float_partials = false;
+  // Time every dispatch with GPU timestamps (see last_timings()).
+  bool profile = false;
+  std::uint32_t workgroup_size = 256;  // power of two, ≤ the device's limit
+  std::uint32_t items_per_thread = 4;
+};
+
+class VulkanBackend : public FilterBackend {
+ public:
+  // Returns a backend on the best allowed device over `tables.geometry` with
+  // `free_mask` ([y][x], row stride, 1 = free); the tables and mask are uploaded.
+  // Errors: no usable device, a grid or table larger than the device's storage
+  // buffers, out of device memory, a failing driver.
+  static Result<std::unique_ptr<VulkanBackend>> Create(std::shared_ptr<const RangeTableSet> tables,
+                                                       const AlignedBuffer<std::uint8_t>& free_mask,
+                                                       const VulkanBackendOptions& options);
+  ~VulkanBackend() override;
+
+  bool Supports(BackendOp op) const override;
+  // Returns e.g. "vulkan NVIDIA H100 (f64 reductions)".
+  std::string Describe() const override;
+  void SetBelief(const Belief& belief) override;
+  const Belief& GetBelief() override;
+  UpdateResult ApplyMotion(const MotionPlan& plan) override;
+  UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
+  double Normalize() override;
+  double Entropy() override;
+  // RangeHistogram and ExhaustiveExpectedEntropy are not on the device yet
+  // (Supports() is false for them): FilterBackend's host defaults run them over
+  // GetBelief(). Extension point of issue 4: override them here with shaders.
+
+  // Returns ok while every device operation succeeded, else the first error (a
+  // lost device, say). After an error the operations do nothing and return 0.
+  const Status& status() const { return status_; }
+  // Returns the device's name.
+  std::string device_name() const { return device_->name(); }
+  // Returns whether the reductions run in double on the device.
+  bool device_float64() const { return use_float64_; }
+  // Returns the GPU times of the dispatches of the last operation (profile on).
+  const std::vector<DispatchTiming>& last_timings() const { return timings_; }
+
+ private:
+  // The pipelines, by purpose.
+  enum PipelineId {
+    kMotionY,
+    kMotionX,
+    kMotionTheta,
+    kBeamLoglik8,
+    kBeamLoglik16,
+    kReduceMax,
+    kBeamApply,
+    kSum,
+    kEntropy,
+    kReduceSum,
+    kScale,
+    kPipelineCount,
+    // Extension point (issue 4): the expected-range histogram pipelines go here.
+  };
+
+  VulkanBackend() = default;
+  Status Init(std::shared_ptr<const RangeTableSet> tables,
+              const AlignedBuffer<std::uint8_t>& free_mask, const VulkanBackendOptions& options);
+  // Copies host bytes into a device buffer through the staging buffer.
+  Status Upload(const void* data, VkDeviceSize bytes, const VulkanBuffer& dst);
+  // Copies a device buffer into host memory through the staging buffer.
+  Status Download(const VulkanBuffer& src, VkDeviceSize bytes, void* data);
+  // Makes the params buffer hold at least `words` 32-bit words.
+  Status EnsureParams(std::size_t words);
+  // Records a pass over the whole grid with `set` and a grid-shaped push block.
+  void DispatchGrid(PipelineId id, VkDescriptorSet set, const void* push, std::uint32_t bytes);
+  // Records a single-workgroup final reduction.
+  void DispatchReduce(PipelineId id, ReduceMode mode);
+  // Records the scaling pass src → dst by the factor of the result buffer.
+  void DispatchScaleFromResult(VkDescriptorSet set);
+  // Returns Σ of the float partials, in order, in double (the non-f64 path).
+  double HostSumPartials() const;
+  // Scales in place by `factor` in a submission of its own (the non-f64 path).
+  Status ScaleOnHostFactor(VkDescriptorSet set, double total);
+  // Returns the result block as the last reduction left it.
+  ResultBlock ReadResult() const;
+  // Records `status` as the backend's first error; returns whether it was ok.
+  bool Note(const Status& status);
+
+  std::shared_ptr<VulkanDevice> device_;
+  std::shared_ptr<const RangeTableSet> tables_;
+  GridGeometry geometry_;
+  VulkanBackendOptions options_;
+  bool use_float64_ = false;
+  GridPush grid_push_;
+  std::uint32_t partial_count_ = 0;
+
+  // Device buffers (declared after device_, so destroyed before it).
+  VulkanBuffer belief_buffer_;
+  VulkanBuffer scratch_buffer_;  // motion: intermediate passes; sensor: log-likelihoods
+  VulkanBuffer mask_buffer_;
+  std::vector<VulkanBuffer> table_buffers_;
+  VulkanBuffer partials_buffer_;
+  VulkanBuffer maxima_buffer_;
+  VulkanBuffer params_buffer_;   // host-visible
+  VulkanBuffer result_buffer_;   // host-visible
+  VulkanBuffer staging_buffer_;  // host-visible
+
+  PipelineLayout layout_;
+  std::vector<ComputePipeline> pipelines_;
+  CommandRecorder recorder_;
+  // Descriptor sets: (src, dst, bytes) = (belief, scratch, mask), (scratch, belief,
+  // mask), (belief, belief, mask), and (belief, scratch, table t) per table.
+  VkDescriptorSet set_belief_to_scratch_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_scratch_to_belief_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_belief_in_place_ = VK_NULL_HANDLE;
+  std::vector<VkDescriptorSet> table_sets_;
+
+  Belief host_belief_;
+  bool host_valid_ = false;
+  Status status_;
+  std::vector<DispatchTiming> timings_;
+};
+
+}  // namespace amloc::vulkan
+
+#endif  // AMLOC_ENGINE_VULKAN_VULKAN_BACKEND_H_

@@ -1,0 +1,30 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Sensor update, pass 2: dst (Bel) ·= exp(src (ll) − result.max_value), products below
+// kFlushToZero become 0; writes the workgroup's partial sum of dst. When max_value is
+// not finite (no cell with Bel > 0 has a finite likelihood) Bel is left unchanged.
+#include "common.glsl"
+#include "reduce.glsl"
+
+layout(push_constant) uniform PushBlock { GridPush g; };
+
+void main() {
+  const uint it = gl_WorkGroupID.y;
+  const float offset = result.max_value;
+  const bool apply = !isinf(offset) && !isnan(offset);
+  PARTIAL sum = PARTIAL(0);
+  for (uint k = 0; k < ITEMS; ++k) {
+    const uint e = SliceElement(g, k);
+    if (e >= g.slice_stride) break;
+    const uint at = it * g.slice_stride + e;
+    float bel = dst[at];
+    if (apply) {
+      bel *= exp(src[at] - offset);
+      if (bel < FLUSH_TO_ZERO) bel = 0.0;
+      dst[at] = bel;
+    }
+    sum += PARTIAL(bel);
+  }
+  const PARTIAL total = WorkgroupSum(sum);
+  if (gl_LocalInvocationID.x == 0) partials[PartialIndex(g)] = total;
+}

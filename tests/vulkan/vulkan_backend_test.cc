@@ -1,0 +1,362 @@
+// Every operation of the Vulkan backend against the ReferenceBackend (and the
+// CpuBackend), by normalized error per case, on random, sparse and peaked beliefs,
+// with double reductions on the device and with float partials summed on the host.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "engine/filter/cpu_backend.h"
+#include "engine/filter/motion_model.h"
+#include "engine/filter/reference_backend.h"
+#include "engine/filter/scheduler.h"
+#include "tests/vulkan/vulkan_test_util.h"
+
+namespace amloc::testing {
+namespace {
+
+constexpr double kMaxNmse = 1e-10;
+
+#define AMLOC_SKIP_WITHOUT_VULKAN()                \
+  do {                                             \
+    const std::string reason = VulkanSkipReason(); \
+    if (!reason.empty()) {                         \
+      WARN(reason);                                \
+      std::printf("%s\n", reason.c_str());         \
+      return;                                      \
+    }                                              \
+  } while (0)
+
+struct NamedBelief {
+  std::string name;
+  Belief belief;
+};
+
+std::vector<NamedBelief> Beliefs(const SyntheticGrid& grid) {
+  return {{"random", RandomBelief(grid, 7)},
+          {"sparse", SparseBelief(grid, 25, 11)},
+          {"blob", BlobBelief(grid, grid.geometry.nx() * 0.4, grid.geometry.ny() * 0.6, 2.5)}};
+}
+
+// Log-likelihood rows, one per beam, of negative values (log of (0.01, 1]).
+std::vector<std::vector<float>> LogRows(int beams, int bins, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> p(0.01, 1.0);
+  std::vector<std::vector<float>> rows(beams, std::vector<float>(bins));
+  for (auto& row : rows) {
+    for (float& v : row) v = static_cast<float>(std::log(p(rng)));
+  }
+  return rows;
+}
+
+void CheckClose(double got, double want, double rel, const std::string& what) {
+  INFO(what << ": got " << got << " want " << want);
+  CHECK(std::abs(got - want) <= rel * std::max(1e-300, std::abs(want)));
+}
+
+}  // namespace
+
+TEST_CASE("Vulkan: the belief round-trips exactly and stays resident") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(37, 23, 12, 64, 1, 1);
+  auto vk = MakeVulkan(grid, false);
+  INFO(vk->Describe());
+  CHECK(vk->Describe().find("vulkan") == 0);
+  CHECK(vk->Supports(BackendOp::kMotion));
+  CHECK(vk->Supports(BackendOp::kBeams));
+  CHECK(vk->Supports(BackendOp::kNormalize));
+  CHECK(vk->Supports(BackendOp::kEntropy));
+  const Belief belief = RandomBelief(grid, 3);
+  vk->SetBelief(belief);
+  // Normalize moves the data through the device (a download after a dispatch).
+  vk->Normalize();
+  const Belief& back = vk->GetBelief();
+  CHECK(Nmse(back, belief) < 1e-12);
+  REQUIRE(vk->status().ok());
+}
+
+TEST_CASE("Vulkan: motion update matches the reference") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(37, 23, 12, 64, 1, 2);
+  ReferenceBackend reference(grid.tables, grid.free_mask);
+  CpuBackend cpu(grid.tables, grid.free_mask, 1);
+  const OdometryNoise noise;
+  // Includes shifts far larger than the row padding (2.5 m = 25 cells > 11).
+  const std::vector<OdometryIncrement> increments = {
+      {0.3, 0.45, -0.2}, {0.0, 2.5, 0.0}, {1.0, 0.05, 0.5}, {-2.0, 0.8, 3.0}};
+  for (bool float_partials : {false, true}) {
+    auto vk = MakeVulkan(grid, float_partials);
+    for (const NamedBelief& start : Beliefs(grid)) {
+      for (std::size_t k = 0; k < increments.size(); ++k) {
+        const MotionPlan plan = PlanMotion(increments[k], noise, grid.geometry);
+        reference.SetBelief(start.belief);
+        cpu.SetBelief(start.belief);
+        vk->SetBelief(start.belief);
+        const double want = reference.ApplyMotion(plan).mass_kept;
+        const double got = vk->ApplyMotion(plan).mass_kept;
+        const double cpu_mass = cpu.ApplyMotion(plan).mass_kept;
+        const double nmse = Nmse(vk->GetBelief(), reference.GetBelief());
+        const double nmse_cpu = Nmse(vk->GetBelief(), cpu.GetBelief());
+        std::printf("NMSE motion %-6s plan %zu %s: vs reference %.3g, vs cpu %.3g\n",
+                    start.name.c_str(), k, float_partials ? "f32" : "f64", nmse, nmse_cpu);
+        INFO(start.name << " plan " << k << " float_partials " << float_partials);
+        CHECK(nmse < kMaxNmse);
+        CHECK(nmse_cpu < kMaxNmse);
+        CheckClose(got, want, 1e-5, "mass kept");
+        CheckClose(got, cpu_mass, 1e-5, "mass kept vs cpu");
+      }
+    }
+    REQUIRE(vk->status().ok());
+  }
+}
+
+TEST_CASE("Vulkan: sensor update matches the reference, uint8 and uint16 tables") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  for (int bins : {64, 301}) {
+    const SyntheticGrid grid = MakeSyntheticGrid(29, 19, 16, bins, 2, 5);
+    ReferenceBackend reference(grid.tables, grid.free_mask);
+    CpuBackend cpu(grid.tables, grid.free_mask, 1);
+    const std::vector<std::vector<float>> rows = LogRows(24, bins, 9);
+    // 24 beams: runs on table 0 and table 1, and one alternation, with offsets.
+    std::vector<BeamLikelihood> beams;
+    for (int k = 0; k < 24; ++k) {
+      const int table = (k < 10 || k == 15) ? 0 : 1;
+      beams.push_back(BeamLikelihood{table, (k * 5) % 16, rows[k].data()});
+    }
+    for (bool float_partials : {false, true}) {
+      auto vk = MakeVulkan(grid, float_partials);
+      for (const NamedBelief& start : Beliefs(grid)) {
+        reference.SetBelief(start.belief);
+        cpu.SetBelief(start.belief);
+        vk->SetBelief(start.belief);
+        // Two updates in a row: the second sees the first's flushed zeros.
+        for (int round = 0; round < 2; ++round) {
+          const double want = reference.ApplyBeams(beams).mass_kept;
+          const double got = vk->ApplyBeams(beams).mass_kept;
+          const double cpu_mass = cpu.ApplyBeams(beams).mass_kept;
+          const double nmse = Nmse(vk->GetBelief(), reference.GetBelief());
+          const double nmse_cpu = Nmse(vk->GetBelief(), cpu.GetBelief());
+          std::printf("NMSE beams  %-6s bins %d round %d %s: vs reference %.3g, vs cpu %.3g\n",
+                      start.name.c_str(), bins, round, float_partials ? "f32" : "f64", nmse,
+                      nmse_cpu);
+          INFO(start.name << " bins " << bins << " round " << round << " f32 " << float_partials);
+          CHECK(nmse < kMaxNmse);
+          CHECK(nmse_cpu < kMaxNmse);
+          CheckClose(got, want, 1e-5, "mass kept");
+          CheckClose(got, cpu_mass, 1e-5, "mass kept vs cpu");
+        }
+      }
+      REQUIRE(vk->status().ok());
+    }
+  }
+}
+
+TEST_CASE("Vulkan: normalization and entropy match the reference") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(41, 17, 8, 64, 1, 4);
+  ReferenceBackend reference(grid.tables, grid.free_mask);
+  for (bool float_partials : {false, true}) {
+    auto vk = MakeVulkan(grid, float_partials);
+    for (const NamedBelief& start : Beliefs(grid)) {
+      // An unnormalised belief: ×3.
+      Belief scaled = start.belief;
+      for (std::size_t i = 0; i < scaled.geometry().padded_size(); ++i) scaled.data()[i] *= 3.0f;
+      reference.SetBelief(scaled);
+      vk->SetBelief(scaled);
+      CheckClose(vk->Entropy(), reference.Entropy(), 1e-6, start.name + " entropy, unnormalised");
+      CheckClose(vk->Normalize(), reference.Normalize(), 1e-7, start.name + " mass");
+      const double nmse = Nmse(vk->GetBelief(), reference.GetBelief());
+      const double h_vk = vk->Entropy(), h_ref = reference.Entropy();
+      std::printf("NMSE normalize %-6s %s: %.3g; entropy %.9f vs %.9f (rel %.2g)\n",
+                  start.name.c_str(), float_partials ? "f32" : "f64", nmse, h_vk, h_ref,
+                  std::abs(h_vk - h_ref) / h_ref);
+      CHECK(nmse < 1e-12);
+      CheckClose(h_vk, h_ref, 1e-6, start.name + " entropy");
+    }
+    REQUIRE(vk->status().ok());
+  }
+}
+
+TEST_CASE("Vulkan: entropy of a uniform belief is ln(cells) (analytic)") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(40, 25, 10, 64, 1, 8);
+  auto vk = MakeVulkan(grid, false);
+  const Belief uniform = UniformBelief(grid.geometry, grid.free_mask.data());
+  std::size_t free_cells = 0;
+  for (int iy = 0; iy < 25; ++iy) {
+    for (int ix = 0; ix < 40; ++ix)
+      free_cells += grid.free_mask[iy * grid.geometry.row_stride() + ix];
+  }
+  vk->SetBelief(uniform);
+  CheckClose(vk->Entropy(), std::log(static_cast<double>(free_cells * 10)), 1e-6, "entropy");
+}
+
+TEST_CASE("Vulkan: results repeat bit for bit") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(33, 21, 12, 64, 1, 6);
+  const std::vector<std::vector<float>> rows = LogRows(24, 64, 2);
+  std::vector<BeamLikelihood> beams;
+  for (int k = 0; k < 24; ++k) beams.push_back(BeamLikelihood{0, k % 12, rows[k].data()});
+  const MotionPlan plan = PlanMotion({0.2, 0.35, 0.1}, OdometryNoise{}, grid.geometry);
+  for (bool float_partials : {false, true}) {
+    std::vector<double> first;
+    Belief first_belief;
+    for (int run = 0; run < 3; ++run) {
+      auto vk = MakeVulkan(grid, float_partials);
+      vk->SetBelief(RandomBelief(grid, 1));
+      std::vector<double> values;
+      for (int step = 0; step < 3; ++step) {
+        values.push_back(vk->ApplyBeams(beams).mass_kept);
+        values.push_back(vk->ApplyMotion(plan).mass_kept);
+        values.push_back(vk->Entropy());
+      }
+      if (run == 0) {
+        first = values;
+        first_belief = vk->GetBelief();
+        continue;
+      }
+      CHECK(values == first);
+      CHECK(std::memcmp(vk->GetBelief().data(), first_belief.data(),
+                        grid.geometry.padded_size() * sizeof(float)) == 0);
+    }
+  }
+}
+
+TEST_CASE("Vulkan: edge cases match the reference") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(20, 14, 6, 64, 1, 12);
+  auto vk = MakeVulkan(grid, false);
+  ReferenceBackend reference(grid.tables, grid.free_mask);
+  const std::vector<std::vector<float>> rows = LogRows(3, 64, 4);
+  const std::vector<BeamLikelihood> beams = {{0, 0, rows[0].data()}, {0, 2, rows[1].data()}};
+
+  SECTION("identity plan and no beams change nothing") {
+    const Belief belief = RandomBelief(grid, 2);
+    vk->SetBelief(belief);
+    MotionPlan identity;
+    identity.identity = true;
+    CHECK(vk->ApplyMotion(identity).mass_kept == 1.0);
+    CHECK(vk->ApplyBeams({}).mass_kept == 1.0);
+    CHECK(Nmse(vk->GetBelief(), belief) == 0.0);
+  }
+  SECTION("an empty belief dies on either update and stays empty") {
+    vk->SetBelief(Belief(grid.geometry));
+    CHECK(vk->ApplyBeams(beams).mass_kept == 0.0);
+    CHECK(vk->ApplyMotion(PlanMotion({0, 0.3, 0}, OdometryNoise{}, grid.geometry)).mass_kept ==
+          0.0);
+    CHECK(vk->Normalize() == 0.0);
+    CHECK(vk->Entropy() == 0.0);
+    CHECK(TotalMass(vk->GetBelief()) == 0.0);
+  }
+  SECTION("likelihood zero wherever Bel > 0: mass 0, belief unchanged") {
+    std::vector<float> impossible(64, -std::numeric_limits<float>::infinity());
+    const Belief belief = SparseBelief(grid, 5, 3);
+    vk->SetBelief(belief);
+    reference.SetBelief(belief);
+    const std::vector<BeamLikelihood> dead = {{0, 1, impossible.data()}};
+    CHECK(vk->ApplyBeams(dead).mass_kept == 0.0);
+    CHECK(reference.ApplyBeams(dead).mass_kept == 0.0);
+    CHECK(Nmse(vk->GetBelief(), belief) == 0.0);
+  }
+  SECTION("products below 1e-30 are flushed to zero") {
+    Belief belief(grid.geometry);
+    belief.At(0, 3, 4) = 0.5f;
+    belief.At(1, 5, 6) = 0.5f;
+    std::vector<float> ll(64, 0.0f);
+    // The second cell's likelihood is e^-80 times the first's: 0.5·e^-80 < 1e-30.
+    const int bin_a = grid.tables->tables[0].BinAt(grid.geometry.Index(0, 3, 4));
+    const int bin_b = grid.tables->tables[0].BinAt(grid.geometry.Index(1, 5, 6));
+    REQUIRE(bin_a != bin_b);
+    ll[bin_b] = -80.0f;
+    vk->SetBelief(belief);
+    const std::vector<BeamLikelihood> one = {{0, 0, ll.data()}};
+    CheckClose(vk->ApplyBeams(one).mass_kept, 0.5, 1e-7, "mass kept");
+    CHECK(vk->GetBelief().At(0, 3, 4) == 1.0f);
+    CHECK(vk->GetBelief().At(1, 5, 6) == 0.0f);
+  }
+  REQUIRE(vk->status().ok());
+}
+
+TEST_CASE("Vulkan: the scheduler routes kVulkan, kAuto and AMLOC_NO_VULKAN") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(24, 16, 8, 64, 1, 13);
+  unsetenv("AMLOC_NO_VULKAN");
+  BackendRequest request;
+  request.kind = BackendKind::kVulkan;
+  request.vulkan_allow_cpu_device = true;
+  BackendChoice choice = CreateBackend(request, grid.tables, grid.free_mask);
+  INFO(choice.name << " / " << choice.warning);
+  CHECK(choice.kind == BackendKind::kVulkan);
+  CHECK(choice.warning.empty());
+  CHECK(choice.name.rfind("vulkan ", 0) == 0);
+  CHECK(choice.name.size() > 7);  // names the device
+
+  // auto keeps a small grid on the CPU, silently.
+  request.kind = BackendKind::kAuto;
+  choice = CreateBackend(request, grid.tables, grid.free_mask);
+  CHECK(choice.kind == BackendKind::kCpu);
+  CHECK(choice.warning.empty());
+  CHECK(choice.name.rfind("cpu", 0) == 0);
+
+  // The switch: Vulkan asked for, CPU given, with a warning.
+  setenv("AMLOC_NO_VULKAN", "1", 1);
+  request.kind = BackendKind::kVulkan;
+  choice = CreateBackend(request, grid.tables, grid.free_mask);
+  unsetenv("AMLOC_NO_VULKAN");
+  CHECK(choice.kind == BackendKind::kCpu);
+  CHECK(choice.warning.find("AMLOC_NO_VULKAN") != std::string::npos);
+
+  // Without permission for CPU devices, a machine with only lavapipe falls back.
+  const Result<std::vector<vulkan::PhysicalDeviceInfo>> devices = vulkan::ListPhysicalDevices();
+  bool gpu = false;
+  for (const auto& d : devices.value()) gpu = gpu || d.is_gpu();
+  if (!gpu && !vulkan::EnvFlag("AMLOC_VULKAN_ALLOW_CPU")) {
+    request.vulkan_allow_cpu_device = false;
+    choice = CreateBackend(request, grid.tables, grid.free_mask);
+    CHECK(choice.kind == BackendKind::kCpu);
+    CHECK(choice.warning.find("AMLOC_VULKAN_ALLOW_CPU") != std::string::npos);
+  }
+}
+
+}  // namespace amloc::testing
+
+namespace amloc::testing {
+
+TEST_CASE("Vulkan: other workgroup shapes (specialization constants) give the same results") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  // Rows longer than a workgroup (stride 304 > 64) and shorter ones (48 < 64).
+  for (int nx : {300, 37}) {
+    const SyntheticGrid grid = MakeSyntheticGrid(nx, 7, 6, 64, 1, 21);
+    ReferenceBackend reference(grid.tables, grid.free_mask);
+    const std::vector<std::vector<float>> rows = LogRows(4, 64, 5);
+    std::vector<BeamLikelihood> beams;
+    for (int k = 0; k < 4; ++k) beams.push_back(BeamLikelihood{0, k, rows[k].data()});
+    const MotionPlan plan = PlanMotion({0.4, 0.5, -0.3}, OdometryNoise{}, grid.geometry);
+    for (std::uint32_t wg : {32u, 64u}) {
+      for (std::uint32_t items : {1u, 3u}) {
+        vulkan::VulkanBackendOptions options;
+        options.device.allow_cpu = true;
+        options.workgroup_size = wg;
+        options.items_per_thread = items;
+        auto created = vulkan::VulkanBackend::Create(grid.tables, grid.free_mask, options);
+        REQUIRE(created.ok());
+        auto& vk = created.value();
+        const Belief start = RandomBelief(grid, 4);
+        vk->SetBelief(start);
+        reference.SetBelief(start);
+        CheckClose(vk->ApplyMotion(plan).mass_kept, reference.ApplyMotion(plan).mass_kept, 1e-5,
+                   "motion mass");
+        CheckClose(vk->ApplyBeams(beams).mass_kept, reference.ApplyBeams(beams).mass_kept, 1e-5,
+                   "beams mass");
+        CheckClose(vk->Entropy(), reference.Entropy(), 1e-6, "entropy");
+        INFO("nx " << nx << " wg " << wg << " items " << items);
+        CHECK(Nmse(vk->GetBelief(), reference.GetBelief()) < kMaxNmse);
+      }
+    }
+  }
+}
+
+}  // namespace amloc::testing
