@@ -37,7 +37,9 @@ struct SonarRingSpec {
   double radius = 0.25;  // metres from the robot centre, beams point radially outward
   double cone_width = DegreesToRadians(15.0);
   double max_range = 6.5;
-  double bin_width = 0.1;
+  // 63 range bins of 10.3 cm plus the max-range bin: |S| = |D| = 64, so one
+  // reading's likelihood row fits two AVX-512 registers in the lookup kernel.
+  double bin_width = 6.5 / 63;
 };
 
 // Returns the ring described by `spec`.

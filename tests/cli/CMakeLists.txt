@@ -83,3 +83,19 @@ add_test(NAME "cli: localize_outputs"
          COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${AMLOC_CLI_MAP}
                  -DLOG=${AMLOC_CLI_LOG} -DWORK_DIR=${AMLOC_CLI_WORK}/localize_outputs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_localize.cmake)
+
+# `amloc entropy`: help, refusals, and the reports of its three methods.
+amloc_cli_test(entropy_help EXPECT zero ARGS entropy --help
+  STDOUT "--belief" "--method" "--validate")
+amloc_cli_test(entropy_bad_method EXPECT nonzero
+  ARGS entropy --map ${AMLOC_CLI_MAP} --belief ${AMLOC_TEST_DATA_DIR}/engine/no_resolution.yaml
+       --method sampled
+  STDERR "--method: sampled not in")
+amloc_cli_test(entropy_no_belief EXPECT nonzero
+  ARGS entropy --map ${AMLOC_CLI_MAP} --belief ${AMLOC_CLI_WORK}/entropy_no_belief/none.npy
+  STDERR "--belief")
+add_test(NAME "cli: entropy_outputs"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${AMLOC_CLI_MAP}
+                 -DLOG=${AMLOC_CLI_LOG} -DOTHER_MAP=${AMLOC_TEST_DATA_DIR}/maps/small.yaml
+                 -DWORK_DIR=${AMLOC_CLI_WORK}/entropy_outputs
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_entropy.cmake)

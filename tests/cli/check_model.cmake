@@ -38,9 +38,9 @@ endif()
 if(NOT xy_res MATCHES "^0\\.4")
   message(FATAL_ERROR "model.json: xy_res ${xy_res}")
 endif()
-# 6.5 m in 0.1 m bins, plus the max-range bin.
-if(NOT bins EQUAL 66 OR NOT edges EQUAL 66)
-  message(FATAL_ERROR "model.json: ${bins} range bins, ${edges} edges, expected 66")
+# 6.5 m in 63 bins of 10.3 cm, plus the max-range bin.
+if(NOT bins EQUAL 64 OR NOT edges EQUAL 64)
+  message(FATAL_ERROR "model.json: ${bins} range bins, ${edges} edges, expected 64")
 endif()
 # The Intel map is about 40 m × 37 m: ~100 × ~93 cells of 0.4 m.
 if(nx LESS 95 OR nx GREATER 110 OR ny LESS 88 OR ny GREATER 100)

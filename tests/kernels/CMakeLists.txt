@@ -1,1 +1,1 @@
-amloc_add_test(kernels_test SOURCES belief_kernels_test.cc LIBS amloc_kernels)
+amloc_add_test(kernels_test SOURCES belief_kernels_test.cc histogram_kernels_test.cc LIBS amloc_kernels)

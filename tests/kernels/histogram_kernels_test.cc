@@ -1,0 +1,163 @@
+// AccumulateHistogram (kernels/histogram_kernels.h) on every SIMD target compiled
+// into the binary and supported by this CPU, against the scalar reference in
+// reference_kernels.h: the header promises the reference's bits on every target.
+#include "kernels/histogram_kernels.h"
+
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "hwy/highway.h"
+#include "kernels/belief_kernels.h"
+#include "kernels/reference_kernels.h"
+
+namespace amloc::kernels {
+namespace {
+
+const std::size_t kSizes[] = {0, 1, 2, 3, 7, 8, 15, 16, 17, 31, 32, 33, 63, 100, 1000, 4099};
+
+// Restores normal dispatch when it goes out of scope, also when a REQUIRE throws.
+struct DispatchReset {
+  ~DispatchReset() { hwy::SetSupportedTargetsForTest(0); }
+};
+
+// Calls body() once per compiled and supported target, with dispatch forced to it.
+template <class Body>
+void ForEachTarget(Body&& body) {
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  REQUIRE_FALSE(targets.empty());
+  DispatchReset reset;
+  for (const std::int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    const std::string name = hwy::TargetName(target);
+    INFO("SIMD target " << name);
+    REQUIRE(std::string(ActiveTargetName()) == name);
+    body();
+  }
+}
+
+std::uint64_t Bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+// Values in (0, 1] with about `zero_fraction` of them zero, some in long runs
+// (whole vectors of zero mass, the case the SIMD code skips) and some isolated;
+// a few are −0.0f, which must count as zero.
+std::vector<float> SparseValues(std::mt19937& rng, std::size_t n, double zero_fraction) {
+  std::uniform_real_distribution<float> value(1e-9f, 1.0f);
+  std::bernoulli_distribution zero(zero_fraction), negative_zero(0.1);
+  std::vector<float> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] = zero(rng) ? (negative_zero(rng) ? -0.0f : 0.0f) : value(rng);
+  }
+  // A run of 40 zeros in the middle: at least one whole vector on every target.
+  if (n >= 80) {
+    for (std::size_t i = n / 2; i < n / 2 + 40; ++i) v[i] = 0.0f;
+  }
+  return v;
+}
+
+template <typename Bin>
+std::vector<Bin> RandomBins(std::mt19937& rng, std::size_t n, int num_bins) {
+  std::uniform_int_distribution<int> bin(0, num_bins - 1);
+  std::vector<Bin> b(n);
+  for (Bin& x : b) x = static_cast<Bin>(bin(rng));
+  return b;
+}
+
+// The histogram of the kernel and of the reference, both starting from `start`.
+template <typename Bin>
+void CheckAgainstReference(const std::vector<Bin>& bins, const std::vector<float>& values,
+                           const std::vector<double>& start) {
+  std::vector<double> want = start;
+  reference::AccumulateHistogram(bins.data(), values.data(), values.size(), want.data());
+  ForEachTarget([&] {
+    std::vector<double> got = start;
+    AccumulateHistogram(bins.data(), values.data(), values.size(), got.data());
+    for (std::size_t d = 0; d < want.size(); ++d) {
+      INFO("bin " << d << " of " << want.size() << ", n = " << values.size());
+      REQUIRE(Bits(got[d]) == Bits(want[d]));
+    }
+  });
+}
+
+TEST_CASE("AccumulateHistogram: a hand-worked example on every target") {
+  const std::vector<std::uint8_t> bins8 = {0, 1, 0, 2, 2, 2, 1, 0, 3};
+  const std::vector<std::uint16_t> bins16(bins8.begin(), bins8.end());
+  const std::vector<float> values = {1, 2, 3, 0, 0.5f, 0.25f, 4, 0, 8};
+  // Adds to what the histogram already holds.
+  const std::vector<double> want = {10 + 4, 6, 0.75, 8};
+  ForEachTarget([&] {
+    std::vector<double> h8 = {10, 0, 0, 0}, h16 = {10, 0, 0, 0};
+    AccumulateHistogram(bins8.data(), values.data(), values.size(), h8.data());
+    AccumulateHistogram(bins16.data(), values.data(), values.size(), h16.data());
+    CHECK(h8 == want);
+    CHECK(h16 == want);
+  });
+}
+
+TEST_CASE("AccumulateHistogram: uint8 bins match the reference bit for bit on every target") {
+  std::mt19937 rng(11);
+  for (const std::size_t n : kSizes) {
+    for (const double zero_fraction : {0.0, 0.5, 0.97, 1.0}) {
+      INFO("n " << n << ", zero fraction " << zero_fraction);
+      const std::vector<std::uint8_t> bins = RandomBins<std::uint8_t>(rng, n, 256);
+      const std::vector<float> values = SparseValues(rng, n, zero_fraction);
+      CheckAgainstReference(bins, values, std::vector<double>(256, 0.25));
+    }
+  }
+}
+
+TEST_CASE("AccumulateHistogram: uint16 bins match the reference bit for bit on every target") {
+  std::mt19937 rng(12);
+  for (const std::size_t n : kSizes) {
+    for (const double zero_fraction : {0.0, 0.5, 0.97}) {
+      INFO("n " << n << ", zero fraction " << zero_fraction);
+      // 1001 bins: indices above 255, so a truncating load of the bins would show.
+      const std::vector<std::uint16_t> bins = RandomBins<std::uint16_t>(rng, n, 1001);
+      const std::vector<float> values = SparseValues(rng, n, zero_fraction);
+      CheckAgainstReference(bins, values, std::vector<double>(1001, 0.0));
+    }
+  }
+}
+
+TEST_CASE("AccumulateHistogram: unaligned starts and tails match the reference") {
+  std::mt19937 rng(13);
+  const std::size_t n = 1000;
+  const std::vector<std::uint8_t> bins = RandomBins<std::uint8_t>(rng, n + 64, 64);
+  const std::vector<float> values = SparseValues(rng, n + 64, 0.8);
+  for (std::size_t start = 0; start < 17; ++start) {
+    INFO("start " << start);
+    std::vector<double> want(64, 0.0);
+    reference::AccumulateHistogram(bins.data() + start, values.data() + start, n, want.data());
+    ForEachTarget([&] {
+      std::vector<double> got(64, 0.0);
+      AccumulateHistogram(bins.data() + start, values.data() + start, n, got.data());
+      for (std::size_t d = 0; d < 64; ++d) REQUIRE(Bits(got[d]) == Bits(want[d]));
+    });
+  }
+}
+
+TEST_CASE("AccumulateHistogram: the total mass is the sum of the values") {
+  std::mt19937 rng(14);
+  const std::size_t n = 4099;
+  const std::vector<std::uint8_t> bins = RandomBins<std::uint8_t>(rng, n, 64);
+  const std::vector<float> values = SparseValues(rng, n, 0.5);
+  double sum = 0;
+  for (float v : values) sum += v;
+  ForEachTarget([&] {
+    std::vector<double> h(64, 0.0);
+    AccumulateHistogram(bins.data(), values.data(), n, h.data());
+    double total = 0;
+    for (double x : h) total += x;
+    CHECK(total == Approx(sum).epsilon(1e-12));
+  });
+}
+
+}  // namespace
+}  // namespace amloc::kernels
