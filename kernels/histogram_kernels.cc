@@ -61,5 +61,19 @@ void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::si
   HWY_DYNAMIC_DISPATCH(AccumulateHistogram16)(bins, values, n, hist);
 }
 
+double GatherSum(const float* values, const std::uint32_t* indices, std::size_t n) {
+  // Four chains: the double adds' latency, not the loads, would bound one chain.
+  double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+  std::size_t j = 0;
+  for (; j + 4 <= n; j += 4) {
+    a0 += values[indices[j]];
+    a1 += values[indices[j + 1]];
+    a2 += values[indices[j + 2]];
+    a3 += values[indices[j + 3]];
+  }
+  for (; j < n; ++j) a0 += values[indices[j]];
+  return (a0 + a1) + (a2 + a3);
+}
+
 }  // namespace amloc::kernels
 #endif  // HWY_ONCE

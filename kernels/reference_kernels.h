@@ -46,6 +46,9 @@ void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::siz
 void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::size_t n,
                          double* hist);
 
+// Σ_j values[indices[j]], accumulated in double in index order.
+double GatherSum(const float* values, const std::uint32_t* indices, std::size_t n);
+
 }  // namespace amloc::kernels::reference
 
 #endif  // AMLOC_KERNELS_REFERENCE_KERNELS_H_

@@ -34,17 +34,30 @@ std::vector<double> RunMethod(EntropyMethod method, FilterBackend& backend, cons
             tables.tables[tables.beam_table[k]], tables.beam_offset[k], likelihood.probabilities(), bins));
       }
       break;
-    case EntropyMethod::kExact:
-      for (int k : sensors) {
-        std::vector<double> mass =
-            backend.RangeHistogram(tables.tables[tables.beam_table[k]], tables.beam_offset[k], bins);
-        const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
-        if (total > 0) {
-          for (double& m : mass) m /= total;
+    case EntropyMethod::kExact: {
+      // Sensors that share a range table (a ring) have their histograms built together.
+      expected.assign(sensors.size(), prior_entropy);
+      for (std::size_t t = 0; t < tables.tables.size(); ++t) {
+        std::vector<std::size_t> members;
+        std::vector<int> offsets;
+        for (std::size_t i = 0; i < sensors.size(); ++i) {
+          if (tables.beam_table[sensors[i]] != static_cast<int>(t)) continue;
+          members.push_back(i);
+          offsets.push_back(tables.beam_offset[sensors[i]]);
         }
-        expected.push_back(prior_entropy - MutualInformation(mass, likelihood));
+        if (members.empty()) continue;
+        std::vector<std::vector<double>> masses = backend.RangeHistograms(tables.tables[t], offsets, bins);
+        for (std::size_t m = 0; m < members.size(); ++m) {
+          std::vector<double>& mass = masses[m];
+          const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
+          if (total > 0) {
+            for (double& value : mass) value /= total;
+          }
+          expected[members[m]] = prior_entropy - MutualInformation(mass, likelihood);
+        }
       }
       break;
+    }
     case EntropyMethod::kGaussian: {
       // I(D; S) evaluated on the sampled mixture, E[H] = H(Bel) − I.
       const std::vector<GaussianComponent> mixture =
@@ -85,10 +98,7 @@ EntropyReport ComputeExpectedEntropies(FilterBackend& backend, const GridMap& gr
   const Clock::time_point start = Clock::now();
   // H of the belief normalised in double: H = H_raw / T + ln T with T = Σ Bel, so
   // that float rounding of the stored belief's sum does not reach the result.
-  const RangeTableSet& tables = *model.tables;
-  const std::vector<double> any_mass = backend.RangeHistogram(
-      tables.tables[tables.beam_table[report.sensors.front()]], 0, model.likelihood.num_bins());
-  const double total = std::accumulate(any_mass.begin(), any_mass.end(), 0.0);
+  const double total = backend.TotalMass();
   report.prior_entropy = total > 0 ? backend.Entropy() / total + std::log(total) : 0.0;
   report.expected_entropy = RunMethod(request.method, backend, grid_map, model, report.sensors,
                                       report.prior_entropy, request.mixture);

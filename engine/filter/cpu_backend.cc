@@ -236,14 +236,18 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
 }
 
 double CpuBackend::Normalize() {
+  const double total = TotalMass();
+  Renormalize(total > 0 ? total : 1.0);
+  return total;
+}
+
+double CpuBackend::TotalMass() {
   ForEachSlice(arena_, geometry_.ntheta(), [&](int it) {
     const Span& span = spans_[it];
     slice_sums_[it] =
         span.empty() ? 0.0 : kernels::Sum(belief_.Row(it, span.first), span.rows() * geometry_.row_stride());
   });
-  const double total = SumSlices();
-  Renormalize(total > 0 ? total : 1.0);
-  return total;
+  return SumSlices();
 }
 
 double CpuBackend::Entropy() {
@@ -282,6 +286,75 @@ std::vector<double> CpuBackend::RangeHistogram(const RangeTable& table, int offs
     for (std::size_t d = 0; d < h.size(); ++d) histogram[d] += h[d];
   }
   return histogram;
+}
+
+const CpuBackend::BinIndex& CpuBackend::BinIndexFor(const RangeTable& table, int num_bins) {
+  for (const auto& index : bin_indices_) {
+    if (index->table == &table) return *index;
+  }
+  const int n = geometry_.ntheta(), ny = geometry_.ny(), nx = geometry_.nx();
+  const std::size_t stride = geometry_.row_stride();
+  std::vector<std::uint32_t> free_cells;
+  for (int iy = 0; iy < ny; ++iy) {
+    for (int ix = 0; ix < nx; ++ix) {
+      if (free_mask_[iy * stride + ix]) free_cells.push_back(static_cast<std::uint32_t>(iy * stride + ix));
+    }
+  }
+  auto index = std::make_unique<BinIndex>();
+  index->table = &table;
+  index->cells_per_slice = free_cells.size();
+  index->cells.resize(free_cells.size() * n);
+  index->starts.resize(static_cast<std::size_t>(num_bins + 1) * n);
+  ForEachSlice(arena_, n, [&](int phi) {
+    // Counting sort of the slice's free cells by bin.
+    const std::size_t base = geometry_.Index(phi, 0, 0);
+    std::uint32_t* starts = index->starts.data() + static_cast<std::size_t>(num_bins + 1) * phi;
+    std::fill(starts, starts + num_bins + 1, 0u);
+    for (std::uint32_t cell : free_cells) ++starts[table.BinAt(base + cell) + 1];
+    for (int d = 0; d < num_bins; ++d) starts[d + 1] += starts[d];
+    std::vector<std::uint32_t> next(starts, starts + num_bins);
+    std::uint32_t* cells = index->cells.data() + free_cells.size() * phi;
+    for (std::uint32_t cell : free_cells) cells[next[table.BinAt(base + cell)]++] = cell;
+  });
+  bin_indices_.push_back(std::move(index));
+  return *bin_indices_.back();
+}
+
+std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& table,
+                                                             const std::vector<int>& offsets,
+                                                             int num_bins) {
+  const int n = geometry_.ntheta();
+  std::size_t busy_rows = 0;
+  for (const Span& span : spans_) busy_rows += span.empty() ? 0 : span.rows();
+  // A concentrated belief: scattering its few rows beats visiting every free cell.
+  if (busy_rows * 4 < static_cast<std::size_t>(n) * geometry_.ny()) {
+    return FilterBackend::RangeHistograms(table, offsets, num_bins);
+  }
+  const BinIndex& index = BinIndexFor(table, num_bins);
+  const std::size_t sensors = offsets.size(), bins = static_cast<std::size_t>(num_bins);
+  // Per table slice φ and sensor k: the mass of belief slice φ − o_k in each bin.
+  std::vector<double> partial(static_cast<std::size_t>(n) * sensors * bins, 0.0);
+  ForEachSlice(arena_, n, [&](int phi) {
+    const std::uint32_t* cells = index.cells.data() + index.cells_per_slice * phi;
+    const std::uint32_t* starts = index.starts.data() + (bins + 1) * phi;
+    for (std::size_t k = 0; k < sensors; ++k) {
+      const int it = Wrap(phi - offsets[k], n);
+      if (spans_[it].empty()) continue;
+      const float* bel = belief_.Row(it, 0);
+      double* out = partial.data() + (phi * sensors + k) * bins;
+      for (std::size_t d = 0; d < bins; ++d) {
+        out[d] = kernels::GatherSum(bel, cells + starts[d], starts[d + 1] - starts[d]);
+      }
+    }
+  });
+  std::vector<std::vector<double>> histograms(sensors, std::vector<double>(bins, 0.0));
+  for (int phi = 0; phi < n; ++phi) {
+    for (std::size_t k = 0; k < sensors; ++k) {
+      const double* in = partial.data() + (phi * sensors + k) * bins;
+      for (std::size_t d = 0; d < bins; ++d) histograms[k][d] += in[d];
+    }
+  }
+  return histograms;
 }
 
 double CpuBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
@@ -339,6 +412,45 @@ double CpuBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset
     if (m_s > 0) expected += m_s * std::log(m_s) - q_s;
   }
   return total > 0 ? expected / total : 0.0;
+}
+
+double CpuBackend::MixUniform(double epsilon, const std::uint8_t*) {
+  if (epsilon <= 0) return 1;
+  const int ny = geometry_.ny(), nx = geometry_.nx();
+  const std::size_t stride = geometry_.row_stride();
+  // The rows with free cells, and how many free (x, y) cells there are.
+  Span free_rows{ny, -1};
+  std::size_t free_xy = 0;
+  for (int iy = 0; iy < ny; ++iy) {
+    const std::uint8_t* mask = free_mask_.data() + iy * stride;
+    const auto in_row = static_cast<std::size_t>(
+        std::count_if(mask, mask + nx, [](std::uint8_t m) { return m != 0; }));
+    if (in_row == 0) continue;
+    free_xy += in_row;
+    free_rows.first = std::min(free_rows.first, iy);
+    free_rows.last = std::max(free_rows.last, iy);
+  }
+  if (free_xy == 0) return 1;
+  const float keep = static_cast<float>(1 - epsilon);
+  const float share =
+      static_cast<float>(epsilon / (static_cast<double>(free_xy) * geometry_.ntheta()));
+  ForEachSlice(arena_, geometry_.ntheta(), [&](int it) {
+    Span& span = spans_[it];
+    // Every free row now holds mass: the span grows to cover them all.
+    const Span rows = span.empty() ? free_rows
+                                   : Span{std::min(span.first, free_rows.first),
+                                          std::max(span.last, free_rows.last)};
+    for (int iy = rows.first; iy <= rows.last; ++iy) {
+      float* row = belief_.Row(it, iy);
+      const std::uint8_t* mask = free_mask_.data() + iy * stride;
+      for (int ix = 0; ix < nx; ++ix) row[ix] = keep * row[ix] + (mask[ix] != 0 ? share : 0.0f);
+    }
+    span = rows;
+    slice_sums_[it] = kernels::Sum(belief_.Row(it, span.first), span.rows() * stride);
+  });
+  const double total = SumSlices();
+  Renormalize(total);
+  return total;
 }
 
 }  // namespace amloc

@@ -32,10 +32,20 @@ class CpuBackend : public FilterBackend {
   UpdateResult ApplyMotion(const MotionPlan& plan) override;
   UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
   double Normalize() override;
+  double TotalMass() override;
   double Entropy() override;
   std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
+  // On a dense belief, gathers each bin's mass from a per-table index of the free
+  // cells sorted by bin (built on first use: 4 bytes per free cell and heading),
+  // all sensors per slice in one pass; on a sparse one, scatters row spans per sensor.
+  std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
+                                                   const std::vector<int>& offsets,
+                                                   int num_bins) override;
   double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
                                    const std::vector<double>& likelihood, int num_bins) override;
+  // Mixes in the uniform share over this backend's own free mask (`free_mask` is
+  // not read): one pass over the rows that hold mass or free cells.
+  double MixUniform(double epsilon, const std::uint8_t* free_mask) override;
 
  private:
   // Rows [first, last] of a slice; empty when first > last.
@@ -45,6 +55,16 @@ class CpuBackend : public FilterBackend {
     bool empty() const { return first > last; }
     int rows() const { return last - first + 1; }
   };
+
+  // The free cells of each slice of one range table, grouped by bin.
+  struct BinIndex {
+    const RangeTable* table = nullptr;
+    std::size_t cells_per_slice = 0;
+    std::vector<std::uint32_t> cells;   // per slice: offsets within the slice, by bin
+    std::vector<std::uint32_t> starts;  // per slice: num_bins + 1 starts into its cells
+  };
+  // Returns the index of `table`, building it on first use.
+  const BinIndex& BinIndexFor(const RangeTable& table, int num_bins);
 
   // Scales every slice by 1/total and trims zero rows off the ends of each span.
   void Renormalize(double total);
@@ -60,6 +80,7 @@ class CpuBackend : public FilterBackend {
   std::vector<Span> spans_;          // per slice of belief_
   std::vector<Span> scratch_spans_;  // per slice of scratch_ during a motion update
   std::vector<double> slice_sums_;   // per slice, for fixed-order reductions
+  std::vector<std::unique_ptr<BinIndex>> bin_indices_;
 };
 
 }  // namespace amloc

@@ -4,6 +4,8 @@
 
 namespace amloc {
 
+double FilterBackend::TotalMass() { return amloc::TotalMass(GetBelief()); }
+
 std::vector<double> FilterBackend::RangeHistogram(const RangeTable& table, int offset,
                                                   int num_bins) {
   const Belief& belief = GetBelief();
@@ -17,6 +19,14 @@ std::vector<double> FilterBackend::RangeHistogram(const RangeTable& table, int o
     }
   }
   return histogram;
+}
+
+std::vector<std::vector<double>> FilterBackend::RangeHistograms(const RangeTable& table,
+                                                               const std::vector<int>& offsets,
+                                                               int num_bins) {
+  std::vector<std::vector<double>> histograms;
+  for (int offset : offsets) histograms.push_back(RangeHistogram(table, offset, num_bins));
+  return histograms;
 }
 
 double FilterBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
@@ -51,6 +61,49 @@ double FilterBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int off
     expected += p_s * h_s;
   }
   return expected;
+}
+
+namespace {
+
+// Returns the number of free (x, y) cells of a [y][x] mask.
+std::size_t CountFree(const GridGeometry& g, const std::uint8_t* free_mask) {
+  std::size_t count = 0;
+  for (int iy = 0; iy < g.ny(); ++iy) {
+    for (int ix = 0; ix < g.nx(); ++ix) count += free_mask[iy * g.row_stride() + ix] != 0;
+  }
+  return count;
+}
+
+}  // namespace
+
+double FilterBackend::MixUniform(double epsilon, const std::uint8_t* free_mask) {
+  if (epsilon <= 0) return 1;
+  Belief mixed = GetBelief();
+  const GridGeometry& g = mixed.geometry();
+  const std::size_t free_xy = CountFree(g, free_mask);
+  if (free_xy == 0) return 1;
+  const double keep = 1 - epsilon;
+  const double share = epsilon / (static_cast<double>(free_xy) * g.ntheta());
+  double total = 0;
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      float* row = mixed.Row(it, iy);
+      const std::uint8_t* mask = free_mask + iy * g.row_stride();
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        row[ix] = static_cast<float>(keep * row[ix] + (mask[ix] ? share : 0.0));
+        total += row[ix];
+      }
+    }
+  }
+  const float scale = static_cast<float>(1.0 / total);
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      float* row = mixed.Row(it, iy);
+      for (int ix = 0; ix < g.nx(); ++ix) row[ix] *= scale;
+    }
+  }
+  SetBelief(mixed);
+  return total;
 }
 
 }  // namespace amloc

@@ -4,6 +4,7 @@
 #ifndef AMLOC_ENGINE_FILTER_FILTER_BACKEND_H_
 #define AMLOC_ENGINE_FILTER_FILTER_BACKEND_H_
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ class FilterBackend {
   virtual UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) = 0;
   // Divides Bel by its total mass and returns that mass (0 leaves an empty belief).
   virtual double Normalize() = 0;
+  // Returns Σ Bel in double without changing the belief. The default sums
+  // GetBelief() on the host.
+  virtual double TotalMass();
   // Returns H(Bel) = −Σ Bel ln Bel (eq. 3), accumulated in double in a fixed order.
   virtual double Entropy() = 0;
   // Returns A_d = Σ Bel(l) over the cells l whose expected bin in `table` at slice
@@ -59,12 +63,24 @@ class FilterBackend {
   // expected entropy, accumulated in double in a fixed order. The default runs
   // plain loops over GetBelief() on the host; backends override it to go faster.
   virtual std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins);
+  // Returns RangeHistogram for each of `offsets` on the same table (the sensors of
+  // a ring share one); backends may do them in one pass. The default calls
+  // RangeHistogram once per offset.
+  virtual std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
+                                                           const std::vector<int>& offsets,
+                                                           int num_bins);
   // Returns E[H] = Σ_s p(s) H(Bel_s) by the literal double sum over readings s and
   // cells l (eq. 6), with P(s | d) = likelihood[s · num_bins + d] and Bel
   // normalised in double: the reference the fast methods are checked against.
   // O(|L|·|S|). The default is plain loops over GetBelief() on the host.
   virtual double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
                                            const std::vector<double>& likelihood, int num_bins);
+  // Recovery from a kidnapping: Bel ← (1 − ε)·Bel + ε·U with U uniform over the
+  // free cells of `free_mask` ([y][x], the geometry's row stride, 1 = free) and
+  // every angle, then renormalises; afterwards every free cell holds mass. Returns
+  // the mass before renormalising. ε ≤ 0 changes nothing. The default runs plain
+  // loops on the host over GetBelief() and SetBelief().
+  virtual double MixUniform(double epsilon, const std::uint8_t* free_mask);
 };
 
 }  // namespace amloc

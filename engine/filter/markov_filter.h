@@ -55,6 +55,11 @@ class MarkovFilter {
   ReadingCounts Correct(const std::vector<double>& ranges);
   // Sensor update by a single beam: sensor `k` read `range`.
   ReadingCounts CorrectBeam(int k, double range);
+  // Recovery from a kidnapping: Bel ← (1 − ε)·Bel + ε·uniform over the free
+  // cells, normalised. Returns the mass before normalising (ε ≤ 0: no change).
+  double MixUniform(double epsilon) {
+    return backend_->MixUniform(epsilon, grid_map_->free.data());
+  }
   // Returns the entropy of the belief (eq. 3).
   double Entropy() { return backend_->Entropy(); }
   // Returns the point estimate of the belief.

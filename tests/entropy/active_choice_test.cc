@@ -54,6 +54,7 @@ World MakeWorld(bool bump) {
   REQUIRE(g.ny() == 26);
   SonarRingSpec spec;  // the B21 ring: 24 sonars 15° apart on 15° heading bins
   spec.max_range = 3.0;
+  spec.bin_width = 0.1;  // the ranges below are chosen for 10 cm bins
   w.model = std::make_shared<SensorModel>(
       BuildSensorModel(*w.grid_map, MakeSonarRing(spec), BeamModelParams()));
   REQUIRE(w.model->tables->tables.size() == 1);

@@ -69,8 +69,8 @@ TEST_CASE("exact and exhaustive agree to 1e-9 on random beliefs with real sensor
   const auto grid_map = test::SmallRoom(0.1, rig.ntheta);
   const auto model = rig.sonar ? test::SonarModel(*grid_map) : test::LaserModel(*grid_map);
   REQUIRE(model->rig.beams.size() == 24);
-  // Real tables, one byte per bin: 66 sonar bins, 81 laser bins.
-  REQUIRE(model->likelihood.num_bins() == (rig.sonar ? 66 : 81));
+  // Real tables, one byte per bin: 64 sonar bins, 81 laser bins.
+  REQUIRE(model->likelihood.num_bins() == (rig.sonar ? 64 : 81));
   for (const RangeTable& t : model->tables->tables) REQUIRE_FALSE(t.wide());
 
   struct Case {
