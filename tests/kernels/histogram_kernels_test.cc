@@ -159,5 +159,21 @@ TEST_CASE("AccumulateHistogram: the total mass is the sum of the values") {
   });
 }
 
+TEST_CASE("GatherSum matches the reference within double rounding") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::vector<float> values(5000);
+  for (float& v : values) v = unit(rng);
+  for (std::size_t n : {0u, 1u, 3u, 4u, 5u, 17u, 1000u, 4099u}) {
+    std::vector<std::uint32_t> indices(n);
+    for (std::uint32_t& index : indices) index = static_cast<std::uint32_t>(rng() % values.size());
+    const double got = GatherSum(values.data(), indices.data(), n);
+    const double want = reference::GatherSum(values.data(), indices.data(), n);
+    INFO("n " << n);
+    // Four partial sums instead of one: a different order, still double rounding.
+    REQUIRE(got == Approx(want).epsilon(1e-13).margin(1e-300));
+  }
+}
+
 }  // namespace
 }  // namespace amloc::kernels
