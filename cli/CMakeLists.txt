@@ -5,6 +5,8 @@ add_executable(amloc
   experiment_command.cc
   localize_command.cc
   model_command.cc
+  navigate_command.cc
   simulate_command.cc
+  study_command.cc
 )
 target_link_libraries(amloc PRIVATE amloc_app amloc_sim CLI11::CLI11)

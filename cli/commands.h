@@ -21,6 +21,12 @@ CommandRunner AddEntropyCommand(CLI::App& app);
 CommandRunner AddExperimentCommand(CLI::App& app);
 // `amloc simulate`: a simulated robot writing a log or serving a live stream.
 CommandRunner AddSimulateCommand(CLI::App& app);
+// `amloc navigate`: one closed-loop active-navigation run against the simulator.
+CommandRunner AddNavigateCommand(CLI::App& app);
+// `amloc experiment active-navigation` under the `experiment` command.
+CommandRunner AddNavigationExperimentCommand(CLI::App& experiment);
+// `amloc study …`: resolution, active-sensing and kidnapped-robot studies over logs.
+CommandRunner AddStudyCommand(CLI::App& app);
 
 }  // namespace amloc::cli
 

@@ -150,6 +150,10 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
   command->add_option("--seed", args->options.seed, "Seed of --active-sensing random")
       ->capture_default_str();
+  command->add_option("--recovery", args->options.recovery,
+                      "Kidnapped robot: uniform share mixed into the belief each update (0 = off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--strict", args->options.strict, "Stop at the first malformed log line");
   command->add_flag("--quiet", args->quiet, "No progress lines");
   return [args, command]() -> int {

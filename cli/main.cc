@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
                                                   amloc::cli::AddModelCommand(app),
                                                   amloc::cli::AddEntropyCommand(app),
                                                   amloc::cli::AddExperimentCommand(app),
-                                                  amloc::cli::AddSimulateCommand(app)};
+                                                  amloc::cli::AddSimulateCommand(app),
+                                                  amloc::cli::AddNavigateCommand(app),
+                                                  amloc::cli::AddStudyCommand(app)};
   CLI11_PARSE(app, argc, argv);
   for (const auto& run : commands) {
     const int code = run();

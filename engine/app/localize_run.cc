@@ -2,8 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "engine/app/memory_budget.h"
@@ -101,6 +104,8 @@ class LocalizeSession {
   PoseEstimate last_estimate_;
   std::optional<Pose2> last_truth_grid_;
   double last_entropy_ = 0;
+  double last_timestamp_ = 0;
+  int timestamps_backwards_ = 0;
   Clock::time_point start_ = Clock::now();
 };
 
@@ -162,8 +167,20 @@ Status LocalizeSession::WritePicture() {
 
 Status LocalizeSession::Process(const ScanEvent& scan) {
   ++step_;
+  // Motion comes from the odometry poses in line order, not from the clock, so a
+  // timestamp that goes back changes nothing here; it is counted and reported.
+  if (step_ > 1 && scan.timestamp < last_timestamp_ && timestamps_backwards_++ < 5) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "update %d: timestamp %.6f is before the previous scan's %.6f (kept; line "
+                  "order counts)",
+                  step_, scan.timestamp, last_timestamp_);
+    Warn(text);
+  }
+  last_timestamp_ = scan.timestamp;
   const Clock::time_point update_start = Clock::now();
   if (step_ > 1) filter_->Predict(IncrementBetween(previous_odom_, scan.odom));
+  if (step_ > 1 && options_.recovery > 0) filter_->MixUniform(options_.recovery);
   previous_odom_ = scan.odom;
   const std::vector<double> readings = RigReadings(model_->rig, scan);
   int sensor = -1;  // every beam
@@ -297,30 +314,36 @@ Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ig
                     {"records", log_stats.records},
                     {"malformed_lines", log_stats.malformed},
                     {"skipped_by_type", log_stats.skipped_by_type},
-                    {"other_sensor_scans", ignored_other_kind}};
+                    {"other_sensor_scans", ignored_other_kind},
+                    {"timestamps_backwards", timestamps_backwards_}};
   summary["resets"] = filter_->resets();
+  summary["recovery"] = options_.recovery;
   summary["active_sensing"] = {{"policy", SensingPolicyName(options_.sensing)},
                                {"method", EntropyMethodName(options_.sensing_method)},
                                {"seed", options_.seed}};
   summary["peak_rss_mb"] = PeakResidentBytes() / 1048576.0;
   summary["map"] = options_.map_path;
 
+  // Every output is attempted even when one fails (a vanished picture folder must
+  // not cost the summary); the first failure is returned.
+  Status first_failure;
+  const auto note = [&first_failure](Status status) {
+    if (first_failure.ok() && !status.ok()) first_failure = std::move(status);
+  };
   if (!options_.png_dir.empty() && step_ > 0 && !PictureDue(step_, options_.png_every)) {
-    Status written = WritePicture();
-    if (!written.ok()) return written.error();
+    note(WritePicture());
   }
   if (!options_.belief_out.empty()) {
     BeliefMetadata metadata;
     metadata.map_to_world = grid_map_->map_to_world;
     metadata.map_file = options_.map_path;
     metadata.extra = {{"step", step_}, {"log", options_.log_path}};
-    Status saved = SaveBelief(options_.belief_out, filter_->belief(), metadata);
-    if (!saved.ok()) return saved.error();
+    note(SaveBelief(options_.belief_out, filter_->belief(), metadata));
   }
   if (!options_.summary_json.empty()) {
-    Status saved = WriteTextFileAtomically(options_.summary_json, summary.dump(2) + "\n");
-    if (!saved.ok()) return saved.error();
+    note(WriteTextFileAtomically(options_.summary_json, summary.dump(2) + "\n"));
   }
+  if (!first_failure.ok()) return first_failure.error();
   return summary;
 }
 
@@ -357,6 +380,10 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
   if (!opened.ok()) return opened.error();
   LogReader& reader = *opened.value();
   std::string stopped;  // why the run ended early, if it did
+  // An error after the first update (a malformed line under --strict, an output
+  // that can no longer be written): the outputs are finished, marked incomplete,
+  // and then this error is returned.
+  std::optional<Error> failure;
   ScanAssembler assembler(options.sensor);
   LocalizeSession session(options, progress);
   bool prepared = false;
@@ -381,7 +408,10 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
     }
     Result<std::optional<LogRecord>> next = reader.Next();
     if (!next.ok()) {
-      if (options.strict) return next.error();
+      if (options.strict) {
+        failure = next.error();
+        break;
+      }
       if (progress && malformed_reported++ < 5) {
         progress(LocalizeProgress{LocalizeProgress::Stage::kWarning, steps, 0, 0, {},
                                   "skipped: " + next.error().ToString()});
@@ -392,9 +422,16 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
         next.value() ? assembler.Add(*next.value()) : assembler.Finish();
     if (done) {
       Status ok = handle(*done);
-      if (!ok.ok()) return ok.error();
+      if (!ok.ok()) {
+        failure = ok.error();
+        break;
+      }
     }
     if (!next.value()) break;
+  }
+  if (failure) {
+    if (!prepared) return *failure;
+    stopped = "error: " + failure->ToString();
   }
   if (stopped.empty() && link != nullptr && !link->status().ok()) {
     stopped = link->status().error().message;
@@ -407,6 +444,7 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
                                      : stopped + " before the first scan");
   }
   Result<nlohmann::json> summary = session.Finish(reader.stats(), assembler.ignored_other_kind(), stopped);
+  if (failure) return *failure;
   if (!summary.ok() || stopped.empty()) return summary;
   return MakeError(source, 0, "",
                    stopped + "; stopped after " + std::to_string(steps) +

@@ -40,6 +40,9 @@ struct LocalizeOptions {
   Tolerance tolerance;
   std::uint64_t memory_limit_bytes = 0;  // 0 = half of physical memory
   int max_steps = 0;                     // 0 = the whole log
+  // Kidnapped robot: before each sensor update after the first, mix this share of
+  // a uniform belief over the free cells into Bel (0 = off).
+  double recovery = 0;
   bool strict = false;                   // stop at the first malformed line
   std::string prior_belief;              // .npy to start from instead of uniform
   // Active sensing: one beam per scan, chosen by expected entropy or at random
@@ -71,7 +74,10 @@ using ProgressCallback = std::function<void(const LocalizeProgress&)>;
 // options.summary_json). Errors: unreadable map or log, a refused grid, a log
 // without scans of the chosen sensor, a malformed line under `strict`, an output
 // that cannot be written. A run cut short (SIGINT/SIGTERM, a lost or stalled live
-// robot) writes its outputs with "complete": false and then returns an error.
+// robot, or any of those errors after the first update) writes its outputs with
+// "complete": false and "stopped": why, and then returns an error. The poses CSV
+// is streamed (a row per update, flushed); the summary, belief and pictures are
+// each replaced atomically.
 Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const ProgressCallback& progress);
 
 }  // namespace amloc

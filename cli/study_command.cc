@@ -1,0 +1,362 @@
+// `amloc study resolutions|active-sensing|kidnap`: studies over recorded logs.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/common_options.h"
+#include "engine/app/resolution_study.h"
+#include "engine/net/interrupt.h"
+
+namespace amloc::cli {
+namespace {
+
+// Draws a progress bar on stderr (a line per run when stderr is not a terminal).
+class ProgressBar {
+ public:
+  ProgressBar() : tty_(isatty(fileno(stderr))) {}
+
+  void operator()(const StudyProgress& p) {
+    if (!p.message.empty()) {
+      EndLine();
+      std::fprintf(stderr, "amloc: %s: %s\n", p.label.c_str(), p.message.c_str());
+      return;
+    }
+    const double done =
+        p.runs > 0
+            ? ((p.run - 1) + (p.steps > 0 ? static_cast<double>(p.step) / p.steps : 1.0)) / p.runs
+            : 0.0;
+    if (!tty_) {
+      if (p.step == p.steps)
+        std::fprintf(stderr, "amloc: [%3.0f%%] run %d/%d %s done\n", 100 * done, p.run, p.runs,
+                     p.label.c_str());
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (p.step != p.steps && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(done * kWidth + 0.5);
+    std::fprintf(stderr, "\r[%s%s] %3.0f%%  run %d/%d %s: update %d/%d   ",
+                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '-').c_str(),
+                 100 * done, p.run, p.runs, p.label.c_str(), p.step, p.steps);
+    open_ = true;
+  }
+  // Finishes a bar left open on a terminal.
+  void EndLine() {
+    if (open_) std::fputc('\n', stderr);
+    open_ = false;
+  }
+
+ private:
+  bool tty_;
+  bool open_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+// Parses "0.4,0.2,0.1" into numbers; an error names `field`.
+template <typename T>
+Result<std::vector<T>> ParseList(const std::string& text, const std::string& field) {
+  std::vector<T> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    std::istringstream number(item);
+    T value{};
+    if (!(number >> value) || !number.eof() || !(value > T(0))) {
+      return MakeError("", 0, field, "not a positive number: '" + item + "'");
+    }
+    values.push_back(value);
+  }
+  if (values.empty()) return MakeError("", 0, field, "empty list");
+  return values;
+}
+
+struct StudyArgs {
+  LocalizeOptions options;
+  CommonOptions raw;
+  std::string out_dir;
+  std::string format = "auto";
+  // resolutions
+  std::string xy_res = "0.4,0.2,0.1";
+  std::string angles = "72,180,360";
+  // active-sensing
+  int runs = 4;
+  int readings = 60;
+  std::string starts;
+  std::string entropy_method = "exact";
+  // kidnap
+  std::string first = "0:25", second = "35:60";
+  std::string recoveries = "0,0.05";
+};
+
+Status ResolveStudy(StudyArgs& args) {
+  Status resolved = Resolve(args.raw, args.options);
+  if (!resolved.ok()) return resolved;
+  args.options.log_format = args.format == "carmen" ? LogFormat::kCarmen
+                            : args.format == "wean" ? LogFormat::kWean
+                                                    : LogFormat::kAuto;
+  Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
+  if (!method.ok()) return method.error();
+  args.options.sensing_method = method.value();
+  InstallInterruptHandler();
+  return Status();
+}
+
+void PrintOptional(const char* format, const nlohmann::json& value) {
+  if (value.is_null()) {
+    std::printf("%8s", "-");
+  } else {
+    std::printf(format, value.get<double>());
+  }
+}
+
+int RunResolutions(StudyArgs& args) {
+  Status resolved = ResolveStudy(args);
+  if (!resolved.ok()) return ReportError(resolved.error());
+  ResolutionStudyOptions study;
+  study.base = args.options;
+  study.out_dir = args.out_dir;
+  Result<std::vector<double>> res = ParseList<double>(args.xy_res, "--xy-res");
+  if (!res.ok()) return ReportError(res.error());
+  Result<std::vector<int>> angles = ParseList<int>(args.angles, "--angles");
+  if (!angles.ok()) return ReportError(angles.error());
+  study.xy_res = res.value();
+  study.angles = angles.value();
+  auto bar = std::make_shared<ProgressBar>();
+  Result<nlohmann::json> summary =
+      RunResolutionStudy(study, [bar](const StudyProgress& p) { (*bar)(p); });
+  bar->EndLine();
+  if (!summary.ok()) return ReportError(summary.error());
+  const nlohmann::json& s = summary.value();
+  std::printf("%6s %6s %12s %9s %9s %9s %8s %8s %8s %8s %8s\n", "xy_res", "angles", "cells",
+              "mem_MB", "rss_MB", "ms/upd", "fix", "within", "median", "1-mode", "after");
+  for (const nlohmann::json& g : s["grids"]) {
+    std::printf("%6.3g %6d %12.0f %9.1f ", g["xy_res"].get<double>(), g["angles"].get<int>(),
+                g["cells"].get<double>(), g["memory_mb"].get<double>());
+    if (g["status"] != "ok") {
+      std::printf("refused: %s\n", g["note"].get<std::string>().c_str());
+      continue;
+    }
+    PrintOptional("%9.1f ", g["peak_rss_mb"]);
+    PrintOptional("%9.2f ", g["per_update_ms"]);
+    PrintOptional("%8.0f ", g["first_within_step"]);
+    PrintOptional("%8.3f ", g["fraction_within_after_first"]);
+    PrintOptional("%8.3f ", g["median_error_xy_m"]);
+    PrintOptional("%8.0f ", g["mode_first_collapsed_step"]);
+    PrintOptional("%8.3f", g["mode_fraction_collapsed_after_first"]);
+    std::printf("\n");
+  }
+  std::printf("log-log slope of time per update against cells: ");
+  PrintOptional("%.2f", s["fit"]["per_update_ms_vs_cells_slope"]);
+  std::printf(" (updates 2-6: ");
+  PrintOptional("%.2f", s["fit"]["first_updates_ms_vs_cells_slope"]);
+  std::printf(
+      ")\n(fix: first update within tolerance; within: share of updates within after it;\n"
+      " median: median error in m; 1-mode: first update with >= 0.9 of the mass in one\n"
+      " mode; after: share of updates in one mode after it)\n");
+  std::printf("wrote %s/resolutions.csv, summary.json and plots\n", args.out_dir.c_str());
+  return 0;
+}
+
+int RunActiveSensing(StudyArgs& args) {
+  Status resolved = ResolveStudy(args);
+  if (!resolved.ok()) return ReportError(resolved.error());
+  ActiveSensingStudyOptions study;
+  study.base = args.options;
+  study.runs = args.runs;
+  study.readings = args.readings;
+  study.out_dir = args.out_dir;
+  if (!args.starts.empty()) {
+    std::stringstream in(args.starts);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      std::istringstream number(item);
+      int start = -1;
+      if (!(number >> start) || !number.eof() || start < 0) {
+        return ReportError(MakeError("", 0, "--starts", "not a scan number: '" + item + "'"));
+      }
+      study.start_scans.push_back(start);
+    }
+  }
+  auto bar = std::make_shared<ProgressBar>();
+  Result<nlohmann::json> summary =
+      RunActiveSensingStudy(study, [bar](const StudyProgress& p) { (*bar)(p); });
+  bar->EndLine();
+  if (!summary.ok()) return ReportError(summary.error());
+  const nlohmann::json& s = summary.value();
+  const int last = s["readings"].get<int>() - 1;
+  std::printf("mean over %zu runs (start scans", s["start_scans"].size());
+  for (const auto& start : s["start_scans"]) std::printf(" %d", start.get<int>());
+  std::printf("):\n");
+  for (const char* policy : {"entropy", "random"}) {
+    std::printf("  %-8s", policy);
+    for (int at : {9, 19, last}) {
+      if (at > last) continue;
+      std::printf("  after %d: entropy ", at + 1);
+      PrintOptional("%.2f", s[policy]["entropy_mean"][at]);
+      std::printf(" error ");
+      PrintOptional("%.2f m", s[policy]["error_xy_mean"][at]);
+    }
+    std::printf("  within %.1f m at the end: %d/%d\n", args.options.tolerance.xy_m,
+                s[policy]["runs_within_xy_at_end"].get<int>(),
+                s[policy]["runs_with_truth"].get<int>());
+  }
+  std::printf("wrote %s/active_sensing.csv, entropy.png, error_xy.png, summary.json\n",
+              args.out_dir.c_str());
+  return 0;
+}
+
+Result<SpliceSpec> ParseSplice(const std::string& first, const std::string& second) {
+  SpliceSpec spec;
+  if (std::sscanf(first.c_str(), "%d:%d", &spec.first_begin, &spec.first_end) != 2) {
+    return MakeError("", 0, "--first", "expected BEGIN:END scan numbers");
+  }
+  if (std::sscanf(second.c_str(), "%d:%d", &spec.second_begin, &spec.second_end) != 2) {
+    return MakeError("", 0, "--second", "expected BEGIN:END scan numbers");
+  }
+  return spec;
+}
+
+int RunKidnap(StudyArgs& args) {
+  Status resolved = ResolveStudy(args);
+  if (!resolved.ok()) return ReportError(resolved.error());
+  Result<SpliceSpec> spec = ParseSplice(args.first, args.second);
+  if (!spec.ok()) return ReportError(spec.error());
+  if (::mkdir(args.out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
+    return ReportError(MakeError(args.out_dir, 0, "--out", "cannot create directory"));
+  }
+  const std::string log = args.out_dir + "/kidnapped.log";
+  Status written = WriteSplicedLog(args.options.log_path, spec.value(), log);
+  if (!written.ok()) return ReportError(written.error());
+  std::vector<double> recoveries;
+  std::stringstream in(args.recoveries);
+  std::string item;
+  while (std::getline(in, item, ',')) recoveries.push_back(std::stod(item));
+  const int splice_step = spec.value().first_end - spec.value().first_begin + 1;
+  std::printf("wrote %s: scans %d-%d, then %d-%d carried away (kidnap before update %d)\n",
+              log.c_str(), spec.value().first_begin, spec.value().first_end - 1,
+              spec.value().second_begin, spec.value().second_end - 1, splice_step);
+  for (double epsilon : recoveries) {
+    LocalizeOptions run = args.options;
+    run.log_path = log;
+    run.recovery = epsilon;
+    char name[64];
+    std::snprintf(name, sizeof(name), "/recovery_%g", epsilon);
+    run.poses_csv = args.out_dir + name + ".csv";
+    run.summary_json = args.out_dir + name + ".json";
+    std::vector<double> errors;
+    Result<nlohmann::json> summary = RunLocalize(run, [&](const LocalizeProgress& p) {
+      if (p.stage == LocalizeProgress::Stage::kStep)
+        errors.push_back(p.error_xy_m.value_or(std::nan("")));
+    });
+    if (!summary.ok()) return ReportError(summary.error());
+    // The first update from the splice on after which the estimate stays within xy tolerance.
+    int back = -1;
+    for (int i = static_cast<int>(errors.size()) - 1; i >= splice_step - 1; --i) {
+      if (!(errors[i] <= args.options.tolerance.xy_m)) break;
+      back = i + 1;
+    }
+    std::printf("recovery %-5g: error before the kidnap %.2f m, ", epsilon,
+                splice_step >= 2 ? errors[splice_step - 2] : std::nan(""));
+    if (back > 0) {
+      std::printf("back within %.1f m from update %d (%d updates after it)",
+                  args.options.tolerance.xy_m, back, back - splice_step);
+    } else {
+      std::printf("not back within %.1f m by the end", args.options.tolerance.xy_m);
+    }
+    std::printf(", final error %.2f m\n", errors.empty() ? std::nan("") : errors.back());
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner AddStudyCommand(CLI::App& app) {
+  auto res = std::make_shared<StudyArgs>();
+  auto sensing = std::make_shared<StudyArgs>();
+  auto kidnap = std::make_shared<StudyArgs>();
+  CLI::App* study = app.add_subcommand(
+      "study", "Studies over recorded logs: resolutions, active sensing, kidnapping");
+  study->require_subcommand(1);
+  const auto common = [](CLI::App* command, StudyArgs& args) {
+    AddCommonOptions(*command, args.options, args.raw);
+    command->add_option("--log", args.options.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
+        ->required()
+        ->check(CLI::ExistingFile);
+    command->add_option("--format", args.format, "Log format")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"auto", "carmen", "wean"}));
+    command->add_option("--out", args.out_dir, "Output directory")->required();
+    command->add_option("--tolerance-xy", args.options.tolerance.xy_m, "Within tolerance: metres")
+        ->capture_default_str();
+    command
+        ->add_option("--tolerance-theta", args.options.tolerance.theta_deg,
+                     "Within tolerance: degrees")
+        ->capture_default_str();
+    command->add_option("--seed", args.options.seed, "Seed of random beam choices")
+        ->capture_default_str();
+  };
+
+  CLI::App* resolutions = study->add_subcommand(
+      "resolutions",
+      "Global localization on every grid of --xy-res x --angles: time, memory, accuracy");
+  common(resolutions, *res);
+  // --xy-res and --angles of the common options take one number; lists here.
+  resolutions->remove_option(resolutions->get_option("--xy-res"));
+  resolutions->remove_option(resolutions->get_option("--angles"));
+  resolutions->add_option("--xy-res", res->xy_res, "Comma-separated xy resolutions (m)")
+      ->capture_default_str();
+  resolutions->add_option("--angles", res->angles, "Comma-separated angle counts")
+      ->capture_default_str();
+  resolutions
+      ->add_option("--max-steps", res->options.max_steps, "Updates per grid (0 = the whole log)")
+      ->capture_default_str();
+
+  CLI::App* active = study->add_subcommand(
+      "active-sensing",
+      "Replay one beam per scan, by expected entropy and at random, from several starts");
+  sensing->options.xy_res = 0.2;  // each replay ranks every beam by expected entropy: a coarse grid
+  sensing->options.angles = 72;
+  common(active, *sensing);
+  active
+      ->add_option("--runs", sensing->runs,
+                   "Replays per policy, from start scans spread over the log")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  active->add_option("--readings", sensing->readings, "Readings (scans, one beam each) per replay")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  active->add_option("--starts", sensing->starts,
+                     "Comma-separated 0-based start scans (instead of --runs)");
+  active->add_option("--entropy-method", sensing->entropy_method, "exact, gaussian or exhaustive")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
+
+  CLI::App* kid = study->add_subcommand("kidnap",
+                                        "Splice two pieces of a CARMEN log with continuous "
+                                        "odometry; localize with --recovery values");
+  common(kid, *kidnap);
+  kid->add_option("--first", kidnap->first, "First piece: scans BEGIN:END (0-based, END excluded)")
+      ->capture_default_str();
+  kid->add_option("--second", kidnap->second, "Second piece, where the robot is carried to")
+      ->capture_default_str();
+  kid->add_option("--recovery", kidnap->recoveries, "Comma-separated recovery shares to compare")
+      ->capture_default_str();
+
+  return [=]() -> int {
+    if (!*study) return -1;
+    if (*resolutions) return RunResolutions(*res);
+    if (*active) return RunActiveSensing(*sensing);
+    return RunKidnap(*kidnap);
+  };
+}
+
+}  // namespace amloc::cli
