@@ -46,7 +46,8 @@ CpuBackend::CpuBackend(std::shared_ptr<const RangeTableSet> tables,
       scratch_(geometry_),
       spans_(geometry_.ntheta()),
       scratch_spans_(geometry_.ntheta()),
-      slice_sums_(geometry_.ntheta(), 0.0) {}
+      slice_sums_(geometry_.ntheta(), 0.0),
+      y_pass_([this] { return AlignedBuffer<float>(geometry_.slice_stride()); }) {}
 
 std::string CpuBackend::Describe() const {
   return std::string("cpu ") + kernels::ActiveTargetName() + " x" +
@@ -94,8 +95,6 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   // A whole run of rows can be shifted along x in one call when the row padding
   // (zeros) absorbs the shift; otherwise each row is shifted on its own.
   const std::ptrdiff_t padding = static_cast<std::ptrdiff_t>(stride) - nx;
-  tbb::enumerable_thread_specific<AlignedBuffer<float>> y_pass(
-      [&] { return AlignedBuffer<float>(geometry_.slice_stride()); });
 
   // Phase 1, per source slice: the separable shift-and-blur, y first, then x.
   ForEachSlice(arena_, n, [&](int it) {
@@ -108,7 +107,7 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       scratch_spans_[it] = Span{};
       return;
     }
-    float* between = y_pass.local().data();
+    float* between = y_pass_.local().data();
     std::memset(between + out.first * stride, 0, out.rows() * stride * sizeof(float));
     for (int j = 0; j < taps_y; ++j) {
       const int s = ky.first + j;
@@ -239,6 +238,25 @@ double CpuBackend::Normalize() {
   const double total = TotalMass();
   Renormalize(total > 0 ? total : 1.0);
   return total;
+}
+
+std::size_t CpuBackend::ArgMax() {
+  const int n = geometry_.ntheta();
+  const std::size_t stride = geometry_.row_stride();
+  std::vector<std::pair<float, std::size_t>> best(n, {-1.0f, 0});
+  ForEachSlice(arena_, n, [&](int it) {
+    const Span& span = spans_[it];
+    if (span.empty()) return;
+    const float* first = belief_.Row(it, span.first);
+    const float* last = first + span.rows() * stride;
+    const float* peak = std::max_element(first, last);  // first of equal maxima
+    best[it] = {*peak, geometry_.Index(it, span.first, 0) + static_cast<std::size_t>(peak - first)};
+  });
+  std::pair<float, std::size_t> top{-1.0f, 0};
+  for (const auto& b : best) {
+    if (b.first > top.first) top = b;
+  }
+  return top.second;
 }
 
 double CpuBackend::TotalMass() {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 
 #include "engine/filter/filter_backend.h"
@@ -33,6 +34,7 @@ class CpuBackend : public FilterBackend {
   UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
   double Normalize() override;
   double TotalMass() override;
+  std::size_t ArgMax() override;
   double Entropy() override;
   std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
   // On a dense belief, gathers each bin's mass from a per-table index of the free
@@ -81,6 +83,8 @@ class CpuBackend : public FilterBackend {
   std::vector<Span> scratch_spans_;  // per slice of scratch_ during a motion update
   std::vector<double> slice_sums_;   // per slice, for fixed-order reductions
   std::vector<std::unique_ptr<BinIndex>> bin_indices_;
+  // Per worker thread: one slice between the motion update's y and x passes.
+  tbb::enumerable_thread_specific<AlignedBuffer<float>> y_pass_;
 };
 
 }  // namespace amloc

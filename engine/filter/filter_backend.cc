@@ -1,10 +1,14 @@
 #include "engine/filter/filter_backend.h"
 
+#include "engine/filter/pose_estimate.h"
+
 #include <cmath>
 
 namespace amloc {
 
 double FilterBackend::TotalMass() { return amloc::TotalMass(GetBelief()); }
+
+std::size_t FilterBackend::ArgMax() { return PeakIndex(GetBelief()); }
 
 std::vector<double> FilterBackend::RangeHistogram(const RangeTable& table, int offset,
                                                   int num_bins) {

@@ -56,6 +56,9 @@ class FilterBackend {
   // Returns Σ Bel in double without changing the belief. The default sums
   // GetBelief() on the host.
   virtual double TotalMass();
+  // Returns the padded index of the most likely cell, the lowest index among equal
+  // maxima. The default scans GetBelief() on the host.
+  virtual std::size_t ArgMax();
   // Returns H(Bel) = −Σ Bel ln Bel (eq. 3), accumulated in double in a fixed order.
   virtual double Entropy() = 0;
   // Returns A_d = Σ Bel(l) over the cells l whose expected bin in `table` at slice

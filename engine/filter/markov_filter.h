@@ -63,7 +63,7 @@ class MarkovFilter {
   // Returns the entropy of the belief (eq. 3).
   double Entropy() { return backend_->Entropy(); }
   // Returns the point estimate of the belief.
-  PoseEstimate Estimate() { return EstimatePose(backend_->GetBelief()); }
+  PoseEstimate Estimate() { return EstimatePoseAt(backend_->GetBelief(), backend_->ArgMax()); }
   // Returns the belief (downloaded from the backend when needed).
   const Belief& belief() { return backend_->GetBelief(); }
   // Number of times the belief died (no mass left) and was reset to uniform.

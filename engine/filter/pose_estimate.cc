@@ -40,13 +40,18 @@ Peak FindPeak(const Belief& belief) {
 
 }  // namespace
 
+std::size_t PeakIndex(const Belief& belief) { return FindPeak(belief).index; }
+
 PoseEstimate EstimatePose(const Belief& belief, const ModeWindow& window) {
+  return EstimatePoseAt(belief, PeakIndex(belief), window);
+}
+
+PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index, const ModeWindow& window) {
   const GridGeometry& g = belief.geometry();
-  const Peak peak = FindPeak(belief);
   PoseEstimate est;
-  est.cell_it = static_cast<int>(peak.index / g.slice_stride());
-  est.cell_iy = static_cast<int>(peak.index % g.slice_stride() / g.row_stride());
-  est.cell_ix = static_cast<int>(peak.index % g.row_stride());
+  est.cell_it = static_cast<int>(peak_index / g.slice_stride());
+  est.cell_iy = static_cast<int>(peak_index % g.slice_stride() / g.row_stride());
+  est.cell_ix = static_cast<int>(peak_index % g.row_stride());
   const int rxy = static_cast<int>(std::floor(window.radius_xy / g.xy_res()));
   const int rth = std::min(static_cast<int>(std::floor(window.radius_theta / g.theta_res())),
                            (g.ntheta() - 1) / 2);

@@ -27,6 +27,12 @@ struct ModeWindow {
 // Returns the estimate of `belief` (which must hold some mass). Ties for the most
 // likely cell go to the lowest index, so the result is deterministic.
 PoseEstimate EstimatePose(const Belief& belief, const ModeWindow& window = ModeWindow());
+// Returns the estimate around the most likely cell `peak_index` (a padded index,
+// as FilterBackend::ArgMax gives it), without searching for it.
+PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index,
+                            const ModeWindow& window = ModeWindow());
+// Returns the padded index of the most likely cell, lowest index on ties.
+std::size_t PeakIndex(const Belief& belief);
 
 }  // namespace amloc
 
