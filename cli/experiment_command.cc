@@ -65,8 +65,9 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
   command->add_option("--out", sensing->options.out_dir, "Output directory")->required();
-  return [sensing, command]() -> int {
-    if (!*command) return -1;
+  CommandRunner navigation = AddNavigationExperimentCommand(*experiment);
+  return [sensing, command, navigation]() -> int {
+    if (!*command) return navigation();
     return RunSensingExperimentCommand(*sensing);
   };
 }

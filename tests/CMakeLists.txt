@@ -17,7 +17,7 @@ function(amloc_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(area common map log kernels io engine entropy cli vulkan sim net study bad_inputs fuzz)
+foreach(area common map log kernels io engine entropy nav cli vulkan sim net study bad_inputs fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

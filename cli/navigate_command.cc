@@ -1,0 +1,211 @@
+// `amloc navigate` (one closed-loop active-navigation run against the in-process
+// simulator) and `amloc experiment active-navigation` (the paper's §4.1).
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/common_options.h"
+#include "engine/app/navigate_run.h"
+#include "engine/app/navigation_experiment.h"
+#include "engine/sim/simulate_run.h"
+
+namespace amloc::cli {
+namespace {
+
+// Coarser than the paper's 0.1 m / 1° by default: the experiment runs many
+// closed loops, and 0.5 m / 15° success does not need more.
+constexpr double kNavXyRes = 0.1;
+constexpr int kNavAngles = 72;
+
+struct NavArgs {
+  NavigateOptions options;
+  CommonOptions raw;
+  std::string policy = "active";
+  std::string start;
+  std::string occupancy_method = "mixture";
+  std::string start_region;
+};
+
+// Adds the options of the navigation decision and the closed loop.
+void AddNavOptions(CLI::App& command, NavArgs& args) {
+  args.options.model.xy_res = kNavXyRes;
+  args.options.model.angles = kNavAngles;
+  AddCommonOptions(command, args.options.model, args.raw);
+  NavigateOptions& o = args.options;
+  NavParams& nav = o.nav;
+  command.add_option("--budget", o.budget_s, "Simulated seconds allowed to localize")
+      ->capture_default_str();
+  command.add_option("--alpha", nav.alpha, "Eq. 9: weight of the path cost v(a) against E_a[H]")
+      ->capture_default_str();
+  command.add_option("--target-spacing", nav.target_spacing, "Metres between target points")
+      ->capture_default_str();
+  command.add_option("--target-reach", nav.target_reach, "Targets out to +-reach metres")
+      ->capture_default_str();
+  command
+      .add_option("--entropy-stride", nav.entropy_stride,
+                  "E_a[H] on every n-th target point each way")
+      ->capture_default_str();
+  command.add_option("--components", nav.mixture.components, "Gaussians of the belief's mixture")
+      ->capture_default_str();
+  command.add_option("--occupancy-method", args.occupancy_method, "P_occ(a): mixture or exact")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"mixture", "exact"}));
+  command
+      .add_option("--occupancy-cost", nav.cost.occupancy_cost_per_m,
+                  "Eq. 8: cost per metre of P_occ = 1")
+      ->capture_default_str();
+  command
+      .add_option("--travel-cost", nav.cost.travel_cost_per_m, "Eq. 8: cost per metre of travel")
+      ->capture_default_str();
+  command
+      .add_option("--success-mass", o.success_mass,
+                  "Success: this share of Bel within 0.5 m and 15 deg of the truth")
+      ->capture_default_str();
+}
+
+Status ResolveNav(NavArgs& args) {
+  args.raw.sensor = "sonar";
+  Status resolved = Resolve(args.raw, args.options.model);
+  if (!resolved.ok()) return resolved;
+  Result<OccupancyMethod> method =
+      ParseOccupancyMethod(args.occupancy_method, "--occupancy-method");
+  if (!method.ok()) return method.error();
+  args.options.nav.occupancy_method = method.value();
+  return {};
+}
+
+int RunNavigateCommand(NavArgs& args) {
+  Status resolved = ResolveNav(args);
+  if (!resolved.ok()) return ReportError(resolved.error());
+  Result<NavPolicy> policy = ParseNavPolicy(args.policy, "--policy");
+  if (!policy.ok()) return ReportError(policy.error());
+  args.options.policy = policy.value();
+  if (!args.start.empty()) {
+    Result<Pose2> start = ParsePose(args.start, "--start");
+    if (!start.ok()) return ReportError(start.error());
+    Pose2 p = start.value();
+    p.theta = DegreesToRadians(p.theta);  // --start takes degrees
+    args.options.start = p;
+  }
+  Result<NavWorld> world = BuildNavWorld(args.options.model, args.options.nav);
+  if (!world.ok()) return ReportError(world.error());
+  double last_report = -10;
+  Result<nlohmann::json> summary =
+      RunNavigate(args.options, world.value(), [&](double t, double entropy, double mass) {
+        if (t - last_report >= 10) {
+          std::fprintf(stderr, "amloc: t=%.0f s entropy %.2f nats, mass near truth %.3f\n", t,
+                       entropy, mass);
+          last_report = t;
+        }
+      });
+  if (!summary.ok()) return ReportError(summary.error());
+  const nlohmann::json& s = summary.value();
+  if (s["success"].get<bool>()) {
+    std::printf(
+        "%s: localized after %.1f s and %.1f m (%d scans, %d decisions, %.1f ms per decision)\n",
+        args.policy.c_str(), s["time_s"].get<double>(), s["distance_m"].get<double>(),
+        s["scans"].get<int>(), s["decisions"].get<int>(), s["decision_ms_mean"].get<double>());
+  } else {
+    std::printf(
+        "%s: not localized within %.0f s (%.1f m driven; final entropy %.2f, mass near truth "
+        "%.3f)\n",
+        args.policy.c_str(), args.options.budget_s, s["distance_m"].get<double>(),
+        s["final"]["entropy"].get<double>(), s["final"]["mass_near_truth"].get<double>());
+  }
+  return 0;
+}
+
+int RunExperimentCommand(NavArgs& args, NavigationExperimentOptions& experiment) {
+  Status resolved = ResolveNav(args);
+  if (!resolved.ok()) return ReportError(resolved.error());
+  if (!args.start_region.empty()) {
+    std::array<double, 4> box{};
+    if (std::sscanf(args.start_region.c_str(), "%lf,%lf,%lf,%lf", &box[0], &box[1], &box[2],
+                    &box[3]) != 4) {
+      return ReportError(MakeError("", 0, "--start-region", "expected x0,y0,x1,y1"));
+    }
+    experiment.start_region = box;
+  }
+  experiment.base = args.options;
+  Result<nlohmann::json> summary =
+      RunNavigationExperiment(experiment, [&](int run, NavPolicy policy, const nlohmann::json& r) {
+        const bool ok = r["success"].get<bool>();
+        std::fprintf(stderr, "amloc: run %d/%d %-6s %s", run, experiment.runs,
+                     NavPolicyName(policy).c_str(), ok ? "localized" : "failed");
+        if (ok) std::fprintf(stderr, " after %.1f s", r["time_s"].get<double>());
+        std::fprintf(stderr, "\n");
+      });
+  if (!summary.ok()) return ReportError(summary.error());
+  std::printf("%-8s %6s %8s %14s %16s\n", "policy", "runs", "success", "median time s",
+              "median distance m");
+  for (const auto& [name, p] : summary.value()["policies"].items()) {
+    const auto number = [](const nlohmann::json& v) {
+      return v.is_null() ? std::string("-") : std::to_string(v.get<double>());
+    };
+    std::printf("%-8s %6d %8d %14s %16s\n", name.c_str(), p["runs"].get<int>(),
+                p["success"].get<int>(), number(p["time_s_median"]).c_str(),
+                number(p["distance_m_median"]).c_str());
+  }
+  std::printf("wrote %s/summary.json, runs.csv and a CSV per run\n", experiment.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner AddNavigateCommand(CLI::App& app) {
+  auto args = std::make_shared<NavArgs>();
+  CLI::App* command = app.add_subcommand(
+      "navigate", "One closed-loop active-navigation run against the in-process simulator");
+  AddNavOptions(*command, *args);
+  command->add_option("--policy", args->policy, "active, wander or wall")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"active", "wander", "wall"}));
+  command->add_option("--start", args->start,
+                      "True start pose x,y,theta (world, metres, degrees); default: random");
+  command->add_option("--seed", args->options.seed, "Seed of the simulator and the random start")
+      ->capture_default_str();
+  command->add_option("--path", args->options.path_csv,
+                      "CSV of the true, odometry and estimated path");
+  command->add_option("--belief-series", args->options.belief_csv,
+                      "CSV per scan: entropy, estimate, error, mass near the truth");
+  command->add_option("--decisions", args->options.decisions_csv, "CSV per decision");
+  command->add_option("--summary", args->options.summary_json, "Summary JSON");
+  command->add_option(
+      "--figures", args->options.figures_dir,
+      "Directory for Bel, P_occ, v, E[H], E[H]+alpha*v of the first decisions and the path");
+  command->add_option("--figure-decisions", args->options.figure_decisions, "Decisions pictured")
+      ->capture_default_str();
+  command->add_flag("!--keep-going", args->options.stop_on_success,
+                    "Run the whole budget after success");
+  return [args, command]() -> int {
+    if (!*command) return -1;
+    return RunNavigateCommand(*args);
+  };
+}
+
+CommandRunner AddNavigationExperimentCommand(CLI::App& experiment) {
+  auto args = std::make_shared<NavArgs>();
+  auto options = std::make_shared<NavigationExperimentOptions>();
+  CLI::App* command = experiment.add_subcommand(
+      "active-navigation",
+      "Sec. 4.1: active, wander and wall policies from the same random starts");
+  AddNavOptions(*command, *args);
+  command->add_option("--runs", options->runs, "Start poses (each policy runs from each)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option(
+      "--start-region", args->start_region,
+      "World box x0,y0,x1,y1 of start poses (default: the map's corridor, else the whole map)");
+  command->add_option("--seed", options->seed, "Seed of the start poses and simulators")
+      ->capture_default_str();
+  command->add_option("--out", options->out_dir, "Output directory")->required();
+  command->add_flag("--figures", options->figures, "Decision pictures and the path of every run");
+  return [args, options, command]() -> int {
+    if (!*command) return -1;
+    return RunExperimentCommand(*args, *options);
+  };
+}
+
+}  // namespace amloc::cli

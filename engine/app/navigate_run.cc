@@ -1,0 +1,404 @@
+#include "engine/app/navigate_run.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "engine/io/atomic_file.h"
+#include "engine/io/belief_picture.h"
+#include "engine/map/map_loader.h"
+#include "engine/nav/nav_pictures.h"
+#include "engine/sim/controllers.h"
+#include "engine/sim/robot_simulator.h"
+#include "engine/sim/simulate_run.h"
+
+namespace amloc {
+namespace {
+
+// Follows waypoints given in the odometry frame (the cost-optimal path of a
+// decision): steers toward the first waypoint beyond a look-ahead distance,
+// turns in place when it points far off, slows toward the last one.
+class PathFollower : public Controller {
+ public:
+  explicit PathFollower(std::vector<Pose2> waypoints) : waypoints_(std::move(waypoints)) {}
+
+  Velocity Command(const ControlContext& context) override {
+    if (finished_ || waypoints_.empty()) {
+      finished_ = true;
+      return {};
+    }
+    const Pose2& p = context.odom;
+    const Pose2& goal = waypoints_.back();
+    if (PositionDistance(p, goal) < kReach) {
+      finished_ = true;
+      return {};
+    }
+    while (next_ + 1 < waypoints_.size() && PositionDistance(p, waypoints_[next_]) < kLookAhead) {
+      ++next_;
+    }
+    const Pose2& aim = waypoints_[next_];
+    const double error = WrapAngle(std::atan2(aim.y - p.y, aim.x - p.x) - p.theta);
+    const RobotSpec& robot = *context.robot;
+    Velocity v;
+    v.w = std::clamp(kHeadingGain * error, -robot.max_turn_rate, robot.max_turn_rate);
+    if (std::fabs(error) < DegreesToRadians(50)) {
+      const double remaining = PositionDistance(p, goal);
+      v.v = robot.max_speed * std::cos(error) * std::min(1.0, remaining / kSlowDown + 0.2);
+    }
+    return v;
+  }
+  bool Finished() const override { return finished_; }
+  std::string Describe() const override { return "active-navigation path follower"; }
+
+ private:
+  static constexpr double kReach = 0.25, kLookAhead = 0.45, kHeadingGain = 1.8, kSlowDown = 0.8;
+  std::vector<Pose2> waypoints_;
+  std::size_t next_ = 0;
+  bool finished_ = false;
+};
+
+// Returns the readings of a `SONAR cone n r1..rn …` line.
+std::vector<double> ParseSonarRanges(const std::string& line) {
+  std::vector<double> ranges;
+  const char* p = line.c_str() + 5;  // after "SONAR"
+  char* end = nullptr;
+  std::strtod(p, &end);  // cone angle
+  p = end;
+  const long n = std::strtol(p, &end, 10);
+  p = end;
+  for (long i = 0; i < n; ++i) {
+    ranges.push_back(std::strtod(p, &end));
+    p = end;
+  }
+  return ranges;
+}
+
+Status EnsureDir(const std::string& dir, const std::string& field) {
+  if (dir.empty() || ::mkdir(dir.c_str(), 0755) == 0 || errno == EEXIST) return {};
+  return MakeError(dir, 0, field, std::string("cannot create: ") + std::strerror(errno));
+}
+
+std::string Fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Fmt(const char* format, ...) {
+  char buffer[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof(buffer), format, args);
+  va_end(args);
+  return buffer;
+}
+
+nlohmann::json PoseJson(const Pose2& p) {
+  return {{"x", p.x}, {"y", p.y}, {"theta_deg", RadiansToDegrees(p.theta)}};
+}
+
+// Writes the five pictures of one decision.
+Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision& d,
+                            const Belief& belief, const GridMap& grid_map, const Pose2& truth_grid,
+                            const Pose2& estimate, double alpha) {
+  const std::string stem = dir + Fmt("/decision_%02d_", index);
+  BeliefPictureOptions picture;
+  picture.truth = truth_grid;
+  picture.estimate = estimate;
+  Result<RgbImage> bel = RenderBeliefPicture(belief, grid_map, picture);
+  if (!bel.ok()) return bel.error();
+  std::vector<float> combined(d.objective);
+  (void)alpha;
+  for (const Status& s :
+       {WritePng(stem + "belief.png", bel.value()),
+        WritePng(stem + "pocc.png", RenderTargetField(d, d.occupancy, false)),
+        WritePng(stem + "cost.png", RenderTargetField(d, d.cost, true)),
+        WritePng(stem + "entropy.png", RenderTargetField(d, d.expected_entropy, false)),
+        WritePng(stem + "objective.png", RenderTargetField(d, combined, true))}) {
+    if (!s.ok()) return s;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string NavPolicyName(NavPolicy policy) {
+  switch (policy) {
+    case NavPolicy::kActive:
+      return "active";
+    case NavPolicy::kWander:
+      return "wander";
+    case NavPolicy::kWall:
+      return "wall";
+  }
+  return "?";
+}
+
+Result<NavPolicy> ParseNavPolicy(const std::string& name, const std::string& field) {
+  if (name == "active") return NavPolicy::kActive;
+  if (name == "wander") return NavPolicy::kWander;
+  if (name == "wall") return NavPolicy::kWall;
+  return MakeError("", 0, field, "expected active, wander or wall, got '" + name + "'");
+}
+
+double MassNearPose(const Belief& belief, const Pose2& truth, const Tolerance& tolerance) {
+  const GridGeometry& g = belief.geometry();
+  const int ct = g.BinOf(truth.theta);
+  const int rt =
+      static_cast<int>(std::floor(DegreesToRadians(tolerance.theta_deg) / g.theta_res()));
+  const int x0 = std::max(
+      0, static_cast<int>(std::floor((truth.x - tolerance.xy_m - g.origin_x()) / g.xy_res())));
+  const int x1 = std::min(
+      g.nx() - 1,
+      static_cast<int>(std::floor((truth.x + tolerance.xy_m - g.origin_x()) / g.xy_res())));
+  const int y0 = std::max(
+      0, static_cast<int>(std::floor((truth.y - tolerance.xy_m - g.origin_y()) / g.xy_res())));
+  const int y1 = std::min(
+      g.ny() - 1,
+      static_cast<int>(std::floor((truth.y + tolerance.xy_m - g.origin_y()) / g.xy_res())));
+  const double max_theta = DegreesToRadians(tolerance.theta_deg);
+  double mass = 0;
+  for (int dt = -std::min(rt, g.ntheta() / 2); dt <= std::min(rt, (g.ntheta() - 1) / 2); ++dt) {
+    const int it = ((ct + dt) % g.ntheta() + g.ntheta()) % g.ntheta();
+    if (std::fabs(WrapAngle(g.BinTheta(it) - truth.theta)) > max_theta) continue;
+    for (int iy = y0; iy <= y1; ++iy) {
+      const float* row = belief.Row(it, iy);
+      const double dy = g.CellCenterY(iy) - truth.y;
+      for (int ix = x0; ix <= x1; ++ix) {
+        if (std::hypot(g.CellCenterX(ix) - truth.x, dy) <= tolerance.xy_m) mass += row[ix];
+      }
+    }
+  }
+  return mass;
+}
+
+Result<NavWorld> BuildNavWorld(const LocalizeOptions& model, const NavParams& nav) {
+  Result<OccupancyMap> loaded = LoadMap(model.map_path);
+  if (!loaded.ok()) return loaded.error();
+  NavWorld world;
+  world.map = std::make_shared<const OccupancyMap>(std::move(loaded).value());
+  Result<GridMap> grid = BuildGridMap(world.map, model.xy_res, model.angles);
+  if (!grid.ok()) return grid.error();
+  world.grid_map = std::make_shared<const GridMap>(std::move(grid).value());
+  world.model = std::make_shared<const SensorModel>(
+      BuildSensorModel(*world.grid_map, MakeSonarRing(model.sonar), model.beam_model));
+  world.field = std::make_shared<const OccupancyField>(*world.grid_map, nav.field);
+  return world;
+}
+
+Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorld& world,
+                                   const NavigateProgress& progress) {
+  for (const std::string& dir : {options.figures_dir}) {
+    Status made = EnsureDir(dir, "--figures");
+    if (!made.ok()) return made.error();
+  }
+  const GridMap& grid_map = *world.grid_map;
+  SimConfig config;
+  config.sonar = options.model.sonar;
+  config.seed = options.seed;
+  if (options.start) {
+    config.start = *options.start;
+  } else {
+    const ClearanceMap clearance(world.map);
+    SimRandom pick(options.seed ^ 0x5DEECE66Dull);
+    Result<Pose2> start = RandomFreePose(clearance, config.robot.radius + 0.1, pick);
+    if (!start.ok()) return start.error();
+    config.start = start.value();
+  }
+  Result<std::unique_ptr<RobotSimulator>> created = RobotSimulator::Create(world.map, config);
+  if (!created.ok()) {
+    Error e = created.error();
+    if (e.file.empty()) e.file = options.model.map_path;
+    return e;
+  }
+  RobotSimulator& sim = *created.value();
+  if (options.policy == NavPolicy::kWander) sim.SetController(MakeWanderController(options.seed));
+  if (options.policy == NavPolicy::kWall) sim.SetController(MakeWallFollowController());
+
+  BackendChoice backend = CreateBackend(options.model.backend, world.model->tables, grid_map.free);
+  const std::string backend_name = backend.name;
+  MarkovFilter filter(world.grid_map, world.model, std::move(backend.backend), options.model.noise);
+
+  std::string path_csv =
+      "time_s,true_x,true_y,true_theta_deg,odom_x,odom_y,odom_theta_deg,est_x,est_y,est_theta_"
+      "deg\n";
+  std::string belief_csv =
+      "scan,time_s,entropy,est_x,est_y,est_theta_deg,error_xy_m,error_theta_deg,mass_near_truth,"
+      "mode_mass\n";
+  std::string decisions_csv =
+      "decision,time_s,reason,ahead_m,left_m,expected_entropy,cost,objective,prior_entropy,entropy_"
+      "now,"
+      "components,evaluated,fit_ms,occupancy_ms,cost_ms,entropy_ms,total_ms\n";
+  std::vector<PathPoint> truth_path, estimate_path, decision_marks;
+
+  Pose2 last_odom = sim.odom();
+  std::vector<std::string> lines;
+  int scans = 0, decisions = 0;
+  bool success = false;
+  double success_time = 0, success_distance = 0;
+  double decision_ms_sum = 0, decision_ms_max = 0;
+  double entropy = filter.Entropy(), mass_near = 0, entropy_first_scan = 0;
+  PoseEstimate estimate{};
+  // Active state.
+  bool planned = false;
+  double plan_time = 0, plan_entropy = 0;
+  Pose2 progress_pose = sim.odom();
+  double progress_time = 0;
+  int stuck_replans = 0;
+
+  while (sim.time() < options.budget_s) {
+    lines.clear();
+    sim.Step(lines);
+    const std::string* sonar = nullptr;
+    for (const std::string& line : lines) {
+      if (line.rfind("SONAR ", 0) == 0) sonar = &line;
+    }
+    if (sonar == nullptr) continue;
+    ++scans;
+    const double now = sim.time();
+    filter.Predict(IncrementBetween(last_odom, sim.odom()));
+    last_odom = sim.odom();
+    filter.Correct(ParseSonarRanges(*sonar));
+    entropy = filter.Entropy();
+    if (scans == 1) entropy_first_scan = entropy;
+    estimate = filter.Estimate();
+    const Pose2 truth_grid = grid_map.WorldToGrid(sim.truth());
+    mass_near = MassNearPose(filter.belief(), truth_grid, options.model.tolerance);
+    const Pose2 est_world = grid_map.GridToWorld(estimate.pose);
+    const Pose2& t = sim.truth();
+    const Pose2& o = sim.odom();
+    path_csv += Fmt("%.2f,%.4f,%.4f,%.2f,%.4f,%.4f,%.2f,%.4f,%.4f,%.2f\n", now, t.x, t.y,
+                    RadiansToDegrees(t.theta), o.x, o.y, RadiansToDegrees(o.theta), est_world.x,
+                    est_world.y, RadiansToDegrees(est_world.theta));
+    belief_csv += Fmt("%d,%.2f,%.5f,%.4f,%.4f,%.2f,%.4f,%.2f,%.5f,%.5f\n", scans, now, entropy,
+                      est_world.x, est_world.y, RadiansToDegrees(est_world.theta),
+                      PositionDistance(estimate.pose, truth_grid),
+                      RadiansToDegrees(HeadingDistance(estimate.pose, truth_grid)), mass_near,
+                      estimate.mode_mass);
+    truth_path.push_back({truth_grid.x, truth_grid.y});
+    estimate_path.push_back({estimate.pose.x, estimate.pose.y});
+    if (progress) progress(now, entropy, mass_near);
+    if (!success && mass_near >= options.success_mass) {
+      success = true;
+      success_time = now;
+      success_distance = sim.stats().distance_m;
+      if (options.stop_on_success) break;
+    }
+    if (options.policy != NavPolicy::kActive || scans < options.initial_scans) continue;
+
+    // Re-plan?
+    const char* reason = nullptr;
+    if (!planned) {
+      reason = "first";
+    } else if (sim.controller_finished()) {
+      reason = "reached";
+    } else if (entropy < plan_entropy - options.replan_entropy_drop) {
+      reason = "belief";
+    } else if (now - plan_time >= options.replan_period_s) {
+      reason = "period";
+    }
+    if (PositionDistance(sim.odom(), progress_pose) > 0.15) {
+      progress_pose = sim.odom();
+      progress_time = now;
+    } else if (reason == nullptr && now - progress_time >= options.stuck_time_s) {
+      reason = "stuck";
+    }
+    if (reason == nullptr) continue;
+    const NavDecision d = DecideTarget(filter.belief(), grid_map, *world.field, *world.model,
+                                       options.model.noise, options.nav);
+    ++decisions;
+    decision_ms_sum += d.total_ms;
+    decision_ms_max = std::max(decision_ms_max, d.total_ms);
+    planned = true;
+    plan_time = now;
+    plan_entropy = entropy;
+    progress_pose = sim.odom();
+    progress_time = now;
+    if (std::string(reason) == "stuck") ++stuck_replans;
+    decision_marks.push_back({truth_grid.x, truth_grid.y});
+    decisions_csv +=
+        Fmt("%d,%.2f,%s,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%d,%.2f,%.2f,%.2f,%.2f,%.2f\n",
+            decisions, now, reason, d.ahead, d.left, d.best_expected_entropy, d.best_cost,
+            d.best_objective, d.prior_entropy, entropy, d.mixture.size(), d.evaluated, d.fit_ms,
+            d.occupancy_ms, d.cost_ms, d.entropy_ms, d.total_ms);
+    if (!options.figures_dir.empty() && decisions <= options.figure_decisions) {
+      Status written = WriteDecisionFigures(options.figures_dir, decisions, d, filter.belief(),
+                                            grid_map, truth_grid, estimate.pose, options.nav.alpha);
+      if (!written.ok()) return written.error();
+    }
+    if (!d.found || d.path.empty()) {
+      // Nowhere worth going: wander until the next re-plan.
+      sim.SetController(MakeWanderController(options.seed + static_cast<std::uint64_t>(decisions)));
+      continue;
+    }
+    std::vector<Pose2> waypoints;
+    for (std::size_t i = 1; i < d.path.size(); ++i) {
+      const Pose2 local{d.targets.Ahead(d.path[i].ia), d.targets.Left(d.path[i].il), 0};
+      waypoints.push_back(Compose(sim.odom(), local));
+    }
+    sim.SetController(std::make_unique<PathFollower>(std::move(waypoints)));
+  }
+
+  const Pose2 truth_grid = grid_map.WorldToGrid(sim.truth());
+  nlohmann::json summary = {
+      {"policy", NavPolicyName(options.policy)},
+      {"map", options.model.map_path},
+      {"seed", options.seed},
+      {"start", PoseJson(config.start)},
+      {"budget_s", options.budget_s},
+      {"success", success},
+      {"success_rule",
+       {{"mass", options.success_mass},
+        {"xy_m", options.model.tolerance.xy_m},
+        {"theta_deg", options.model.tolerance.theta_deg}}},
+      {"time_s", success ? nlohmann::json(success_time) : nlohmann::json(nullptr)},
+      {"distance_m", success ? success_distance : sim.stats().distance_m},
+      {"scans", scans},
+      {"decisions", decisions},
+      {"entropy_first_scan", entropy_first_scan},
+      {"stuck_replans", stuck_replans},
+      {"decision_ms_mean", decisions > 0 ? decision_ms_sum / decisions : 0.0},
+      {"decision_ms_max", decision_ms_max},
+      {"final",
+       {{"time_s", sim.time()},
+        {"entropy", entropy},
+        {"mass_near_truth", mass_near},
+        {"estimate", PoseJson(grid_map.GridToWorld(estimate.pose))},
+        {"truth", PoseJson(sim.truth())},
+        {"error_xy_m", PositionDistance(estimate.pose, truth_grid)},
+        {"error_theta_deg", RadiansToDegrees(HeadingDistance(estimate.pose, truth_grid))}}},
+      {"sim",
+       {{"distance_m", sim.stats().distance_m},
+        {"emergency_stops", sim.stats().emergency_stops},
+        {"min_clearance_m", sim.stats().min_clearance_m}}},
+      {"grid",
+       {{"nx", grid_map.geometry.nx()},
+        {"ny", grid_map.geometry.ny()},
+        {"ntheta", grid_map.geometry.ntheta()},
+        {"xy_res", grid_map.geometry.xy_res()}}},
+      {"backend", backend_name},
+  };
+  const std::pair<const std::string*, const std::string*> outputs[] = {
+      {&options.path_csv, &path_csv},
+      {&options.belief_csv, &belief_csv},
+      {&options.decisions_csv, &decisions_csv}};
+  for (const auto& [path, text] : outputs) {
+    if (path->empty()) continue;
+    Status written = WriteTextFileAtomically(*path, *text);
+    if (!written.ok()) return written.error();
+  }
+  if (!options.figures_dir.empty()) {
+    Status written = WritePng(options.figures_dir + "/path.png",
+                              RenderPathOnMap(grid_map, truth_path, estimate_path, decision_marks));
+    if (!written.ok()) return written.error();
+  }
+  if (!options.summary_json.empty()) {
+    Status written = WriteTextFileAtomically(options.summary_json, summary.dump(2) + "\n");
+    if (!written.ok()) return written.error();
+  }
+  return summary;
+}
+
+}  // namespace amloc

@@ -1,0 +1,85 @@
+// `amloc navigate`: one closed-loop active-navigation run against the in-process
+// simulator. Each scan (every 0.5 simulated seconds) updates the Markov filter
+// with the odometry since the last one and all 24 sonars; the policy moves the
+// robot: `active` decides a target by eq. 9 (engine/nav) and follows the
+// cost-optimal path, `wander` and `wall` are the simulator's passive controllers.
+// Every command goes through the simulator's safe-velocity filter — the reactive
+// local controller, a stand-in for the dynamic window approach (it checks arcs
+// against the true surroundings, as range sensors would see them).
+// The run succeeds when ≥ success_mass of the belief lies within the tolerance
+// (0.5 m, 15°) of the true pose.
+#ifndef AMLOC_ENGINE_APP_NAVIGATE_RUN_H_
+#define AMLOC_ENGINE_APP_NAVIGATE_RUN_H_
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "engine/app/localize_run.h"
+#include "engine/filter/markov_filter.h"
+#include "engine/nav/active_navigator.h"
+
+namespace amloc {
+
+enum class NavPolicy { kActive, kWander, kWall };
+
+// Returns "active", "wander" or "wall".
+std::string NavPolicyName(NavPolicy policy);
+// Returns the policy of that name, or an error naming `field`.
+Result<NavPolicy> ParseNavPolicy(const std::string& name, const std::string& field);
+
+struct NavigateOptions {
+  LocalizeOptions model;  // map, grid, sonar ring, beam model, odometry noise, backend, tolerance
+  NavParams nav;
+  NavPolicy policy = NavPolicy::kActive;
+  std::optional<Pose2> start;  // true start pose (world); unset: random from the seed
+  std::uint64_t seed = 1;      // simulator noise, wandering, and the random start
+  double budget_s = 600;       // simulated seconds
+  double success_mass = 0.9;   // share of the belief within the tolerance of the truth
+  bool stop_on_success = true;
+  // Re-planning (active): when the target is reached, when the entropy fell by
+  // replan_entropy_drop nats since the last decision, when the robot made less
+  // than 0.15 m of progress in stuck_time_s, and at least every replan_period_s.
+  double replan_entropy_drop = 1.0;
+  double replan_period_s = 20;
+  double stuck_time_s = 6;
+  int initial_scans = 2;  // scans taken standing before the first decision
+  // Outputs; empty = not written.
+  std::string path_csv;       // time, truth, odometry, estimate per scan
+  std::string belief_csv;     // per scan: entropy, estimate, error, mass near the truth
+  std::string decisions_csv;  // per decision: target, E_a[H], v(a), timings
+  std::string summary_json;
+  std::string figures_dir;  // pictures of the first `figure_decisions` decisions and the path
+  int figure_decisions = 3;
+};
+
+// What every run over one map shares: the map, its grid, the sensor model, P_occ.
+struct NavWorld {
+  std::shared_ptr<const OccupancyMap> map;
+  std::shared_ptr<const GridMap> grid_map;
+  std::shared_ptr<const SensorModel> model;
+  std::shared_ptr<const OccupancyField> field;
+};
+
+// Returns the world for `model` (loads the map, casts the tables) with `nav`'s field.
+Result<NavWorld> BuildNavWorld(const LocalizeOptions& model, const NavParams& nav);
+
+// Progress: simulated time, entropy, mass near the truth.
+using NavigateProgress = std::function<void(double time_s, double entropy, double mass_near)>;
+
+// Runs one closed loop in `world` and returns its summary (also written to
+// options.summary_json): `policy`, `success`, `time_s` (to success, else null),
+// `distance_m` (driven until success or the end), `scans`, `decisions`,
+// `decision_ms_mean`/`_max`, `final` (entropy, mass near truth, errors), `sim`.
+Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorld& world,
+                                   const NavigateProgress& progress);
+
+// Returns Σ Bel over the cells within `tolerance` of `truth` (grid frame).
+double MassNearPose(const Belief& belief, const Pose2& truth, const Tolerance& tolerance);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_APP_NAVIGATE_RUN_H_

@@ -1,0 +1,39 @@
+// Pictures of an active-navigation decision in the style of the paper's Figs.
+// 3–13: a field over the robot-relative target grid (P_occ, v, E_a[H], E_a[H] +
+// α·v), the robot at the centre, "ahead" pointing up and "left" to the left;
+// and the robot's path over the map (Fig. 2).
+#ifndef AMLOC_ENGINE_NAV_NAV_PICTURES_H_
+#define AMLOC_ENGINE_NAV_NAV_PICTURES_H_
+
+#include <string>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "engine/io/png_image.h"
+#include "engine/map/grid_map.h"
+#include "engine/nav/active_navigator.h"
+
+namespace amloc {
+
+// Returns the picture of `values` over the decision's target grid: grey levels
+// from white (the smallest finite value) to black (the largest), cells without a
+// finite value light blue; the robot (origin) as a red circle with a heading tick,
+// the chosen target and its path in green when `mark_choice`. `scale` pixels per point.
+RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>& values,
+                           bool mark_choice, int scale = 3);
+
+// A point of a path drawn over the map (grid frame).
+struct PathPoint {
+  double x = 0, y = 0;
+};
+
+// Returns the map (free white, the rest grey) with the true path in green, the
+// estimated path in red, and `markers` (e.g. decision points) as blue circles,
+// `scale` pixels per grid cell.
+RgbImage RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,
+                         const std::vector<PathPoint>& estimate,
+                         const std::vector<PathPoint>& markers, int scale = 4);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_NAV_NAV_PICTURES_H_

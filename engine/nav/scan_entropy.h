@@ -1,0 +1,102 @@
+// E_a[H]: the expected entropy of the belief after moving to a target point a
+// (ahead, left) and taking a full scan of every sensor of the rig (paper eqs. 4–6
+// with the sensation the joint of all beams). Two estimators:
+//
+// * `mixture` (fast, used for decisions). The belief is the Gaussian mixture of
+//   FitGaussianMixture; each component c is stood for by points l_j (its mean, or
+//   its unscented points) carrying its weight w_j. Moving to a: each point is
+//   carried to f_a(l_j) with heading θ_j + atan2(left, ahead) (rotate toward a,
+//   drive there), and keeps weight w_j·(1 − P_occ(f_a(l_j))) — the motion update
+//   removes mass that would land on an obstacle. The expected readings are looked
+//   up in the range tables, d_jk = D_k(f_a(l_j)). For each point i, R scans are
+//   drawn from P(s | l_i) (all beams; stratified draws s_k = F_{d_ik}⁻¹(u) with
+//   the same uniforms u for every target, so E_a[H] is smooth in a), and each
+//   scan's posterior over the points p(j | s) ∝ w_j Π_k M[s_k][d_jk] is summed
+//   into components; H_i is the mean over the R scans of its entropy, and
+//   E_a[H] ≈ Σ_i w_i H_i + Σ_c w'_c H_c (w'_c the arriving weights), where H_c is
+//   the entropy on the grid of component c's Gaussian, ½ ln((2πe)³ det Σ) −
+//   ln(cell volume), at least 0, with the covariance after the move (linearised,
+//   plus odometry noise) and the scan (plus an information of diag(σ_xy⁻², σ_xy⁻²,
+//   σ_θ⁻²)); without `within_after_move`, its covariance now.
+//   O(R·m²·beams) per target for m points.
+// * `sampled` (the validation reference): Bel_a by the filter's own motion update
+//   of the full grid (a CPU backend copy); then, n times, l ~ Bel_a, s_k ~ P(s | l)
+//   for every beam, Bel_{a,s} by the full sensor update, H(Bel_{a,s}); the mean and
+//   its standard error. O(n·|L|·beams).
+#ifndef AMLOC_ENGINE_NAV_SCAN_ENTROPY_H_
+#define AMLOC_ENGINE_NAV_SCAN_ENTROPY_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/filter/markov_filter.h"
+#include "engine/filter/motion_model.h"
+#include "engine/nav/occupancy.h"
+
+namespace amloc {
+
+struct ScanEntropyParams {
+  bool unscented = false;         // 7 points per component instead of the mean alone
+  int scans_per_point = 8;        // R: scans drawn per point
+  bool within_after_move = true;  // see above
+  double scan_sigma_xy = 0.1;     // metres: what one full scan pins down
+  double scan_sigma_theta = DegreesToRadians(3.0);  // radians
+};
+
+// The mixture estimator, prepared once per belief: the points, the KL table and
+// the components' covariances.
+class MixtureScanEntropy {
+ public:
+  // Prepares the estimator for `mixture` over `model`'s tables, with the field
+  // for the occupancy of arrival points and `noise` for the motion's spread.
+  MixtureScanEntropy(const std::vector<GaussianComponent>& mixture, const SensorModel& model,
+                     const GridMap& grid_map, const OccupancyField& field,
+                     const OdometryNoise& noise, const ScanEntropyParams& params);
+
+  // Returns E_a[H] for the target (ahead, left) in nats; NaN when no point of
+  // the mixture can arrive there (every one lands on an obstacle). Thread-safe.
+  double Evaluate(double ahead, double left) const {
+    return EvaluateParts(ahead, left, nullptr, nullptr);
+  }
+  // As Evaluate, also returning the two terms: the expected entropy over
+  // components (`between`) and the components' own (`within`); either may be null.
+  double EvaluateParts(double ahead, double left, double* between, double* within) const;
+  // Returns the mixture's own entropy estimate now (no move, no scan).
+  double PriorEntropy() const { return prior_entropy_; }
+
+ private:
+  double ComponentEntropy(int c, double distance, double turn, bool scan) const;
+
+  const SensorModel& model_;
+  const GridMap& grid_map_;
+  const OccupancyField& field_;
+  OdometryNoise noise_;
+  ScanEntropyParams params_;
+  std::vector<GaussianComponent> mixture_;
+  std::vector<WeightedPose> points_;
+  int num_bins_ = 0;
+  std::vector<std::uint8_t> quantile_;  // per d: 256 quantiles of P(s | d) (bins < 256)
+  std::vector<std::uint8_t> draws_;     // per point, scan, beam: the uniform's byte
+  double log_cell_volume_ = 0;
+  double prior_entropy_ = 0;
+};
+
+// The sampled full-grid estimate of E_a[H].
+struct SampledScanEntropy {
+  double mean = 0;
+  double standard_error = 0;
+  int samples = 0;
+  double time_ms = 0;
+};
+
+// Returns the sampled estimate for the target (ahead, left) from `belief`, with
+// `samples` draws from a generator seeded by `seed`, on a CPU backend with
+// `threads` threads (0 = all cores).
+SampledScanEntropy SampleScanEntropy(const Belief& belief, const GridMap& grid_map,
+                                     std::shared_ptr<const SensorModel> model,
+                                     const OdometryNoise& noise, double ahead, double left,
+                                     int samples, std::uint64_t seed, int threads);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_NAV_SCAN_ENTROPY_H_

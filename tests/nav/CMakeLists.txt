@@ -1,0 +1,11 @@
+# Active navigation: P_occ exact vs mixture, value iteration on a wall with a gap,
+# the choice of target in a symmetric map, and a short closed loop.
+amloc_add_test(nav_test
+  SOURCES
+    ${PROJECT_SOURCE_DIR}/tests/engine/engine_test_util.cc
+    nav_test_world.cc
+    occupancy_test.cc
+    path_cost_test.cc
+    decision_test.cc
+    navigate_test.cc
+  LIBS amloc_app amloc_nav amloc_entropy amloc_filter amloc_sensor amloc_maps)

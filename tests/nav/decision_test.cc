@@ -1,0 +1,74 @@
+// The choice of eq. 9 in a corridor that is symmetric under a half turn about its
+// centre except for one niche: with the belief split between a pose and its
+// twin, the chosen target is the one that brings the niche into sonar range.
+// Also the mixture E_a[H] against the sampled full-grid reference.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/nav/active_navigator.h"
+#include "tests/nav/nav_test_world.h"
+
+namespace amloc {
+namespace {
+
+TEST_CASE("in a symmetric corridor the chosen target leads to the distinguishing niche") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  const Belief belief = test::TwinBelief(w);
+  NavParams params;
+  params.target_reach = 5.0;
+  params.entropy_stride = 1;
+  params.alpha = 0.2;
+  const NavDecision d =
+      DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params);
+  REQUIRE(d.found);
+  REQUIRE(d.mixture.size() == 2);
+  // Twin A stands at x = 4 facing +x with the niche (x ∈ [0.8, 2.0], north) 2 m
+  // behind it; the twin B's matching spot has no niche. Driving back ~2.5 m lets the
+  // sonars tell them apart; driving ahead does not.
+  INFO("chosen target " << d.ahead << " ahead, " << d.left
+                        << " left; E = " << d.best_expected_entropy);
+  CHECK(d.ahead < -1.5);
+  CHECK(d.path.size() >= 2);
+  // The prior is log 2 between the twins (plus their own spread); going ahead leaves it.
+  const TargetGrid& t = d.targets;
+  const int c = t.center();
+  const float ahead_e = d.expected_entropy[t.Index(c + 12, c)];  // 2.4 m ahead
+  const float back_e = d.expected_entropy[t.Index(d.best_ia, d.best_il)];
+  CHECK(ahead_e - back_e > 0.5);
+}
+
+TEST_CASE("mixture E_a[H] tracks the sampled full-grid estimate") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  const Belief belief = test::TwinBelief(w);
+  NavParams params;
+  const std::vector<GaussianComponent> mixture = FitGaussianMixture(belief, params.mixture);
+  REQUIRE(mixture.size() == 2);
+  const OdometryNoise noise{};
+  const MixtureScanEntropy fast(mixture, *w.model, *w.grid_map, *w.field, noise, params.entropy);
+  // Ahead: both twins see plain corridor — the ambiguity stays (≈ log 2 more than
+  // back); back: the niche decides.
+  double between_ahead, within_ahead, between_back, within_back;
+  const double fast_ahead = fast.EvaluateParts(2.4, 0.0, &between_ahead, &within_ahead);
+  const double fast_back = fast.EvaluateParts(-2.6, 0.0, &between_back, &within_back);
+  INFO("between ahead " << between_ahead << " within " << within_ahead << "; back " << between_back
+                        << " within " << within_back);
+  const SampledScanEntropy ref_ahead =
+      SampleScanEntropy(belief, *w.grid_map, w.model, noise, 2.4, 0.0, 24, 7, 2);
+  const SampledScanEntropy ref_back =
+      SampleScanEntropy(belief, *w.grid_map, w.model, noise, -2.6, 0.0, 24, 7, 2);
+  INFO("mixture ahead " << fast_ahead << " back " << fast_back << "; sampled ahead "
+                        << ref_ahead.mean << " ± " << ref_ahead.standard_error << " back "
+                        << ref_back.mean << " ± " << ref_back.standard_error);
+  CHECK(ref_ahead.samples == 24);
+  CHECK(ref_ahead.mean - ref_back.mean > 0.4);  // the reference agrees on the ranking
+  CHECK(fast_ahead - fast_back > 0.4);
+  // The between-twin part is what matters; absolute values agree within a nat here.
+  CHECK(std::fabs(fast_ahead - ref_ahead.mean) < 1.0);
+  CHECK(std::fabs(fast_back - ref_back.mean) < 1.0);
+}
+
+}  // namespace
+}  // namespace amloc
