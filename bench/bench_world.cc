@@ -24,7 +24,8 @@ std::shared_ptr<OccupancyMap> MakeRoom(int nx, int ny) {
       const bool box = (c > nx / 5 && c < nx / 5 + 6 && r > ny / 4 && r < ny / 4 + 8) ||
                        (c > nx / 2 && c < nx / 2 + 10 && r > 3 * ny / 4 && r < 3 * ny / 4 + 4) ||
                        (c > 4 * nx / 5 && c < 4 * nx / 5 + 3 && r > ny / 3 && r < ny / 2);
-      if (wall || box) map->cells[static_cast<std::size_t>(r) * map->width + c] = CellState::kOccupied;
+      if (wall || box)
+        map->cells[static_cast<std::size_t>(r) * map->width + c] = CellState::kOccupied;
     }
   }
   return map;
@@ -50,7 +51,8 @@ const BenchWorld& GetBenchWorld(int nx, int ny, int ntheta) {
   // The grid is the room itself: one map pixel per cell.
   world.grid_map = std::make_shared<GridMap>(BuildGridMap(room, 0.1, ntheta).value());
   const SensorRig rig = MakeSonarRing(SonarRingSpec{});
-  world.model = std::make_shared<SensorModel>(BuildSensorModel(*world.grid_map, rig, BeamModelParams{}));
+  world.model =
+      std::make_shared<SensorModel>(BuildSensorModel(*world.grid_map, rig, BeamModelParams{}));
   const Pose2 robot{0.1 * (nx / 2 + 0.5), 0.1 * (ny / 2 + 0.5), 0.3};
   for (const BeamMount& beam : rig.beams) {
     const Pose2 sensor = Compose(robot, beam.mount);

@@ -43,7 +43,8 @@ KernelInputs& Inputs() {
 
 void Report(benchmark::State& state, double bytes_per_element) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kElements));
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kElements * bytes_per_element));
+  state.SetBytesProcessed(
+      static_cast<std::int64_t>(state.iterations() * kElements * bytes_per_element));
 }
 
 template <bool kReference>
@@ -51,7 +52,8 @@ void BM_KernelAddLookup(benchmark::State& state) {
   KernelInputs& in = Inputs();
   for (auto _ : state) {
     if (kReference) {
-      kernels::reference::AddLookup(in.bins.data(), in.table.data(), kElements, in.lookup_sum.data());
+      kernels::reference::AddLookup(in.bins.data(), in.table.data(), kElements,
+                                    in.lookup_sum.data());
     } else {
       kernels::AddLookup(in.bins.data(), in.table.data(), kElements, in.lookup_sum.data());
     }
@@ -65,7 +67,8 @@ void BM_KernelMultiplyByExp(benchmark::State& state) {
   KernelInputs& in = Inputs();
   for (auto _ : state) {
     if (kReference) {
-      kernels::reference::MultiplyByExp(in.belief.data(), in.log_likelihood.data(), kElements, 0.0f);
+      kernels::reference::MultiplyByExp(in.belief.data(), in.log_likelihood.data(), kElements,
+                                        0.0f);
     } else {
       kernels::MultiplyByExp(in.belief.data(), in.log_likelihood.data(), kElements, 0.0f);
     }
@@ -79,7 +82,8 @@ void BM_KernelAddShiftedScaled(benchmark::State& state) {
   KernelInputs& in = Inputs();
   for (auto _ : state) {
     if (kReference) {
-      kernels::reference::AddShiftedScaled(in.probability.data(), in.shifted.data(), kElements, 3, 0.25f);
+      kernels::reference::AddShiftedScaled(in.probability.data(), in.shifted.data(), kElements, 3,
+                                           0.25f);
     } else {
       kernels::AddShiftedScaled(in.probability.data(), in.shifted.data(), kElements, 3, 0.25f);
     }
@@ -92,8 +96,9 @@ template <bool kReference>
 void BM_KernelEntropySum(benchmark::State& state) {
   KernelInputs& in = Inputs();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(kReference ? kernels::reference::EntropySum(in.probability.data(), kElements)
-                                        : kernels::EntropySum(in.probability.data(), kElements));
+    benchmark::DoNotOptimize(kReference
+                                 ? kernels::reference::EntropySum(in.probability.data(), kElements)
+                                 : kernels::EntropySum(in.probability.data(), kElements));
   }
   Report(state, 4);
 }

@@ -3,9 +3,8 @@
 #ifndef AMLOC_CLI_COMMANDS_H_
 #define AMLOC_CLI_COMMANDS_H_
 
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace amloc::cli {
 

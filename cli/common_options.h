@@ -3,9 +3,8 @@
 #ifndef AMLOC_CLI_COMMON_OPTIONS_H_
 #define AMLOC_CLI_COMMON_OPTIONS_H_
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "engine/app/localize_run.h"
 

@@ -61,13 +61,16 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
       ->check(CLI::IsMember({"exhaustive", "exact", "gaussian"}));
   command->add_flag("--validate", args->options.request.validate,
                     "Also run exhaustive and report the deviation");
-  command->add_option("--gaussian-threshold", args->options.request.mixture.threshold,
-                      "gaussian: maxima above this fraction of the peak")
+  command
+      ->add_option("--gaussian-threshold", args->options.request.mixture.threshold,
+                   "gaussian: maxima above this fraction of the peak")
       ->capture_default_str();
-  command->add_option("--gaussian-components", args->options.request.mixture.components,
-                      "gaussian: at most this many Gaussians")
+  command
+      ->add_option("--gaussian-components", args->options.request.mixture.components,
+                   "gaussian: at most this many Gaussians")
       ->capture_default_str();
-  command->add_option("--log", args->options.log_path, "Laser beam angles from this log's first scan")
+  command
+      ->add_option("--log", args->options.log_path, "Laser beam angles from this log's first scan")
       ->check(CLI::ExistingFile);
   command->add_option("--json", args->options.json_path, "Write the report as JSON");
   return [args, command]() -> int {

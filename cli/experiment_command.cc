@@ -22,8 +22,8 @@ int RunSensingExperimentCommand(SensingExperimentArgs& args) {
   if (!method.ok()) return ReportError(method.error());
   args.options.model.sensing_method = method.value();
   int last_run = 0;
-  Result<nlohmann::json> summary = RunSensingExperiment(
-      args.options, [&](int run, const std::string& policy, int step) {
+  Result<nlohmann::json> summary =
+      RunSensingExperiment(args.options, [&](int run, const std::string& policy, int step) {
         if (run != last_run || step == args.options.steps) {
           std::fprintf(stderr, "amloc: run %d/%d %s, %d readings\n", run, args.options.runs,
                        policy.c_str(), step);
@@ -36,11 +36,13 @@ int RunSensingExperimentCommand(SensingExperimentArgs& args) {
   std::printf("after %d readings, mean over %d runs:\n", last, args.options.runs);
   for (const char* policy : {"entropy", "random"}) {
     std::printf("  %-8s entropy %.3f nats  L1 error %.2f m, %.1f deg\n", policy,
-                s[policy]["entropy_mean"][last].get<double>(), s[policy]["l1_xy_mean"][last].get<double>(),
+                s[policy]["entropy_mean"][last].get<double>(),
+                s[policy]["l1_xy_mean"][last].get<double>(),
                 s[policy]["l1_theta_mean"][last].get<double>());
   }
-  std::printf("wrote %s/{entropy,random}.csv, entropy.png, error_xy.png, error_theta.png, summary.json\n",
-              args.options.out_dir.c_str());
+  std::printf(
+      "wrote %s/{entropy,random}.csv, entropy.png, error_xy.png, error_theta.png, summary.json\n",
+      args.options.out_dir.c_str());
   return 0;
 }
 
@@ -51,7 +53,8 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
   CLI::App* experiment = app.add_subcommand("experiment", "The paper's experiments");
   experiment->require_subcommand(1);
   CLI::App* command = experiment->add_subcommand(
-      "active-sensing", "Figs. 15-16: one sonar reading per step, by expected entropy or at random");
+      "active-sensing",
+      "Figs. 15-16: one sonar reading per step, by expected entropy or at random");
   AddCommonOptions(*command, sensing->options.model, sensing->raw);
   command->add_option("--runs", sensing->options.runs, "Runs, each from a random true pose")
       ->capture_default_str()

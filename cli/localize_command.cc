@@ -43,8 +43,8 @@ class ProgressPrinter {
     last_ = now;
     char error[48] = "";
     if (p.error_xy_m) std::snprintf(error, sizeof(error), "  error %.2f m", *p.error_xy_m);
-    std::fprintf(stderr, "%supdate %d  t=%.1f s  entropy %.3f%s%s", tty_ ? "\r" : "", p.step, p.time,
-                 p.entropy, error, tty_ ? "   " : "\n");
+    std::fprintf(stderr, "%supdate %d  t=%.1f s  entropy %.3f%s%s", tty_ ? "\r" : "", p.step,
+                 p.time, p.entropy, error, tty_ ? "   " : "\n");
     open_line_ = tty_;
   }
   // Finishes a progress line left open on a terminal.
@@ -102,8 +102,8 @@ int RunLocalizeCommand(LocalizeArgs& args) {
   }
   std::printf("%.1f ms per update on %s, grid %d x %d x %d, peak RSS %.0f MB\n",
               s["timing"]["per_update_ms"].get<double>(), s["backend"].get<std::string>().c_str(),
-              s["grid"]["nx"].get<int>(), s["grid"]["ny"].get<int>(), s["grid"]["ntheta"].get<int>(),
-              s["peak_rss_mb"].get<double>());
+              s["grid"]["nx"].get<int>(), s["grid"]["ny"].get<int>(),
+              s["grid"]["ntheta"].get<int>(), s["peak_rss_mb"].get<double>());
   return 0;
 }
 
@@ -118,8 +118,9 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("--connect", args->options.connect,
                       "Instead of --log: a live robot's HOST:PORT streaming CARMEN lines");
-  command->add_option("--stall-timeout", args->options.stall_timeout_s,
-                      "Live robot: seconds of silence after which it counts as lost")
+  command
+      ->add_option("--stall-timeout", args->options.stall_timeout_s,
+                   "Live robot: seconds of silence after which it counts as lost")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--format", args->format, "Log format")
@@ -127,31 +128,40 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "carmen", "wean"}));
   command->add_option("--poses", args->options.poses_csv, "Write one CSV row per sensor update");
   command->add_option("--summary", args->options.summary_json, "Write the run's summary JSON");
-  command->add_option("--belief-out", args->options.belief_out, "Write the final belief (.npy + .json)");
-  command->add_option("--belief", args->options.prior_belief, "Start from this belief (.npy) instead of uniform")
+  command->add_option("--belief-out", args->options.belief_out,
+                      "Write the final belief (.npy + .json)");
+  command
+      ->add_option("--belief", args->options.prior_belief,
+                   "Start from this belief (.npy) instead of uniform")
       ->check(CLI::ExistingFile);
   command->add_option("--png", args->options.png_dir, "Write belief pictures into this directory");
-  command->add_option("--png-every", args->options.png_every,
-                      "Picture at updates 1-5, every N-th and the last")
+  command
+      ->add_option("--png-every", args->options.png_every,
+                   "Picture at updates 1-5, every N-th and the last")
       ->capture_default_str();
-  command->add_option("--max-steps", args->options.max_steps, "Stop after N updates (0 = whole log)")
+  command
+      ->add_option("--max-steps", args->options.max_steps, "Stop after N updates (0 = whole log)")
       ->capture_default_str();
   command->add_option("--tolerance-xy", args->options.tolerance.xy_m, "Within tolerance: metres")
       ->capture_default_str();
-  command->add_option("--tolerance-theta", args->options.tolerance.theta_deg,
-                      "Within tolerance: degrees")
+  command
+      ->add_option("--tolerance-theta", args->options.tolerance.theta_deg,
+                   "Within tolerance: degrees")
       ->capture_default_str();
-  command->add_option("--active-sensing", args->sensing,
-                      "Read one beam per scan: entropy (min expected entropy) or random")
+  command
+      ->add_option("--active-sensing", args->sensing,
+                   "Read one beam per scan: entropy (min expected entropy) or random")
       ->check(CLI::IsMember({"all", "entropy", "random"}));
-  command->add_option("--entropy-method", args->entropy_method,
-                      "Expected entropy for --active-sensing entropy: exact, gaussian or exhaustive")
+  command
+      ->add_option("--entropy-method", args->entropy_method,
+                   "Expected entropy for --active-sensing entropy: exact, gaussian or exhaustive")
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
   command->add_option("--seed", args->options.seed, "Seed of --active-sensing random")
       ->capture_default_str();
-  command->add_option("--recovery", args->options.recovery,
-                      "Kidnapped robot: uniform share mixed into the belief each update (0 = off)")
+  command
+      ->add_option("--recovery", args->options.recovery,
+                   "Kidnapped robot: uniform share mixed into the belief each update (0 = off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--strict", args->options.strict, "Stop at the first malformed log line");

@@ -68,8 +68,8 @@ int RunModelCommand(ModelArgs& args) {
 
 CommandRunner AddModelCommand(CLI::App& app) {
   auto args = std::make_shared<ModelArgs>();
-  CLI::App* command =
-      app.add_subcommand("model", "Export the sensor model: expected ranges D, likelihoods M, geometry");
+  CLI::App* command = app.add_subcommand(
+      "model", "Export the sensor model: expected ranges D, likelihoods M, geometry");
   AddCommonOptions(*command, args->options, args->raw);
   command->add_option("--log", args->log, "Take the laser's beam angles from this log's first scan")
       ->check(CLI::ExistingFile);

@@ -74,8 +74,8 @@ void AddShiftedScaled(const float* HWY_RESTRICT src, float* HWY_RESTRICT dst, st
 
 template <class D>
 HWY_INLINE void WeightedSumStep(D d, const float* const* HWY_RESTRICT sources,
-                                const float* HWY_RESTRICT weights, std::size_t count,
-                                std::size_t i, float* HWY_RESTRICT dst) {
+                                const float* HWY_RESTRICT weights, std::size_t count, std::size_t i,
+                                float* HWY_RESTRICT dst) {
   auto sum = hn::Zero(d);
   for (std::size_t k = 0; k < count; ++k) {
     sum = hn::MulAdd(hn::Set(d, weights[k]), hn::LoadU(d, sources[k] + i), sum);

@@ -36,9 +36,8 @@ void AccumulateHistogram8(const std::uint8_t* HWY_RESTRICT bins, const float* HW
   AccumulateHistogramT(bins, values, n, hist);
 }
 
-void AccumulateHistogram16(const std::uint16_t* HWY_RESTRICT bins,
-                           const float* HWY_RESTRICT values, std::size_t n,
-                           double* HWY_RESTRICT hist) {
+void AccumulateHistogram16(const std::uint16_t* HWY_RESTRICT bins, const float* HWY_RESTRICT values,
+                           std::size_t n, double* HWY_RESTRICT hist) {
   AccumulateHistogramT(bins, values, n, hist);
 }
 

@@ -11,9 +11,12 @@ Result<SensingPolicy> ParseSensingPolicy(const std::string& name) {
 
 std::string SensingPolicyName(SensingPolicy policy) {
   switch (policy) {
-    case SensingPolicy::kAllBeams: return "all";
-    case SensingPolicy::kEntropy: return "entropy";
-    case SensingPolicy::kRandom: return "random";
+    case SensingPolicy::kAllBeams:
+      return "all";
+    case SensingPolicy::kEntropy:
+      return "entropy";
+    case SensingPolicy::kRandom:
+      return "random";
   }
   return "";
 }
@@ -26,7 +29,8 @@ int BeamSelector::Choose(MarkovFilter& filter, const std::vector<int>& candidate
   EntropyRequest request;
   request.method = method_;
   request.sensors = candidates;
-  return ComputeExpectedEntropies(filter.backend(), filter.grid_map(), filter.model(), request).best;
+  return ComputeExpectedEntropies(filter.backend(), filter.grid_map(), filter.model(), request)
+      .best;
 }
 
 }  // namespace amloc

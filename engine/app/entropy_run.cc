@@ -42,7 +42,8 @@ Result<SensorRig> EntropyRig(const EntropyOptions& options) {
 nlohmann::json EntropyReportJson(const EntropyReport& report) {
   nlohmann::json sensors = nlohmann::json::array();
   for (std::size_t i = 0; i < report.sensors.size(); ++i) {
-    sensors.push_back({{"index", report.sensors[i]}, {"expected_entropy", report.expected_entropy[i]}});
+    sensors.push_back(
+        {{"index", report.sensors[i]}, {"expected_entropy", report.expected_entropy[i]}});
   }
   nlohmann::json json = {{"method", EntropyMethodName(report.method)},
                          {"prior_entropy", report.prior_entropy},
@@ -70,8 +71,8 @@ Result<nlohmann::json> RunEntropy(const EntropyOptions& options) {
   const GridGeometry& bg = belief.geometry();
   Result<OccupancyMap> map = LoadMap(options.model.map_path);
   if (!map.ok()) return map.error();
-  Result<GridMap> grid =
-      BuildGridMap(std::make_shared<OccupancyMap>(std::move(map).value()), bg.xy_res(), bg.ntheta());
+  Result<GridMap> grid = BuildGridMap(std::make_shared<OccupancyMap>(std::move(map).value()),
+                                      bg.xy_res(), bg.ntheta());
   if (!grid.ok()) return grid.error();
   const GridGeometry& g = grid.value().geometry;
   if (g.nx() != bg.nx() || g.ny() != bg.ny() || std::fabs(g.origin_x() - bg.origin_x()) > 1e-6 ||

@@ -4,9 +4,8 @@
 #ifndef AMLOC_ENGINE_APP_ENTROPY_RUN_H_
 #define AMLOC_ENGINE_APP_ENTROPY_RUN_H_
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "engine/app/localize_run.h"
 #include "engine/entropy/entropy_scheduler.h"

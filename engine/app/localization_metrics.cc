@@ -4,10 +4,12 @@
 
 namespace amloc {
 
-LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors, const Tolerance& tolerance) {
+LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors,
+                                   const Tolerance& tolerance) {
   LocalizationMetrics m;
   const auto within = [&](const StepError& e) {
-    return e.xy_m && e.theta_deg && *e.xy_m <= tolerance.xy_m && *e.theta_deg <= tolerance.theta_deg;
+    return e.xy_m && e.theta_deg && *e.xy_m <= tolerance.xy_m &&
+           *e.theta_deg <= tolerance.theta_deg;
   };
   for (std::size_t i = 0; i < errors.size(); ++i) {
     if (errors[i].xy_m) ++m.steps_with_truth;

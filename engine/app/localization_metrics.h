@@ -20,15 +20,16 @@ struct Tolerance {
 };
 
 struct LocalizationMetrics {
-  std::optional<int> first_within_step;  // 1-based: first update within tolerance
-  std::optional<int> converged_step;     // first update after which all stay within
+  std::optional<int> first_within_step;               // 1-based: first update within tolerance
+  std::optional<int> converged_step;                  // first update after which all stay within
   std::optional<double> fraction_within_after_first;  // over updates with truth
-  std::optional<double> median_error_xy_m;  // over updates from the first fix on
+  std::optional<double> median_error_xy_m;            // over updates from the first fix on
   int steps_with_truth = 0;
 };
 
 // Returns the metrics of a run's per-update errors (index 0 is update 1).
-LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors, const Tolerance& tolerance);
+LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors,
+                                   const Tolerance& tolerance);
 
 }  // namespace amloc
 

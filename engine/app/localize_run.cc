@@ -80,7 +80,8 @@ class LocalizeSession {
 
  private:
   void Warn(const std::string& message) {
-    if (progress_) progress_(LocalizeProgress{LocalizeProgress::Stage::kWarning, step_, 0, 0, {}, message});
+    if (progress_)
+      progress_(LocalizeProgress{LocalizeProgress::Stage::kWarning, step_, 0, 0, {}, message});
   }
   // Writes the belief picture of the current update, with its truth and estimate.
   Status WritePicture();
@@ -122,19 +123,25 @@ Status LocalizeSession::Prepare(std::shared_ptr<GridMap> grid_map, const ScanEve
   if (!fits.ok()) return fits;
 
   if (progress_) {
-    progress_(LocalizeProgress{LocalizeProgress::Stage::kModel, 0, 0, 0, {},
+    progress_(LocalizeProgress{LocalizeProgress::Stage::kModel,
+                               0,
+                               0,
+                               0,
+                               {},
                                "casting expected ranges for " + std::to_string(g.cells()) +
                                    " cells, " + std::to_string(plan.tables.size()) + " table(s)"});
   }
   const Clock::time_point model_start = Clock::now();
-  model_ = std::make_shared<SensorModel>(BuildSensorModel(*grid_map, rig.value(), options_.beam_model));
+  model_ =
+      std::make_shared<SensorModel>(BuildSensorModel(*grid_map, rig.value(), options_.beam_model));
   model_seconds_ = SecondsSince(model_start);
   grid_map_ = std::move(grid_map);
 
   BackendChoice backend = CreateBackend(options_.backend, model_->tables, grid_map_->free);
   if (!backend.warning.empty()) Warn(backend.warning);
   backend_name_ = backend.name;
-  filter_ = std::make_unique<MarkovFilter>(grid_map_, model_, std::move(backend.backend), options_.noise);
+  filter_ =
+      std::make_unique<MarkovFilter>(grid_map_, model_, std::move(backend.backend), options_.noise);
   if (!options_.prior_belief.empty()) {
     Result<LoadedBelief> prior = LoadBelief(options_.prior_belief);
     if (!prior.ok()) return prior.error();
@@ -149,7 +156,8 @@ Status LocalizeSession::Prepare(std::shared_ptr<GridMap> grid_map, const ScanEve
   if (!options_.poses_csv.empty()) {
     poses_.open(options_.poses_csv);
     if (!poses_) return MakeError(options_.poses_csv, 0, "", "cannot open for writing");
-    poses_ << "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor\n";
+    poses_ << "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,"
+              "sensor\n";
   }
   return Status();
 }
@@ -235,7 +243,8 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
     if (!poses_) return MakeError(options_.poses_csv, 0, "", "write failed");
   }
   last_truth_grid_.reset();
-  if (scan.truth) last_truth_grid_ = grid_map_->WorldToGrid(Compose(*scan.truth, scan.sensor_mount));
+  if (scan.truth)
+    last_truth_grid_ = grid_map_->WorldToGrid(Compose(*scan.truth, scan.sensor_mount));
   last_estimate_ = estimate;
   if (!options_.png_dir.empty() && PictureDue(step_, options_.png_every)) {
     Status written = WritePicture();
@@ -292,12 +301,9 @@ Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ig
   summary["timing"] = {{"total_s", SecondsSince(start_)},
                        {"model_s", model_seconds_},
                        {"per_update_ms", step_ > 0 ? 1000.0 * filter_seconds_ / step_ : 0.0}};
-  summary["grid"] = {{"nx", g.nx()},
-                     {"ny", g.ny()},
-                     {"ntheta", g.ntheta()},
-                     {"xy_res", g.xy_res()},
-                     {"cells", g.cells()},
-                     {"free_xy_cells", grid_map_->free_cells}};
+  summary["grid"] = {{"nx", g.nx()},         {"ny", g.ny()},
+                     {"ntheta", g.ntheta()}, {"xy_res", g.xy_res()},
+                     {"cells", g.cells()},   {"free_xy_cells", grid_map_->free_cells}};
   summary["backend"] = backend_name_;
   summary["simd_target"] = kernels::ActiveTargetName();
   summary["sensor"] = {{"kind", SensorKindName(model_->rig.kind)},
@@ -349,11 +355,12 @@ Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ig
 
 }  // namespace
 
-Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const ProgressCallback& progress) {
+Result<nlohmann::json> RunLocalize(const LocalizeOptions& options,
+                                   const ProgressCallback& progress) {
   Result<OccupancyMap> map = LoadMap(options.map_path);
   if (!map.ok()) return map.error();
-  Result<GridMap> grid =
-      BuildGridMap(std::make_shared<OccupancyMap>(std::move(map).value()), options.xy_res, options.angles);
+  Result<GridMap> grid = BuildGridMap(std::make_shared<OccupancyMap>(std::move(map).value()),
+                                      options.xy_res, options.angles);
   if (!grid.ok()) {
     Error error = grid.error();
     if (error.file.empty()) error.file = options.map_path;
@@ -369,7 +376,8 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
     if (!address.ok()) return address.error();
     LinkTimeouts timeouts;
     timeouts.stall_s = options.stall_timeout_s;
-    Result<std::unique_ptr<TcpLineSource>> connected = TcpLineSource::Connect(address.value(), timeouts);
+    Result<std::unique_ptr<TcpLineSource>> connected =
+        TcpLineSource::Connect(address.value(), timeouts);
     if (!connected.ok()) return connected.error();
     link = connected.value().get();
     live_reader = std::make_unique<LogReader>(std::move(connected).value(), LogFormat::kCarmen);
@@ -413,7 +421,11 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
         break;
       }
       if (progress && malformed_reported++ < 5) {
-        progress(LocalizeProgress{LocalizeProgress::Stage::kWarning, steps, 0, 0, {},
+        progress(LocalizeProgress{LocalizeProgress::Stage::kWarning,
+                                  steps,
+                                  0,
+                                  0,
+                                  {},
                                   "skipped: " + next.error().ToString()});
       }
       continue;
@@ -443,7 +455,8 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const Progres
                      stopped.empty() ? "no " + SensorKindName(options.sensor) + " scans in the log"
                                      : stopped + " before the first scan");
   }
-  Result<nlohmann::json> summary = session.Finish(reader.stats(), assembler.ignored_other_kind(), stopped);
+  Result<nlohmann::json> summary =
+      session.Finish(reader.stats(), assembler.ignored_other_kind(), stopped);
   if (failure) return *failure;
   if (!summary.ok() || stopped.empty()) return summary;
   return MakeError(source, 0, "",

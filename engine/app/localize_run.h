@@ -6,10 +6,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/app/beam_selector.h"
 #include "engine/app/localization_metrics.h"
@@ -43,8 +42,8 @@ struct LocalizeOptions {
   // Kidnapped robot: before each sensor update after the first, mix this share of
   // a uniform belief over the free cells into Bel (0 = off).
   double recovery = 0;
-  bool strict = false;                   // stop at the first malformed line
-  std::string prior_belief;              // .npy to start from instead of uniform
+  bool strict = false;       // stop at the first malformed line
+  std::string prior_belief;  // .npy to start from instead of uniform
   // Active sensing: one beam per scan, chosen by expected entropy or at random
   // (a faithful replay: the robot could have read any beam of the scan).
   SensingPolicy sensing = SensingPolicy::kAllBeams;
@@ -78,7 +77,8 @@ using ProgressCallback = std::function<void(const LocalizeProgress&)>;
 // "complete": false and "stopped": why, and then returns an error. The poses CSV
 // is streamed (a row per update, flushed); the summary, belief and pictures are
 // each replaced atomically.
-Result<nlohmann::json> RunLocalize(const LocalizeOptions& options, const ProgressCallback& progress);
+Result<nlohmann::json> RunLocalize(const LocalizeOptions& options,
+                                   const ProgressCallback& progress);
 
 }  // namespace amloc
 

@@ -39,7 +39,8 @@ nlohmann::json PoseJson(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"thet
 Result<nlohmann::json> ExportSensorModel(const GridMap& grid_map, const SensorModel& model,
                                          const std::string& map_file, const std::string& out_dir) {
   if (::mkdir(out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    return MakeError(out_dir, 0, "", std::string("cannot create directory: ") + std::strerror(errno));
+    return MakeError(out_dir, 0, "",
+                     std::string("cannot create directory: ") + std::strerror(errno));
   }
   const RangeTableSet& set = *model.tables;
   const GridGeometry& g = set.geometry;
@@ -93,7 +94,10 @@ Result<nlohmann::json> ExportSensorModel(const GridMap& grid_map, const SensorMo
         {"layout", shared ? "theta,y,x; sensor k reads D[(theta + o_k) mod ntheta][y][x]"
                           : "sensor,theta,y,x; offsets applied"},
         {"non_free_cells", "bin 0 (no belief there)"}}},
-      {"M", {{"file", "M.npy"}, {"dtype", "float32"}, {"layout", "M[s][d] = P(s | d), columns sum to 1"}}},
+      {"M",
+       {{"file", "M.npy"},
+        {"dtype", "float32"},
+        {"layout", "M[s][d] = P(s | d), columns sum to 1"}}},
       {"range_bins",
        {{"count", bins.num_bins()},
         {"bin_width", bins.bin_width},

@@ -3,9 +3,8 @@
 #ifndef AMLOC_ENGINE_APP_MODEL_EXPORT_H_
 #define AMLOC_ENGINE_APP_MODEL_EXPORT_H_
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "engine/common/status.h"
 #include "engine/filter/markov_filter.h"

@@ -139,10 +139,11 @@ Status PlotBoth(const std::string& path, const std::string& title, const std::st
   options.title = title;
   options.x_label = "number of sonar readings";
   options.y_label = y_label;
-  return WritePlotPng(path,
-                      {PlotSeries{"active (min expected entropy)", x, active.mean, active.stddev, {}},
-                       PlotSeries{"random", x, random.mean, random.stddev, {}}},
-                      options);
+  return WritePlotPng(
+      path,
+      {PlotSeries{"active (min expected entropy)", x, active.mean, active.stddev, {}},
+       PlotSeries{"random", x, random.mean, random.stddev, {}}},
+      options);
 }
 
 }  // namespace
@@ -153,7 +154,8 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
     return MakeError("", 0, options.runs <= 0 ? "--runs" : "--steps", "must be positive");
   }
   if (::mkdir(options.out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    return MakeError(options.out_dir, 0, "--out", std::string("cannot create: ") + std::strerror(errno));
+    return MakeError(options.out_dir, 0, "--out",
+                     std::string("cannot create: ") + std::strerror(errno));
   }
   Result<OccupancyMap> loaded = LoadMap(options.model.map_path);
   if (!loaded.ok()) return loaded.error();
@@ -190,9 +192,10 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
         const int k = selector.Choose(filter, all_sensors);
         SimRandom reading_rng(ReadingSeed(options.seed, run, i, k));
         const BeamMount& beam = rig.beams[k];
-        const double truth_range = TrueSonarRange(*map, Compose(point.truth, beam.mount), beam.cone_width,
-                                                  rig.binning.max_range);
-        filter.CorrectBeam(k, NoisySonarRange(truth_range, rig.binning.max_range, noise, reading_rng));
+        const double truth_range = TrueSonarRange(*map, Compose(point.truth, beam.mount),
+                                                  beam.cone_width, rig.binning.max_range);
+        filter.CorrectBeam(k,
+                           NoisySonarRange(truth_range, rig.binning.max_range, noise, reading_rng));
         const auto [xy, theta] = L1Errors(filter.belief(), grid_map->WorldToGrid(point.truth));
         steps.push_back(StepRecord{k, filter.Entropy(), xy, theta});
         if (progress) progress(run, SensingPolicyName(policies[p]), i + 1);
@@ -226,11 +229,12 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
                      {"l1_theta_mean", theta[p].mean},  {"l1_theta_std", theta[p].stddev}};
   }
   const std::string& dir = options.out_dir;
-  for (const Status& s :
-       {PlotBoth(dir + "/entropy.png", "Entropy of the belief", "entropy (nats)", entropy[0], entropy[1]),
-        PlotBoth(dir + "/error_xy.png", "Belief-weighted position error", "L1 error (m)", xy[0], xy[1]),
-        PlotBoth(dir + "/error_theta.png", "Belief-weighted heading error", "L1 error (deg)", theta[0],
-                 theta[1])}) {
+  for (const Status& s : {PlotBoth(dir + "/entropy.png", "Entropy of the belief", "entropy (nats)",
+                                   entropy[0], entropy[1]),
+                          PlotBoth(dir + "/error_xy.png", "Belief-weighted position error",
+                                   "L1 error (m)", xy[0], xy[1]),
+                          PlotBoth(dir + "/error_theta.png", "Belief-weighted heading error",
+                                   "L1 error (deg)", theta[0], theta[1])}) {
     if (!s.ok()) return s.error();
   }
   Status written = WriteTextFileAtomically(dir + "/summary.json", summary.dump(2) + "\n");

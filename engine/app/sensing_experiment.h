@@ -8,9 +8,8 @@
 
 #include <cstdint>
 #include <functional>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "engine/app/localize_run.h"
 
@@ -19,7 +18,7 @@ namespace amloc {
 struct SensingExperimentOptions {
   LocalizeOptions model;  // map, grid, sonar ring, beam model, odometry noise, backend
   int runs = 12;
-  int steps = 60;         // readings per run
+  int steps = 60;  // readings per run
   std::uint64_t seed = 1;
   double step_period_s = 0.5;  // simulated time between readings
   std::string out_dir;

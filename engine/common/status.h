@@ -29,8 +29,8 @@ Error MakeError(std::string file, int line, std::string field, std::string messa
 template <typename T>
 class Result {
  public:
-  Result(T value) : value_(std::move(value)) {}          // NOLINT: implicit by design.
-  Result(Error error) : error_(std::move(error)) {}      // NOLINT: implicit by design.
+  Result(T value) : value_(std::move(value)) {}      // NOLINT: implicit by design.
+  Result(Error error) : error_(std::move(error)) {}  // NOLINT: implicit by design.
 
   bool ok() const { return value_.has_value(); }
   const T& value() const& { return *value_; }

@@ -30,8 +30,9 @@ std::vector<double> RunMethod(EntropyMethod method, FilterBackend& backend, cons
   switch (method) {
     case EntropyMethod::kExhaustive:
       for (int k : sensors) {
-        expected.push_back(backend.ExhaustiveExpectedEntropy(
-            tables.tables[tables.beam_table[k]], tables.beam_offset[k], likelihood.probabilities(), bins));
+        expected.push_back(backend.ExhaustiveExpectedEntropy(tables.tables[tables.beam_table[k]],
+                                                             tables.beam_offset[k],
+                                                             likelihood.probabilities(), bins));
       }
       break;
     case EntropyMethod::kExact: {
@@ -46,7 +47,8 @@ std::vector<double> RunMethod(EntropyMethod method, FilterBackend& backend, cons
           offsets.push_back(tables.beam_offset[sensors[i]]);
         }
         if (members.empty()) continue;
-        std::vector<std::vector<double>> masses = backend.RangeHistograms(tables.tables[t], offsets, bins);
+        std::vector<std::vector<double>> masses =
+            backend.RangeHistograms(tables.tables[t], offsets, bins);
         for (std::size_t m = 0; m < members.size(); ++m) {
           std::vector<double>& mass = masses[m];
           const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
@@ -63,15 +65,18 @@ std::vector<double> RunMethod(EntropyMethod method, FilterBackend& backend, cons
       const std::vector<GaussianComponent> mixture =
           FitGaussianMixture(backend.GetBelief(), mixture_params);
       std::vector<WeightedCell> cells = SampleMixture(mixture, grid_map.geometry, mixture_params);
-      cells.erase(std::remove_if(cells.begin(), cells.end(),
-                                 [&](const WeightedCell& c) { return !grid_map.IsFree(c.ix, c.iy); }),
-                  cells.end());
+      cells.erase(
+          std::remove_if(cells.begin(), cells.end(),
+                         [&](const WeightedCell& c) { return !grid_map.IsFree(c.ix, c.iy); }),
+          cells.end());
       double total = 0;
       for (const WeightedCell& c : cells) total += c.weight;
       for (int k : sensors) {
         std::vector<double> mass(bins, 0.0);
-        for (const WeightedCell& c : cells) mass[tables.ExpectedBin(k, c.it, c.iy, c.ix)] += c.weight / total;
-        expected.push_back(cells.empty() ? prior_entropy : prior_entropy - MutualInformation(mass, likelihood));
+        for (const WeightedCell& c : cells)
+          mass[tables.ExpectedBin(k, c.it, c.iy, c.ix)] += c.weight / total;
+        expected.push_back(cells.empty() ? prior_entropy
+                                         : prior_entropy - MutualInformation(mass, likelihood));
       }
       break;
     }
@@ -91,7 +96,7 @@ EntropyReport ComputeExpectedEntropies(FilterBackend& backend, const GridMap& gr
     std::iota(report.sensors.begin(), report.sensors.end(), 0);
   }
   const BackendOp op = request.method == EntropyMethod::kExhaustive ? BackendOp::kExhaustiveEntropy
-                                                                     : BackendOp::kRangeHistogram;
+                                                                    : BackendOp::kRangeHistogram;
   report.ran_on = request.method == EntropyMethod::kGaussian || !backend.Supports(op)
                       ? "host"
                       : backend.Describe();

@@ -13,14 +13,18 @@ Result<EntropyMethod> ParseEntropyMethod(const std::string& name) {
 
 std::string EntropyMethodName(EntropyMethod method) {
   switch (method) {
-    case EntropyMethod::kExhaustive: return "exhaustive";
-    case EntropyMethod::kExact: return "exact";
-    case EntropyMethod::kGaussian: return "gaussian";
+    case EntropyMethod::kExhaustive:
+      return "exhaustive";
+    case EntropyMethod::kExact:
+      return "exact";
+    case EntropyMethod::kGaussian:
+      return "gaussian";
   }
   return "";
 }
 
-double MutualInformation(const std::vector<double>& mass_per_bin, const LikelihoodTable& likelihood) {
+double MutualInformation(const std::vector<double>& mass_per_bin,
+                         const LikelihoodTable& likelihood) {
   const int n = likelihood.num_bins();
   double reading_entropy = 0;  // H(S), S ~ Σ_d M[·][d] A_d
   for (int s = 0; s < n; ++s) {

@@ -22,7 +22,8 @@ std::string EntropyMethodName(EntropyMethod method);
 
 // Returns I(D; S) = H(Σ_d M[·][d] A_d) − Σ_d A_d H(M[·][d]) for the belief mass A_d
 // per expected-range bin (A sums to 1) and the likelihood table M, in nats.
-double MutualInformation(const std::vector<double>& mass_per_bin, const LikelihoodTable& likelihood);
+double MutualInformation(const std::vector<double>& mass_per_bin,
+                         const LikelihoodTable& likelihood);
 
 }  // namespace amloc
 

@@ -1,9 +1,8 @@
 #include "engine/entropy/gaussian_mixture.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/LU>
 
 namespace amloc {
 namespace {
@@ -37,7 +36,8 @@ bool IsLocalMaximum(const Belief& belief, int it, int iy, int ix) {
 }
 
 // Fits one Gaussian to the mass within the merge radii of cell `seed`.
-GaussianComponent FitAround(const Belief& belief, const Candidate& seed, const MixtureParams& params) {
+GaussianComponent FitAround(const Belief& belief, const Candidate& seed,
+                            const MixtureParams& params) {
   const GridGeometry& g = belief.geometry();
   const int rxy = static_cast<int>(std::floor(params.merge_radius_xy / g.xy_res()));
   const int rth = std::min(static_cast<int>(std::floor(params.merge_radius_theta / g.theta_res())),
@@ -76,7 +76,8 @@ GaussianComponent FitAround(const Belief& belief, const Candidate& seed, const M
 
 }  // namespace
 
-std::vector<GaussianComponent> FitGaussianMixture(const Belief& belief, const MixtureParams& params) {
+std::vector<GaussianComponent> FitGaussianMixture(const Belief& belief,
+                                                  const MixtureParams& params) {
   const GridGeometry& g = belief.geometry();
   float peak = 0;
   for (int it = 0; it < g.ntheta(); ++it) {
@@ -104,7 +105,8 @@ std::vector<GaussianComponent> FitGaussianMixture(const Belief& belief, const Mi
     return std::tie(a.it, a.iy, a.ix) < std::tie(b.it, b.iy, b.ix);
   };
   if (candidates.size() > kMaxCandidates) {
-    std::nth_element(candidates.begin(), candidates.begin() + kMaxCandidates, candidates.end(), stronger);
+    std::nth_element(candidates.begin(), candidates.begin() + kMaxCandidates, candidates.end(),
+                     stronger);
     candidates.resize(kMaxCandidates);
   }
   std::sort(candidates.begin(), candidates.end(), stronger);
@@ -135,7 +137,8 @@ std::vector<WeightedCell> SampleMixture(const std::vector<GaussianComponent>& mi
   for (const GaussianComponent& c : mixture) {
     const Eigen::Matrix3d information = c.covariance.inverse();
     const auto half_width = [&](int axis, double cell) {
-      const int h = static_cast<int>(std::ceil(params.sample_sigmas * std::sqrt(c.covariance(axis, axis)) / cell));
+      const int h = static_cast<int>(
+          std::ceil(params.sample_sigmas * std::sqrt(c.covariance(axis, axis)) / cell));
       return std::min(h, params.max_half_width);
     };
     const int hx = half_width(0, res), hy = half_width(1, res), ht = half_width(2, dtheta);

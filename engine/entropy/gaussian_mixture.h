@@ -4,9 +4,8 @@
 #ifndef AMLOC_ENGINE_ENTROPY_GAUSSIAN_MIXTURE_H_
 #define AMLOC_ENGINE_ENTROPY_GAUSSIAN_MIXTURE_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "engine/common/pose.h"
 #include "engine/grid/belief.h"
@@ -38,7 +37,8 @@ struct WeightedCell {
 // Returns up to params.components Gaussians fitted (weighted mean and covariance,
 // angles on the circle) to the belief around its strongest separated maxima;
 // empty when the belief is all zero.
-std::vector<GaussianComponent> FitGaussianMixture(const Belief& belief, const MixtureParams& params);
+std::vector<GaussianComponent> FitGaussianMixture(const Belief& belief,
+                                                  const MixtureParams& params);
 
 // Returns the mixture discretised on the grid: per component, the cells within
 // ±sample_sigmas standard deviations of its mean (per axis, at most

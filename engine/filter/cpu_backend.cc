@@ -1,13 +1,13 @@
 #include "engine/filter/cpu_backend.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
-
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include "kernels/belief_kernels.h"
 #include "kernels/histogram_kernels.h"
@@ -125,7 +125,8 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
         kernels::AddShiftedScaled(source, shifted, out.rows() * stride, s, kx.weights[j]);
       } else {
         for (int r = 0; r < out.rows(); ++r) {
-          kernels::AddShiftedScaled(source + r * stride, shifted + r * stride, nx, s, kx.weights[j]);
+          kernels::AddShiftedScaled(source + r * stride, shifted + r * stride, nx, s,
+                                    kx.weights[j]);
         }
       }
     }
@@ -148,7 +149,8 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
     // Rows that held mass before and are not rewritten now must become zero.
     Span& span = spans_[it];
     for (int iy = span.first; iy <= span.last; ++iy) {
-      if (iy < mixed.first || iy > mixed.last) std::memset(belief_.Row(it, iy), 0, stride * sizeof(float));
+      if (iy < mixed.first || iy > mixed.last)
+        std::memset(belief_.Row(it, iy), 0, stride * sizeof(float));
     }
     slice_sums_[it] = 0;
     if (mixed.empty()) {
@@ -262,8 +264,9 @@ std::size_t CpuBackend::ArgMax() {
 double CpuBackend::TotalMass() {
   ForEachSlice(arena_, geometry_.ntheta(), [&](int it) {
     const Span& span = spans_[it];
-    slice_sums_[it] =
-        span.empty() ? 0.0 : kernels::Sum(belief_.Row(it, span.first), span.rows() * geometry_.row_stride());
+    slice_sums_[it] = span.empty() ? 0.0
+                                   : kernels::Sum(belief_.Row(it, span.first),
+                                                  span.rows() * geometry_.row_stride());
   });
   return SumSlices();
 }
@@ -274,7 +277,8 @@ double CpuBackend::Entropy() {
   ForEachSlice(arena_, n, [&](int it) {
     const Span& span = spans_[it];
     if (!span.empty()) {
-      terms[it] = kernels::EntropySum(belief_.Row(it, span.first), span.rows() * geometry_.row_stride());
+      terms[it] =
+          kernels::EntropySum(belief_.Row(it, span.first), span.rows() * geometry_.row_stride());
     }
   });
   double entropy = 0;
@@ -315,7 +319,8 @@ const CpuBackend::BinIndex& CpuBackend::BinIndexFor(const RangeTable& table, int
   std::vector<std::uint32_t> free_cells;
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
-      if (free_mask_[iy * stride + ix]) free_cells.push_back(static_cast<std::uint32_t>(iy * stride + ix));
+      if (free_mask_[iy * stride + ix])
+        free_cells.push_back(static_cast<std::uint32_t>(iy * stride + ix));
     }
   }
   auto index = std::make_unique<BinIndex>();

@@ -7,12 +7,12 @@
 #ifndef AMLOC_ENGINE_FILTER_CPU_BACKEND_H_
 #define AMLOC_ENGINE_FILTER_CPU_BACKEND_H_
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/task_arena.h>
+
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/task_arena.h>
 
 #include "engine/filter/filter_backend.h"
 #include "engine/sensor/range_table.h"
@@ -23,8 +23,8 @@ class CpuBackend : public FilterBackend {
  public:
   // A backend over `tables.geometry` with `free_mask` ([y][x], row stride, 1 = free)
   // and `threads` worker threads (0 = all cores).
-  CpuBackend(std::shared_ptr<const RangeTableSet> tables, const AlignedBuffer<std::uint8_t>& free_mask,
-             int threads);
+  CpuBackend(std::shared_ptr<const RangeTableSet> tables,
+             const AlignedBuffer<std::uint8_t>& free_mask, int threads);
 
   bool Supports(BackendOp) const override { return true; }
   std::string Describe() const override;
@@ -78,7 +78,7 @@ class CpuBackend : public FilterBackend {
   GridGeometry geometry_;
   tbb::task_arena arena_;
   Belief belief_;
-  Belief scratch_;                          // motion: shifted slices; sensor: log-likelihoods
+  Belief scratch_;                   // motion: shifted slices; sensor: log-likelihoods
   std::vector<Span> spans_;          // per slice of belief_
   std::vector<Span> scratch_spans_;  // per slice of scratch_ during a motion update
   std::vector<double> slice_sums_;   // per slice, for fixed-order reductions

@@ -1,8 +1,8 @@
 #include "engine/filter/filter_backend.h"
 
-#include "engine/filter/pose_estimate.h"
-
 #include <cmath>
+
+#include "engine/filter/pose_estimate.h"
 
 namespace amloc {
 
@@ -18,7 +18,8 @@ std::vector<double> FilterBackend::RangeHistogram(const RangeTable& table, int o
   for (int it = 0; it < g.ntheta(); ++it) {
     for (int iy = 0; iy < g.ny(); ++iy) {
       for (int ix = 0; ix < g.nx(); ++ix) {
-        histogram[table.BinAt(g.Index((it + offset) % g.ntheta(), iy, ix))] += belief.At(it, iy, ix);
+        histogram[table.BinAt(g.Index((it + offset) % g.ntheta(), iy, ix))] +=
+            belief.At(it, iy, ix);
       }
     }
   }
@@ -26,8 +27,8 @@ std::vector<double> FilterBackend::RangeHistogram(const RangeTable& table, int o
 }
 
 std::vector<std::vector<double>> FilterBackend::RangeHistograms(const RangeTable& table,
-                                                               const std::vector<int>& offsets,
-                                                               int num_bins) {
+                                                                const std::vector<int>& offsets,
+                                                                int num_bins) {
   std::vector<std::vector<double>> histograms;
   for (int offset : offsets) histograms.push_back(RangeHistogram(table, offset, num_bins));
   return histograms;

@@ -57,10 +57,17 @@ ReadingCounts MarkovFilter::CorrectBeams(const std::vector<int>& sensors,
       throw std::out_of_range("MarkovFilter: no sensor " + std::to_string(k));
     }
     switch (ClassifyReading(ranges[i], binning)) {
-      case ReadingClass::kNotFinite: ++counts.not_finite; continue;
-      case ReadingClass::kNonPositive: ++counts.non_positive; continue;
-      case ReadingClass::kBeyondMax: ++counts.beyond_max; continue;
-      case ReadingClass::kValid: break;
+      case ReadingClass::kNotFinite:
+        ++counts.not_finite;
+        continue;
+      case ReadingClass::kNonPositive:
+        ++counts.non_positive;
+        continue;
+      case ReadingClass::kBeyondMax:
+        ++counts.beyond_max;
+        continue;
+      case ReadingClass::kValid:
+        break;
     }
     ++counts.used;
     beams.push_back(BeamLikelihood{model_->tables->beam_table[k], model_->tables->beam_offset[k],

@@ -59,24 +59,27 @@ MotionPlan PlanMotion(const OdometryIncrement& inc, const OdometryNoise& noise,
     plan.identity = true;
     return plan;
   }
-  const double sigma_rot1 = noise.rot_per_rot * std::fabs(inc.rot1) + noise.rot_per_trans * inc.trans;
-  const double sigma_rot2 = noise.rot_per_rot * std::fabs(inc.rot2) + noise.rot_per_trans * inc.trans;
+  const double sigma_rot1 =
+      noise.rot_per_rot * std::fabs(inc.rot1) + noise.rot_per_trans * inc.trans;
+  const double sigma_rot2 =
+      noise.rot_per_rot * std::fabs(inc.rot2) + noise.rot_per_trans * inc.trans;
   const double sigma_trans = noise.trans_per_trans * inc.trans + noise.trans_per_rot * turned;
   // Isotropic stand-in for the along-track (σ_trans) and cross-track (trans·σ_rot1)
   // spread: the same total variance shared by both axes.
-  const double sigma_xy = std::max(
-      noise.min_xy_sigma,
-      std::sqrt(0.5 * (sigma_trans * sigma_trans + std::pow(inc.trans * sigma_rot1, 2))));
-  const double sigma_theta =
-      std::max(noise.min_theta_sigma, std::hypot(sigma_rot1, sigma_rot2));
+  const double sigma_xy =
+      std::max(noise.min_xy_sigma,
+               std::sqrt(0.5 * (sigma_trans * sigma_trans + std::pow(inc.trans * sigma_rot1, 2))));
+  const double sigma_theta = std::max(noise.min_theta_sigma, std::hypot(sigma_rot1, sigma_rot2));
   const double sigma_cells = sigma_xy / geometry.xy_res();
   const int n = geometry.ntheta();
   plan.x_kernels.resize(n);
   plan.y_kernels.resize(n);
   for (int it = 0; it < n; ++it) {
     const double heading = geometry.BinTheta(it) + inc.rot1;
-    plan.x_kernels[it] = MakeShiftKernel(inc.trans * std::cos(heading) / geometry.xy_res(), sigma_cells);
-    plan.y_kernels[it] = MakeShiftKernel(inc.trans * std::sin(heading) / geometry.xy_res(), sigma_cells);
+    plan.x_kernels[it] =
+        MakeShiftKernel(inc.trans * std::cos(heading) / geometry.xy_res(), sigma_cells);
+    plan.y_kernels[it] =
+        MakeShiftKernel(inc.trans * std::sin(heading) / geometry.xy_res(), sigma_cells);
   }
   plan.theta = MakeShiftKernel((inc.rot1 + inc.rot2) / geometry.theta_res(),
                                sigma_theta / geometry.theta_res());

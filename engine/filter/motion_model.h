@@ -14,11 +14,11 @@ namespace amloc {
 // Noise of the rotate–translate–rotate model; standard deviations grow linearly
 // with the motion, plus a floor that covers the grid's discretisation.
 struct OdometryNoise {
-  double rot_per_rot = 0.1;      // rad of rotation noise per rad turned
-  double rot_per_trans = 0.05;   // rad of rotation noise per metre driven
-  double trans_per_trans = 0.1;  // metres of translation noise per metre driven
-  double trans_per_rot = 0.05;   // metres of translation noise per rad turned
-  double min_xy_sigma = 0.03;    // metres, applied whenever the robot moved
+  double rot_per_rot = 0.1;                        // rad of rotation noise per rad turned
+  double rot_per_trans = 0.05;                     // rad of rotation noise per metre driven
+  double trans_per_trans = 0.1;                    // metres of translation noise per metre driven
+  double trans_per_rot = 0.05;                     // metres of translation noise per rad turned
+  double min_xy_sigma = 0.03;                      // metres, applied whenever the robot moved
   double min_theta_sigma = DegreesToRadians(0.5);  // rad, applied whenever it moved
 };
 

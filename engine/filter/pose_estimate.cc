@@ -1,11 +1,11 @@
 #include "engine/filter/pose_estimate.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 namespace amloc {
 namespace {
@@ -19,18 +19,19 @@ struct Peak {
 Peak FindPeak(const Belief& belief) {
   const GridGeometry& g = belief.geometry();
   std::vector<Peak> per_slice(g.ntheta());
-  tbb::parallel_for(tbb::blocked_range<int>(0, g.ntheta(), 1), [&](const tbb::blocked_range<int>& r) {
-    for (int it = r.begin(); it != r.end(); ++it) {
-      Peak best;
-      for (int iy = 0; iy < g.ny(); ++iy) {
-        const float* row = belief.Row(it, iy);
-        for (int ix = 0; ix < g.nx(); ++ix) {
-          if (row[ix] > best.value) best = Peak{row[ix], g.Index(it, iy, ix)};
-        }
-      }
-      per_slice[it] = best;
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<int>(0, g.ntheta(), 1),
+                    [&](const tbb::blocked_range<int>& r) {
+                      for (int it = r.begin(); it != r.end(); ++it) {
+                        Peak best;
+                        for (int iy = 0; iy < g.ny(); ++iy) {
+                          const float* row = belief.Row(it, iy);
+                          for (int ix = 0; ix < g.nx(); ++ix) {
+                            if (row[ix] > best.value) best = Peak{row[ix], g.Index(it, iy, ix)};
+                          }
+                        }
+                        per_slice[it] = best;
+                      }
+                    });
   Peak best;
   for (const Peak& p : per_slice) {
     if (p.value > best.value) best = p;
@@ -46,7 +47,8 @@ PoseEstimate EstimatePose(const Belief& belief, const ModeWindow& window) {
   return EstimatePoseAt(belief, PeakIndex(belief), window);
 }
 
-PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index, const ModeWindow& window) {
+PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index,
+                            const ModeWindow& window) {
   const GridGeometry& g = belief.geometry();
   PoseEstimate est;
   est.cell_it = static_cast<int>(peak_index / g.slice_stride());
@@ -62,8 +64,10 @@ PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index, const 
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   for (int dt = -rth; dt <= rth; ++dt) {
     const int it = ((est.cell_it + dt) % g.ntheta() + g.ntheta()) % g.ntheta();
-    for (int iy = std::max(0, est.cell_iy - rxy); iy <= std::min(g.ny() - 1, est.cell_iy + rxy); ++iy) {
-      for (int ix = std::max(0, est.cell_ix - rxy); ix <= std::min(g.nx() - 1, est.cell_ix + rxy); ++ix) {
+    for (int iy = std::max(0, est.cell_iy - rxy); iy <= std::min(g.ny() - 1, est.cell_iy + rxy);
+         ++iy) {
+      for (int ix = std::max(0, est.cell_ix - rxy); ix <= std::min(g.nx() - 1, est.cell_ix + rxy);
+           ++ix) {
         const double dx = (ix - est.cell_ix) * g.xy_res(), dy = (iy - est.cell_iy) * g.xy_res();
         if (dx * dx + dy * dy > window.radius_xy * window.radius_xy + 1e-12) continue;
         const double w = belief.At(it, iy, ix);

@@ -11,9 +11,9 @@
 namespace amloc {
 
 struct PoseEstimate {
-  Pose2 pose;                  // grid frame
-  Eigen::Matrix3d covariance;  // of (x, y, θ) within the mode window
-  double mode_mass = 0;        // belief mass inside the mode window
+  Pose2 pose;                                 // grid frame
+  Eigen::Matrix3d covariance;                 // of (x, y, θ) within the mode window
+  double mode_mass = 0;                       // belief mass inside the mode window
   int cell_it = 0, cell_iy = 0, cell_ix = 0;  // the most likely cell
 };
 

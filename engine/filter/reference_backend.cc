@@ -29,7 +29,8 @@ UpdateResult ReferenceBackend::ApplyMotion(const MotionPlan& plan) {
       for (std::size_t j = 0; j < ky.weights.size(); ++j) {
         const int src = iy - ky.first - static_cast<int>(j);
         if (src < 0 || src >= ny) continue;
-        for (int ix = 0; ix < nx; ++ix) column[iy * nx + ix] += ky.weights[j] * belief_.At(it, src, ix);
+        for (int ix = 0; ix < nx; ++ix)
+          column[iy * nx + ix] += ky.weights[j] * belief_.At(it, src, ix);
       }
     }
     // x: shifted[it][iy][ix] = Σ_j w_j · column[iy][ix − (first + j)]

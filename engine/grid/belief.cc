@@ -11,7 +11,8 @@ Belief UniformBelief(const GridGeometry& geometry, const std::uint8_t* free_mask
     }
   }
   if (free_cells == 0) return belief;
-  const float value = static_cast<float>(1.0 / (static_cast<double>(free_cells) * geometry.ntheta()));
+  const float value =
+      static_cast<float>(1.0 / (static_cast<double>(free_cells) * geometry.ntheta()));
   for (int it = 0; it < geometry.ntheta(); ++it) {
     for (int iy = 0; iy < geometry.ny(); ++iy) {
       float* row = belief.Row(it, iy);

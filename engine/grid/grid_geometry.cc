@@ -22,8 +22,7 @@ Result<GridGeometry> GridGeometry::Create(double origin_x, double origin_y, doub
                          " x " + std::to_string(ny));
   }
   if (ntheta <= 0 || ntheta > 36000) {
-    return MakeError("", 0, "angles",
-                     "must be between 1 and 36000, got " + std::to_string(ntheta));
+    return MakeError("", 0, "angles", "must be between 1 and 36000, got " + std::to_string(ntheta));
   }
   const double cells = static_cast<double>(nx) * ny * ntheta;
   if (cells > 2147483648.0) {

@@ -47,8 +47,8 @@ class GridGeometry {
 
   // Returns the offset of cell (it, iy, ix) in a padded array.
   std::size_t Index(int it, int iy, int ix) const {
-    return static_cast<std::size_t>(it) * slice_stride() + static_cast<std::size_t>(iy) * row_stride_ +
-           static_cast<std::size_t>(ix);
+    return static_cast<std::size_t>(it) * slice_stride() +
+           static_cast<std::size_t>(iy) * row_stride_ + static_cast<std::size_t>(ix);
   }
   // Returns the world x of the centre of column `ix`.
   double CellCenterX(int ix) const { return origin_x_ + (ix + 0.5) * xy_res_; }

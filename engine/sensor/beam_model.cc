@@ -59,8 +59,8 @@ LikelihoodTable::LikelihoodTable(const RangeBinning& binning, const BeamModelPar
     for (int s = 0; s <= last_short; ++s) shorts[s] = short_sum > 0 ? shorts[s] / short_sum : 0;
     if (short_sum <= 0) shorts[0] = 1.0;  // an obstacle at the sensor: all short mass in bin 0
     for (int s = 0; s < n; ++s) {
-      probability_[s * n + d] = w_hit * hit[s] + w_short * shorts[s] +
-                                w_max * (s == max_bin ? 1.0 : 0.0) + w_random / n;
+      probability_[s * n + d] =
+          w_hit * hit[s] + w_short * shorts[s] + w_max * (s == max_bin ? 1.0 : 0.0) + w_random / n;
     }
   }
   log_probability_.resize(probability_.size());

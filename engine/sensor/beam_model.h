@@ -12,8 +12,8 @@
 namespace amloc {
 
 struct BeamModelParams {
-  double hit_sigma = 0.15;   // metres: std. dev. of a correct reading about d
-  double short_lambda = 0.5; // 1/metres: rate of the exponential short readings
+  double hit_sigma = 0.15;    // metres: std. dev. of a correct reading about d
+  double short_lambda = 0.5;  // 1/metres: rate of the exponential short readings
   double weight_hit = 0.7;
   double weight_short = 0.1;
   double weight_max = 0.05;

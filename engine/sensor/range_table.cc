@@ -1,10 +1,10 @@
 #include "engine/sensor/range_table.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "engine/sensor/ray_cast.h"
 
@@ -30,45 +30,48 @@ void CastTable(const GridMap& grid_map, const RangeBinning& binning, RangeTable&
   const double bin_width = g.theta_res();
   // Sub-rays per angle bin so that a cone is sampled at least every quarter cone.
   const int rays_per_bin =
-      beam.cone_width > 0 ? std::max(1, static_cast<int>(std::ceil(bin_width / (beam.cone_width / 4))))
-                          : 1;
+      beam.cone_width > 0
+          ? std::max(1, static_cast<int>(std::ceil(bin_width / (beam.cone_width / 4))))
+          : 1;
   const double ray_step = bin_width / rays_per_bin;
   const int half_cone_rays =
       beam.cone_width > 0 ? static_cast<int>(std::floor(beam.cone_width / 2 / ray_step + 1e-9)) : 0;
   const int profile_size = n * rays_per_bin;
   const double max_range = binning.max_range;
 
-  tbb::parallel_for(tbb::blocked_range<int>(0, g.ny(), 1), [&](const tbb::blocked_range<int>& rows) {
-    std::vector<double> profile(profile_size);
-    for (int iy = rows.begin(); iy != rows.end(); ++iy) {
-      const double cy = g.CellCenterY(iy);
-      for (int ix = 0; ix < g.nx(); ++ix) {
-        if (!grid_map.IsFree(ix, iy)) continue;
-        const double cx = g.CellCenterX(ix);
-        for (int j = 0; j < profile_size; ++j) {
-          const double heading = j * ray_step;
-          const double c = std::cos(heading), s = std::sin(heading);
-          const double ox = cx + c * beam.mount.x - s * beam.mount.y;
-          const double oy = cy + s * beam.mount.x + c * beam.mount.y;
-          profile[j] = CastRay(map, ox, oy, heading + beam.mount.theta, max_range);
-        }
-        for (int it = 0; it < n; ++it) {
-          double range = max_range;
-          for (int d = -half_cone_rays; d <= half_cone_rays; ++d) {
-            const int j = ((it * rays_per_bin + d) % profile_size + profile_size) % profile_size;
-            range = std::min(range, profile[j]);
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, g.ny(), 1), [&](const tbb::blocked_range<int>& rows) {
+        std::vector<double> profile(profile_size);
+        for (int iy = rows.begin(); iy != rows.end(); ++iy) {
+          const double cy = g.CellCenterY(iy);
+          for (int ix = 0; ix < g.nx(); ++ix) {
+            if (!grid_map.IsFree(ix, iy)) continue;
+            const double cx = g.CellCenterX(ix);
+            for (int j = 0; j < profile_size; ++j) {
+              const double heading = j * ray_step;
+              const double c = std::cos(heading), s = std::sin(heading);
+              const double ox = cx + c * beam.mount.x - s * beam.mount.y;
+              const double oy = cy + s * beam.mount.x + c * beam.mount.y;
+              profile[j] = CastRay(map, ox, oy, heading + beam.mount.theta, max_range);
+            }
+            for (int it = 0; it < n; ++it) {
+              double range = max_range;
+              for (int d = -half_cone_rays; d <= half_cone_rays; ++d) {
+                const int j =
+                    ((it * rays_per_bin + d) % profile_size + profile_size) % profile_size;
+                range = std::min(range, profile[j]);
+              }
+              const int bin = binning.BinOf(range);
+              const std::size_t index = g.Index(it, iy, ix);
+              if (table.wide()) {
+                table.bins16[index] = static_cast<std::uint16_t>(bin);
+              } else {
+                table.bins8[index] = static_cast<std::uint8_t>(bin);
+              }
+            }
           }
-          const int bin = binning.BinOf(range);
-          const std::size_t index = g.Index(it, iy, ix);
-          if (table.wide()) {
-            table.bins16[index] = static_cast<std::uint16_t>(bin);
-          } else {
-            table.bins8[index] = static_cast<std::uint8_t>(bin);
-          }
         }
-      }
-    }
-  });
+      });
 }
 
 }  // namespace
@@ -82,10 +85,10 @@ RangeTableSet PlanRangeTables(const GridGeometry& g, const SensorRig& rig) {
     long offset = std::lround(beam.mount.theta / g.theta_res());
     const double back = -offset * g.theta_res();
     const double c = std::cos(back), s = std::sin(back);
-    BeamMount canonical{Pose2{c * beam.mount.x - s * beam.mount.y,
-                              s * beam.mount.x + c * beam.mount.y,
-                              WrapAngle(beam.mount.theta + back)},
-                        beam.cone_width};
+    BeamMount canonical{
+        Pose2{c * beam.mount.x - s * beam.mount.y, s * beam.mount.x + c * beam.mount.y,
+              WrapAngle(beam.mount.theta + back)},
+        beam.cone_width};
     offset = ((offset % n) + n) % n;
     int index = -1;
     for (std::size_t t = 0; t < set.tables.size(); ++t) {

@@ -51,8 +51,8 @@ Result<SensorRig> SonarRigFromRecord(const SonarRecord& record, const SonarRingS
 
 // Parameters of a laser rig taken from a scan.
 struct LaserSpec {
-  int beams = 24;          // evenly spaced beams taken out of the scan; 0 = all
-  double max_range = 20.0; // readings beyond are no-readings
+  int beams = 24;           // evenly spaced beams taken out of the scan; 0 = all
+  double max_range = 20.0;  // readings beyond are no-readings
   double bin_width = 0.1;
 };
 

@@ -114,7 +114,8 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
   std::string line;
   std::getline(csv, line);
   const std::vector<std::string> header = Split(line, ',');
-  CHECK(line == "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor");
+  CHECK(line ==
+        "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor");
   std::vector<std::string> last;
   int rows = 0;
   while (std::getline(csv, line)) {
