@@ -12,6 +12,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(AMLOC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(AMLOC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(AMLOC_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)

@@ -1,8 +1,12 @@
-// Line sources over files: plain text through stdio, gzip through zlib. Lines
-// may be of any length; "\r\n" and "\n" both end a line, and a last line
-// without an end-of-line is still returned.
+// Line sources over files: plain text through read(2) (pipes and FIFOs too), gzip
+// through zlib (regular files only). Lines may be of any length; "\r\n" and "\n"
+// both end a line, and a last line without an end-of-line is still returned.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -72,24 +76,31 @@ class ChunkedLineSource : public LineSource {
   bool at_end_ = false;
 };
 
-// A plain text file.
+// A plain text file, read with read(2) so that a pipe or FIFO delivers each line
+// as soon as it arrives; `prefix` holds the bytes already read to sniff the format.
 class PlainFileLineSource : public ChunkedLineSource {
  public:
-  PlainFileLineSource(std::string name, std::FILE* file)
-      : ChunkedLineSource(std::move(name)), file_(file) {}
-  ~PlainFileLineSource() override { std::fclose(file_); }
+  PlainFileLineSource(std::string name, int fd, std::string prefix)
+      : ChunkedLineSource(std::move(name)), fd_(fd), prefix_(std::move(prefix)) {}
+  ~PlainFileLineSource() override { ::close(fd_); }
   PlainFileLineSource(const PlainFileLineSource&) = delete;
   PlainFileLineSource& operator=(const PlainFileLineSource&) = delete;
 
  protected:
   std::int64_t ReadChunk(char* data, std::size_t size) override {
-    const std::size_t n = std::fread(data, 1, size, file_);
-    if (n == 0 && std::ferror(file_)) return -1;
-    return static_cast<std::int64_t>(n);
+    if (!prefix_.empty()) {
+      const std::size_t n = std::min(size, prefix_.size());
+      std::memcpy(data, prefix_.data(), n);
+      prefix_.erase(0, n);
+      return static_cast<std::int64_t>(n);
+    }
+    // A signal (SIGINT, SIGTERM) while waiting on a pipe ends the data (EINTR).
+    return static_cast<std::int64_t>(::read(fd_, data, size));
   }
 
  private:
-  std::FILE* file_;
+  int fd_;
+  std::string prefix_;
 };
 
 // A gzip-compressed file (several concatenated members are read as one).
@@ -113,19 +124,32 @@ class GzipLineSource : public ChunkedLineSource {
 }  // namespace
 
 Result<std::unique_ptr<LineSource>> OpenLineSource(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     return MakeError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
   }
-  unsigned char magic[2] = {0, 0};
-  const std::size_t got = std::fread(magic, 1, 2, file);
-  if (got < 2 && std::ferror(file)) {
-    const int error = errno;
-    std::fclose(file);
-    return MakeError(path, 0, "", std::string("cannot read: ") + std::strerror(error));
+  // Sniff the gzip magic. The bytes are kept rather than re-read: a pipe cannot rewind.
+  char magic[2];
+  std::size_t got = 0;
+  while (got < sizeof(magic)) {
+    const ssize_t n = ::read(fd, magic + got, sizeof(magic) - got);
+    if (n == 0) break;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      return MakeError(path, 0, "", std::string("cannot read: ") + std::strerror(error));
+    }
+    got += static_cast<std::size_t>(n);
   }
-  if (got == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
-    std::fclose(file);
+  if (got == 2 && static_cast<unsigned char>(magic[0]) == 0x1f &&
+      static_cast<unsigned char>(magic[1]) == 0x8b) {
+    struct stat info {};
+    const bool regular = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode);
+    ::close(fd);
+    if (!regular) {
+      return MakeError(path, 0, "",
+                       "a gzip log must be a regular file; decompress it into the pipe instead");
+    }
     gzFile gz = gzopen(path.c_str(), "rb");
     if (gz == nullptr) {
       return MakeError(path, 0, "", std::string("cannot open as gzip: ") + std::strerror(errno));
@@ -133,8 +157,8 @@ Result<std::unique_ptr<LineSource>> OpenLineSource(const std::string& path) {
     gzbuffer(gz, kChunkBytes);
     return std::unique_ptr<LineSource>(std::make_unique<GzipLineSource>(path, gz));
   }
-  std::rewind(file);
-  return std::unique_ptr<LineSource>(std::make_unique<PlainFileLineSource>(path, file));
+  return std::unique_ptr<LineSource>(
+      std::make_unique<PlainFileLineSource>(path, fd, std::string(magic, got)));
 }
 
 }  // namespace amloc

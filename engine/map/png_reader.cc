@@ -124,7 +124,7 @@ Result<Image> ReadPng(const std::string& path) {
   if (!f) return MakeError(path, 0, "", "cannot open image file");
   // Refuse absurd dimensions from the IHDR (always the first chunk) before libpng
   // reads on: a file that claims a huge image need not reach its pixel data.
-  unsigned char head[24] = {0};
+  unsigned char head[26] = {0};
   if (std::fread(head, 1, sizeof(head), f.get()) == sizeof(head) &&
       std::memcmp(head + 12, "IHDR", 4) == 0) {
     auto be32 = [&](int at) {
@@ -132,10 +132,28 @@ Result<Image> ReadPng(const std::string& path) {
              (std::uint32_t{head[at + 2]} << 8) | head[at + 3];
     };
     const std::uint32_t width = be32(16), height = be32(20);
-    if (static_cast<std::int64_t>(width) * height > kMaxImagePixels) {
+    // In 64 unsigned bits: two 32-bit sizes cannot overflow it (they can a signed one).
+    if (std::uint64_t{width} * height > static_cast<std::uint64_t>(kMaxImagePixels)) {
       return MakeError(path, 0, "size",
                        "bad PNG: " + std::to_string(width) + " x " + std::to_string(height) +
                            " pixels exceeds the limit of " + std::to_string(kMaxImagePixels));
+    }
+    // Nor may a small file claim a large image: deflate packs at most 1032 bytes
+    // into one, so the filtered rows (one filter byte each, samples packed) need
+    // at least 1/1032 of their size in the file. Refused before the pixels are
+    // allocated.
+    const int bit_depth = head[24];
+    const int samples = head[25] == 2 ? 3 : head[25] == 4 ? 2 : head[25] == 6 ? 4 : 1;
+    const std::int64_t row_bytes = (std::int64_t{width} * samples * bit_depth + 7) / 8 + 1;
+    const std::int64_t raw_bytes = row_bytes * height;
+    const long file_bytes = std::fseek(f.get(), 0, SEEK_END) == 0 ? std::ftell(f.get()) : -1;
+    constexpr std::int64_t kMaxDeflateRatio = 1032;
+    if (file_bytes >= 0 && raw_bytes > kMaxDeflateRatio * file_bytes + 4096) {
+      return MakeError(path, 0, "size",
+                       "bad PNG: " + std::to_string(width) + " x " + std::to_string(height) +
+                           " pixels need at least " + std::to_string(raw_bytes / kMaxDeflateRatio) +
+                           " bytes of compressed data, the file has " + std::to_string(file_bytes) +
+                           " (truncated?)");
     }
   }
   std::rewind(f.get());

@@ -170,7 +170,9 @@ Result<OccupancyMap> LoadWeanMap(const std::string& dat_path) {
         return MakeError(dat_path, reader.line_number(), "global_map[0]",
                          "expected two positive sizes, got '" + line.substr(0, 80) + "'");
       }
-      if (size_x * size_y > (std::int64_t{1} << 28) || size_x > (1 << 28) || size_y > (1 << 28)) {
+      // Each size is bounded before the product, which could otherwise overflow.
+      if (size_x > (1 << 28) || size_y > (1 << 28) ||
+          std::int64_t{size_x} * size_y > (std::int64_t{1} << 28)) {
         return MakeError(dat_path, reader.line_number(), "global_map[0]",
                          "map of " + std::to_string(size_x) + " x " + std::to_string(size_y) +
                              " cells is too large");

@@ -10,6 +10,9 @@
 namespace amloc {
 namespace {
 
+// No ring has more sonars than this; a larger index is refused while parsing.
+constexpr int kMaxSonarIndex = 1 << 20;
+
 Result<double> ParseNumber(const std::string& text, const std::string& field) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
@@ -45,8 +48,11 @@ Result<RobotCommand> ParseRobotCommand(const std::string& line) {
     if (!ok.ok()) return ok.error();
     Result<double> k = ParseNumber(words[1], "k");
     if (!k.ok()) return k.error();
-    if (k.value() < 0 || k.value() != std::floor(k.value())) {
-      return MakeError("", 0, "k", "sonar index must be a whole number >= 0");
+    // Bounded before the cast: a double beyond int's range cannot become an int.
+    if (k.value() < 0 || k.value() != std::floor(k.value()) || k.value() > kMaxSonarIndex) {
+      return MakeError(
+          "", 0, "k",
+          "sonar index must be a whole number from 0 to " + std::to_string(kMaxSonarIndex));
     }
     command.kind = RobotCommand::Kind::kReadSonar;
     command.sonar = static_cast<int>(k.value());

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz with clang (-fsanitize=fuzzer,address,
+# undefined) in build-fuzz/ and runs each for a bounded time from its seed corpus
+# (tests/data/fuzz_corpus/NAME), after replaying its stored regressions
+# (tests/data/fuzz_regressions/NAME). A crash, leak, sanitizer report, timeout or
+# out-of-memory fails the run; the input that did it is kept in build-fuzz/artifacts/.
+# Usage: bash .ci/fuzz.sh [NAME…]     (default: every target)
+# Environment: AMLOC_FUZZ_BUILD_DIR (default build-fuzz), AMLOC_FUZZ_SECONDS (per
+# target, default 20), JOBS (default nproc).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# libFuzzer comes with clang's runtime; install both when missing.
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$p"
+done
+build_dir=${AMLOC_FUZZ_BUILD_DIR:-build-fuzz}
+seconds=${AMLOC_FUZZ_SECONDS:-20}
+jobs=${JOBS:-$(nproc)}
+targets=("$@")
+if ((${#targets[@]} == 0)); then
+  targets=(map_yaml image wean_map carmen_line wean_line log_file npy belief robot_command)
+fi
+san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+start=$(date +%s)
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_FLAGS="-O1 -gline-tables-only $san" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only $san" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DAMLOC_WITH_VULKAN=OFF -DAMLOC_BUILD_BENCH=OFF -DAMLOC_BUILD_FUZZERS=ON >/dev/null
+cmake --build "$build_dir" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
+built=$(date +%s)
+export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1
+export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
+failed=()
+for name in "${targets[@]}"; do
+  fuzzer="$build_dir/tests/fuzz/fuzz_$name"
+  work="$build_dir/fuzz_work/$name"
+  artifacts="$build_dir/artifacts/$name/"
+  rm -rf "$work" && mkdir -p "$work" "$artifacts"
+  regressions=(tests/data/fuzz_regressions/"$name"/*)
+  if [[ -e "${regressions[0]}" ]]; then
+    echo "== $name: replaying ${#regressions[@]} regression input(s)"
+    if ! "$fuzzer" -rss_limit_mb=2048 -timeout=10 "${regressions[@]}" >"$work/regressions.txt" 2>&1; then
+      tail -40 "$work/regressions.txt"
+      failed+=("$name (regression)")
+      continue
+    fi
+  fi
+  echo "== $name: fuzzing for ${seconds} s"
+  # New inputs go to $work; the seed corpus in the repository is only read.
+  if ! "$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
+      -print_final_stats=1 -artifact_prefix="$artifacts" "$work" \
+      "tests/data/fuzz_corpus/$name" >"$work/fuzz.txt" 2>&1; then
+    tail -60 "$work/fuzz.txt"
+    failed+=("$name")
+    continue
+  fi
+  grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$work/fuzz.txt" | tr '\n' ' '
+  echo
+done
+done_at=$(date +%s)
+echo "fuzz: build $((built - start)) s, fuzzing $((done_at - built)) s"
+if ((${#failed[@]})); then
+  echo "fuzz: FAILED: ${failed[*]} (inputs under $build_dir/artifacts/)"
+  exit 1
+fi
+echo "fuzz: all ${#targets[@]} targets ran clean"

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Builds the test suite with AddressSanitizer + UndefinedBehaviorSanitizer (gcc,
+# -O1 -g, assertions on, Vulkan and benchmarks off) in build-asan/ and runs it;
+# any sanitizer report fails the run. Usage, from anywhere:
+#   bash .ci/sanitize.sh            # the whole suite
+#   AMLOC_SANITIZE_TESTS='^(map|log)_test' bash .ci/sanitize.sh   # a ctest -R subset
+# Environment: AMLOC_ASAN_BUILD_DIR (default build-asan), JOBS (default nproc).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${AMLOC_ASAN_BUILD_DIR:-build-asan}
+jobs=${JOBS:-$(nproc)}
+san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
+start=$(date +%s)
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_C_FLAGS="-O1 $san" -DCMAKE_CXX_FLAGS="-O1 $san" \
+  -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_SHARED_LINKER_FLAGS="$san" \
+  -DAMLOC_WITH_VULKAN=OFF -DAMLOC_BUILD_BENCH=OFF -DAMLOC_BUILD_FUZZERS=OFF
+cmake --build "$build_dir" -j"$jobs"
+built=$(date +%s)
+# Any report aborts the process (so the test fails) and prints its stack.
+export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:check_initialization_order=1
+export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
+ctest_args=(--test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 300)
+if [[ -n "${AMLOC_SANITIZE_TESTS:-}" ]]; then ctest_args+=(-R "$AMLOC_SANITIZE_TESTS"); fi
+if [[ -n "${AMLOC_SANITIZE_EXCLUDE:-}" ]]; then ctest_args+=(-E "$AMLOC_SANITIZE_EXCLUDE"); fi
+ctest "${ctest_args[@]}"
+done_at=$(date +%s)
+echo "sanitize: build $((built - start)) s, tests $((done_at - built)) s"

@@ -1,0 +1,68 @@
+# Bad inputs and failures, each with its promised behaviour (the index is the
+# table in docs/hardening.md): the fuzz targets over their stored corpus and
+# regressions, the fixed fuzz findings, logs from pipes, timestamps that go back,
+# ranges that are no readings, errors mid-run, signals, and reproducibility.
+find_package(Threads REQUIRED)
+
+amloc_add_test(bad_inputs_test
+  SOURCES
+    fuzz_replay_test.cc
+    localize_bad_inputs_test.cc
+    pipe_log_test.cc
+    ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cc
+  LIBS amloc_app amloc_maps amloc_logs amloc_io amloc_sim Threads::Threads)
+
+if(NOT TARGET amloc)
+  return()
+endif()
+set(_bad ${AMLOC_TEST_DATA_DIR}/bad_inputs)
+set(_map ${PROJECT_SOURCE_DIR}/maps/intel/intel.yaml)
+set(_log ${AMLOC_TEST_DATA_DIR}/intel_head.log.gz)
+set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# amloc_bad_cli(NAME ARGS … STDERR regex…): amloc must fail cleanly (a non-zero
+# exit, not a crash) with stderr matching each regex (tests/cli/run_amloc.cmake).
+function(amloc_bad_cli name)
+  cmake_parse_arguments(ARG "" "" "ARGS;STDERR" ${ARGN})
+  string(REPLACE ";" "|" args "${ARG_ARGS}")
+  set(defs -DAMLOC=$<TARGET_FILE:amloc> "-DARGS=${args}" -DEXPECT=nonzero -DWORK_DIR=${_work}/${name})
+  set(i 1)
+  foreach(regex ${ARG_STDERR})
+    list(APPEND defs "-DSTDERR_${i}=${regex}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+  add_test(NAME "bad_inputs: ${name}"
+           COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/cli/run_amloc.cmake)
+endfunction()
+
+amloc_bad_cli(binary_yaml_map ARGS localize --map ${_bad}/garbage.yaml --log ${_log} --quiet
+  STDERR "amloc: error: [^\n]*garbage\\.yaml")
+amloc_bad_cli(binary_wean_map ARGS localize --map ${_bad}/garbage.dat --log ${_log} --quiet
+  STDERR "amloc: error: [^\n]*garbage\\.dat:1: header: ")
+amloc_bad_cli(binary_log ARGS localize --map ${_map} --log ${_bad}/garbage.dat --xy-res 0.4
+  --angles 36 --quiet
+  STDERR "warning: skipped: [^\n]*garbage\\.dat:1: line: binary data" "no laser scans in the log")
+amloc_bad_cli(binary_log_strict ARGS localize --map ${_map} --log ${_bad}/garbage.dat --xy-res 0.4
+  --angles 36 --strict --quiet
+  STDERR "amloc: error: [^\n]*garbage\\.dat:1: line: binary data")
+amloc_bad_cli(xy_res_zero ARGS localize --map ${_map} --log ${_log} --xy-res 0 --quiet
+  STDERR "--xy-res")
+amloc_bad_cli(xy_res_negative ARGS localize --map ${_map} --log ${_log} --xy-res -0.1 --quiet
+  STDERR "--xy-res")
+amloc_bad_cli(xy_res_nan ARGS localize --map ${_map} --log ${_log} --xy-res nan --quiet
+  STDERR "xy_res: must be a positive number")
+amloc_bad_cli(angles_zero ARGS localize --map ${_map} --log ${_log} --angles 0 --quiet
+  STDERR "--angles")
+amloc_bad_cli(empty_log ARGS localize --map ${_map} --log ${_bad}/empty.log --quiet
+  STDERR "no laser scans in the log")
+
+add_test(NAME "bad_inputs: reproducible_threads_and_runs"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${_map} -DLOG=${_log}
+                 -DWORK_DIR=${_work}/reproducible
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.cmake)
+foreach(sig TERM INT)
+  add_test(NAME "bad_inputs: sig${sig}_mid_log"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh ${sig} $<TARGET_FILE:amloc>
+                   ${_map} ${_log} ${_work}/sig${sig})
+  set_tests_properties("bad_inputs: sig${sig}_mid_log" PROPERTIES TIMEOUT 120)
+endforeach()

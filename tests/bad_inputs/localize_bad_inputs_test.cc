@@ -1,0 +1,248 @@
+// Bad inputs and failures in the middle of a localization run, in process, on
+// the first scans of the real Intel log (tests/data/intel_head.log.gz) at a
+// coarse grid: timestamps that go back, NaN/inf/negative/huge ranges, a malformed
+// line under --strict late in the log, and an output folder that vanishes. Each
+// run keeps the poses so far and a summary that says what happened.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/app/localize_run.h"
+#include "engine/log/log_reader.h"
+
+namespace amloc {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDataDir = AMLOC_TEST_DATA_DIR;
+const std::string kIntelMap = kDataDir + "/../../maps/intel/intel.yaml";
+const std::string kIntelLog = kDataDir + "/intel_head.log.gz";
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  std::string File(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+// Returns the lines of the Intel head log up to and including the TRUEPOS of its
+// `scans`-th FLASER.
+std::vector<std::string> IntelLines(int scans) {
+  Result<std::unique_ptr<LineSource>> source = OpenLineSource(kIntelLog);
+  REQUIRE(source.ok());
+  std::vector<std::string> lines;
+  int flasers = 0;
+  while (std::optional<std::string> line = source.value()->NextLine()) {
+    lines.push_back(*line);
+    if (line->rfind("FLASER ", 0) == 0) ++flasers;
+    if (flasers == scans && line->rfind("TRUEPOS ", 0) == 0) break;
+  }
+  REQUIRE(flasers == scans);
+  return lines;
+}
+
+// Returns the index in `lines` of the `k`-th (1-based) line starting with `prefix`.
+std::size_t NthLine(const std::vector<std::string>& lines, const std::string& prefix, int k) {
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].rfind(prefix, 0) == 0 && --k == 0) return i;
+  }
+  FAIL("no such line");
+  return 0;
+}
+
+std::string WriteLines(const std::string& path, const std::vector<std::string>& lines) {
+  std::ofstream out(path);
+  for (const std::string& line : lines) out << line << '\n';
+  return path;
+}
+
+std::vector<std::string> ReadLines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  return nlohmann::json::parse(in);
+}
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) out.push_back(field);
+  return out;
+}
+
+LocalizeOptions CoarseOptions(const TempDir& dir, const std::string& log) {
+  LocalizeOptions options;
+  options.map_path = kIntelMap;
+  options.log_path = log;
+  options.sensor = SensorKind::kLaser;
+  options.xy_res = 0.4;
+  options.angles = 36;
+  options.laser.beams = 24;
+  options.poses_csv = dir.File("poses.csv");
+  options.summary_json = dir.File("summary.json");
+  return options;
+}
+
+// Replaces the ipc timestamp (the third field from the end) of a CARMEN line.
+std::string WithTimestamp(const std::string& line, const std::string& timestamp) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  for (std::string f; in >> f;) fields.push_back(f);
+  REQUIRE(fields.size() > 3);
+  fields[fields.size() - 3] = timestamp;
+  std::string out;
+  for (const std::string& f : fields) out += (out.empty() ? "" : " ") + f;
+  return out;
+}
+
+TEST_CASE("Timestamps that go back are kept, counted and warned about", "[bad_inputs][localize]") {
+  TempDir dir("amloc_bad_inputs_time");
+  std::vector<std::string> lines = IntelLines(8);
+  const std::string plain = WriteLines(dir.File("plain.log"), lines);
+  const std::size_t fourth = NthLine(lines, "FLASER ", 4);
+  lines[fourth] = WithTimestamp(lines[fourth], "1.0");  // long before the third scan
+  const std::string shuffled = WriteLines(dir.File("backwards.log"), lines);
+
+  LocalizeOptions options = CoarseOptions(dir, plain);
+  options.poses_csv = dir.File("plain.csv");
+  REQUIRE(RunLocalize(options, nullptr).ok());
+  options = CoarseOptions(dir, shuffled);
+  std::vector<std::string> warnings;
+  Result<nlohmann::json> run = RunLocalize(options, [&](const LocalizeProgress& p) {
+    if (p.stage == LocalizeProgress::Stage::kWarning) warnings.push_back(p.message);
+  });
+  if (!run.ok()) FAIL(run.error().ToString());
+  CHECK(run.value()["steps"] == 8);
+  CHECK(run.value()["complete"] == true);
+  CHECK(run.value()["log"]["timestamps_backwards"] == 1);
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Catch::Contains("update 4") && Catch::Contains("before"));
+
+  // The filter follows line order and odometry: only the time column differs.
+  const std::vector<std::string> a = ReadLines(dir.File("plain.csv"));
+  const std::vector<std::string> b = ReadLines(options.poses_csv);
+  REQUIRE(a.size() == 9);
+  REQUIRE(b.size() == 9);
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    std::vector<std::string> ra = Split(a[i]), rb = Split(b[i]);
+    REQUIRE(ra.size() == rb.size());
+    if (i == 4) {
+      CHECK(rb[1] == "1.000000");
+      CHECK(ra[1] != rb[1]);
+    }
+    ra[1] = rb[1] = "";
+    CHECK(ra == rb);
+  }
+}
+
+TEST_CASE("NaN, infinite, negative, zero and huge ranges are counted no-readings",
+          "[bad_inputs][localize]") {
+  TempDir dir("amloc_bad_inputs_ranges");
+  std::vector<std::string> lines = IntelLines(4);
+  // The third scan's 180 ranges: 45 NaN, 45 inf, 45 negative, 44 huge and one 0.
+  const std::size_t third = NthLine(lines, "FLASER ", 3);
+  std::istringstream in(lines[third]);
+  std::vector<std::string> fields;
+  for (std::string f; in >> f;) fields.push_back(f);
+  REQUIRE(fields[1] == "180");
+  const char* kinds[] = {"nan", "inf", "-1.5", "1e308"};
+  for (int k = 0; k < 180; ++k) fields[2 + k] = k == 179 ? "0" : kinds[k / 45];
+  std::string line;
+  for (const std::string& f : fields) line += (line.empty() ? "" : " ") + f;
+  lines[third] = line;
+  const LocalizeOptions options = CoarseOptions(dir, WriteLines(dir.File("ranges.log"), lines));
+  Result<nlohmann::json> run = RunLocalize(options, nullptr);
+  if (!run.ok()) FAIL(run.error().ToString());
+  const nlohmann::json& readings = run.value()["readings"];
+  INFO(readings.dump());
+  // 24 of the 180 beams are used (every 7.5th), 6 from each quarter.
+  CHECK(readings["not_finite"] == 12);
+  CHECK(readings["non_positive"] >= 6);
+  CHECK(readings["beyond_max"] >= 5);
+  CHECK(readings["used"].get<int>() > 0);
+  CHECK(run.value()["steps"] == 4);
+  // The update with no readings at all still wrote its row.
+  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  REQUIRE(rows.size() == 5);
+  CHECK(Split(rows[3])[9] == "0");
+}
+
+TEST_CASE(
+    "A malformed line under --strict late in the log keeps the poses and an incomplete summary",
+    "[bad_inputs][localize]") {
+  TempDir dir("amloc_bad_inputs_strict");
+  std::vector<std::string> lines = IntelLines(10);
+  // After the 6th scan's TRUEPOS: a FLASER whose count is larger than the line.
+  const std::size_t at = NthLine(lines, "TRUEPOS ", 6) + 1;
+  lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), "FLASER 90 1.0 2.0 3.0");
+  LocalizeOptions options = CoarseOptions(dir, WriteLines(dir.File("late.log"), lines));
+  options.strict = true;
+  options.belief_out = dir.File("belief.npy");
+  Result<nlohmann::json> run = RunLocalize(options, nullptr);
+  REQUIRE_FALSE(run.ok());
+  INFO(run.error().ToString());
+  CHECK(run.error().file == options.log_path);
+  CHECK(run.error().line == static_cast<int>(at) + 1);
+  CHECK(run.error().field == "FLASER n");
+
+  // Scans 1-5 were updated (the 6th was still waiting for a possible TRUEPOS).
+  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  REQUIRE(rows.size() >= 6);
+  CHECK(rows.size() <= 7);
+  const nlohmann::json summary = ReadJson(options.summary_json);
+  CHECK(summary["complete"] == false);
+  CHECK_THAT(summary["stopped"].get<std::string>(),
+             Catch::Contains("late.log:" + std::to_string(at + 1)) && Catch::Contains("FLASER n"));
+  CHECK(summary["steps"].get<int>() == static_cast<int>(rows.size()) - 1);
+  CHECK(fs::exists(options.belief_out));
+  CHECK(fs::exists(dir.File("belief.json")));
+}
+
+TEST_CASE("An output folder that vanishes mid-run stops it with the other outputs written",
+          "[bad_inputs][localize]") {
+  TempDir dir("amloc_bad_inputs_vanish");
+  LocalizeOptions options = CoarseOptions(dir, WriteLines(dir.File("log.log"), IntelLines(8)));
+  options.png_dir = dir.File("png");
+  fs::create_directories(options.png_dir);
+  Result<nlohmann::json> run = RunLocalize(options, [&](const LocalizeProgress& p) {
+    if (p.stage == LocalizeProgress::Stage::kStep && p.step == 3) fs::remove_all(options.png_dir);
+  });
+  REQUIRE_FALSE(run.ok());
+  INFO(run.error().ToString());
+  CHECK_THAT(run.error().ToString(), Catch::Contains("belief_00004.png"));
+  // The 4th row was written (and flushed) before its picture failed.
+  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  CHECK(rows.size() == 5);
+  const nlohmann::json summary = ReadJson(options.summary_json);
+  CHECK(summary["complete"] == false);
+  CHECK(summary["steps"] == 4);
+  CHECK_THAT(summary["stopped"].get<std::string>(), Catch::Contains("belief_00004.png"));
+  // No temporary file is left beside the summary.
+  CHECK_FALSE(fs::exists(options.summary_json + ".tmp"));
+}
+
+}  // namespace
+}  // namespace amloc
