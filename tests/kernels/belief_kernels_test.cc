@@ -15,6 +15,7 @@
 
 #include "hwy/highway.h"
 #include "kernels/reference_kernels.h"
+#include "tests/kernels/for_each_target.h"
 
 namespace amloc::kernels {
 namespace {
@@ -24,26 +25,6 @@ namespace ref = reference;
 const std::size_t kSizes[] = {0, 1, 2, 3, 7, 8, 15, 16, 17, 31, 32, 33, 63, 100, 1000, 4099};
 constexpr double kFloatEps = 1.0 / (1 << 23);            // 2^-23
 constexpr double kDoubleEps = 1.0 / 9007199254740992.0;  // 2^-53
-
-// Restores normal dispatch when it goes out of scope, also when a REQUIRE throws.
-struct DispatchReset {
-  ~DispatchReset() { hwy::SetSupportedTargetsForTest(0); }
-};
-
-// Calls body() once per compiled and supported target, with dispatch forced to it.
-template <class Body>
-void ForEachTarget(Body&& body) {
-  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  REQUIRE_FALSE(targets.empty());
-  DispatchReset reset;
-  for (const std::int64_t target : targets) {
-    hwy::SetSupportedTargetsForTest(target);
-    const std::string name = hwy::TargetName(target);
-    INFO("SIMD target " << name);
-    REQUIRE(std::string(ActiveTargetName()) == name);
-    body();
-  }
-}
 
 std::vector<float> RandomFloats(std::mt19937& rng, std::size_t n, float lo, float hi) {
   std::uniform_real_distribution<float> dist(lo, hi);

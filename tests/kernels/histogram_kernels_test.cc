@@ -13,31 +13,12 @@
 #include "hwy/highway.h"
 #include "kernels/belief_kernels.h"
 #include "kernels/reference_kernels.h"
+#include "tests/kernels/for_each_target.h"
 
 namespace amloc::kernels {
 namespace {
 
 const std::size_t kSizes[] = {0, 1, 2, 3, 7, 8, 15, 16, 17, 31, 32, 33, 63, 100, 1000, 4099};
-
-// Restores normal dispatch when it goes out of scope, also when a REQUIRE throws.
-struct DispatchReset {
-  ~DispatchReset() { hwy::SetSupportedTargetsForTest(0); }
-};
-
-// Calls body() once per compiled and supported target, with dispatch forced to it.
-template <class Body>
-void ForEachTarget(Body&& body) {
-  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  REQUIRE_FALSE(targets.empty());
-  DispatchReset reset;
-  for (const std::int64_t target : targets) {
-    hwy::SetSupportedTargetsForTest(target);
-    const std::string name = hwy::TargetName(target);
-    INFO("SIMD target " << name);
-    REQUIRE(std::string(ActiveTargetName()) == name);
-    body();
-  }
-}
 
 std::uint64_t Bits(double x) {
   std::uint64_t b;
