@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/filter/pose_estimate.h"
+
 namespace amloc {
 namespace {
 
@@ -79,13 +81,7 @@ GaussianComponent FitAround(const Belief& belief, const Candidate& seed,
 std::vector<GaussianComponent> FitGaussianMixture(const Belief& belief,
                                                   const MixtureParams& params) {
   const GridGeometry& g = belief.geometry();
-  float peak = 0;
-  for (int it = 0; it < g.ntheta(); ++it) {
-    for (int iy = 0; iy < g.ny(); ++iy) {
-      const float* row = belief.Row(it, iy);
-      for (int ix = 0; ix < g.nx(); ++ix) peak = std::max(peak, row[ix]);
-    }
-  }
+  const float peak = belief.data()[PeakIndex(belief)];
   if (peak <= 0) return {};
   const float threshold = static_cast<float>(params.threshold) * peak;
   std::vector<Candidate> candidates;

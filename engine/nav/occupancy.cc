@@ -8,6 +8,8 @@
 #include <cmath>
 #include <tuple>
 
+#include "engine/filter/pose_estimate.h"
+
 namespace amloc {
 
 TargetGrid::TargetGrid(double spacing, double reach) : spacing_(spacing) {
@@ -56,13 +58,7 @@ OccupancyField::OccupancyField(const GridMap& grid_map, const OccupancyFieldPara
 std::vector<WeightedPose> SignificantBeliefPoses(const Belief& belief,
                                                  const SignificantMassParams& params) {
   const GridGeometry& g = belief.geometry();
-  float peak = 0;
-  for (int it = 0; it < g.ntheta(); ++it) {
-    for (int iy = 0; iy < g.ny(); ++iy) {
-      const float* row = belief.Row(it, iy);
-      for (int ix = 0; ix < g.nx(); ++ix) peak = std::max(peak, row[ix]);
-    }
-  }
+  const float peak = belief.data()[PeakIndex(belief)];
   if (peak <= 0) return {};
   struct Cell {
     float value;
