@@ -4,7 +4,10 @@
 # any sanitizer report fails the run. Usage, from anywhere:
 #   bash .ci/sanitize.sh            # the whole suite
 #   AMLOC_SANITIZE_TESTS='^(map|log)_test' bash .ci/sanitize.sh   # a ctest -R subset
-# Environment: AMLOC_ASAN_BUILD_DIR (default build-asan), JOBS (default nproc).
+#   AMLOC_SANITIZE_TARGETS='amloc map_test log_test' AMLOC_SANITIZE_TESTS='^(map_test|log_test|cli: )' \
+#     bash .ci/sanitize.sh          # build only these targets (then -R must match them)
+# Environment: AMLOC_ASAN_BUILD_DIR (default build-asan), JOBS (default nproc),
+# AMLOC_SANITIZE_EXCLUDE (a ctest -E regex).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${AMLOC_ASAN_BUILD_DIR:-build-asan}
@@ -15,7 +18,12 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_C_FLAGS="-O1 $san" -DCMAKE_CXX_FLAGS="-O1 $san" \
   -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_SHARED_LINKER_FLAGS="$san" \
   -DAMLOC_WITH_VULKAN=OFF -DAMLOC_BUILD_BENCH=OFF -DAMLOC_BUILD_FUZZERS=OFF
-cmake --build "$build_dir" -j"$jobs"
+if [[ -n "${AMLOC_SANITIZE_TARGETS:-}" ]]; then
+  # shellcheck disable=SC2086  # a list of target names
+  cmake --build "$build_dir" -j"$jobs" --target ${AMLOC_SANITIZE_TARGETS}
+else
+  cmake --build "$build_dir" -j"$jobs"
+fi
 built=$(date +%s)
 # Any report aborts the process (so the test fails) and prints its stack.
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:check_initialization_order=1
