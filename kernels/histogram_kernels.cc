@@ -41,6 +41,19 @@ void AccumulateHistogram16(const std::uint16_t* HWY_RESTRICT bins, const float* 
   AccumulateHistogramT(bins, values, n, hist);
 }
 
+void AccumulateAsDoubleT(const float* HWY_RESTRICT values, std::size_t n,
+                         double* HWY_RESTRICT sums) {
+  const hn::ScalableTag<double> dd;
+  const hn::Rebind<float, decltype(dd)> df;  // half a vector of floats
+  const std::size_t N = hn::Lanes(dd);
+  std::size_t i = 0;
+  for (; i + N <= n; i += N) {
+    const auto promoted = hn::PromoteTo(dd, hn::LoadU(df, values + i));
+    hn::StoreU(hn::Add(hn::LoadU(dd, sums + i), promoted), dd, sums + i);
+  }
+  for (; i < n; ++i) sums[i] += values[i];
+}
+
 }  // namespace amloc::kernels::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -49,6 +62,7 @@ namespace amloc::kernels {
 
 HWY_EXPORT(AccumulateHistogram8);
 HWY_EXPORT(AccumulateHistogram16);
+HWY_EXPORT(AccumulateAsDoubleT);
 
 void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,
                          double* hist) {
@@ -60,18 +74,8 @@ void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::si
   HWY_DYNAMIC_DISPATCH(AccumulateHistogram16)(bins, values, n, hist);
 }
 
-double GatherSum(const float* values, const std::uint32_t* indices, std::size_t n) {
-  // Four chains: the double adds' latency, not the loads, would bound one chain.
-  double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
-  std::size_t j = 0;
-  for (; j + 4 <= n; j += 4) {
-    a0 += values[indices[j]];
-    a1 += values[indices[j + 1]];
-    a2 += values[indices[j + 2]];
-    a3 += values[indices[j + 3]];
-  }
-  for (; j < n; ++j) a0 += values[indices[j]];
-  return (a0 + a1) + (a2 + a3);
+void AccumulateAsDouble(const float* values, std::size_t n, double* sums) {
+  HWY_DYNAMIC_DISPATCH(AccumulateAsDoubleT)(values, n, sums);
 }
 
 }  // namespace amloc::kernels

@@ -21,11 +21,10 @@ void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::siz
 void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::size_t n,
                          double* hist);
 
-// Returns Σ_j values[indices[j]] for j in [0, n), accumulated in double in a fixed
-// order: one histogram bin gathered from a precomputed list of the cells in it.
-// Scalar loads with four independent accumulators; on AMD Zen 4 a vector gather
-// is no faster than scalar loads, and there is no scatter to avoid.
-double GatherSum(const float* values, const std::uint32_t* indices, std::size_t n);
+// sums[i] += values[i] in double for i < n: the θ prefix sums of the exact
+// expected entropy's sweep. Each sum is one exact conversion and one rounded
+// addition, so every target gives the reference's bits.
+void AccumulateAsDouble(const float* values, std::size_t n, double* sums);
 
 }  // namespace amloc::kernels
 

@@ -89,10 +89,8 @@ void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::si
   }
 }
 
-double GatherSum(const float* values, const std::uint32_t* indices, std::size_t n) {
-  double sum = 0;
-  for (std::size_t j = 0; j < n; ++j) sum += values[indices[j]];
-  return sum;
+void AccumulateAsDouble(const float* values, std::size_t n, double* sums) {
+  for (std::size_t i = 0; i < n; ++i) sums[i] += values[i];
 }
 
 }  // namespace amloc::kernels::reference

@@ -46,8 +46,8 @@ void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::siz
 void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::size_t n,
                          double* hist);
 
-// Σ_j values[indices[j]], accumulated in double in index order.
-double GatherSum(const float* values, const std::uint32_t* indices, std::size_t n);
+// sums[i] += values[i] in double.
+void AccumulateAsDouble(const float* values, std::size_t n, double* sums);
 
 }  // namespace amloc::kernels::reference
 

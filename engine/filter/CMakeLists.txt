@@ -1,4 +1,5 @@
 add_library(amloc_filter
+  bin_changes.cc
   cpu_backend.cc
   filter_backend.cc
   markov_filter.cc

@@ -18,6 +18,10 @@ namespace {
 // Cells per lookup chunk: 16 KiB of sums, well inside a 32 KiB L1 data cache.
 constexpr std::size_t kLookupChunk = 4096;
 
+// Rows per block of the range-histogram sweep: its prefix sums (4 rows of doubles)
+// and histograms stay in L1 and L2, and a 100-row grid gives 25 tasks.
+constexpr int kHistogramBlockRows = 4;
+
 int Wrap(int i, int n) { return ((i % n) + n) % n; }
 
 bool RowIsZero(const float* row, int nx) {
@@ -310,37 +314,15 @@ std::vector<double> CpuBackend::RangeHistogram(const RangeTable& table, int offs
   return histogram;
 }
 
-const CpuBackend::BinIndex& CpuBackend::BinIndexFor(const RangeTable& table, int num_bins) {
-  for (const auto& index : bin_indices_) {
-    if (index->table == &table) return *index;
+const BinChanges& CpuBackend::BinChangesOf(const RangeTable& table, int num_bins) {
+  for (const auto& [of, changes] : bin_changes_) {
+    if (of == &table) return *changes;
   }
-  const int n = geometry_.ntheta(), ny = geometry_.ny(), nx = geometry_.nx();
-  const std::size_t stride = geometry_.row_stride();
-  std::vector<std::uint32_t> free_cells;
-  for (int iy = 0; iy < ny; ++iy) {
-    for (int ix = 0; ix < nx; ++ix) {
-      if (free_mask_[iy * stride + ix])
-        free_cells.push_back(static_cast<std::uint32_t>(iy * stride + ix));
-    }
-  }
-  auto index = std::make_unique<BinIndex>();
-  index->table = &table;
-  index->cells_per_slice = free_cells.size();
-  index->cells.resize(free_cells.size() * n);
-  index->starts.resize(static_cast<std::size_t>(num_bins + 1) * n);
-  ForEachSlice(arena_, n, [&](int phi) {
-    // Counting sort of the slice's free cells by bin.
-    const std::size_t base = geometry_.Index(phi, 0, 0);
-    std::uint32_t* starts = index->starts.data() + static_cast<std::size_t>(num_bins + 1) * phi;
-    std::fill(starts, starts + num_bins + 1, 0u);
-    for (std::uint32_t cell : free_cells) ++starts[table.BinAt(base + cell) + 1];
-    for (int d = 0; d < num_bins; ++d) starts[d + 1] += starts[d];
-    std::vector<std::uint32_t> next(starts, starts + num_bins);
-    std::uint32_t* cells = index->cells.data() + free_cells.size() * phi;
-    for (std::uint32_t cell : free_cells) cells[next[table.BinAt(base + cell)]++] = cell;
-  });
-  bin_indices_.push_back(std::move(index));
-  return *bin_indices_.back();
+  auto changes = std::make_unique<BinChanges>();
+  arena_.execute(
+      [&] { *changes = FindBinChanges(table, geometry_, kHistogramBlockRows, num_bins); });
+  bin_changes_.emplace_back(&table, std::move(changes));
+  return *bin_changes_.back().second;
 }
 
 std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& table,
@@ -349,31 +331,30 @@ std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& t
   const int n = geometry_.ntheta();
   std::size_t busy_rows = 0;
   for (const Span& span : spans_) busy_rows += span.empty() ? 0 : span.rows();
-  // A concentrated belief: scattering its few rows beats visiting every free cell.
+  // A concentrated belief: scattering its few rows beats a sweep over every cell.
   if (busy_rows * 4 < static_cast<std::size_t>(n) * geometry_.ny()) {
     return FilterBackend::RangeHistograms(table, offsets, num_bins);
   }
-  const BinIndex& index = BinIndexFor(table, num_bins);
+  const BinChanges& changes = BinChangesOf(table, num_bins);
+  std::vector<int> wrapped(offsets.size());
+  for (std::size_t k = 0; k < offsets.size(); ++k) wrapped[k] = Wrap(offsets[k], n);
+  std::vector<SliceRows> rows(n);
+  for (int it = 0; it < n; ++it) rows[it] = {spans_[it].first, spans_[it].last};
   const std::size_t sensors = offsets.size(), bins = static_cast<std::size_t>(num_bins);
-  // Per table slice φ and sensor k: the mass of belief slice φ − o_k in each bin.
-  std::vector<double> partial(static_cast<std::size_t>(n) * sensors * bins, 0.0);
-  ForEachSlice(arena_, n, [&](int phi) {
-    const std::uint32_t* cells = index.cells.data() + index.cells_per_slice * phi;
-    const std::uint32_t* starts = index.starts.data() + (bins + 1) * phi;
-    for (std::size_t k = 0; k < sensors; ++k) {
-      const int it = Wrap(phi - offsets[k], n);
-      if (spans_[it].empty()) continue;
-      const float* bel = belief_.Row(it, 0);
-      double* out = partial.data() + (phi * sensors + k) * bins;
-      for (std::size_t d = 0; d < bins; ++d) {
-        out[d] = kernels::GatherSum(bel, cells + starts[d], starts[d + 1] - starts[d]);
-      }
-    }
+  // Per block: every sensor's histogram of that block's rows, summed in block order.
+  std::vector<double> partial(static_cast<std::size_t>(changes.blocks) * sensors * bins, 0.0);
+  tbb::enumerable_thread_specific<std::vector<double>> prefix(
+      [&] { return std::vector<double>(changes.block_stride); });
+  arena_.execute([&] {
+    tbb::parallel_for(0, changes.blocks, [&](int b) {
+      AddBlockHistograms(changes, b, table, geometry_, belief_.data(), rows, wrapped, num_bins,
+                         prefix.local().data(), partial.data() + b * sensors * bins);
+    });
   });
   std::vector<std::vector<double>> histograms(sensors, std::vector<double>(bins, 0.0));
-  for (int phi = 0; phi < n; ++phi) {
+  for (int b = 0; b < changes.blocks; ++b) {
     for (std::size_t k = 0; k < sensors; ++k) {
-      const double* in = partial.data() + (phi * sensors + k) * bins;
+      const double* in = partial.data() + (b * sensors + k) * bins;
       for (std::size_t d = 0; d < bins; ++d) histograms[k][d] += in[d];
     }
   }

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/filter/bin_changes.h"
 #include "engine/filter/filter_backend.h"
 #include "engine/sensor/range_table.h"
 
@@ -37,9 +38,9 @@ class CpuBackend : public FilterBackend {
   std::size_t ArgMax() override;
   double Entropy() override;
   std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
-  // On a dense belief, gathers each bin's mass from a per-table index of the free
-  // cells sorted by bin (built on first use: 4 bytes per free cell and heading),
-  // all sensors per slice in one pass; on a sparse one, scatters row spans per sensor.
+  // On a dense belief, sweeps θ once with prefix sums over the places where the
+  // table's bin changes (bin_changes.h; found on first use, 8 bytes per change),
+  // all sensors in the same sweep; on a sparse one, scatters row spans per sensor.
   std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
                                                    const std::vector<int>& offsets,
                                                    int num_bins) override;
@@ -58,15 +59,8 @@ class CpuBackend : public FilterBackend {
     int rows() const { return last - first + 1; }
   };
 
-  // The free cells of each slice of one range table, grouped by bin.
-  struct BinIndex {
-    const RangeTable* table = nullptr;
-    std::size_t cells_per_slice = 0;
-    std::vector<std::uint32_t> cells;   // per slice: offsets within the slice, by bin
-    std::vector<std::uint32_t> starts;  // per slice: num_bins + 1 starts into its cells
-  };
-  // Returns the index of `table`, building it on first use.
-  const BinIndex& BinIndexFor(const RangeTable& table, int num_bins);
+  // Returns where the bin of `table` changes along θ, found on first use.
+  const BinChanges& BinChangesOf(const RangeTable& table, int num_bins);
 
   // Scales every slice by 1/total and trims zero rows off the ends of each span.
   void Renormalize(double total);
@@ -82,7 +76,7 @@ class CpuBackend : public FilterBackend {
   std::vector<Span> spans_;          // per slice of belief_
   std::vector<Span> scratch_spans_;  // per slice of scratch_ during a motion update
   std::vector<double> slice_sums_;   // per slice, for fixed-order reductions
-  std::vector<std::unique_ptr<BinIndex>> bin_indices_;
+  std::vector<std::pair<const RangeTable*, std::unique_ptr<BinChanges>>> bin_changes_;
   // Per worker thread: one slice between the motion update's y and x passes.
   tbb::enumerable_thread_specific<AlignedBuffer<float>> y_pass_;
 };

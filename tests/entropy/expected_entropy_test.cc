@@ -148,6 +148,48 @@ TEST_CASE("RangeHistogram: CPU and reference backends agree, sparse beliefs incl
   }
 }
 
+TEST_CASE("RangeHistograms: the θ sweep over bin changes matches each sensor's histogram") {
+  const Rig rig = GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false});
+  INFO(rig.name);
+  const auto grid_map = test::SmallRoom(0.1, rig.ntheta);
+  const auto model = rig.sonar ? test::SonarModel(*grid_map) : test::LaserModel(*grid_map);
+  const RangeTableSet& tables = *model->tables;
+  const int bins = model->likelihood.num_bins();
+  // Dense beliefs take the sweep; the second also holds mass on non-free cells,
+  // which the sweep must count in bin 0 like the reference.
+  Belief spilled = test::RandomBelief(grid_map->geometry, grid_map->free, 24);
+  for (int it = 0; it < rig.ntheta; it += 3) spilled.At(it, 0, 0) += 0.01f;
+  const std::vector<Belief> beliefs = {test::RandomBelief(grid_map->geometry, grid_map->free, 21),
+                                       spilled};
+  for (std::size_t b = 0; b < beliefs.size(); ++b) {
+    INFO("belief " << b);
+    // Every sensor on table 0, with its offset shifted out of [0, ntheta) for some.
+    std::vector<int> offsets, sensors;
+    for (int k = 0; k < static_cast<int>(tables.beam_table.size()); ++k) {
+      if (tables.beam_table[k] != 0) continue;
+      sensors.push_back(k);
+      offsets.push_back(tables.beam_offset[k] + (k % 3 == 0 ? rig.ntheta : 0));
+    }
+    REQUIRE(sensors.size() > 1);
+    const RangeTable& table = tables.tables[0];
+    auto one = test::MakeBackend("cpu1", model->tables, grid_map->free);
+    auto two = test::MakeBackend("cpu2", model->tables, grid_map->free);
+    one->SetBelief(beliefs[b]);
+    two->SetBelief(beliefs[b]);
+    const auto swept = two->RangeHistograms(table, offsets, bins);
+    // The blocks are summed in a fixed order: the same bits on any thread count.
+    CHECK(one->RangeHistograms(table, offsets, bins) == swept);
+    REQUIRE(swept.size() == sensors.size());
+    for (std::size_t i = 0; i < sensors.size(); ++i) {
+      INFO("sensor " << sensors[i]);
+      const std::vector<double> want = DirectHistogram(tables, beliefs[b], sensors[i]);
+      REQUIRE(swept[i].size() == want.size());
+      // Prefix sums and their differences: rounding at the scale of the column mass.
+      for (int d = 0; d < bins; ++d) CHECK(std::fabs(swept[i][d] - want[d]) <= 1e-12);
+    }
+  }
+}
+
 TEST_CASE("validate reports the deviation from exhaustive and whether the best agrees") {
   const auto grid_map = test::SmallRoom(0.1, 24);
   const auto model = test::SonarModel(*grid_map);

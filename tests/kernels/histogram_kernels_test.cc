@@ -140,20 +140,26 @@ TEST_CASE("AccumulateHistogram: the total mass is the sum of the values") {
   });
 }
 
-TEST_CASE("GatherSum matches the reference within double rounding") {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  std::vector<float> values(5000);
-  for (float& v : values) v = unit(rng);
-  for (std::size_t n : {0u, 1u, 3u, 4u, 5u, 17u, 1000u, 4099u}) {
-    std::vector<std::uint32_t> indices(n);
-    for (std::uint32_t& index : indices) index = static_cast<std::uint32_t>(rng() % values.size());
-    const double got = GatherSum(values.data(), indices.data(), n);
-    const double want = reference::GatherSum(values.data(), indices.data(), n);
-    INFO("n " << n);
-    // Four partial sums instead of one: a different order, still double rounding.
-    REQUIRE(got == Approx(want).epsilon(1e-13).margin(1e-300));
-  }
+TEST_CASE("AccumulateAsDouble gives the reference's bits on every target") {
+  ForEachTarget([] {
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<float> value(-1.0f, 1.0f);
+    for (std::size_t n : kSizes) {
+      INFO("n " << n);
+      std::vector<float> values(n);
+      std::vector<double> initial(n), sums(n), want(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        values[i] = value(rng);
+        initial[i] = sums[i] = want[i] = 1e3 * value(rng);
+      }
+      AccumulateAsDouble(values.data(), n, sums.data());
+      reference::AccumulateAsDouble(values.data(), n, want.data());
+      for (std::size_t i = 0; i < n; ++i) {
+        REQUIRE(Bits(sums[i]) == Bits(want[i]));
+        REQUIRE(sums[i] == initial[i] + static_cast<double>(values[i]));
+      }
+    }
+  });
 }
 
 }  // namespace
