@@ -33,6 +33,7 @@ Result<LaserRecord> LaserGeometry(const std::string& log) {
     if (!next.value()) break;
     if (const auto* laser = std::get_if<LaserRecord>(&*next.value())) return *laser;
   }
+  if (!reader.value()->source_status().ok()) return reader.value()->source_status().error();
   return MakeError(log, 0, "", "no laser scan in the log");
 }
 

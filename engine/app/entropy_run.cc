@@ -32,6 +32,9 @@ Result<SensorRig> EntropyRig(const EntropyOptions& options) {
         found = true;
       }
     }
+    if (!found && !reader.value()->source_status().ok()) {
+      return reader.value()->source_status().error();
+    }
     if (!found) return MakeError(options.log_path, 0, "", "no laser scan in the log");
   }
   return LaserRigFromRecord(laser, options.model.laser);

@@ -445,8 +445,10 @@ Result<nlohmann::json> RunLocalize(const LocalizeOptions& options,
     if (!prepared) return *failure;
     stopped = "error: " + failure->ToString();
   }
-  if (stopped.empty() && link != nullptr && !link->status().ok()) {
-    stopped = link->status().error().message;
+  // A lost peer, a truncated gzip log, an over-long line or a read error.
+  if (stopped.empty() && !reader.source_status().ok()) {
+    const Error& error = reader.source_status().error();
+    stopped = link != nullptr ? error.message : error.ToString();
   }
   if (stopped.empty() && InterruptRequested()) stopped = "interrupted";
   const std::string source = options.connect.empty() ? options.log_path : options.connect;

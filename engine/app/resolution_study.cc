@@ -123,6 +123,7 @@ Result<std::vector<TaggedLine>> ReadTaggedLines(const std::string& path, SensorK
     tagged.scan = scan;
     lines.push_back(std::move(tagged));
   }
+  if (!source.value()->status().ok()) return source.value()->status().error();
   return lines;
 }
 
@@ -152,6 +153,7 @@ Result<SensorRig> FirstScanRig(const LocalizeOptions& options) {
     }
     if (!next.value()) break;
   }
+  if (!reader.value()->source_status().ok()) return reader.value()->source_status().error();
   return MakeError(options.log_path, 0, "",
                    "no " + SensorKindName(options.sensor) + " scans in the log");
 }
@@ -231,6 +233,7 @@ Result<int> CountLogScans(const std::string& path, LogFormat format, SensorKind 
     scans += scan.has_value();
     if (!next.value()) break;
   }
+  if (!reader.value()->source_status().ok()) return reader.value()->source_status().error();
   return scans;
 }
 

@@ -24,7 +24,7 @@ struct LogStats {
   std::map<std::string, std::int64_t> skipped_by_type;  // unknown message types
 };
 
-// A source of text lines (a file, a gzip file, or later a socket).
+// A source of text lines (a file, a gzip file, a socket).
 class LineSource {
  public:
   virtual ~LineSource() = default;
@@ -32,10 +32,22 @@ class LineSource {
   virtual std::optional<std::string> NextLine() = 0;
   // Returns a name for messages (the file path, or host:port).
   virtual const std::string& name() const = 0;
+  // Returns why the lines ended: ok while they last and after a clean end; an
+  // error naming the line for a read failure, a truncated gzip stream, an
+  // over-long line or a lost peer.
+  const Status& status() const { return status_; }
+
+ protected:
+  Status status_;
 };
 
-// Returns a line source reading `path`; gzip files are detected by their magic bytes.
-Result<std::unique_ptr<LineSource>> OpenLineSource(const std::string& path);
+// Lines longer than this end a file's lines with an error (a log line is a few KB).
+constexpr std::size_t kMaxLogLineBytes = 1 << 20;
+
+// Returns a line source reading `path`; gzip files are detected by their magic
+// bytes. Lines longer than `max_line_bytes` end the source with an error.
+Result<std::unique_ptr<LineSource>> OpenLineSource(const std::string& path,
+                                                   std::size_t max_line_bytes = kMaxLogLineBytes);
 
 // Parses one line of a log into a record. Returns nullopt (and counts the line in
 // `stats`) for blank lines, comments and unknown message types; returns an error
@@ -58,6 +70,9 @@ class LogReader {
   Result<std::optional<LogRecord>> Next();
   const LogStats& stats() const { return stats_; }
   const std::string& name() const { return source_->name(); }
+  // Returns why the source's lines ended (LineSource::status): after Next() has
+  // returned nullopt, an error means the log did not end cleanly.
+  const Status& source_status() const { return source_->status(); }
 
  private:
   std::unique_ptr<LineSource> source_;

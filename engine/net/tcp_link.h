@@ -55,8 +55,6 @@ class TcpLineSource : public LineSource {
   const std::string& name() const override { return name_; }
   // Sends one command line to the driver (a newline is appended); bounded by the stall timeout.
   Status SendLine(const std::string& line);
-  // Returns why the stream ended (ok while it runs and after a normal end).
-  const Status& status() const { return status_; }
   // Returns whether the driver sent its end-of-stream line.
   bool ended_normally() const { return ended_normally_; }
 
@@ -71,7 +69,6 @@ class TcpLineSource : public LineSource {
   std::size_t begin_ = 0;
   bool ended_ = false;
   bool ended_normally_ = false;
-  Status status_;
 };
 
 // The driver's end: listens on an address, serves one client at a time.

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -219,6 +220,34 @@ TEST_CASE(
   CHECK(summary["steps"].get<int>() == static_cast<int>(rows.size()) - 1);
   CHECK(fs::exists(options.belief_out));
   CHECK(fs::exists(dir.File("belief.json")));
+}
+
+TEST_CASE("A gzip log cut mid-stream keeps the poses so far and an incomplete summary",
+          "[bad_inputs][localize]") {
+  TempDir dir("amloc_bad_inputs_truncated");
+  std::string bytes;
+  {
+    std::ifstream in(kIntelLog, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  REQUIRE(bytes.size() > 1000);
+  const std::string cut = dir.File("cut.log.gz");
+  {
+    std::ofstream out(cut, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  }
+  LocalizeOptions options = CoarseOptions(dir, cut);
+  Result<nlohmann::json> run = RunLocalize(options, nullptr);
+  REQUIRE_FALSE(run.ok());
+  INFO(run.error().ToString());
+  CHECK_THAT(run.error().message, Catch::Contains("truncated gzip"));
+  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  CHECK(rows.size() > 2);
+  const nlohmann::json summary = ReadJson(options.summary_json);
+  CHECK(summary["complete"] == false);
+  CHECK_THAT(summary["stopped"].get<std::string>(),
+             Catch::Contains("cut.log.gz:") && Catch::Contains("truncated gzip"));
+  CHECK(summary["steps"].get<int>() == static_cast<int>(rows.size()) - 1);
 }
 
 TEST_CASE("An output folder that vanishes mid-run stops it with the other outputs written",

@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -253,6 +254,74 @@ TEST_CASE("Gzip files read the same as plain ones", "[log][gzip]") {
     const std::string path = dir.File("crlf.gz");
     WriteGzip(path, "a\r\nb\nc");
     CHECK(ReadLines(path) == std::vector<std::string>{"a", "b", "c"});
+  }
+}
+
+TEST_CASE("A truncated gzip log delivers its whole lines, then ends with an error",
+          "[log][gzip][bad_inputs]") {
+  TempDir dir;
+  const std::string plain = kDataDir + "/intel_excerpt.log";
+  const std::string whole = dir.File("whole.log.gz");
+  WriteGzip(whole, ReadFileBytes(plain));
+  const std::string bytes = ReadFileBytes(whole);
+  const std::vector<std::string> want = ReadLines(plain);
+
+  auto intact = OpenLineSource(whole);
+  REQUIRE(intact.ok());
+  while (intact.value()->NextLine()) {
+  }
+  CHECK(intact.value()->status().ok());
+
+  for (const double keep : {0.3, 0.6, 0.95}) {
+    INFO("kept " << keep << " of the compressed bytes");
+    const std::string cut = dir.File("cut.log.gz");
+    WriteFileBytes(cut, bytes.substr(0, static_cast<std::size_t>(keep * bytes.size())));
+    auto source = OpenLineSource(cut);
+    REQUIRE(source.ok());
+    std::vector<std::string> got;
+    while (auto line = source.value()->NextLine()) got.push_back(*line);
+    // Only whole lines, and the same as the plain file's first ones.
+    REQUIRE(got.size() < want.size());
+    CHECK(std::equal(got.begin(), got.end(), want.begin()));
+    const Status& status = source.value()->status();
+    REQUIRE_FALSE(status.ok());
+    CHECK(status.error().file == cut);
+    CHECK(status.error().line == static_cast<int>(got.size()) + 1);
+    CHECK_THAT(status.error().message, Catch::Contains("truncated gzip"));
+    // The reader passes the source's verdict on.
+    auto reader = LogReader::Open(cut);
+    REQUIRE(reader.ok());
+    while (true) {
+      auto next = reader.value()->Next();
+      if (next.ok() && !next.value()) break;
+    }
+    CHECK_FALSE(reader.value()->source_status().ok());
+  }
+}
+
+TEST_CASE("A line longer than the cap ends a file's lines with an error naming it",
+          "[log][bad_inputs]") {
+  TempDir dir;
+  for (const bool gzip : {false, true}) {
+    INFO((gzip ? "gzip" : "plain"));
+    const std::string path = dir.File(gzip ? "long.log.gz" : "long.log");
+    const std::string text = "ODOM 1 2 3\nODOM 4 5 6\n" + std::string(300, 'x') + "\nODOM 7 8 9\n";
+    if (gzip) {
+      WriteGzip(path, text);
+    } else {
+      WriteFileBytes(path, text);
+    }
+    auto source = OpenLineSource(path, 100);
+    REQUIRE(source.ok());
+    std::vector<std::string> got;
+    while (auto line = source.value()->NextLine()) got.push_back(*line);
+    CHECK(got == std::vector<std::string>{"ODOM 1 2 3", "ODOM 4 5 6"});
+    const Status& status = source.value()->status();
+    REQUIRE_FALSE(status.ok());
+    CHECK(status.error().line == 3);
+    CHECK_THAT(status.error().message, Catch::Contains("longer than 100 bytes"));
+    // Under the default cap the same file reads whole.
+    CHECK(ReadLines(path).size() == 4);
   }
 }
 
