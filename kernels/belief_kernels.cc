@@ -388,7 +388,12 @@ float MaxWherePositive(const float* HWY_RESTRICT values, const float* HWY_RESTRI
     const auto v = hn::LoadU(d, values + i);
     max0 = hn::Max(max0, hn::IfThenElse(hn::Gt(hn::LoadU(d, weights + i), zero), v, neg_inf));
   }
-  float result = hn::GetLane(hn::MaxOfLanes(d, hn::Max(max0, max1)));
+  // The lanes are reduced by hand: Highway 1.0.3's MaxOfLanes on EMU128 starts
+  // from the lowest finite float, so all −inf lanes would give −FLT_MAX.
+  float lanes[HWY_MAX_BYTES / sizeof(float)];
+  hn::StoreU(hn::Max(max0, max1), d, lanes);
+  float result = kNegInf;
+  for (std::size_t j = 0; j < N; ++j) result = lanes[j] > result ? lanes[j] : result;
   for (; i < n; ++i) {
     if (weights[i] > 0.0f && values[i] > result) result = values[i];
   }
