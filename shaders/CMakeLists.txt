@@ -47,9 +47,15 @@ foreach(shader motion_theta beam_apply sum entropy)
 endforeach()
 # The final reduction runs only where the device has doubles (else the host sums).
 amloc_compile_shader(reduce_sum_f64 reduce_sum.comp AMLOC_FLOAT64=1)
-# Extension point (issue 4): the expected-range histogram shaders of the exact
-# expected entropy and its exhaustive validation sum go here, as further
-# amloc_compile_shader(…) lines; they are then found by name with FindSpirv().
+# The expected entropy: the exact method's range histogram (integer sums, one
+# variant) and the exhaustive validation sum with its row reduction.
+foreach(shader range_histogram histogram_reduce)
+  amloc_compile_shader(${shader} ${shader}.comp)
+endforeach()
+foreach(shader exhaustive_entropy reduce_rows)
+  amloc_compile_shader(${shader}_f64 ${shader}.comp AMLOC_FLOAT64=1)
+  amloc_compile_shader(${shader}_f32 ${shader}.comp AMLOC_FLOAT64=0)
+endforeach()
 
 # The registry: one generated source that includes every header.
 set(_includes "")

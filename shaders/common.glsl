@@ -31,15 +31,20 @@ layout(constant_id = 2) const uint BIN_BYTES = 1;  // 1: uint8 range bins, 2: ui
 
 #define WG (gl_WorkGroupSize.x)
 
-layout(std430, set = 0, binding = 0) readonly buffer SrcBuffer { float src[]; };
-layout(std430, set = 0, binding = 1) buffer DstBuffer { float dst[]; };
-layout(std430, set = 0, binding = 2) readonly buffer BytesBuffer { uint bytes[]; };
-layout(std430, set = 0, binding = 3) readonly buffer ParamsBuffer { uint params[]; };
 #if AMLOC_FLOAT64
 #define PARTIAL double
 #else
 #define PARTIAL float
 #endif
+layout(std430, set = 0, binding = 0) readonly buffer SrcBuffer { float src[]; };
+// A shader may view dst as other words (e.g. uint or PARTIAL partials kept in the
+// scratch grid) by defining AMLOC_DST_TYPE before including this file.
+#ifndef AMLOC_DST_TYPE
+#define AMLOC_DST_TYPE float
+#endif
+layout(std430, set = 0, binding = 1) buffer DstBuffer { AMLOC_DST_TYPE dst[]; };
+layout(std430, set = 0, binding = 2) readonly buffer BytesBuffer { uint bytes[]; };
+layout(std430, set = 0, binding = 3) readonly buffer ParamsBuffer { uint params[]; };
 layout(std430, set = 0, binding = 4) buffer PartialsBuffer { PARTIAL partials[]; };
 layout(std430, set = 0, binding = 5) buffer MaximaBuffer { float maxima[]; };
 layout(std430, set = 0, binding = 6) buffer ResultBuffer {

@@ -42,6 +42,39 @@ struct ReducePush {
   uint pad1;
 };
 
+// Expected-range histogram passes (mirrors amloc::vulkan::HistogramPush).
+struct HistogramPush {
+  GridPush grid;
+  uint num_bins;      // |D|
+  uint offset_count;  // offsets in params[0 … offset_count)
+  float scale;        // 2^k: Bel·scale is the fixed-point value, Σ Bel·scale < 2^62
+  uint pad0;
+};
+
+// Exhaustive expected entropy passes (mirrors amloc::vulkan::ExhaustivePush).
+struct ExhaustivePush {
+  GridPush grid;
+  uint num_bins;  // |S| = |D|
+  uint pass;      // EXHAUSTIVE_PASS_*
+  uint groups;    // G: workgroups of a grid pass (partials per reading)
+  uint offset;    // the sensor's slice offset, in [0, ntheta)
+  uint s_first;   // this dispatch's readings: [s_first, s_first + s_count)
+  uint s_count;
+  uint pad0;
+  uint pad1;
+};
+
+const uint EXHAUSTIVE_PASS_EVIDENCE = 0u;  // partials of p(s)
+const uint EXHAUSTIVE_PASS_ENTROPY = 1u;   // partials of H(Bel_s)
+
+// Row sums of partials kept in dst (mirrors amloc::vulkan::RowsPush).
+struct RowsPush {
+  uint count;       // partials per row
+  uint in_offset;   // row r's partials are dst[in_offset + r·count …]
+  uint out_offset;  // its sum goes to dst[out_offset + r]
+  uint pad0;
+};
+
 const uint REDUCE_MODE_NORMALIZE = 0u;  // total and factor = 1/total (1 when total ≤ 0)
 const uint REDUCE_MODE_BEAMS = 1u;      // as NORMALIZE, but factor = 1 when max is not finite
 const uint REDUCE_MODE_ENTROPY = 2u;    // entropy = Σ partials

@@ -7,6 +7,7 @@
 
 #ifdef AMLOC_HAVE_VULKAN
 #include "engine/vulkan/device.h"
+#include "engine/vulkan/fallback_backend.h"
 #include "engine/vulkan/vulkan_backend.h"
 #endif
 
@@ -61,6 +62,9 @@ BackendChoice CreateBackend(const BackendRequest& request,
     vulkan::VulkanBackendOptions options;
     options.device.allow_cpu =
         request.kind == BackendKind::kVulkan && request.vulkan_allow_cpu_device;
+    if (const char* fail_at = std::getenv("AMLOC_VULKAN_FAIL_AT")) {
+      options.fail_at_submission = static_cast<std::uint32_t>(std::strtoul(fail_at, nullptr, 10));
+    }
     Result<std::unique_ptr<vulkan::VulkanBackend>> backend =
         vulkan::VulkanBackend::Create(tables, free_mask, options);
     if (backend.ok()) {
@@ -73,7 +77,12 @@ BackendChoice CreateBackend(const BackendRequest& request,
       }
     }
     if (backend.ok()) {
-      choice.backend = std::move(backend).value();
+      auto mask = std::make_shared<const AlignedBuffer<std::uint8_t>>(free_mask);
+      const int threads = request.threads;
+      choice.backend = std::make_unique<vulkan::FallbackBackend>(
+          std::move(backend).value(),
+          [tables, mask, threads] { return std::make_unique<CpuBackend>(tables, *mask, threads); },
+          request.warn);
       choice.kind = BackendKind::kVulkan;
       choice.name = choice.backend->Describe();
       return choice;

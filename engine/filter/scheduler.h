@@ -4,6 +4,7 @@
 #define AMLOC_ENGINE_FILTER_SCHEDULER_H_
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,8 @@ struct BackendRequest {
   // Lets kVulkan run on a CPU implementation of Vulkan (Mesa's lavapipe), as the
   // environment variable AMLOC_VULKAN_ALLOW_CPU=1 does; for tests. `auto` never does.
   bool vulkan_allow_cpu_device = false;
+  // Told when the Vulkan backend fails mid-run and the CPU takes over (may be empty).
+  std::function<void(const std::string&)> warn;
 };
 
 struct BackendChoice {
@@ -42,6 +45,9 @@ struct BackendChoice {
 // while setting up) falls back to the CPU with a warning. kAuto: Vulkan only on a
 // real (discrete or integrated) GPU and for grids of ≥ kVulkanAutoMinCells cells,
 // else the CPU. The environment variable AMLOC_NO_VULKAN=1 switches Vulkan off.
+// A Vulkan failure later, mid-run, moves the run to the CPU from the belief before
+// the failed operation and calls request.warn (vulkan/fallback_backend.h); for
+// tests, AMLOC_VULKAN_FAIL_AT=N makes the Nth device submission fail so.
 BackendChoice CreateBackend(const BackendRequest& request,
                             std::shared_ptr<const RangeTableSet> tables,
                             const AlignedBuffer<std::uint8_t>& free_mask);

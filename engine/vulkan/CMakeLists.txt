@@ -7,9 +7,12 @@ add_library(amloc_vulkan
   buffers.cc
   commands.cc
   device.cc
+  fallback_backend.cc
+  op_journal.cc
   pipelines.cc
   vk_status.cc
   vulkan_backend.cc
+  vulkan_entropy.cc
 )
 # amloc_vulkan implements amloc_filter's FilterBackend and amloc_filter's scheduler
 # creates it: a cycle of two static libraries, which CMake links as such.

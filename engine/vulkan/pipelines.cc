@@ -104,10 +104,11 @@ Result<ComputePipeline> ComputePipeline::Create(VkDevice device, const PipelineL
   VkShaderModule module = VK_NULL_HANDLE;
   AMLOC_VK_RETURN_IF_ERROR(vkCreateShaderModule(device, &module_info, nullptr, &module),
                            "vkCreateShaderModule(" + name + ")");
-  const std::array<VkSpecializationMapEntry, 3> entries = {{
+  const std::array<VkSpecializationMapEntry, 4> entries = {{
       {0, offsetof(SpecConstants, workgroup_size), sizeof(std::uint32_t)},
       {1, offsetof(SpecConstants, items), sizeof(std::uint32_t)},
       {2, offsetof(SpecConstants, bin_bytes), sizeof(std::uint32_t)},
+      {3, offsetof(SpecConstants, max_bins), sizeof(std::uint32_t)},
   }};
   VkSpecializationInfo spec_info{static_cast<std::uint32_t>(entries.size()), entries.data(),
                                  sizeof(SpecConstants), &spec};

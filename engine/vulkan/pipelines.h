@@ -31,11 +31,13 @@ enum Binding : std::uint32_t {
 // The buffers bound to each binding of one descriptor set.
 using BindingBuffers = std::array<VkBuffer, kBindingCount>;
 
-// Specialization constants (constant_id 0, 1, 2 in shaders/common.glsl).
+// Specialization constants (constant_id 0, 1, 2 in shaders/common.glsl; 3 in
+// shaders/range_histogram.comp, ignored by the shaders without it).
 struct SpecConstants {
   std::uint32_t workgroup_size = 256;  // power of two
   std::uint32_t items = 4;             // elements per thread
   std::uint32_t bin_bytes = 1;         // 1: uint8 range bins, 2: uint16
+  std::uint32_t max_bins = 64;         // shared histogram size (range_histogram.comp)
 };
 
 // The descriptor-set layout, pipeline layout and descriptor pool of the backend.

@@ -49,6 +49,42 @@ struct ReducePush {
 };
 static_assert(sizeof(ReducePush) == 16, "mirror of ReducePush in push_constants.glsl");
 
+// The expected-range histogram passes.
+struct HistogramPush {
+  GridPush grid;
+  std::uint32_t num_bins = 0;
+  std::uint32_t offset_count = 0;
+  float scale = 1;  // a power of two (fixed point)
+  std::uint32_t pad0 = 0;
+};
+static_assert(sizeof(HistogramPush) == 48, "mirror of HistogramPush in push_constants.glsl");
+
+// EXHAUSTIVE_PASS_* of push_constants.glsl.
+enum ExhaustivePass : std::uint32_t { kPassEvidence = 0, kPassEntropy = 1 };
+
+// The exhaustive expected-entropy passes.
+struct ExhaustivePush {
+  GridPush grid;
+  std::uint32_t num_bins = 0;
+  std::uint32_t pass = 0;  // ExhaustivePass
+  std::uint32_t groups = 0;
+  std::uint32_t offset = 0;
+  std::uint32_t s_first = 0;
+  std::uint32_t s_count = 0;
+  std::uint32_t pad0 = 0;
+  std::uint32_t pad1 = 0;
+};
+static_assert(sizeof(ExhaustivePush) == 64, "mirror of ExhaustivePush in push_constants.glsl");
+
+// Row sums of partials kept in the scratch buffer.
+struct RowsPush {
+  std::uint32_t count = 0;
+  std::uint32_t in_offset = 0;
+  std::uint32_t out_offset = 0;
+  std::uint32_t pad0 = 0;
+};
+static_assert(sizeof(RowsPush) == 16, "mirror of RowsPush in push_constants.glsl");
+
 // REDUCE_MODE_* of push_constants.glsl.
 enum ReduceMode : std::uint32_t { kReduceNormalize = 0, kReduceBeams = 1, kReduceEntropy = 2 };
 
@@ -64,7 +100,7 @@ struct ResultBlock {
 static_assert(sizeof(ResultBlock) == 32, "mirror of the result block in common.glsl");
 
 // The largest push-constant struct (the size of the pipeline layout's range).
-inline constexpr std::uint32_t kMaxPushBytes = 48;
+inline constexpr std::uint32_t kMaxPushBytes = 64;
 
 }  // namespace amloc::vulkan
 

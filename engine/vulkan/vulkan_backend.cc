@@ -128,6 +128,9 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
   if (!layout.ok()) return layout.error();
   layout_ = std::move(layout).value();
   const std::string variant = use_float64_ ? "_f64" : "_f32";
+  const std::uint32_t num_bins = static_cast<std::uint32_t>(tables_->binning.num_bins());
+  // The histogram's shared array: two words per bin.
+  histogram_pipelines_ = 8ull * num_bins <= limits.maxComputeSharedMemorySize;
   struct Spec {
     PipelineId id;
     std::string name;
@@ -145,12 +148,22 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
       {kEntropy, "entropy" + variant, 1},
       {kReduceSum, "reduce_sum_f64", 1},
       {kScale, "scale", 1},
+      {kRangeHistogram8, "range_histogram", 1},
+      {kRangeHistogram16, "range_histogram", 2},
+      {kHistogramReduce, "histogram_reduce", 1},
+      {kExhaustive8, "exhaustive_entropy" + variant, 1},
+      {kExhaustive16, "exhaustive_entropy" + variant, 2},
+      {kReduceRows, "reduce_rows" + variant, 1},
   };
   pipelines_.resize(kPipelineCount);
   for (const Spec& spec : specs) {
     if (spec.id == kReduceSum && !use_float64_) continue;  // the host sums instead
-    Result<ComputePipeline> pipeline = ComputePipeline::Create(
-        device_->handle(), layout_, spec.name, SpecConstants{wg, items, spec.bin_bytes});
+    const bool histogram =
+        spec.id == kRangeHistogram8 || spec.id == kRangeHistogram16 || spec.id == kHistogramReduce;
+    if (histogram && !histogram_pipelines_) continue;  // the host default runs instead
+    Result<ComputePipeline> pipeline =
+        ComputePipeline::Create(device_->handle(), layout_, spec.name,
+                                SpecConstants{wg, items, spec.bin_bytes, std::max(num_bins, 1u)});
     if (!pipeline.ok()) return pipeline.error();
     pipelines_[spec.id] = std::move(pipeline).value();
   }
@@ -199,8 +212,10 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
     }
   }
   host_belief_ = Belief(geometry_);
+  download_ = Belief(geometry_);
   AMLOC_RETURN_IF_ERROR(Upload(host_belief_.data(), grid_bytes, belief_buffer_));
   host_valid_ = true;
+  setup_done_ = true;  // the fault-injection hook counts from here
   return Status();
 }
 
@@ -210,10 +225,10 @@ bool VulkanBackend::Supports(BackendOp op) const {
     case BackendOp::kBeams:
     case BackendOp::kNormalize:
     case BackendOp::kEntropy:
+    case BackendOp::kExhaustiveEntropy:
       return true;
     case BackendOp::kRangeHistogram:
-    case BackendOp::kExhaustiveEntropy:
-      return false;
+      return histogram_pipelines_;
   }
   return false;
 }
@@ -239,7 +254,7 @@ Status VulkanBackend::Upload(const void* data, VkDeviceSize bytes, const VulkanB
     AMLOC_RETURN_IF_ERROR(recorder_.Begin());
     recorder_.Copy(staging_buffer_.handle(), 0, dst.handle(), done, part);
     recorder_.Barrier();
-    AMLOC_RETURN_IF_ERROR(recorder_.SubmitAndWait());
+    AMLOC_RETURN_IF_ERROR(Submit());
     done += part;
   }
   return Status();
@@ -252,7 +267,7 @@ Status VulkanBackend::Download(const VulkanBuffer& src, VkDeviceSize bytes, void
     AMLOC_RETURN_IF_ERROR(recorder_.Begin());
     recorder_.Copy(src.handle(), done, staging_buffer_.handle(), 0, part);
     recorder_.Barrier();
-    AMLOC_RETURN_IF_ERROR(recorder_.SubmitAndWait());
+    AMLOC_RETURN_IF_ERROR(Submit());
     std::memcpy(target + done, staging_buffer_.mapped(), part);
     done += part;
   }
@@ -314,9 +329,32 @@ Status VulkanBackend::ScaleOnHostFactor(VkDescriptorSet set, double total) {
   push.factor = total > 0 ? static_cast<float>(1.0 / total) : 1.0f;
   AMLOC_RETURN_IF_ERROR(recorder_.Begin());
   DispatchGrid(kScale, set, &push, sizeof(push));
-  AMLOC_RETURN_IF_ERROR(recorder_.SubmitAndWait());
+  AMLOC_RETURN_IF_ERROR(Submit());
   timings_.insert(timings_.end(), recorder_.timings().begin(), recorder_.timings().end());
   return Status();
+}
+
+Status VulkanBackend::Submit() {
+  Status status = recorder_.SubmitAndWait();
+  if (setup_done_) ++submissions_;
+  if (status.ok() && setup_done_ && submissions_ == options_.fail_at_submission) {
+    // Ran, as a real failure may have half done it, yet reported lost.
+    return MakeError("vulkan: VK_ERROR_DEVICE_LOST (injected at submission " +
+                     std::to_string(submissions_) + " by AMLOC_VULKAN_FAIL_AT)");
+  }
+  return status;
+}
+
+void VulkanBackend::AfterJournal() {
+  if (journal_.size() < kMaxJournal) return;
+  GetBelief();
+  // A failed download fails the operation: the recovery point stays before it.
+  if (!status_.ok()) journal_.DropLast();
+}
+
+void VulkanBackend::RecoverInto(FilterBackend& target) const {
+  target.SetBelief(host_belief_);
+  journal_.Replay(target);
 }
 
 ResultBlock VulkanBackend::ReadResult() const {
@@ -331,17 +369,20 @@ void VulkanBackend::SetBelief(const Belief& belief) {
     throw std::invalid_argument(
         "VulkanBackend::SetBelief: the belief's geometry is not the grid's");
   }
+  // A failed backend keeps its recovery point.
+  if (!status_.ok()) return;
   std::memcpy(host_belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
   host_valid_ = true;
-  if (!status_.ok()) return;
+  journal_.Clear();
   Note(Upload(host_belief_.data(), geometry_.padded_size() * sizeof(float), belief_buffer_));
 }
 
 const Belief& VulkanBackend::GetBelief() {
   if (!host_valid_ && status_.ok()) {
-    if (Note(Download(belief_buffer_, geometry_.padded_size() * sizeof(float),
-                      host_belief_.data()))) {
+    if (Note(Download(belief_buffer_, geometry_.padded_size() * sizeof(float), download_.data()))) {
+      std::swap(host_belief_, download_);
       host_valid_ = true;
+      journal_.Clear();
     }
   }
   return host_belief_;
@@ -371,7 +412,7 @@ UpdateResult VulkanBackend::ApplyMotion(const MotionPlan& plan) {
     DispatchReduce(kReduceSum, kReduceNormalize);
     DispatchScaleFromResult(set_scratch_to_belief_);
   }
-  if (!Note(recorder_.SubmitAndWait())) return UpdateResult{0.0};
+  if (!Note(Submit())) return UpdateResult{0.0};
   timings_ = recorder_.timings();
   double total = 0;
   if (use_float64_) {
@@ -380,6 +421,8 @@ UpdateResult VulkanBackend::ApplyMotion(const MotionPlan& plan) {
     total = HostSumPartials();
     if (!Note(ScaleOnHostFactor(set_scratch_to_belief_, total))) return UpdateResult{0.0};
   }
+  journal_.AddMotion(plan);
+  AfterJournal();
   return UpdateResult{total};
 }
 
@@ -429,17 +472,20 @@ UpdateResult VulkanBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams)
     DispatchReduce(kReduceSum, kReduceBeams);
     DispatchScaleFromResult(set_belief_in_place_);
   }
-  if (!Note(recorder_.SubmitAndWait())) return UpdateResult{0.0};
+  if (!Note(Submit())) return UpdateResult{0.0};
   timings_ = recorder_.timings();
   const ResultBlock result = ReadResult();
-  if (!std::isfinite(result.max_value)) return UpdateResult{0.0};  // belief unchanged
-  double total = 0;
-  if (use_float64_) {
-    total = result.total;
-  } else {
-    total = HostSumPartials();
-    if (!Note(ScaleOnHostFactor(set_belief_in_place_, total))) return UpdateResult{0.0};
+  double total = 0;  // stays 0 where no likelihood was finite: the belief is unchanged
+  if (std::isfinite(result.max_value)) {
+    if (use_float64_) {
+      total = result.total;
+    } else {
+      total = HostSumPartials();
+      if (!Note(ScaleOnHostFactor(set_belief_in_place_, total))) return UpdateResult{0.0};
+    }
   }
+  journal_.AddBeams(beams, static_cast<int>(num_bins));
+  AfterJournal();
   return UpdateResult{total};
 }
 
@@ -453,11 +499,17 @@ double VulkanBackend::Normalize() {
     DispatchReduce(kReduceSum, kReduceNormalize);
     DispatchScaleFromResult(set_belief_in_place_);
   }
-  if (!Note(recorder_.SubmitAndWait())) return 0.0;
+  if (!Note(Submit())) return 0.0;
   timings_ = recorder_.timings();
-  if (use_float64_) return ReadResult().total;
-  const double total = HostSumPartials();
-  if (!Note(ScaleOnHostFactor(set_belief_in_place_, total))) return 0.0;
+  double total = 0;
+  if (use_float64_) {
+    total = ReadResult().total;
+  } else {
+    total = HostSumPartials();
+    if (!Note(ScaleOnHostFactor(set_belief_in_place_, total))) return 0.0;
+  }
+  journal_.AddNormalize();
+  AfterJournal();
   return total;
 }
 
@@ -467,7 +519,7 @@ double VulkanBackend::Entropy() {
   if (!Note(recorder_.Begin())) return 0.0;
   DispatchGrid(kEntropy, set_belief_in_place_, &grid_push_, sizeof(grid_push_));
   if (use_float64_) DispatchReduce(kReduceSum, kReduceEntropy);
-  if (!Note(recorder_.SubmitAndWait())) return 0.0;
+  if (!Note(Submit())) return 0.0;
   timings_ = recorder_.timings();
   return use_float64_ ? ReadResult().entropy : HostSumPartials();
 }

@@ -10,6 +10,14 @@
 // (double where the device has shaderFloat64, else float partials summed on the
 // host in double), so every result repeats bit for bit from run to run.
 //
+// The expected entropy runs on the device too: the exact method's range histogram
+// as 64-bit fixed-point integer sums (exact and order-free; vulkan_entropy.cc) and
+// the exhaustive double sum over cells and readings.
+//
+// Recovery: the host copy of the belief (as of the last upload or download) and a
+// journal of the belief-changing operations since then are enough to rebuild the
+// belief elsewhere after a device failure (RecoverInto; see fallback_backend.h).
+//
 // The arithmetic is the ReferenceBackend's (reference_backend.cc) element by
 // element; results differ from it only by float rounding (exp/log and summation
 // order).
@@ -27,6 +35,7 @@
 #include "engine/vulkan/buffers.h"
 #include "engine/vulkan/commands.h"
 #include "engine/vulkan/device.h"
+#include "engine/vulkan/op_journal.h"
 #include "engine/vulkan/pipelines.h"
 #include "engine/vulkan/push_constants.h"
 
@@ -41,6 +50,9 @@ struct VulkanBackendOptions {
   bool profile = false;
   std::uint32_t workgroup_size = 256;  // power of two, ≤ the device's limit
   std::uint32_t items_per_thread = 4;
+  // Test hook: the Nth device submission after setup fails as a lost device would
+  // (0 = never). The scheduler sets it from AMLOC_VULKAN_FAIL_AT.
+  std::uint32_t fail_at_submission = 0;
 };
 
 class VulkanBackend : public FilterBackend {
@@ -63,9 +75,26 @@ class VulkanBackend : public FilterBackend {
   UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
   double Normalize() override;
   double Entropy() override;
-  // RangeHistogram and ExhaustiveExpectedEntropy are not on the device yet
-  // (Supports() is false for them): FilterBackend's host defaults run them over
-  // GetBelief(). Extension point of issue 4: override them here with shaders.
+  // Σ Bel on the device (no download).
+  double TotalMass() override;
+  // The histograms on the device over its copy of `table` (a table of this
+  // backend's set; another table, or too many bins for the device, runs the host
+  // default). Σ over the histogram is exact to about 1e-12 relative.
+  std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
+  std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
+                                                   const std::vector<int>& offsets,
+                                                   int num_bins) override;
+  // The exhaustive sum on the device: double with shaderFloat64 (logarithms by a
+  // double series), else float partials (relative error about 1e-6).
+  double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
+                                   const std::vector<double>& likelihood, int num_bins) override;
+
+  // Sets `target`'s belief to this backend's belief as of before its first failed
+  // operation (or now, while none failed): the host copy plus a replay of the
+  // journal. Costs a replay of at most kMaxJournal operations on `target`.
+  void RecoverInto(FilterBackend& target) const;
+  // Journal entries after which the belief is downloaded (a new recovery point).
+  static constexpr std::size_t kMaxJournal = 16;
 
   // Returns ok while every device operation succeeded, else the first error (a
   // lost device, say). After an error the operations do nothing and return 0.
@@ -91,8 +120,13 @@ class VulkanBackend : public FilterBackend {
     kEntropy,
     kReduceSum,
     kScale,
+    kRangeHistogram8,
+    kRangeHistogram16,
+    kHistogramReduce,
+    kExhaustive8,
+    kExhaustive16,
+    kReduceRows,
     kPipelineCount,
-    // Extension point (issue 4): the expected-range histogram pipelines go here.
   };
 
   VulkanBackend() = default;
@@ -114,6 +148,18 @@ class VulkanBackend : public FilterBackend {
   double HostSumPartials() const;
   // Scales in place by `factor` in a submission of its own (the non-f64 path).
   Status ScaleOnHostFactor(VkDescriptorSet set, double total);
+  // Submits what was recorded and waits (with the fault-injection hook).
+  Status Submit();
+  // Returns the index of `table` in this backend's set, or -1.
+  int TableIndex(const RangeTable& table) const;
+  // Returns Σ Bel from the device (sum pass, then the reduction or the host sum).
+  Result<double> DeviceTotal();
+  // The histograms of one batch of offsets (fits the scratch buffer), appended.
+  Status HistogramBatch(int table, const std::vector<int>& offsets, int num_bins, double total,
+                        std::vector<std::vector<double>>& out);
+  // After a journal entry: a download (a new recovery point) when the journal is
+  // full; if that fails, the entry is dropped, so the operation counts as failed.
+  void AfterJournal();
   // Returns the result block as the last reduction left it.
   ResultBlock ReadResult() const;
   // Records `status` as the backend's first error; returns whether it was ok.
@@ -148,8 +194,13 @@ class VulkanBackend : public FilterBackend {
   VkDescriptorSet set_belief_in_place_ = VK_NULL_HANDLE;
   std::vector<VkDescriptorSet> table_sets_;
 
-  Belief host_belief_;
+  Belief host_belief_;  // the recovery point: the belief at the last sync
+  Belief download_;     // downloads land here first, so a failed one keeps host_belief_
   bool host_valid_ = false;
+  OpJournal journal_;
+  bool histogram_pipelines_ = false;  // the histogram fits the device's shared memory
+  bool setup_done_ = false;
+  std::uint32_t submissions_ = 0;  // since setup
   Status status_;
   std::vector<DispatchTiming> timings_;
 };

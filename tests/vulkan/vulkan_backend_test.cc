@@ -20,16 +20,6 @@ namespace {
 
 constexpr double kMaxNmse = 1e-10;
 
-#define AMLOC_SKIP_WITHOUT_VULKAN()                \
-  do {                                             \
-    const std::string reason = VulkanSkipReason(); \
-    if (!reason.empty()) {                         \
-      WARN(reason);                                \
-      std::printf("%s\n", reason.c_str());         \
-      return;                                      \
-    }                                              \
-  } while (0)
-
 struct NamedBelief {
   std::string name;
   Belief belief;

@@ -6,36 +6,9 @@
 
 #include "engine/filter/markov_filter.h"
 #include "engine/filter/scheduler.h"
-#include "engine/map/grid_map.h"
-#include "engine/sensor/sensor_rig.h"
 #include "tests/vulkan/vulkan_test_util.h"
 
 namespace amloc::testing {
-namespace {
-
-// A 4 m × 3 m room (5 cm pixels) with walls and two boxes, asymmetric so the
-// sonar ring can tell poses apart.
-std::shared_ptr<OccupancyMap> Room() {
-  auto map = std::make_shared<OccupancyMap>();
-  map->width = 80;
-  map->height = 60;
-  map->resolution = 0.05;
-  map->cells.assign(80 * 60, CellState::kFree);
-  auto set = [&](int c0, int r0, int c1, int r1) {
-    for (int r = r0; r < r1; ++r) {
-      for (int c = c0; c < c1; ++c) map->cells[r * 80 + c] = CellState::kOccupied;
-    }
-  };
-  set(0, 0, 80, 2);
-  set(0, 58, 80, 60);
-  set(0, 0, 2, 60);
-  set(78, 0, 80, 60);
-  set(20, 15, 30, 25);
-  set(55, 35, 62, 50);
-  return map;
-}
-
-}  // namespace
 
 TEST_CASE("Vulkan: MarkovFilter on the Vulkan backend gives the CPU's poses") {
   const std::string reason = VulkanSkipReason();
@@ -44,12 +17,10 @@ TEST_CASE("Vulkan: MarkovFilter on the Vulkan backend gives the CPU's poses") {
     std::printf("%s\n", reason.c_str());
     return;
   }
-  Result<GridMap> built = BuildGridMap(Room(), 0.1, 36);
-  REQUIRE(built.ok());
-  auto grid_map = std::make_shared<const GridMap>(std::move(built).value());
-  const SensorRig rig = MakeSonarRing(SonarRingSpec{});
-  auto model =
-      std::make_shared<const SensorModel>(BuildSensorModel(*grid_map, rig, BeamModelParams{}));
+  const RoomWorld world = MakeRoomWorld(36);
+  const std::shared_ptr<const GridMap>& grid_map = world.grid_map;
+  const std::shared_ptr<const SensorModel>& model = world.model;
+  const SensorRig& rig = model->rig;
   const GridGeometry& g = grid_map->geometry;
 
   BackendRequest cpu_request;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/sensor/sensor_rig.h"
 #include "engine/vulkan/device.h"
 
 namespace amloc::testing {
@@ -150,6 +151,44 @@ std::unique_ptr<vulkan::VulkanBackend> MakeVulkan(const SyntheticGrid& grid, boo
       vulkan::VulkanBackend::Create(grid.tables, grid.free_mask, options);
   if (!backend.ok()) throw std::runtime_error(backend.error().ToString());
   return std::move(backend).value();
+}
+
+RoomWorld MakeRoomWorld(int ntheta) {
+  auto map = std::make_shared<OccupancyMap>();
+  map->width = 80;
+  map->height = 60;
+  map->resolution = 0.05;
+  map->cells.assign(80 * 60, CellState::kFree);
+  auto set = [&](int c0, int r0, int c1, int r1) {
+    for (int r = r0; r < r1; ++r) {
+      for (int c = c0; c < c1; ++c) map->cells[r * 80 + c] = CellState::kOccupied;
+    }
+  };
+  set(0, 0, 80, 2);
+  set(0, 58, 80, 60);
+  set(0, 0, 2, 60);
+  set(78, 0, 80, 60);
+  set(20, 15, 30, 25);
+  set(55, 35, 62, 50);
+  Result<GridMap> built = BuildGridMap(map, 0.1, ntheta);
+  if (!built.ok()) throw std::runtime_error(built.error().ToString());
+  RoomWorld world;
+  world.grid_map = std::make_shared<const GridMap>(std::move(built).value());
+  world.model = std::make_shared<const SensorModel>(
+      BuildSensorModel(*world.grid_map, MakeSonarRing(SonarRingSpec{}), BeamModelParams{}));
+  return world;
+}
+
+std::vector<double> RoomReadings(const RoomWorld& world, const Pose2& truth) {
+  const GridGeometry& g = world.grid_map->geometry;
+  const int ix = g.ColumnOf(truth.x), iy = g.RowOf(truth.y), it = g.BinOf(truth.theta);
+  const SensorRig& rig = world.model->rig;
+  std::vector<double> ranges(rig.beams.size());
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    ranges[k] =
+        rig.binning.BinCenter(world.model->tables->ExpectedBin(static_cast<int>(k), it, iy, ix));
+  }
+  return ranges;
 }
 
 }  // namespace amloc::testing

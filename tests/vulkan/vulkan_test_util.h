@@ -5,13 +5,16 @@
 #define AMLOC_TESTS_VULKAN_VULKAN_TEST_UTIL_H_
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "engine/common/aligned_buffer.h"
+#include "engine/filter/markov_filter.h"
 #include "engine/grid/belief.h"
+#include "engine/map/grid_map.h"
 #include "engine/sensor/range_table.h"
 #include "engine/vulkan/vulkan_backend.h"
 
@@ -19,6 +22,17 @@ namespace amloc::testing {
 
 // Returns "" when a Vulkan device exists, else why the tests must skip.
 std::string VulkanSkipReason();
+
+// Returns from the test case, with a warning, where no Vulkan device exists.
+#define AMLOC_SKIP_WITHOUT_VULKAN()                \
+  do {                                             \
+    const std::string reason = VulkanSkipReason(); \
+    if (!reason.empty()) {                         \
+      WARN(reason);                                \
+      std::printf("%s\n", reason.c_str());         \
+      return;                                      \
+    }                                              \
+  } while (0)
 
 // A synthetic grid: free mask (≈85% free, padding 0) and `num_tables` range tables of
 // random bins (0 on non-free cells and padding) with `num_bins` bins (> 256 → uint16).
@@ -43,6 +57,18 @@ double Nmse(const Belief& a, const Belief& b);
 // when `float_partials`; fails the test on error.
 std::unique_ptr<vulkan::VulkanBackend> MakeVulkan(const SyntheticGrid& grid, bool float_partials,
                                                   bool profile = false);
+
+// A 4 m × 3 m room (5 cm pixels) with walls and two boxes, asymmetric so the sonar
+// ring tells poses apart, on a 10 cm grid of `ntheta` angles, with the default
+// sonar ring's model.
+struct RoomWorld {
+  std::shared_ptr<const GridMap> grid_map;
+  std::shared_ptr<const SensorModel> model;
+};
+RoomWorld MakeRoomWorld(int ntheta);
+
+// Returns the readings the rig would see at `truth` (the expected ranges of its cell).
+std::vector<double> RoomReadings(const RoomWorld& world, const Pose2& truth);
 
 }  // namespace amloc::testing
 
