@@ -92,7 +92,6 @@ class LocalizeSession {
   std::shared_ptr<const SensorModel> model_;
   std::unique_ptr<MarkovFilter> filter_;
   BeamSelector selector_;
-  std::string backend_name_;
   std::ofstream poses_;
   Pose2 previous_odom_;
   int step_ = 0;
@@ -137,9 +136,10 @@ Status LocalizeSession::Prepare(std::shared_ptr<GridMap> grid_map, const ScanEve
   model_seconds_ = SecondsSince(model_start);
   grid_map_ = std::move(grid_map);
 
-  BackendChoice backend = CreateBackend(options_.backend, model_->tables, grid_map_->free);
+  BackendRequest request = options_.backend;
+  request.warn = [this](const std::string& message) { Warn(message); };
+  BackendChoice backend = CreateBackend(request, model_->tables, grid_map_->free);
   if (!backend.warning.empty()) Warn(backend.warning);
-  backend_name_ = backend.name;
   filter_ =
       std::make_unique<MarkovFilter>(grid_map_, model_, std::move(backend.backend), options_.noise);
   if (!options_.prior_belief.empty()) {
@@ -304,7 +304,8 @@ Result<nlohmann::json> LocalizeSession::Finish(const LogStats& log_stats, int ig
   summary["grid"] = {{"nx", g.nx()},         {"ny", g.ny()},
                      {"ntheta", g.ntheta()}, {"xy_res", g.xy_res()},
                      {"cells", g.cells()},   {"free_xy_cells", grid_map_->free_cells}};
-  summary["backend"] = backend_name_;
+  // What ran: after a mid-run Vulkan failure, the CPU (naming the failed device).
+  summary["backend"] = filter_->backend().Describe();
   summary["simd_target"] = kernels::ActiveTargetName();
   summary["sensor"] = {{"kind", SensorKindName(model_->rig.kind)},
                        {"beams", model_->rig.beams.size()},

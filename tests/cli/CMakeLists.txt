@@ -99,3 +99,13 @@ add_test(NAME "cli: entropy_outputs"
                  -DLOG=${AMLOC_CLI_LOG} -DOTHER_MAP=${AMLOC_TEST_DATA_DIR}/maps/small.yaml
                  -DWORK_DIR=${AMLOC_CLI_WORK}/entropy_outputs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_entropy.cmake)
+
+# `localize --backend vulkan` (lavapipe allowed) gives the CPU's poses and names
+# the device; a device failure mid-run continues on the CPU with the same poses.
+if(AMLOC_WITH_VULKAN)
+  add_test(NAME "cli: localize_vulkan"
+           COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${AMLOC_CLI_MAP}
+                   -DLOG=${AMLOC_CLI_LOG} -DWORK_DIR=${AMLOC_CLI_WORK}/localize_vulkan
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vulkan_localize.cmake)
+  set_tests_properties("cli: localize_vulkan" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no Vulkan")
+endif()
