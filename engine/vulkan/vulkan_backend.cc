@@ -212,7 +212,6 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
     }
   }
   host_belief_ = Belief(geometry_);
-  download_ = Belief(geometry_);
   AMLOC_RETURN_IF_ERROR(Upload(host_belief_.data(), grid_bytes, belief_buffer_));
   host_valid_ = true;
   setup_done_ = true;  // the fault-injection hook counts from here
@@ -379,8 +378,14 @@ void VulkanBackend::SetBelief(const Belief& belief) {
 
 const Belief& VulkanBackend::GetBelief() {
   if (!host_valid_ && status_.ok()) {
-    if (Note(Download(belief_buffer_, geometry_.padded_size() * sizeof(float), download_.data()))) {
-      std::swap(host_belief_, download_);
+    // A download in one staging chunk copies nothing unless it succeeded; one in
+    // several goes through a spare belief, so a failure keeps the recovery point.
+    const VkDeviceSize bytes = geometry_.padded_size() * sizeof(float);
+    const bool chunked = bytes > staging_buffer_.size();
+    if (chunked && download_.geometry().padded_size() == 0) download_ = Belief(geometry_);
+    Belief& target = chunked ? download_ : host_belief_;
+    if (Note(Download(belief_buffer_, bytes, target.data()))) {
+      if (chunked) std::swap(host_belief_, download_);
       host_valid_ = true;
       journal_.Clear();
     }

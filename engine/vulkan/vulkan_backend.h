@@ -79,7 +79,8 @@ class VulkanBackend : public FilterBackend {
   double TotalMass() override;
   // The histograms on the device over its copy of `table` (a table of this
   // backend's set; another table, or too many bins for the device, runs the host
-  // default). Σ over the histogram is exact to about 1e-12 relative.
+  // default). Each A_d is an exact integer sum of Bel·2^k (Σ Bel·2^k ≤ 2^61),
+  // short only of the parts of a cell below 2^-k, then rounded once to double.
   std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
   std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
                                                    const std::vector<int>& offsets,
@@ -195,7 +196,7 @@ class VulkanBackend : public FilterBackend {
   std::vector<VkDescriptorSet> table_sets_;
 
   Belief host_belief_;  // the recovery point: the belief at the last sync
-  Belief download_;     // downloads land here first, so a failed one keeps host_belief_
+  Belief download_;     // chunked downloads land here first (allocated when needed)
   bool host_valid_ = false;
   OpJournal journal_;
   bool histogram_pipelines_ = false;  // the histogram fits the device's shared memory

@@ -93,17 +93,25 @@ TEST_CASE("Vulkan: range histograms match the reference, uint8 and uint16 tables
   }
 }
 
-TEST_CASE("Vulkan: range histograms repeat bit for bit and keep the belief") {
+TEST_CASE("Vulkan: expected-entropy results repeat bit for bit and keep the belief") {
   AMLOC_SKIP_WITHOUT_VULKAN();
   const SyntheticGrid grid = MakeSyntheticGrid(33, 21, 12, 64, 1, 29);
   const Belief belief = RandomBelief(grid, 31);
+  const std::vector<double> likelihood = Likelihood(64, 43);
   std::vector<std::vector<double>> first;
+  double first_exhaustive = 0;
   for (int run = 0; run < 3; ++run) {
     auto vk = MakeVulkan(grid, false);
     vk->SetBelief(belief);
     const auto got = vk->RangeHistograms(grid.tables->tables[0], {0, 5, 11}, 64);
-    if (run == 0) first = got;
+    const double exhaustive =
+        vk->ExhaustiveExpectedEntropy(grid.tables->tables[0], 5, likelihood, 64);
+    if (run == 0) {
+      first = got;
+      first_exhaustive = exhaustive;
+    }
     CHECK(got == first);
+    CHECK(exhaustive == first_exhaustive);
     CHECK(Nmse(vk->GetBelief(), belief) == 0.0);
   }
 }
