@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "bench/bench_world.h"
 #include "engine/vulkan/device.h"
@@ -17,7 +18,9 @@
 
 namespace amloc::bench {
 
-enum class Op { kMotion, kBeams, kNormalize, kEntropy, kCycle };
+// kExact: the range histograms of every sensor (the exact expected entropy's
+// device part); kExhaustive: the exhaustive sum for sensor 0.
+enum class Op { kMotion, kBeams, kNormalize, kEntropy, kCycle, kExact, kExhaustive };
 
 struct VulkanWorld {
   const BenchWorld* world = nullptr;
@@ -88,6 +91,29 @@ double RunOp(vulkan::VulkanBackend& backend, const BenchWorld& world, Op op,
     case Op::kEntropy:
       backend.Entropy();
       return ShaderMilliseconds(backend, shader);
+    case Op::kExact: {
+      // The sensors of each table in one call, as the entropy scheduler groups them.
+      const RangeTableSet& tables = *world.model->tables;
+      const int bins = world.model->likelihood.num_bins();
+      double ms = 0;
+      for (std::size_t t = 0; t < tables.tables.size(); ++t) {
+        std::vector<int> offsets;
+        for (std::size_t k = 0; k < tables.beam_table.size(); ++k) {
+          if (tables.beam_table[k] == static_cast<int>(t)) offsets.push_back(tables.beam_offset[k]);
+        }
+        if (offsets.empty()) continue;
+        benchmark::DoNotOptimize(backend.RangeHistograms(tables.tables[t], offsets, bins));
+        ms += ShaderMilliseconds(backend, shader);
+      }
+      return ms;
+    }
+    case Op::kExhaustive: {
+      const RangeTableSet& tables = *world.model->tables;
+      benchmark::DoNotOptimize(backend.ExhaustiveExpectedEntropy(
+          tables.tables[tables.beam_table[0]], tables.beam_offset[0],
+          world.model->likelihood.probabilities(), world.model->likelihood.num_bins()));
+      return ShaderMilliseconds(backend, shader);
+    }
     case Op::kCycle: {
       double ms = RunOp(backend, world, Op::kMotion, "");
       ms += RunOp(backend, world, Op::kBeams, "");
@@ -154,6 +180,14 @@ int main(int argc, char** argv) {
       {"shader_beam_apply", Op::kBeams, "beam_apply"},
       {"shader_sum", Op::kNormalize, "sum"},
       {"shader_entropy", Op::kEntropy, "entropy"},
+      // Expected entropy: the exact method's histograms of all sensors (24 on the
+      // sonar ring) and the exhaustive sum of one sensor, whole and by shader.
+      {"exact_histograms_all_sensors", Op::kExact, ""},
+      {"shader_range_histogram", Op::kExact, "range_histogram"},
+      {"shader_histogram_reduce", Op::kExact, "histogram_reduce"},
+      {"exhaustive_1sensor", Op::kExhaustive, ""},
+      {"shader_exhaustive_entropy", Op::kExhaustive, "exhaustive_entropy"},
+      {"shader_reduce_rows", Op::kExhaustive, "reduce_rows"},
   };
   for (const auto& c : cases) {
     const Op op = c.op;
