@@ -112,7 +112,8 @@ class DictParser {
         if (!s.ok()) return s.error();
         have_shape = true;
       } else {
-        return Fail(key, "unexpected key in the header");
+        // The field is the header: a key may be empty or any bytes at all.
+        return Fail("header", "unexpected key '" + key + "' in the header");
       }
       SkipSpace();
       if (Eat(',')) continue;
