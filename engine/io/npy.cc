@@ -89,7 +89,11 @@ class DictParser {
       std::string key;
       if (!ParseString(&key)) return Fail("header", "expected a quoted key at offset " + Pos());
       SkipSpace();
-      if (!Eat(':')) return Fail(key, "expected ':' after the key");
+      // Keys name the field when they are ours; any other (even an empty one) is
+      // reported at the header.
+      const std::string field =
+          key == "descr" || key == "fortran_order" || key == "shape" ? key : "header";
+      if (!Eat(':')) return Fail(field, "expected ':' after the key '" + key + "'");
       SkipSpace();
       if (key == "descr") {
         if (Peek() == '[') return Fail("descr", "structured dtypes are not supported");
@@ -112,8 +116,7 @@ class DictParser {
         if (!s.ok()) return s.error();
         have_shape = true;
       } else {
-        // The field is the header: a key may be empty or any bytes at all.
-        return Fail("header", "unexpected key '" + key + "' in the header");
+        return Fail(field, "unexpected key '" + key + "' in the header");
       }
       SkipSpace();
       if (Eat(',')) continue;
