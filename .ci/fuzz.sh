@@ -1,34 +1,24 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz with clang (-fsanitize=fuzzer,address,
-# undefined) in build-fuzz/ and runs each for a bounded time from its seed corpus
+# Builds the libFuzzer targets of tests/fuzz in the sanitized tree (.ci/sanitized-build.sh,
+# build-asan/) and runs each for a bounded time from its seed corpus
 # (tests/data/fuzz_corpus/NAME), after replaying its stored regressions
 # (tests/data/fuzz_regressions/NAME). A crash, leak, sanitizer report, timeout or
-# out-of-memory fails the run; the input that did it is kept in build-fuzz/artifacts/.
+# out-of-memory fails the run; the input that did it is kept in build-asan/artifacts/.
 # Usage: bash .ci/fuzz.sh [NAME…]     (default: every target)
-# Environment: AMLOC_FUZZ_BUILD_DIR (default build-fuzz), AMLOC_FUZZ_SECONDS (per
-# target, default 20), JOBS (default nproc).
+# Environment: AMLOC_ASAN_BUILD_DIR (default build-asan), AMLOC_FUZZ_SECONDS (per
+# target, default 20), JOBS (build jobs, default nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# libFuzzer comes with clang's runtime; install both when missing.
-for p in clang libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$p"
-done
-build_dir=${AMLOC_FUZZ_BUILD_DIR:-build-fuzz}
+build_dir=${AMLOC_ASAN_BUILD_DIR:-build-asan}
+export AMLOC_ASAN_BUILD_DIR=$build_dir
 seconds=${AMLOC_FUZZ_SECONDS:-20}
-jobs=${JOBS:-$(nproc)}
 targets=("$@")
 if ((${#targets[@]} == 0)); then
   targets=(map_yaml image wean_map carmen_line wean_line log_file npy belief robot_command)
 fi
-san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 start=$(date +%s)
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_C_FLAGS="-O1 -gline-tables-only $san" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only $san" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DAMLOC_WITH_VULKAN=OFF -DAMLOC_BUILD_BENCH=OFF -DAMLOC_BUILD_FUZZERS=ON >/dev/null
-cmake --build "$build_dir" -j"$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
+# The tree .ci/sanitize.sh tests: after it, this builds nothing new.
+bash .ci/sanitized-build.sh $(printf 'fuzz_%s ' "${targets[@]}")
 built=$(date +%s)
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1
 export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the test suite with AddressSanitizer + UndefinedBehaviorSanitizer (gcc,
-# -O1 -g, assertions on, Vulkan and benchmarks off) in build-asan/ and runs it;
-# any sanitizer report fails the run. Usage, from anywhere:
+# Builds the test suite with AddressSanitizer + UndefinedBehaviorSanitizer
+# (.ci/sanitized-build.sh: clang -O1, assertions on, Vulkan and benchmarks off) in
+# build-asan/ and runs it; any sanitizer report fails the run. Usage, from anywhere:
 #   bash .ci/sanitize.sh            # the whole suite
 #   AMLOC_SANITIZE_TESTS='^(map|log)_test' bash .ci/sanitize.sh   # a ctest -R subset
 #   AMLOC_SANITIZE_TARGETS='amloc map_test log_test' AMLOC_SANITIZE_TESTS='^(map_test|log_test|cli: )' \
@@ -11,19 +11,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${AMLOC_ASAN_BUILD_DIR:-build-asan}
+export AMLOC_ASAN_BUILD_DIR=$build_dir
 jobs=${JOBS:-$(nproc)}
-san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 start=$(date +%s)
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_C_FLAGS="-O1 $san" -DCMAKE_CXX_FLAGS="-O1 $san" \
-  -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_SHARED_LINKER_FLAGS="$san" \
-  -DAMLOC_WITH_VULKAN=OFF -DAMLOC_BUILD_BENCH=OFF -DAMLOC_BUILD_FUZZERS=OFF
-if [[ -n "${AMLOC_SANITIZE_TARGETS:-}" ]]; then
-  # shellcheck disable=SC2086  # a list of target names
-  cmake --build "$build_dir" -j"$jobs" --target ${AMLOC_SANITIZE_TARGETS}
-else
-  cmake --build "$build_dir" -j"$jobs"
-fi
+# shellcheck disable=SC2086  # a list of target names
+bash .ci/sanitized-build.sh ${AMLOC_SANITIZE_TARGETS:-}
 built=$(date +%s)
 # Any report aborts the process (so the test fails) and prints its stack.
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:check_initialization_order=1
