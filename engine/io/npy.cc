@@ -89,10 +89,8 @@ class DictParser {
       std::string key;
       if (!ParseString(&key)) return Fail("header", "expected a quoted key at offset " + Pos());
       SkipSpace();
-      // Keys name the field when they are ours; any other (even an empty one) is
-      // reported at the header.
-      const std::string field =
-          key == "descr" || key == "fortran_order" || key == "shape" ? key : "header";
+      // An unexpected key is the field at fault; an empty one is reported at the header.
+      const std::string field = key.empty() ? "header" : key;
       if (!Eat(':')) return Fail(field, "expected ':' after the key '" + key + "'");
       SkipSpace();
       if (key == "descr") {
