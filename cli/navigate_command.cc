@@ -102,6 +102,15 @@ int RunNavigateCommand(NavArgs& args) {
       });
   if (!summary.ok()) return ReportError(summary.error());
   const nlohmann::json& s = summary.value();
+  if (s.contains("validation")) {
+    const nlohmann::json& v = s["validation"];
+    std::printf(
+        "validation: %d decisions, %d targets; max |mixture - sampled| E[H] %.3f nats (standard "
+        "error %.3f); chosen target agrees in %d\n",
+        v["decisions"].get<int>(), v["targets_compared"].get<int>(),
+        v["max_abs_deviation"].get<double>(), v["max_deviation_standard_error"].get<double>(),
+        v["chosen_agrees"].get<int>());
+  }
   if (s["success"].get<bool>()) {
     std::printf(
         "%s: localized after %.1f s and %.1f m (%d scans, %d decisions, %.1f ms per decision)\n",
@@ -177,6 +186,19 @@ CommandRunner AddNavigateCommand(CLI::App& app) {
       "Directory for Bel, P_occ, v, E[H], E[H]+alpha*v of the first decisions and the path");
   command->add_option("--figure-decisions", args->options.figure_decisions, "Decisions pictured")
       ->capture_default_str();
+  command->add_flag("--validate", args->options.validate,
+                    "At each decision, the sampled full-grid E[H] beside the mixture's (summary: "
+                    "validation)");
+  command
+      ->add_option("--validate-targets", args->options.validation.targets,
+                   "Targets compared per decision: the chosen one and the best others")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--validate-samples", args->options.validation.samples,
+                   "Draws of the sampled reference per target")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
   command->add_flag("!--keep-going", args->options.stop_on_success,
                     "Run the whole budget after success");
   return [args, command]() -> int {

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -15,70 +14,14 @@
 #include "engine/io/belief_picture.h"
 #include "engine/map/map_loader.h"
 #include "engine/nav/nav_pictures.h"
+#include "engine/nav/window_controller.h"
+#include "engine/sim/carmen_lines.h"
 #include "engine/sim/controllers.h"
 #include "engine/sim/robot_simulator.h"
 #include "engine/sim/simulate_run.h"
 
 namespace amloc {
 namespace {
-
-// Follows waypoints given in the odometry frame (the cost-optimal path of a
-// decision): steers toward the first waypoint beyond a look-ahead distance,
-// turns in place when it points far off, slows toward the last one.
-class PathFollower : public Controller {
- public:
-  explicit PathFollower(std::vector<Pose2> waypoints) : waypoints_(std::move(waypoints)) {}
-
-  Velocity Command(const ControlContext& context) override {
-    if (finished_ || waypoints_.empty()) {
-      finished_ = true;
-      return {};
-    }
-    const Pose2& p = context.odom;
-    const Pose2& goal = waypoints_.back();
-    if (PositionDistance(p, goal) < kReach) {
-      finished_ = true;
-      return {};
-    }
-    while (next_ + 1 < waypoints_.size() && PositionDistance(p, waypoints_[next_]) < kLookAhead) {
-      ++next_;
-    }
-    const Pose2& aim = waypoints_[next_];
-    const double error = WrapAngle(std::atan2(aim.y - p.y, aim.x - p.x) - p.theta);
-    const RobotSpec& robot = *context.robot;
-    Velocity v;
-    v.w = std::clamp(kHeadingGain * error, -robot.max_turn_rate, robot.max_turn_rate);
-    if (std::fabs(error) < DegreesToRadians(50)) {
-      const double remaining = PositionDistance(p, goal);
-      v.v = robot.max_speed * std::cos(error) * std::min(1.0, remaining / kSlowDown + 0.2);
-    }
-    return v;
-  }
-  bool Finished() const override { return finished_; }
-  std::string Describe() const override { return "active-navigation path follower"; }
-
- private:
-  static constexpr double kReach = 0.25, kLookAhead = 0.45, kHeadingGain = 1.8, kSlowDown = 0.8;
-  std::vector<Pose2> waypoints_;
-  std::size_t next_ = 0;
-  bool finished_ = false;
-};
-
-// Returns the readings of a `SONAR cone n r1..rn …` line.
-std::vector<double> ParseSonarRanges(const std::string& line) {
-  std::vector<double> ranges;
-  const char* p = line.c_str() + 5;  // after "SONAR"
-  char* end = nullptr;
-  std::strtod(p, &end);  // cone angle
-  p = end;
-  const long n = std::strtol(p, &end, 10);
-  p = end;
-  for (long i = 0; i < n; ++i) {
-    ranges.push_back(std::strtod(p, &end));
-    p = end;
-  }
-  return ranges;
-}
 
 Status EnsureDir(const std::string& dir, const std::string& field) {
   if (dir.empty() || ::mkdir(dir.c_str(), 0755) == 0 || errno == EEXIST) return {};
@@ -233,6 +176,13 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
       "components,evaluated,fit_ms,occupancy_ms,cost_ms,entropy_ms,total_ms\n";
   std::vector<PathPoint> truth_path, estimate_path, decision_marks;
 
+  // The dynamic window's view of the surroundings: the live sonar readings.
+  auto obstacles = std::make_shared<SonarObstacleMemory>(
+      sim.sonar_rig(), options.model.sonar.max_range, options.local.scans_kept,
+      options.local.points_per_reading);
+  WindowFollowerParams follower = options.local.follower;
+  follower.window.step_s = config.step_s;
+
   Pose2 last_odom = sim.odom();
   std::vector<std::string> lines;
   int scans = 0, decisions = 0;
@@ -244,6 +194,10 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   // Active state.
   bool planned = false;
   double plan_time = 0, plan_entropy = 0;
+  // Validation against the sampled reference.
+  nlohmann::json validated = nlohmann::json::array();
+  double validation_max = 0, validation_max_se = 0, validation_ms = 0;
+  int validation_agrees = 0, validation_targets = 0;
   Pose2 progress_pose = sim.odom();
   double progress_time = 0;
   int stuck_replans = 0;
@@ -260,7 +214,9 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
     const double now = sim.time();
     filter.Predict(IncrementBetween(last_odom, sim.odom()));
     last_odom = sim.odom();
-    filter.Correct(ParseSonarRanges(*sonar));
+    const std::vector<double> ranges = SonarLineRanges(*sonar);
+    obstacles->AddScan(ranges, sim.odom());
+    filter.Correct(ranges);
     entropy = filter.Entropy();
     if (scans == 1) entropy_first_scan = entropy;
     estimate = filter.Estimate();
@@ -323,6 +279,35 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
             decisions, now, reason, d.ahead, d.left, d.best_expected_entropy, d.best_cost,
             d.best_objective, d.prior_entropy, entropy, d.mixture.size(), d.evaluated, d.fit_ms,
             d.occupancy_ms, d.cost_ms, d.entropy_ms, d.total_ms);
+    if (options.validate && d.found) {
+      DecisionValidationParams params = options.validation;
+      params.seed = options.seed * 1000003ull + static_cast<std::uint64_t>(decisions);
+      params.threads = options.model.backend.threads;
+      const DecisionValidation v = ValidateDecision(d, filter.belief(), grid_map, world.model,
+                                                    options.model.noise, options.nav.alpha, params);
+      if (validated.empty() || v.max_abs_deviation > validation_max) {
+        validation_max = v.max_abs_deviation;
+        validation_max_se = v.max_deviation_standard_error;
+      }
+      validation_agrees += v.chosen_agrees ? 1 : 0;
+      validation_targets += static_cast<int>(v.targets.size());
+      validation_ms += v.time_ms;
+      nlohmann::json targets = nlohmann::json::array();
+      for (const ValidatedTarget& t : v.targets) {
+        targets.push_back({{"ahead_m", t.ahead},
+                           {"left_m", t.left},
+                           {"cost", t.cost},
+                           {"mixture", t.mixture},
+                           {"sampled", t.sampled},
+                           {"standard_error", t.standard_error}});
+      }
+      validated.push_back({{"decision", decisions},
+                           {"time_s", now},
+                           {"max_abs_deviation", v.max_abs_deviation},
+                           {"max_deviation_standard_error", v.max_deviation_standard_error},
+                           {"chosen_agrees", v.chosen_agrees},
+                           {"targets", targets}});
+    }
     if (!options.figures_dir.empty() && decisions <= options.figure_decisions) {
       Status written = WriteDecisionFigures(options.figures_dir, decisions, d, filter.belief(),
                                             grid_map, truth_grid, estimate.pose, options.nav.alpha);
@@ -330,6 +315,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
     }
     if (!d.found || d.path.empty()) {
       // Nowhere worth going: wander until the next re-plan.
+      sim.SetVelocityFilter(true);
       sim.SetController(MakeWanderController(options.seed + static_cast<std::uint64_t>(decisions)));
       continue;
     }
@@ -338,7 +324,8 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
       const Pose2 local{d.targets.Ahead(d.path[i].ia), d.targets.Left(d.path[i].il), 0};
       waypoints.push_back(Compose(sim.odom(), local));
     }
-    sim.SetController(std::make_unique<PathFollower>(std::move(waypoints)));
+    sim.SetVelocityFilter(false);
+    sim.SetController(MakeWindowPathController(std::move(waypoints), obstacles, follower));
   }
 
   const Pose2 truth_grid = grid_map.WorldToGrid(sim.truth());
@@ -380,6 +367,20 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
         {"xy_res", grid_map.geometry.xy_res()}}},
       {"backend", backend_name},
   };
+  if (options.validate) {
+    const int n = static_cast<int>(validated.size());
+    summary["validation"] = {
+        {"decisions", n},
+        {"targets_compared", validation_targets},
+        {"samples_per_target", options.validation.samples},
+        {"max_abs_deviation", validation_max},
+        {"max_deviation_standard_error", validation_max_se},
+        {"chosen_agrees", validation_agrees},
+        {"agreement_rate", n > 0 ? nlohmann::json(static_cast<double>(validation_agrees) / n)
+                                 : nlohmann::json(nullptr)},
+        {"time_ms", validation_ms},
+        {"per_decision", validated}};
+  }
   const std::pair<const std::string*, const std::string*> outputs[] = {
       {&options.path_csv, &path_csv},
       {&options.belief_csv, &belief_csv},

@@ -2,10 +2,10 @@
 // simulator. Each scan (every 0.5 simulated seconds) updates the Markov filter
 // with the odometry since the last one and all 24 sonars; the policy moves the
 // robot: `active` decides a target by eq. 9 (engine/nav) and follows the
-// cost-optimal path, `wander` and `wall` are the simulator's passive controllers.
-// Every command goes through the simulator's safe-velocity filter — the reactive
-// local controller, a stand-in for the dynamic window approach (it checks arcs
-// against the true surroundings, as range sensors would see them).
+// cost-optimal path with the dynamic window approach on the live sonar readings
+// (engine/nav/dynamic_window.h; the simulator's safe-velocity filter is off, its
+// collision check stays the ground truth); `wander` and `wall` are the
+// simulator's passive controllers behind its safe-velocity filter.
 // The run succeeds when ≥ success_mass of the belief lies within the tolerance
 // (0.5 m, 15°) of the true pose.
 #ifndef AMLOC_ENGINE_APP_NAVIGATE_RUN_H_
@@ -21,6 +21,8 @@
 #include "engine/app/localize_run.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/nav/active_navigator.h"
+#include "engine/nav/decision_validation.h"
+#include "engine/nav/window_controller.h"
 
 namespace amloc {
 
@@ -31,9 +33,17 @@ std::string NavPolicyName(NavPolicy policy);
 // Returns the policy of that name, or an error naming `field`.
 Result<NavPolicy> ParseNavPolicy(const std::string& name, const std::string& field);
 
+// The active policy's local controller.
+struct LocalControlOptions {
+  WindowFollowerParams follower;  // its step_s is set to the simulator's step
+  int scans_kept = 2;             // sonar scans whose readings are obstacles
+  int points_per_reading = 5;     // obstacle points across each sonar's cone
+};
+
 struct NavigateOptions {
   LocalizeOptions model;  // map, grid, sonar ring, beam model, odometry noise, backend, tolerance
   NavParams nav;
+  LocalControlOptions local;
   NavPolicy policy = NavPolicy::kActive;
   std::optional<Pose2> start;  // true start pose (world); unset: random from the seed
   std::uint64_t seed = 1;      // simulator noise, wandering, and the random start
@@ -47,6 +57,10 @@ struct NavigateOptions {
   double replan_period_s = 20;
   double stuck_time_s = 6;
   int initial_scans = 2;  // scans taken standing before the first decision
+  // With `validate`, every decision also runs the sampled full-grid E_a[H] beside
+  // the mixture's (seed and threads are set per decision from the run's).
+  bool validate = false;
+  DecisionValidationParams validation;
   // Outputs; empty = not written.
   std::string path_csv;       // time, truth, odometry, estimate per scan
   std::string belief_csv;     // per scan: entropy, estimate, error, mass near the truth
@@ -73,7 +87,12 @@ using NavigateProgress = std::function<void(double time_s, double entropy, doubl
 // Runs one closed loop in `world` and returns its summary (also written to
 // options.summary_json): `policy`, `success`, `time_s` (to success, else null),
 // `distance_m` (driven until success or the end), `scans`, `decisions`,
-// `decision_ms_mean`/`_max`, `final` (entropy, mass near truth, errors), `sim`.
+// `decision_ms_mean`/`_max`, `final` (entropy, mass near truth, errors), `sim`;
+// with options.validate also `validation`: `decisions` validated,
+// `targets_compared`, `samples_per_target`, `max_abs_deviation` (nats, over all
+// compared targets) and `max_deviation_standard_error` (the reference's there),
+// `chosen_agrees` (decisions whose chosen target is also the reference's best
+// of those compared), `agreement_rate`, `time_ms`, and `per_decision`.
 Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorld& world,
                                    const NavigateProgress& progress);
 

@@ -1,5 +1,5 @@
 // Formatting CARMEN log lines (DESIGN.md §4): `NAME fields… ipc_timestamp host
-// logger_timestamp`, metres and radians.
+// logger_timestamp`, metres and radians; and reading the ranges back from a SONAR line.
 #ifndef AMLOC_ENGINE_SIM_CARMEN_LINES_H_
 #define AMLOC_ENGINE_SIM_CARMEN_LINES_H_
 
@@ -18,6 +18,9 @@ std::string FormatOdomLine(const Pose2& odom, double tv, double rv, double times
 std::string FormatSonarLine(double cone_angle, const std::vector<double>& ranges,
                             const std::vector<Pose2>& mounts, double timestamp,
                             const std::string& host);
+
+// Returns the readings r1..rn of a line FormatSonarLine wrote.
+std::vector<double> SonarLineRanges(const std::string& line);
 
 // Returns `FLASER n r1..rn x y theta odom_x odom_y odom_theta ts host ts` (laser
 // pose and robot pose, both in the odometry frame).

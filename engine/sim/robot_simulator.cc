@@ -100,7 +100,10 @@ void RobotSimulator::Step(std::vector<std::string>& lines) {
   ControlContext context{truth_, odom_, velocity_, time(), &clearance_, &robot};
   Velocity desired = controller_ ? controller_->Command(context) : Velocity{};
   if (controller_ && controller_->Finished()) desired = {};
-  const Velocity safe = SafeVelocity(desired, context);
+  const Velocity safe =
+      velocity_filter_ ? SafeVelocity(desired, context)
+                       : Velocity{std::clamp(desired.v, 0.0, robot.max_speed),
+                                  std::clamp(desired.w, -robot.max_turn_rate, robot.max_turn_rate)};
   // Acceleration limits.
   Velocity next;
   next.v =

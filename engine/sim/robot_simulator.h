@@ -83,6 +83,11 @@ class RobotSimulator {
 
   // Replaces the controller (nullptr: stand still).
   void SetController(std::unique_ptr<Controller> controller);
+  // Turns the safe-velocity filter (SafeVelocity on the true surroundings) on or
+  // off (on by default). Off, the controller alone avoids obstacles, within the
+  // speed limits; a step that would still overlap an obstacle is stopped (and
+  // counted as an emergency stop) either way.
+  void SetVelocityFilter(bool enabled) { velocity_filter_ = enabled; }
   // Makes the next scan read only sonar `k` (the others report -1, "not read").
   void ReadOnlySonarNext(int k) { only_sonar_next_ = k; }
   // Returns the sonar ring's mounts (robot frame), in order.
@@ -115,6 +120,7 @@ class RobotSimulator {
   std::int64_t odom_every_ = 2;
   std::int64_t scan_every_ = 10;
   int only_sonar_next_ = -1;
+  bool velocity_filter_ = true;
   SimStats stats_;
 };
 

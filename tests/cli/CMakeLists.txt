@@ -99,3 +99,12 @@ add_test(NAME "cli: entropy_outputs"
                  -DLOG=${AMLOC_CLI_LOG} -DOTHER_MAP=${AMLOC_TEST_DATA_DIR}/maps/small.yaml
                  -DWORK_DIR=${AMLOC_CLI_WORK}/entropy_outputs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_entropy.cmake)
+
+# `amloc navigate --validate`: the sampled reference beside the mixture at every decision.
+amloc_cli_test(navigate_help EXPECT zero ARGS navigate --help
+  STDOUT "--validate" "--validate-samples")
+add_test(NAME "cli: navigate_validate"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc>
+                 -DMAP=${PROJECT_SOURCE_DIR}/maps/office.yaml
+                 -DWORK_DIR=${AMLOC_CLI_WORK}/navigate_validate
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_navigate.cmake)

@@ -1,5 +1,5 @@
 # Active navigation: P_occ exact vs mixture, value iteration on a wall with a gap,
-# the choice of target in a symmetric map, and a short closed loop.
+# the choice of target in a symmetric map, the dynamic window, and a short closed loop.
 amloc_add_test(nav_test
   SOURCES
     ${PROJECT_SOURCE_DIR}/tests/engine/engine_test_util.cc
@@ -7,5 +7,6 @@ amloc_add_test(nav_test
     occupancy_test.cc
     path_cost_test.cc
     decision_test.cc
+    dynamic_window_test.cc
     navigate_test.cc
-  LIBS amloc_app amloc_nav amloc_entropy amloc_filter amloc_sensor amloc_maps)
+  LIBS amloc_app amloc_nav amloc_sim amloc_entropy amloc_filter amloc_sensor amloc_maps)

@@ -1,0 +1,107 @@
+#include "engine/nav/dynamic_window.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace amloc {
+namespace {
+
+constexpr double kNearerTolerance = 1e-3;  // metres
+
+// Returns the pose after driving (v, w) for `t` seconds from the origin facing +x.
+Pose2 ArcPose(double v, double w, double t) {
+  if (std::fabs(w) < 1e-9) return {v * t, 0, 0};
+  const double theta = w * t;
+  const double r = v / w;
+  return {r * std::sin(theta), r * (1 - std::cos(theta)), theta};
+}
+
+// Returns the values lo … hi in `n` even steps (lo alone when n < 2 or lo = hi).
+std::vector<double> Samples(double lo, double hi, int n) {
+  if (n < 2 || hi <= lo) return {lo};
+  std::vector<double> values(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) values[static_cast<std::size_t>(i)] = lo + (hi - lo) * i / (n - 1);
+  return values;
+}
+
+}  // namespace
+
+double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point) {
+  double px = point.x, py = point.y;
+  if (v <= 0) return kNoObstacle;
+  // A point already nearer than `radius` blocks only motion that brings it nearer.
+  const double now = std::hypot(px, py);
+  if (now <= radius) radius = std::max(0.0, now - kNearerTolerance);
+  if (std::fabs(w) < 1e-9 || std::fabs(v / w) > 1e6) {
+    if (px <= 0 || std::fabs(py) > radius) return kNoObstacle;
+    return px - std::sqrt(radius * radius - py * py);
+  }
+  if (w < 0) py = -py;  // mirror a right turn into a left one
+  const double r = v / std::fabs(w);
+  // The centre of the turn is (0, r); the robot's centre at turn angle φ is
+  // (r sin φ, r − r cos φ), the point's turn angle is φ_p, its distance from the centre dc.
+  const double dc = std::hypot(px, py - r);
+  if (std::fabs(dc - r) > radius) return kNoObstacle;
+  const double phi_p = std::atan2(px, r - py);
+  const double c0 = (r * r + dc * dc - radius * radius) / (2 * r * dc);
+  const double half = std::acos(std::clamp(c0, -1.0, 1.0));
+  double phi = std::fmod(phi_p - half, kTwoPi);
+  if (phi < 0) phi += kTwoPi;
+  return r * phi;
+}
+
+double ArcDistanceToObstacles(double v, double w, double radius,
+                              const std::vector<ObstaclePoint>& points) {
+  double best = kNoObstacle;
+  for (const ObstaclePoint& p : points) best = std::min(best, ArcDistanceToPoint(v, w, radius, p));
+  return best;
+}
+
+bool AdmissibleSpeed(double v, double distance, double brake) {
+  if (v <= 0) return true;
+  return v * v <= 2 * distance * brake;
+}
+
+DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
+                                                const std::vector<ObstaclePoint>& obstacles,
+                                                const ObstaclePoint& target, double speed_cap,
+                                                const RobotSpec& robot,
+                                                const DynamicWindowParams& params) {
+  const double dt = params.step_s;
+  const double v_cap = std::clamp(speed_cap, 0.0, robot.max_speed);
+  const double v_lo = std::max(0.0, current.v - robot.max_accel * dt);
+  const double v_hi = std::max(v_lo, std::min(v_cap, current.v + robot.max_accel * dt));
+  const double w_now = std::clamp(current.w, -robot.max_turn_rate, robot.max_turn_rate);
+  const double w_lo = std::max(-robot.max_turn_rate, w_now - robot.max_turn_accel * dt);
+  const double w_hi = std::min(robot.max_turn_rate, w_now + robot.max_turn_accel * dt);
+  const double radius = robot.radius + params.safety_margin;
+
+  DynamicWindowChoice choice;
+  choice.velocity = {v_lo, w_now};
+  choice.distance = ArcDistanceToObstacles(v_lo, w_now, radius, obstacles);
+  double best = -std::numeric_limits<double>::infinity();
+  for (double v : Samples(v_lo, v_hi, params.speed_samples)) {
+    for (double w : Samples(w_lo, w_hi, params.turn_samples)) {
+      const double distance = ArcDistanceToObstacles(v, w, radius, obstacles);
+      if (!AdmissibleSpeed(v, distance, robot.max_accel)) continue;
+      ++choice.admissible;
+      const Pose2 ahead = ArcPose(v, w, params.heading_lookahead_s);
+      const double bearing =
+          WrapAngle(std::atan2(target.y - ahead.y, target.x - ahead.x) - ahead.theta);
+      const double heading = 1 - std::fabs(bearing) / kPi;
+      const double clearance = std::min(distance, params.clearance_cap) / params.clearance_cap;
+      const double speed = robot.max_speed > 0 ? v / robot.max_speed : 0;
+      const double score = params.heading_weight * heading + params.clearance_weight * clearance +
+                           params.speed_weight * speed;
+      if (score > best) {
+        best = score;
+        choice.velocity = {v, w};
+        choice.distance = distance;
+        choice.found = true;
+      }
+    }
+  }
+  return choice;
+}
+
+}  // namespace amloc

@@ -1,0 +1,99 @@
+#include "engine/nav/window_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace amloc {
+namespace {
+
+// Returns the point (x, y) of the odometry frame in the frame of the robot at `odom`.
+ObstaclePoint ToRobotFrame(const Pose2& odom, double x, double y) {
+  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+  const double dx = x - odom.x, dy = y - odom.y;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+class WindowPathController : public Controller {
+ public:
+  WindowPathController(std::vector<Pose2> waypoints,
+                       std::shared_ptr<const SonarObstacleMemory> obstacles,
+                       const WindowFollowerParams& params)
+      : waypoints_(std::move(waypoints)), obstacles_(std::move(obstacles)), params_(params) {}
+
+  Velocity Command(const ControlContext& context) override {
+    const Pose2& p = context.odom;
+    if (finished_ || waypoints_.empty() ||
+        PositionDistance(p, waypoints_.back()) < params_.reach_distance) {
+      finished_ = true;
+      return {};
+    }
+    while (next_ + 1 < waypoints_.size() &&
+           PositionDistance(p, waypoints_[next_]) < params_.look_ahead) {
+      ++next_;
+    }
+    const Pose2& aim = waypoints_[next_];
+    const RobotSpec& robot = *context.robot;
+    // Stop at the goal: no faster than braking lets the robot halt within reach of it.
+    const double to_goal =
+        std::max(0.0, PositionDistance(p, waypoints_.back()) - 0.5 * params_.reach_distance);
+    const double speed_cap = std::sqrt(2 * to_goal * robot.max_accel);
+    const DynamicWindowChoice choice = ChooseDynamicWindowVelocity(
+        context.current, obstacles_->InRobotFrame(p), ToRobotFrame(p, aim.x, aim.y), speed_cap,
+        robot, params_.window);
+    return choice.velocity;
+  }
+  bool Finished() const override { return finished_; }
+  std::string Describe() const override { return "dynamic window path follower"; }
+
+ private:
+  std::vector<Pose2> waypoints_;
+  std::shared_ptr<const SonarObstacleMemory> obstacles_;
+  WindowFollowerParams params_;
+  std::size_t next_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace
+
+SonarObstacleMemory::SonarObstacleMemory(const SensorRig& rig, double max_range, int scans_kept,
+                                         int points_per_reading)
+    : beams_(rig.beams),
+      max_range_(max_range),
+      scans_kept_(std::max(1, scans_kept)),
+      points_per_reading_(std::max(1, points_per_reading)) {}
+
+void SonarObstacleMemory::AddScan(const std::vector<double>& ranges, const Pose2& odom) {
+  std::vector<ObstaclePoint> points;
+  const std::size_t n = std::min(ranges.size(), beams_.size());
+  const int m = points_per_reading_;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = ranges[k];
+    if (r < 0 || r >= max_range_ - 0.01) continue;
+    const Pose2 sensor = Compose(odom, beams_[k].mount);
+    for (int j = 0; j < m; ++j) {
+      const double a =
+          m == 1 ? 0.0 : beams_[k].cone_width * (static_cast<double>(j) / (m - 1) - 0.5);
+      const Pose2 hit = Compose(sensor, Pose2{r * std::cos(a), r * std::sin(a), 0});
+      points.push_back({hit.x, hit.y});
+    }
+  }
+  scans_.push_back(std::move(points));
+  while (static_cast<int>(scans_.size()) > scans_kept_) scans_.pop_front();
+}
+
+std::vector<ObstaclePoint> SonarObstacleMemory::InRobotFrame(const Pose2& odom) const {
+  std::vector<ObstaclePoint> out;
+  for (const std::vector<ObstaclePoint>& scan : scans_) {
+    for (const ObstaclePoint& p : scan) out.push_back(ToRobotFrame(odom, p.x, p.y));
+  }
+  return out;
+}
+
+std::unique_ptr<Controller> MakeWindowPathController(
+    std::vector<Pose2> waypoints, std::shared_ptr<const SonarObstacleMemory> obstacles,
+    const WindowFollowerParams& params) {
+  return std::make_unique<WindowPathController>(std::move(waypoints), std::move(obstacles), params);
+}
+
+}  // namespace amloc

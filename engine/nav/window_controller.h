@@ -1,0 +1,60 @@
+// Path following with the dynamic window approach on live sonar readings: the
+// controller that executes an active-navigation decision. The readings of the
+// last few scans become obstacle points (each reading an arc of points at its
+// range across its sonar's cone, since the echo may come from anywhere in it;
+// max-range and unread sonars give none), kept in the odometry frame so they
+// stay put while the robot moves between scans; every control step they are
+// taken into the current robot frame and the dynamic window picks (v, ω) toward
+// the look-ahead waypoint of the path.
+#ifndef AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
+#define AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/nav/dynamic_window.h"
+#include "engine/sensor/sensor_rig.h"
+
+namespace amloc {
+
+// The obstacle points of the most recent sonar scans, in the odometry frame.
+class SonarObstacleMemory {
+ public:
+  // Keeps the points of the last `scans_kept` scans of `rig`, `points_per_reading`
+  // spread evenly across each cone (1: on its axis); readings at or beyond
+  // `max_range` − 1 cm (no echo) give none.
+  SonarObstacleMemory(const SensorRig& rig, double max_range, int scans_kept = 2,
+                      int points_per_reading = 5);
+
+  // Adds the readings `ranges` (one per beam of the rig; negative = not read)
+  // taken at the odometry pose `odom`, dropping the oldest scan when full.
+  void AddScan(const std::vector<double>& ranges, const Pose2& odom);
+  // Returns every kept point in the frame of the robot at odometry pose `odom`.
+  std::vector<ObstaclePoint> InRobotFrame(const Pose2& odom) const;
+
+ private:
+  std::vector<BeamMount> beams_;
+  double max_range_;
+  int scans_kept_;
+  int points_per_reading_;
+  std::deque<std::vector<ObstaclePoint>> scans_;  // odometry frame
+};
+
+struct WindowFollowerParams {
+  DynamicWindowParams window;
+  double reach_distance = 0.25;  // metres: the last waypoint closer than this is reached
+  double look_ahead = 0.6;       // metres: aim at the first waypoint at least this far
+};
+
+// Returns a controller that follows `waypoints` (odometry frame) with the dynamic
+// window over the points of `obstacles` (shared with whoever adds the scans),
+// braking to stop at the last waypoint.
+std::unique_ptr<Controller> MakeWindowPathController(
+    std::vector<Pose2> waypoints, std::shared_ptr<const SonarObstacleMemory> obstacles,
+    const WindowFollowerParams& params);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_

@@ -1,0 +1,182 @@
+// The dynamic window approach: the arc distance and admissibility on hand-computed
+// cases, and closed loops in the simulator with its safe-velocity filter off, so
+// only the window keeps the robot off the walls: through a door two robot
+// diameters wide, and in front of a wall the sonars see but the path ignores.
+#include "engine/nav/dynamic_window.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "engine/nav/window_controller.h"
+#include "engine/sim/carmen_lines.h"
+#include "engine/sim/robot_simulator.h"
+#include "tests/engine/engine_test_util.h"
+
+namespace amloc {
+namespace {
+
+TEST_CASE("arc distance to an obstacle point, by hand") {
+  // Straight: the disc's front (radius 0.5) meets (1.5, 0) after 1 m, and (1.5, 0.3)
+  // after 1.5 − √(0.5² − 0.3²) = 1.1 m.
+  CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {1.5, 0}) == Approx(1.0));
+  CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {1.5, 0.3}) == Approx(1.1));
+  CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {1.5, 0.6}) == kNoObstacle);  // passes beside
+  CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {-1.0, 0}) == kNoObstacle);   // behind
+  CHECK(ArcDistanceToPoint(0.0, 1.0, 0.5, {0.6, 0}) == kNoObstacle);  // turning in place
+  // Already within the radius: approaching it is blocked at once, leaving it is free.
+  CHECK(ArcDistanceToPoint(0.5, 0.3, 0.5, {0.3, 0.2}) == Approx(0).margin(0.01));
+  CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {-0.3, 0.2}) == kNoObstacle);
+  // A left turn of radius 1 (v = ω = 1) about (0, 1): the point (1, 1) lies on the
+  // centre's circle a quarter turn on; a disc of radius 0.2 touches it when the
+  // chord between them is 0.2, i.e. acos(1 − 0.2²/2) = acos(0.98) rad earlier.
+  const double quarter = kPi / 2 - std::acos(0.98);
+  CHECK(ArcDistanceToPoint(1, 1, 0.2, {1, 1}) == Approx(quarter));
+  CHECK(ArcDistanceToPoint(1, -1, 0.2, {1, -1}) == Approx(quarter));  // mirrored
+  CHECK(ArcDistanceToPoint(1, -1, 0.2, {1, 1}) == kNoObstacle);
+}
+
+TEST_CASE("admissible speeds can stop before the obstacle") {
+  // 1 m to the obstacle braking at 0.5 m/s²: v ≤ √(2 · 1 · 0.5) = 1 m/s.
+  CHECK(AdmissibleSpeed(0.99, 1.0, 0.5));
+  CHECK_FALSE(AdmissibleSpeed(1.01, 1.0, 0.5));
+  CHECK(AdmissibleSpeed(0.0, 0.0, 0.5));
+  CHECK(AdmissibleSpeed(5.0, kNoObstacle, 0.5));
+}
+
+TEST_CASE("the window brakes hard when no pair is admissible, and steers round otherwise") {
+  RobotSpec robot;  // radius 0.26, 0.5 m/s, 0.8 m/s²
+  DynamicWindowParams params;
+  params.safety_margin = 0.04;  // disc of 0.3 m
+  // A wall across the path 0.4 m ahead: 0.1 m to go, √(2 · 0.1 · 0.8) = 0.4 m/s is
+  // the most admissible, below the window [0.46, 0.5] m/s.
+  std::vector<ObstaclePoint> wall;
+  for (double y = -2; y <= 2; y += 0.05) wall.push_back({0.4, y});
+  const DynamicWindowChoice stop =
+      ChooseDynamicWindowVelocity({0.5, 0}, wall, {5, 0}, 0.5, robot, params);
+  CHECK_FALSE(stop.found);
+  CHECK(stop.velocity.v == Approx(0.46));
+  // One post straight ahead at 1.5 m and the target beyond it: the window keeps
+  // the speed and turns a little off the post.
+  const DynamicWindowChoice around =
+      ChooseDynamicWindowVelocity({0.5, 0}, {{1.5, 0}}, {5, 0}, 0.5, robot, params);
+  CHECK(around.found);
+  CHECK(around.admissible > 0);
+  CHECK(around.velocity.v > 0.45);
+}
+
+// Runs the simulator with the window path controller (safe-velocity filter off)
+// for `seconds`, feeding it every sonar scan; returns the simulator.
+std::unique_ptr<RobotSimulator> DriveWithWindow(std::shared_ptr<const OccupancyMap> map,
+                                                const Pose2& start,
+                                                const std::vector<Pose2>& world_waypoints,
+                                                double seconds) {
+  SimConfig config;
+  config.start = start;
+  config.odometry = OdometryError::None();
+  config.seed = 3;
+  Result<std::unique_ptr<RobotSimulator>> created = RobotSimulator::Create(map, config);
+  REQUIRE(created.ok());
+  std::unique_ptr<RobotSimulator> sim = std::move(created).value();
+  // Odometry starts at 0, 0, 0 at the start pose: the waypoints in its frame.
+  std::vector<Pose2> waypoints;
+  const double c = std::cos(start.theta), s = std::sin(start.theta);
+  for (const Pose2& w : world_waypoints) {
+    const double dx = w.x - start.x, dy = w.y - start.y;
+    waypoints.push_back({c * dx + s * dy, -s * dx + c * dy, 0});
+  }
+  auto obstacles = std::make_shared<SonarObstacleMemory>(sim->sonar_rig(), config.sonar.max_range);
+  WindowFollowerParams params;
+  params.window.step_s = config.step_s;
+  sim->SetVelocityFilter(false);
+  sim->SetController(MakeWindowPathController(waypoints, obstacles, params));
+  std::vector<std::string> lines;
+  while (sim->time() < seconds && !sim->controller_finished()) {
+    lines.clear();
+    sim->Step(lines);
+    for (const std::string& line : lines) {
+      if (line.rfind("SONAR ", 0) == 0) obstacles->AddScan(SonarLineRanges(line), sim->odom());
+    }
+  }
+  return sim;
+}
+
+// Two 4 m × 6 m rooms (0.05 m pixels) split at x ∈ [4.0, 4.2) by a wall with a
+// door 1.05 m wide at y ∈ [2.5, 3.55).
+std::shared_ptr<const OccupancyMap> DoorMap() {
+  std::vector<std::string> rows;
+  for (int r = 121; r >= 0; --r) {
+    std::string row;
+    for (int col = 0; col < 170; ++col) {
+      const bool border = r == 0 || r == 121 || col == 0 || col == 169;
+      const bool wall = col >= 80 && col < 84 && !(r >= 50 && r < 71);
+      row.push_back(border || wall ? '#' : '.');
+    }
+    rows.push_back(row);
+  }
+  return test::MapFromRows(rows, 0.05);
+}
+
+// Returns a diagonal path from (1.2, 1.2) through the door at height `door_y` to
+// `goal`, points 0.2 m apart as hill-climbing would give it.
+std::vector<Pose2> DoorPath(double door_y, const Pose2& goal) {
+  std::vector<Pose2> path;
+  const Pose2 corners[] = {{1.2, 1.2, 0}, {4.1, door_y, 0}, goal};
+  for (int leg = 0; leg < 2; ++leg) {
+    const Pose2 &a = corners[leg], &b = corners[leg + 1];
+    const int steps = static_cast<int>(std::ceil(PositionDistance(a, b) / 0.2));
+    for (int i = 1; i <= steps; ++i) {
+      const double f = static_cast<double>(i) / steps;
+      path.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), 0});
+    }
+  }
+  return path;
+}
+
+TEST_CASE("the dynamic window drives through a door two robot diameters wide") {
+  const Pose2 goal{6.8, 4.8, 0};
+  // Through the door 0.1 m off its centre, the path passes the upper jamb's
+  // corner with 0.30 m to spare, 4 cm more than the robot's radius.
+  const auto sim = DriveWithWindow(DoorMap(), Pose2{1.2, 1.2, 0}, DoorPath(3.13, goal), 90);
+  INFO("t = " << sim->time() << " s, at " << sim->truth().x << ", " << sim->truth().y);
+  CHECK(sim->controller_finished());
+  CHECK(PositionDistance(sim->truth(), goal) < 0.4);
+  CHECK(sim->stats().emergency_stops == 0);
+  CHECK(sim->stats().min_clearance_m >= RobotSpec{}.radius);
+}
+
+TEST_CASE("the dynamic window does not follow a path that clips the door's jamb") {
+  // 0.15 m off the centre the path passes the jamb's corner 0.25 m away, less
+  // than the robot's radius: a blind path follower drives into it.
+  const auto sim =
+      DriveWithWindow(DoorMap(), Pose2{1.2, 1.2, 0}, DoorPath(3.18, {6.8, 4.8, 0}), 30);
+  INFO("at " << sim->truth().x << ", " << sim->truth().y);
+  CHECK(sim->stats().emergency_stops == 0);
+  CHECK(sim->truth().x > 3.0);  // it drove up to the door
+}
+
+TEST_CASE("the dynamic window stops in front of a wall the path does not know") {
+  // A corridor 2 m wide and 10 m long (0.05 m pixels), closed at x = 5 by a wall
+  // the waypoints ignore (as if missing from the planner's map).
+  std::vector<std::string> rows;
+  for (int r = 41; r >= 0; --r) {
+    std::string row;
+    for (int col = 0; col < 202; ++col) {
+      const bool border = r == 0 || r == 41 || col == 0 || col == 201;
+      const bool wall = col >= 100 && col < 104;
+      row.push_back(border || wall ? '#' : '.');
+    }
+    rows.push_back(row);
+  }
+  const auto map = test::MapFromRows(rows, 0.05);
+  const auto sim = DriveWithWindow(map, Pose2{1.0, 1.05, 0}, {{9.0, 1.05, 0}}, 30);
+  INFO("at " << sim->truth().x << ", " << sim->truth().y);
+  CHECK_FALSE(sim->controller_finished());
+  CHECK(sim->stats().emergency_stops == 0);
+  CHECK(sim->truth().x < 5.0 - RobotSpec{}.radius);
+  CHECK(sim->truth().x > 5.0 - 1.0);  // it did drive up to the wall
+}
+
+}  // namespace
+}  // namespace amloc
