@@ -36,7 +36,7 @@ Result<NavPolicy> ParseNavPolicy(const std::string& name, const std::string& fie
 // The active policy's local controller.
 struct LocalControlOptions {
   WindowFollowerParams follower;  // its step_s is set to the simulator's step
-  int scans_kept = 2;             // sonar scans whose readings are obstacles
+  int scans_kept = 6;             // sonar scans whose readings are obstacles
   int points_per_reading = 5;     // obstacle points across each sonar's cone
 };
 

@@ -6,8 +6,6 @@
 namespace amloc {
 namespace {
 
-constexpr double kNearerTolerance = 1e-3;  // metres
-
 // Returns the pose after driving (v, w) for `t` seconds from the origin facing +x.
 Pose2 ArcPose(double v, double w, double t) {
   if (std::fabs(w) < 1e-9) return {v * t, 0, 0};
@@ -29,9 +27,9 @@ std::vector<double> Samples(double lo, double hi, int n) {
 double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point) {
   double px = point.x, py = point.y;
   if (v <= 0) return kNoObstacle;
-  // A point already nearer than `radius` blocks only motion that brings it nearer.
-  const double now = std::hypot(px, py);
-  if (now <= radius) radius = std::max(0.0, now - kNearerTolerance);
+  // A point already nearer than `radius` blocks only motion that brings it nearer:
+  // every arc starts along +x, so that is motion toward a point ahead.
+  if (std::hypot(px, py) <= radius) return px > 0 ? 0.0 : kNoObstacle;
   if (std::fabs(w) < 1e-9 || std::fabs(v / w) > 1e6) {
     if (px <= 0 || std::fabs(py) > radius) return kNoObstacle;
     return px - std::sqrt(radius * radius - py * py);
@@ -76,6 +74,10 @@ DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
   const double w_hi = std::min(robot.max_turn_rate, w_now + robot.max_turn_accel * dt);
   const double radius = robot.radius + params.safety_margin;
 
+  double standing_room = kNoObstacle;
+  for (const ObstaclePoint& p : obstacles) {
+    standing_room = std::min(standing_room, std::max(0.0, std::hypot(p.x, p.y) - radius));
+  }
   DynamicWindowChoice choice;
   choice.velocity = {v_lo, w_now};
   choice.distance = ArcDistanceToObstacles(v_lo, w_now, radius, obstacles);
@@ -89,7 +91,9 @@ DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
       const double bearing =
           WrapAngle(std::atan2(target.y - ahead.y, target.x - ahead.x) - ahead.theta);
       const double heading = 1 - std::fabs(bearing) / kPi;
-      const double clearance = std::min(distance, params.clearance_cap) / params.clearance_cap;
+      // Turning in place drives no arc: its clearance is the room around the robot.
+      const double room = v > 0 ? distance : standing_room;
+      const double clearance = std::min(room, params.clearance_cap) / params.clearance_cap;
       const double speed = robot.max_speed > 0 ? v / robot.max_speed : 0;
       const double score = params.heading_weight * heading + params.clearance_weight * clearance +
                            params.speed_weight * speed;

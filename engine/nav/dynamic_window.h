@@ -9,7 +9,9 @@
 // and the chosen pair maximises
 //   G(v, ω) = heading_weight · heading + clearance_weight · clearance + speed_weight · speed,
 // heading = 1 − |angle to the target from the pose after heading_lookahead_s| / π,
-// clearance = min(dist, clearance_cap) / clearance_cap, speed = v / max_speed
+// clearance = min(dist, clearance_cap) / clearance_cap (for v = 0, which drives
+// no arc, dist is the room around the robot: otherwise standing would always look
+// safest), speed = v / max_speed
 // (each in [0, 1]). Obstacles are points in the robot frame (x ahead, y left),
 // e.g. the live sonar readings.
 #ifndef AMLOC_ENGINE_NAV_DYNAMIC_WINDOW_H_
@@ -32,7 +34,7 @@ struct DynamicWindowParams {
   double step_s = 0.05;              // the control step: the window is what one step can reach
   int speed_samples = 7;             // v values across the window
   int turn_samples = 15;             // ω values across the window
-  double safety_margin = 0.1;        // metres added to the robot's radius for the collision test
+  double safety_margin = 0.05;       // metres added to the robot's radius for the collision test
   double heading_weight = 2.0;       // the paper's α
   double clearance_weight = 0.2;     // β
   double speed_weight = 0.2;         // γ
@@ -44,10 +46,9 @@ inline constexpr double kNoObstacle = std::numeric_limits<double>::infinity();
 
 // Returns the arc length the disc of `radius` drives from the origin (facing +x)
 // along (v, ω) before it touches `point`, within one revolution; kNoObstacle when
-// never (v = 0 never moves the disc). A point already within `radius` counts as
-// touched when it comes 1 mm nearer (≈ 0 when the arc approaches it, never or a
-// revolution later when the arc leaves it), so a robot inside the margin may back
-// out of it but not go deeper.
+// never (v = 0 never moves the disc). A point already within `radius` gives 0
+// when it lies ahead (x > 0: the arc approaches it) and kNoObstacle otherwise, so
+// a robot inside the margin may move out of it but not deeper.
 double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point);
 
 // Returns the smallest ArcDistanceToPoint over `points`.

@@ -25,7 +25,7 @@ class SonarObstacleMemory {
   // Keeps the points of the last `scans_kept` scans of `rig`, `points_per_reading`
   // spread evenly across each cone (1: on its axis); readings at or beyond
   // `max_range` − 1 cm (no echo) give none.
-  SonarObstacleMemory(const SensorRig& rig, double max_range, int scans_kept = 2,
+  SonarObstacleMemory(const SensorRig& rig, double max_range, int scans_kept = 6,
                       int points_per_reading = 5);
 
   // Adds the readings `ranges` (one per beam of the rig; negative = not read)

@@ -112,4 +112,23 @@ double ClearanceMap::At(double x, double y) const {
   return std::max(0.0, centre_dist - res * 0.7071067811865476 - offset);
 }
 
+bool ClearanceMap::Fits(double x, double y, double radius) const {
+  if (At(x, y) >= radius) return true;
+  const Pose2 p = WorldToMap(Pose2{x, y, 0});
+  const double res = map_->resolution;
+  const int col0 = static_cast<int>(std::floor((p.x - radius) / res));
+  const int col1 = static_cast<int>(std::floor((p.x + radius) / res));
+  const int row0 = static_cast<int>(std::floor((p.y - radius) / res));
+  const int row1 = static_cast<int>(std::floor((p.y + radius) / res));
+  for (int row = row0; row <= row1; ++row) {
+    const double dy = std::max({row * res - p.y, 0.0, p.y - (row + 1) * res});
+    for (int col = col0; col <= col1; ++col) {
+      if (map_->At(col, row) == CellState::kFree) continue;
+      const double dx = std::max({col * res - p.x, 0.0, p.x - (col + 1) * res});
+      if (dx * dx + dy * dy < radius * radius) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace amloc

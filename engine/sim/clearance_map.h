@@ -1,6 +1,6 @@
-// Distance from every map pixel to the nearest pixel that is not free: the
-// simulator's collision check (a round robot of radius r fits at a point whose
-// clearance exceeds r).
+// Distance from every map pixel to the nearest pixel that is not free, and the
+// simulator's collision check (a round robot of radius r fits at a point no
+// blocked pixel comes nearer than r to).
 #ifndef AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
 #define AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
 
@@ -23,8 +23,10 @@ class ClearanceMap {
   // pixel centres minus half a pixel diagonal minus the point's offset from its own
   // pixel centre. 0 where the point's pixel is blocked.
   double At(double x, double y) const;
-  // Returns whether a disc of `radius` metres centred at the world point fits.
-  bool Fits(double x, double y, double radius) const { return At(x, y) >= radius; }
+  // Returns whether a disc of `radius` metres centred at the world point fits:
+  // no point of a blocked pixel lies nearer than `radius` (exact; At's lower
+  // bound, up to 0.7 pixels short, settles the points well clear of the walls).
+  bool Fits(double x, double y, double radius) const;
   // Returns the world point (x, y) in the map's frame (metres from pixel (0, 0)'s corner).
   Pose2 WorldToMap(const Pose2& world) const;
   // Returns a map-frame pose in the world.

@@ -50,5 +50,23 @@ TEST_CASE("ClearanceMap is a safe lower bound of the distance to blocked pixels"
   }
 }
 
+TEST_CASE("Fits is exact where the lower bound is not") {
+  auto map = BoxMap();
+  ClearanceMap clearance(map);
+  // 0.25 m west of the single occupied pixel (x from 2.0): the bound says 0.229 m.
+  CHECK(clearance.At(1.75, 3.05) < 0.24);
+  CHECK(clearance.Fits(1.75, 3.05, 0.24));
+  CHECK_FALSE(clearance.Fits(1.75, 3.05, 0.26));
+  // Everywhere, for radii about the robot's: a disc fits exactly when it is free
+  // pixel by pixel.
+  for (double radius : {0.2, 0.26, 0.33}) {
+    for (double x = -0.9; x < 2.9; x += 0.037) {
+      for (double y = 2.1; y < 3.9; y += 0.041) {
+        CHECK(clearance.Fits(x, y, radius) == test::DiscIsFree(*map, x, y, radius));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace amloc
