@@ -80,7 +80,6 @@ DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
   }
   DynamicWindowChoice choice;
   choice.velocity = {v_lo, w_now};
-  choice.distance = ArcDistanceToObstacles(v_lo, w_now, radius, obstacles);
   double best = -std::numeric_limits<double>::infinity();
   for (double v : Samples(v_lo, v_hi, params.speed_samples)) {
     for (double w : Samples(w_lo, w_hi, params.turn_samples)) {
@@ -100,7 +99,6 @@ DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
       if (score > best) {
         best = score;
         choice.velocity = {v, w};
-        choice.distance = distance;
         choice.found = true;
       }
     }

@@ -3,17 +3,17 @@
 // arcs (v, ω). Each control step the search space is
 //   * the dynamic window: the velocities reachable from the current one within
 //     one step under the acceleration limits, clipped to the velocity limits;
-//   * of those, the admissible ones: v ≤ √(2 · dist(v, ω) · brake), where
-//     dist(v, ω) is the arc length the disc drives along (v, ω) before it touches
-//     an obstacle point (the robot can still stop in front of it);
+//   * of those, the admissible ones: v ≤ √(2 · dist(v, ω) · brake), brake the
+//     robot's max_accel and dist(v, ω) the arc length the disc (radius plus
+//     safety_margin) drives along (v, ω) before it touches an obstacle point:
+//     the robot can still stop in front of it;
 // and the chosen pair maximises
 //   G(v, ω) = heading_weight · heading + clearance_weight · clearance + speed_weight · speed,
 // heading = 1 − |angle to the target from the pose after heading_lookahead_s| / π,
 // clearance = min(dist, clearance_cap) / clearance_cap (for v = 0, which drives
 // no arc, dist is the room around the robot: otherwise standing would always look
-// safest), speed = v / max_speed
-// (each in [0, 1]). Obstacles are points in the robot frame (x ahead, y left),
-// e.g. the live sonar readings.
+// safest), speed = v / max_speed, each in [0, 1]. Obstacles are points in the
+// robot frame (x ahead, y left), e.g. the live sonar readings.
 #ifndef AMLOC_ENGINE_NAV_DYNAMIC_WINDOW_H_
 #define AMLOC_ENGINE_NAV_DYNAMIC_WINDOW_H_
 
@@ -62,9 +62,8 @@ bool AdmissibleSpeed(double v, double distance, double brake);
 // The outcome of one control step.
 struct DynamicWindowChoice {
   Velocity velocity;
-  bool found = false;   // some pair was admissible; otherwise velocity is the hardest brake
-  int admissible = 0;   // admissible pairs in the window
-  double distance = 0;  // the chosen arc's obstacle distance (kNoObstacle: none)
+  bool found = false;  // some pair was admissible; otherwise velocity is the hardest brake
+  int admissible = 0;  // admissible pairs in the window
 };
 
 // Returns the best pair of the window around `current` for the target point
