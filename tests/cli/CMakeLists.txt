@@ -109,3 +109,12 @@ if(AMLOC_WITH_VULKAN)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vulkan_localize.cmake)
   set_tests_properties("cli: localize_vulkan" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no Vulkan")
 endif()
+
+# `amloc navigate --validate`: the sampled reference beside the mixture at every decision.
+amloc_cli_test(navigate_help EXPECT zero ARGS navigate --help
+  STDOUT "--validate" "--validate-samples")
+add_test(NAME "cli: navigate_validate"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc>
+                 -DMAP=${PROJECT_SOURCE_DIR}/maps/office.yaml
+                 -DWORK_DIR=${AMLOC_CLI_WORK}/navigate_validate
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_navigate.cmake)
