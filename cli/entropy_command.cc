@@ -23,6 +23,9 @@ int RunEntropyCommand(EntropyArgs& args) {
   Result<nlohmann::json> report = RunEntropy(args.options);
   if (!report.ok()) return ReportError(report.error());
   const nlohmann::json& r = report.value();
+  if (r.contains("warning")) {
+    std::fprintf(stderr, "amloc: warning: %s\n", r["warning"].get<std::string>().c_str());
+  }
   std::printf("%s expected entropy, prior entropy %.6f nats, %.2f ms on %s\n",
               r["method"].get<std::string>().c_str(), r["prior_entropy"].get<double>(),
               r["time_ms"].get<double>(), r["backend"].get<std::string>().c_str());

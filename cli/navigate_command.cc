@@ -102,6 +102,11 @@ int RunNavigateCommand(NavArgs& args) {
       });
   if (!summary.ok()) return ReportError(summary.error());
   const nlohmann::json& s = summary.value();
+  if (s.contains("backend_warnings")) {
+    for (const auto& w : s["backend_warnings"]) {
+      std::fprintf(stderr, "amloc: warning: %s\n", w.get<std::string>().c_str());
+    }
+  }
   if (s.contains("validation")) {
     const nlohmann::json& v = s["validation"];
     std::printf(

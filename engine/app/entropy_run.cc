@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/belief_io.h"
@@ -88,7 +90,11 @@ Result<nlohmann::json> RunEntropy(const EntropyOptions& options) {
   Result<SensorRig> rig = EntropyRig(options);
   if (!rig.ok()) return rig.error();
   const SensorModel model = BuildSensorModel(grid.value(), rig.value(), options.model.beam_model);
-  BackendChoice backend = CreateBackend(options.model.backend, model.tables, grid.value().free);
+  std::vector<std::string> warnings;  // a Vulkan failure mid-computation
+  BackendRequest request = options.model.backend;
+  request.warn = [&warnings](const std::string& message) { warnings.push_back(message); };
+  BackendChoice backend = CreateBackend(request, model.tables, grid.value().free);
+  if (!backend.warning.empty()) warnings.push_back(backend.warning);
   backend.backend->SetBelief(belief);
   if (backend.backend->Normalize() <= 0) {
     return MakeError(options.belief_path, 0, "data", "belief holds no mass");
@@ -99,7 +105,11 @@ Result<nlohmann::json> RunEntropy(const EntropyOptions& options) {
   json["sensor"] = SensorKindName(model.rig.kind);
   json["belief"] = options.belief_path;
   json["map"] = options.model.map_path;
-  if (!backend.warning.empty()) json["warning"] = backend.warning;
+  if (!warnings.empty()) {
+    std::string joined;
+    for (const std::string& w : warnings) joined += (joined.empty() ? "" : "; ") + w;
+    json["warning"] = joined;
+  }
   if (!options.json_path.empty()) {
     Status written = WriteTextFileAtomically(options.json_path, json.dump(2) + "\n");
     if (!written.ok()) return written.error();

@@ -160,7 +160,13 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   if (options.policy == NavPolicy::kWander) sim.SetController(MakeWanderController(options.seed));
   if (options.policy == NavPolicy::kWall) sim.SetController(MakeWallFollowController());
 
-  BackendChoice backend = CreateBackend(options.model.backend, world.model->tables, grid_map.free);
+  std::vector<std::string> backend_warnings;  // a Vulkan failure mid-run
+  BackendRequest backend_request = options.model.backend;
+  backend_request.warn = [&backend_warnings](const std::string& message) {
+    backend_warnings.push_back(message);
+  };
+  BackendChoice backend = CreateBackend(backend_request, world.model->tables, grid_map.free);
+  if (!backend.warning.empty()) backend_warnings.push_back(backend.warning);
   const std::string backend_name = backend.name;
   MarkovFilter filter(world.grid_map, world.model, std::move(backend.backend), options.model.noise);
 
@@ -367,6 +373,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
         {"xy_res", grid_map.geometry.xy_res()}}},
       {"backend", backend_name},
   };
+  if (!backend_warnings.empty()) summary["backend_warnings"] = backend_warnings;
   if (options.validate) {
     const int n = static_cast<int>(validated.size());
     summary["validation"] = {
