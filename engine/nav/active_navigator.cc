@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -12,6 +13,34 @@ using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Raises P_occ near every blocked spot of `stalls` to at least `params.stall_occupancy`.
+void MarkStalls(const std::vector<NavStall>& stalls, const TargetGrid& t, const NavParams& params,
+                std::vector<float>* occupancy) {
+  for (int il = 0; il < t.n(); ++il) {
+    for (int ia = 0; ia < t.n(); ++ia) {
+      if (ia == t.center() && il == t.center()) continue;  // the robot stands there
+      for (const NavStall& s : stalls) {
+        if (std::hypot(t.Ahead(ia) - s.blocked_ahead, t.Left(il) - s.blocked_left) <=
+            params.stall_block_radius) {
+          float& p = (*occupancy)[t.Index(ia, il)];
+          p = std::max(p, static_cast<float>(params.stall_occupancy));
+        }
+      }
+    }
+  }
+}
+
+// Returns whether (ahead, left) lies within stall_target_radius of a stalled target.
+bool NearStalledTarget(const std::vector<NavStall>& stalls, double ahead, double left,
+                       const NavParams& params) {
+  for (const NavStall& s : stalls) {
+    if (std::hypot(ahead - s.target_ahead, left - s.target_left) <= params.stall_target_radius) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -28,7 +57,7 @@ Result<OccupancyMethod> ParseOccupancyMethod(const std::string& name, const std:
 
 NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const OccupancyField& field,
                          const SensorModel& model, const OdometryNoise& noise,
-                         const NavParams& params) {
+                         const NavParams& params, const std::vector<NavStall>& stalls) {
   const Clock::time_point start = Clock::now();
   NavDecision d;
   d.targets = TargetGrid(params.target_spacing, params.target_reach);
@@ -41,6 +70,7 @@ NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const Oc
                                               ? SignificantBeliefPoses(belief, params.significant)
                                               : MixturePoses(d.mixture, /*unscented=*/true);
   d.occupancy = ExpectedOccupancy(poses, field, t);
+  MarkStalls(stalls, t, params, &d.occupancy);
   d.occupancy_ms = MsSince(mark);
 
   mark = Clock::now();
@@ -64,6 +94,7 @@ NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const Oc
       const std::size_t i = t.Index(ia, il);
       if (!std::isfinite(d.cost[i]) || d.occupancy[i] > params.max_target_occupancy) continue;
       if (std::hypot(t.Ahead(ia), t.Left(il)) < params.min_target_distance) continue;
+      if (NearStalledTarget(stalls, t.Ahead(ia), t.Left(il), params)) continue;
       candidates.push_back(i);
     }
   }

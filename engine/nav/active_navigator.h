@@ -2,6 +2,14 @@
 // P_occ(a) over the robot-relative target grid (eq. 7), the costs v(a) (eq. 8),
 // E_a[H] at the reachable targets, and pick a* = argmin E_a[H] + α·v(a) with its
 // cost-optimal path.
+//
+// Stalls: a path planned on P_occ averaged over an uncertain belief can cut a door
+// jamb or an alcove corner that the dynamic window then (rightly) refuses to pass.
+// Re-planning on the same belief would pick the same target and path again, so a
+// decision takes the recent stalls: targets within stall_target_radius of a stalled
+// target are not chosen, and target points within stall_block_radius of where the
+// robot was blocked count as at least stall_occupancy occupied, so value iteration
+// routes the next path around that corner.
 #ifndef AMLOC_ENGINE_NAV_ACTIVE_NAVIGATOR_H_
 #define AMLOC_ENGINE_NAV_ACTIVE_NAVIGATOR_H_
 
@@ -33,12 +41,21 @@ struct NavParams {
   double alpha = 1.0;                 // eq. 9: weight of the cost against the entropy
   double min_target_distance = 1.0;   // metres: nearer targets are not chosen
   double max_target_occupancy = 0.5;  // targets more likely blocked are not chosen
+  double stall_target_radius = 1.5;   // metres: targets this near a stalled one are not chosen
+  double stall_block_radius = 0.4;    // metres: points this near a blocked spot are costly
+  double stall_occupancy = 0.8;       // their P_occ is raised to at least this (< blocked)
   OccupancyMethod occupancy_method = OccupancyMethod::kMixture;
   OccupancyFieldParams field;
   PathCostParams cost;
   MixtureParams mixture{0.05, 12, 0.5, DegreesToRadians(15.0), 3.0, 10};
   ScanEntropyParams entropy;
   SignificantMassParams significant;  // for OccupancyMethod::kExact
+};
+
+// A recent stall, relative to the robot at the time of the decision (metres).
+struct NavStall {
+  double target_ahead = 0, target_left = 0;    // the target the robot was heading for
+  double blocked_ahead = 0, blocked_left = 0;  // where its path was blocked
 };
 
 // What one decision computed, over the target grid (arrays indexed by TargetGrid::Index).
@@ -60,10 +77,11 @@ struct NavDecision {
 };
 
 // Returns the decision for `belief` over `grid_map` with the sensor `model`, the
-// occupancy `field` (built from the same grid map) and the odometry `noise`.
+// occupancy `field` (built from the same grid map) and the odometry `noise`,
+// avoiding the recent `stalls` (see the top of this file).
 NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const OccupancyField& field,
                          const SensorModel& model, const OdometryNoise& noise,
-                         const NavParams& params);
+                         const NavParams& params, const std::vector<NavStall>& stalls = {});
 
 }  // namespace amloc
 
