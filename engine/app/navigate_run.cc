@@ -65,32 +65,11 @@ Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision
   return {};
 }
 
-// A stall in the odometry frame.
-struct OdomStall {
-  double time_s = 0;
-  Pose2 target, blocked;
-};
-
 // Returns `p` (odometry frame) relative to the robot at odometry pose `odom`.
 Pose2 RelativeTo(const Pose2& odom, const Pose2& p) {
   const double c = std::cos(odom.theta), s = std::sin(odom.theta);
   const double dx = p.x - odom.x, dy = p.y - odom.y;
   return {c * dx + s * dy, -s * dx + c * dy, 0};
-}
-
-// Returns where the path `waypoints` is blocked for a robot stalled at `odom`: the
-// first waypoint after the nearest one that is at least `ahead` metres away.
-Pose2 BlockedSpot(const std::vector<Pose2>& waypoints, const Pose2& odom, double ahead) {
-  std::size_t nearest = 0;
-  for (std::size_t i = 1; i < waypoints.size(); ++i) {
-    if (PositionDistance(waypoints[i], odom) < PositionDistance(waypoints[nearest], odom)) {
-      nearest = i;
-    }
-  }
-  for (std::size_t i = nearest; i < waypoints.size(); ++i) {
-    if (PositionDistance(waypoints[i], odom) >= ahead) return waypoints[i];
-  }
-  return waypoints.back();
 }
 
 }  // namespace
@@ -236,7 +215,6 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   double progress_time = 0;
   int stuck_replans = 0;
   std::vector<Pose2> path_waypoints;  // of the path being followed (odometry frame)
-  std::vector<OdomStall> stalls;
 
   while (sim.time() < options.budget_s) {
     lines.clear();
@@ -298,23 +276,15 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
       reason = "stuck";
     }
     if (reason == nullptr) continue;
-    // A stall is remembered so that the next decisions do not send the robot back
-    // into the same corner (the belief, and so the plan, has barely changed).
+    // A stuck re-plan avoids the stalled target: the belief, and so the plan, has
+    // barely changed, and the same target would lead back into the same corner.
+    std::vector<NavStall> stalls;
     if (std::string(reason) == "stuck" && !path_waypoints.empty()) {
-      stalls.push_back({now, path_waypoints.back(), BlockedSpot(path_waypoints, sim.odom(), 0.35)});
-    }
-    stalls.erase(
-        std::remove_if(stalls.begin(), stalls.end(),
-                       [&](const OdomStall& s) { return now - s.time_s > options.stall_memory_s; }),
-        stalls.end());
-    std::vector<NavStall> relative;
-    for (const OdomStall& s : stalls) {
-      const Pose2 target = RelativeTo(sim.odom(), s.target);
-      const Pose2 blocked = RelativeTo(sim.odom(), s.blocked);
-      relative.push_back({target.x, target.y, blocked.x, blocked.y});
+      const Pose2 target = RelativeTo(sim.odom(), path_waypoints.back());
+      stalls.push_back({target.x, target.y});
     }
     const NavDecision d = DecideTarget(filter.belief(), grid_map, *world.field, *world.model,
-                                       options.model.noise, options.nav, relative);
+                                       options.model.noise, options.nav, stalls);
     ++decisions;
     decision_ms_sum += d.total_ms;
     decision_ms_max = std::max(decision_ms_max, d.total_ms);

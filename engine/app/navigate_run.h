@@ -52,13 +52,11 @@ struct NavigateOptions {
   bool stop_on_success = true;
   // Re-planning (active): when the target is reached, when the entropy fell by
   // replan_entropy_drop nats since the last decision, when the robot made less
-  // than 0.15 m of progress in stuck_time_s, and at least every replan_period_s.
+  // than 0.15 m of progress in stuck_time_s (that re-plan avoids the stalled target:
+  // NavStall in engine/nav/active_navigator.h), and at least every replan_period_s.
   double replan_entropy_drop = 1.0;
   double replan_period_s = 20;
   double stuck_time_s = 6;
-  // A stuck re-plan avoids the stalled target and blocked spot of every stall in
-  // the last stall_memory_s (NavStall in engine/nav/active_navigator.h).
-  double stall_memory_s = 60;
   int initial_scans = 2;  // scans taken standing before the first decision
   // With `validate`, every decision also runs the sampled full-grid E_a[H] beside
   // the mixture's (seed and threads are set per decision from the run's).

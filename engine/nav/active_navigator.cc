@@ -2,7 +2,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -13,23 +12,6 @@ using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// Raises P_occ near every blocked spot of `stalls` to at least `params.stall_occupancy`.
-void MarkStalls(const std::vector<NavStall>& stalls, const TargetGrid& t, const NavParams& params,
-                std::vector<float>* occupancy) {
-  for (int il = 0; il < t.n(); ++il) {
-    for (int ia = 0; ia < t.n(); ++ia) {
-      if (ia == t.center() && il == t.center()) continue;  // the robot stands there
-      for (const NavStall& s : stalls) {
-        if (std::hypot(t.Ahead(ia) - s.blocked_ahead, t.Left(il) - s.blocked_left) <=
-            params.stall_block_radius) {
-          float& p = (*occupancy)[t.Index(ia, il)];
-          p = std::max(p, static_cast<float>(params.stall_occupancy));
-        }
-      }
-    }
-  }
 }
 
 // Returns whether (ahead, left) lies within stall_target_radius of a stalled target.
@@ -70,7 +52,6 @@ NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const Oc
                                               ? SignificantBeliefPoses(belief, params.significant)
                                               : MixturePoses(d.mixture, /*unscented=*/true);
   d.occupancy = ExpectedOccupancy(poses, field, t);
-  MarkStalls(stalls, t, params, &d.occupancy);
   d.occupancy_ms = MsSince(mark);
 
   mark = Clock::now();

@@ -5,11 +5,9 @@
 //
 // Stalls: a path planned on P_occ averaged over an uncertain belief can cut a door
 // jamb or an alcove corner that the dynamic window then (rightly) refuses to pass.
-// Re-planning on the same belief would pick the same target and path again, so a
-// decision takes the recent stalls: targets within stall_target_radius of a stalled
-// target are not chosen, and target points within stall_block_radius of where the
-// robot was blocked count as at least stall_occupancy occupied, so value iteration
-// routes the next path around that corner.
+// A re-plan on the barely changed belief would pick the same target again, so the
+// decision after a stall does not choose targets within stall_target_radius of the
+// stalled one. (Also raising P_occ where the path was blocked made runs slower.)
 #ifndef AMLOC_ENGINE_NAV_ACTIVE_NAVIGATOR_H_
 #define AMLOC_ENGINE_NAV_ACTIVE_NAVIGATOR_H_
 
@@ -52,10 +50,10 @@ struct NavParams {
   SignificantMassParams significant;  // for OccupancyMethod::kExact
 };
 
-// A recent stall, relative to the robot at the time of the decision (metres).
+// A stall: the target the robot was heading for, relative to the robot at the
+// time of the decision (metres).
 struct NavStall {
-  double target_ahead = 0, target_left = 0;    // the target the robot was heading for
-  double blocked_ahead = 0, blocked_left = 0;  // where its path was blocked
+  double target_ahead = 0, target_left = 0;
 };
 
 // What one decision computed, over the target grid (arrays indexed by TargetGrid::Index).
@@ -78,7 +76,7 @@ struct NavDecision {
 
 // Returns the decision for `belief` over `grid_map` with the sensor `model`, the
 // occupancy `field` (built from the same grid map) and the odometry `noise`,
-// avoiding the recent `stalls` (see the top of this file).
+// avoiding the targets of `stalls` (see the top of this file).
 NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const OccupancyField& field,
                          const SensorModel& model, const OdometryNoise& noise,
                          const NavParams& params, const std::vector<NavStall>& stalls = {});

@@ -1,9 +1,8 @@
 // The choice of eq. 9 in a corridor that is symmetric under a half turn about its
 // centre except for one niche: with the belief split between a pose and its
 // twin, the chosen target is the one that brings the niche into sonar range.
-// After a stall the next decision picks another target, and a path that avoids
-// the blocked spot. Also the mixture E_a[H] against the sampled full-grid reference.
-#include <algorithm>
+// After a stall the next decision picks a target away from the stalled one. Also the mixture E_a[H]
+// against the sampled full-grid reference.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
@@ -42,17 +41,7 @@ TEST_CASE("in a symmetric corridor the chosen target leads to the distinguishing
   CHECK(ahead_e - back_e > 0.5);
 }
 
-// Returns the distance of the path's nearest point after the origin from (ahead, left).
-double PathClearance(const NavDecision& d, double ahead, double left) {
-  double nearest = 1e9;
-  for (std::size_t i = 1; i < d.path.size(); ++i) {
-    nearest = std::min(nearest, std::hypot(d.targets.Ahead(d.path[i].ia) - ahead,
-                                           d.targets.Left(d.path[i].il) - left));
-  }
-  return nearest;
-}
-
-TEST_CASE("after a stall the next decision avoids the stalled target and the blocked spot") {
+TEST_CASE("after a stall the next decision picks a target away from the stalled one") {
   const test::NicheWorld w = test::MakeNicheWorld();
   const Belief belief = test::TwinBelief(w);
   NavParams params;
@@ -61,31 +50,23 @@ TEST_CASE("after a stall the next decision avoids the stalled target and the blo
   const NavDecision first =
       DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params);
   REQUIRE(first.found);
-  REQUIRE(first.path.size() >= 4);
-  // The robot stalled at the start of its path, blocked 0.6 m along it: the
-  // belief has not changed, so without the stall the same target comes out.
-  const TargetIndex b = first.path[3];
-  const NavStall stall{first.ahead, first.left, first.targets.Ahead(b.ia),
-                       first.targets.Left(b.il)};
+  // The robot stalled on its way, and the belief has not changed: without the
+  // stall the same target comes out again.
   const NavDecision same =
       DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params);
   CHECK(same.ahead == first.ahead);
   CHECK(same.left == first.left);
+  const NavStall stall{first.ahead, first.left};
   const NavDecision next =
       DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params, {stall});
   REQUIRE(next.found);
-  INFO("first " << first.ahead << ", " << first.left << "; next " << next.ahead << ", " << next.left
-                << "; blocked " << stall.blocked_ahead << ", " << stall.blocked_left);
+  INFO("first " << first.ahead << ", " << first.left << "; next " << next.ahead << ", "
+                << next.left);
   CHECK(std::hypot(next.ahead - first.ahead, next.left - first.left) > params.stall_target_radius);
-  CHECK(PathClearance(first, stall.blocked_ahead, stall.blocked_left) < 0.05);
-  CHECK(PathClearance(next, stall.blocked_ahead, stall.blocked_left) > params.stall_block_radius);
-  // Only the blocked spot (the stalled target far away): the same target, around the spot.
-  const NavStall spot_only{100.0, 100.0, stall.blocked_ahead, stall.blocked_left};
-  const NavDecision around =
-      DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params, {spot_only});
-  REQUIRE(around.found);
-  INFO("around " << around.ahead << ", " << around.left);
-  CHECK(PathClearance(around, stall.blocked_ahead, stall.blocked_left) > params.stall_block_radius);
+  REQUIRE(next.path.size() >= 2);
+  const TargetIndex end = next.path.back();
+  CHECK(next.targets.Ahead(end.ia) == next.ahead);
+  CHECK(next.targets.Left(end.il) == next.left);
 }
 
 TEST_CASE("mixture E_a[H] tracks the sampled full-grid estimate") {
