@@ -6,12 +6,16 @@
 # out-of-memory fails the run; the input that did it is kept in build-asan/artifacts/.
 # Usage: bash .ci/fuzz.sh [NAME…]     (default: every target)
 # Environment: AMLOC_ASAN_BUILD_DIR (default build-asan), AMLOC_FUZZ_SECONDS (per
-# target, default 20), JOBS (build jobs, default nproc).
+# target, default 20), AMLOC_FUZZ_SEED (default 1; 0 picks a random seed), JOBS
+# (build jobs, default nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${AMLOC_ASAN_BUILD_DIR:-build-asan}
 export AMLOC_ASAN_BUILD_DIR=$build_dir
 seconds=${AMLOC_FUZZ_SECONDS:-20}
+# A fixed seed makes a run reproducible: CI explores the same inputs each time, so
+# a new finding comes from a change in the code, not from luck. 0: a random seed.
+seed=${AMLOC_FUZZ_SEED:-1}
 targets=("$@")
 if ((${#targets[@]} == 0)); then
   targets=(map_yaml image wean_map carmen_line wean_line log_file npy belief robot_command)
@@ -39,7 +43,7 @@ for name in "${targets[@]}"; do
   fi
   echo "== $name: fuzzing for ${seconds} s"
   # New inputs go to $work; the seed corpus in the repository is only read.
-  if ! "$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
+  if ! "$fuzzer" -seed="$seed" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
       -print_final_stats=1 -artifact_prefix="$artifacts" "$work" \
       "tests/data/fuzz_corpus/$name" >"$work/fuzz.txt" 2>&1; then
     tail -60 "$work/fuzz.txt"
