@@ -122,7 +122,7 @@ void AddBlockHistograms(const BinChanges& changes, int b, const RangeTable& tabl
         const std::uint32_t* end = cells_of + group->end;
         // Two chains: most groups are short, and the loads hit L1.
         double s0 = 0, s1 = 0;
-        for (; c + 2 <= end; c += 2) {
+        for (; end - c >= 2; c += 2) {
           s0 += prefix[c[0]];
           s1 += prefix[c[1]];
         }
