@@ -7,7 +7,7 @@
 # Usage: bash .ci/fuzz.sh [NAME…]     (default: every target)
 # Environment: AMLOC_ASAN_BUILD_DIR (default build-asan), AMLOC_FUZZ_SECONDS (per
 # target, default 20), AMLOC_FUZZ_SEED (default 1; 0 picks a random seed), JOBS
-# (build jobs, default nproc).
+# (build jobs and fuzzers run at once, default nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${AMLOC_ASAN_BUILD_DIR:-build-asan}
@@ -26,32 +26,53 @@ bash .ci/sanitized-build.sh $(printf 'fuzz_%s ' "${targets[@]}")
 built=$(date +%s)
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1
 export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
+# Replays the regressions of target $1, then fuzzes it; the verdict goes to
+# $work/verdict (ok, regression or fuzz) and the log to $work/report.txt.
+fuzz_one() {
+  local name=$1
+  local fuzzer="$build_dir/tests/fuzz/fuzz_$name"
+  local work="$build_dir/fuzz_work/$name"
+  local artifacts="$build_dir/artifacts/$name/"
+  rm -rf "$work" && mkdir -p "$work/corpus" "$artifacts"
+  local regressions=(tests/data/fuzz_regressions/"$name"/*)
+  {
+    if [[ -e "${regressions[0]}" ]]; then
+      echo "== $name: replayed ${#regressions[@]} regression input(s)"
+      if ! "$fuzzer" -rss_limit_mb=2048 -timeout=10 "${regressions[@]}" >"$work/regressions.txt" 2>&1; then
+        tail -40 "$work/regressions.txt"
+        echo regression >"$work/verdict"
+        return
+      fi
+    fi
+    echo "== $name: fuzzed for ${seconds} s"
+    # New inputs go to $work/corpus; the seed corpus in the repository is only read.
+    if ! "$fuzzer" -seed="$seed" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+        -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts" "$work/corpus" \
+        "tests/data/fuzz_corpus/$name" >"$work/fuzz.txt" 2>&1; then
+      tail -60 "$work/fuzz.txt"
+      echo fuzz >"$work/verdict"
+      return
+    fi
+    grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$work/fuzz.txt" | tr '\n' ' '
+    echo
+    echo ok >"$work/verdict"
+  } >"$work/report.txt" 2>&1
+}
+
+# One target per core at a time: each fuzzer is single-threaded.
+parallel=${JOBS:-$(nproc)}
+for name in "${targets[@]}"; do
+  while (($(jobs -rp | wc -l) >= parallel)); do wait -n || true; done
+  fuzz_one "$name" &
+done
+wait
 failed=()
 for name in "${targets[@]}"; do
-  fuzzer="$build_dir/tests/fuzz/fuzz_$name"
   work="$build_dir/fuzz_work/$name"
-  artifacts="$build_dir/artifacts/$name/"
-  rm -rf "$work" && mkdir -p "$work" "$artifacts"
-  regressions=(tests/data/fuzz_regressions/"$name"/*)
-  if [[ -e "${regressions[0]}" ]]; then
-    echo "== $name: replaying ${#regressions[@]} regression input(s)"
-    if ! "$fuzzer" -rss_limit_mb=2048 -timeout=10 "${regressions[@]}" >"$work/regressions.txt" 2>&1; then
-      tail -40 "$work/regressions.txt"
-      failed+=("$name (regression)")
-      continue
-    fi
-  fi
-  echo "== $name: fuzzing for ${seconds} s"
-  # New inputs go to $work; the seed corpus in the repository is only read.
-  if ! "$fuzzer" -seed="$seed" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=8192 \
-      -print_final_stats=1 -artifact_prefix="$artifacts" "$work" \
-      "tests/data/fuzz_corpus/$name" >"$work/fuzz.txt" 2>&1; then
-    tail -60 "$work/fuzz.txt"
-    failed+=("$name")
-    continue
-  fi
-  grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$work/fuzz.txt" | tr '\n' ' '
-  echo
+  cat "$work/report.txt"
+  verdict=$(cat "$work/verdict" 2>/dev/null || echo "no verdict")
+  if [[ "$verdict" == regression ]]; then failed+=("$name (regression)"); fi
+  if [[ "$verdict" != ok && "$verdict" != regression ]]; then failed+=("$name"); fi
 done
 done_at=$(date +%s)
 echo "fuzz: build $((built - start)) s, fuzzing $((done_at - built)) s"
