@@ -9,6 +9,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
   libvulkan-dev glslang-tools mesa-vulkan-drivers
 )
+# Arguments replace the list: `bash .ci/install-deps.sh clang` installs clang if missing.
+if (($#)); then packages=("$@"); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

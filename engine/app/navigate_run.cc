@@ -45,21 +45,19 @@ nlohmann::json PoseJson(const Pose2& p) {
 // Writes the five pictures of one decision.
 Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision& d,
                             const Belief& belief, const GridMap& grid_map, const Pose2& truth_grid,
-                            const Pose2& estimate, double alpha) {
+                            const Pose2& estimate) {
   const std::string stem = dir + Fmt("/decision_%02d_", index);
   BeliefPictureOptions picture;
   picture.truth = truth_grid;
   picture.estimate = estimate;
   Result<RgbImage> bel = RenderBeliefPicture(belief, grid_map, picture);
   if (!bel.ok()) return bel.error();
-  std::vector<float> combined(d.objective);
-  (void)alpha;
   for (const Status& s :
        {WritePng(stem + "belief.png", bel.value()),
         WritePng(stem + "pocc.png", RenderTargetField(d, d.occupancy, false)),
         WritePng(stem + "cost.png", RenderTargetField(d, d.cost, true)),
         WritePng(stem + "entropy.png", RenderTargetField(d, d.expected_entropy, false)),
-        WritePng(stem + "objective.png", RenderTargetField(d, combined, true))}) {
+        WritePng(stem + "objective.png", RenderTargetField(d, d.objective, true))}) {
     if (!s.ok()) return s;
   }
   return {};
@@ -140,10 +138,8 @@ Result<NavWorld> BuildNavWorld(const LocalizeOptions& model, const NavParams& na
 
 Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorld& world,
                                    const NavigateProgress& progress) {
-  for (const std::string& dir : {options.figures_dir}) {
-    Status made = EnsureDir(dir, "--figures");
-    if (!made.ok()) return made.error();
-  }
+  Status made = EnsureDir(options.figures_dir, "--figures");
+  if (!made.ok()) return made.error();
   const GridMap& grid_map = *world.grid_map;
   SimConfig config;
   config.sonar = options.model.sonar;
@@ -331,7 +327,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
     }
     if (!options.figures_dir.empty() && decisions <= options.figure_decisions) {
       Status written = WriteDecisionFigures(options.figures_dir, decisions, d, filter.belief(),
-                                            grid_map, truth_grid, estimate.pose, options.nav.alpha);
+                                            grid_map, truth_grid, estimate.pose);
       if (!written.ok()) return written.error();
     }
     if (!d.found || d.path.empty()) {
