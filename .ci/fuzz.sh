@@ -33,7 +33,10 @@ fuzz_one() {
   local fuzzer="$build_dir/tests/fuzz/fuzz_$name"
   local work="$build_dir/fuzz_work/$name"
   local artifacts="$build_dir/artifacts/$name/"
-  rm -rf "$work" && mkdir -p "$work/corpus" "$artifacts"
+  rm -rf "$work" && mkdir -p "$work/corpus" "$work/tmp" "$artifacts"
+  # libFuzzer ends a timed run without the exit handlers that remove the targets'
+  # scratch folders, so they go under $work rather than into /tmp.
+  export TMPDIR="$work/tmp"
   local regressions=(tests/data/fuzz_regressions/"$name"/*)
   {
     if [[ -e "${regressions[0]}" ]]; then
