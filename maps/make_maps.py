@@ -162,21 +162,29 @@ def corridor(out):
     save(out, "corridor", c, "amloc corridor: 23 x 4.5 m, one obstacle at x 13.1-13.9 m south")
 
 
-# Furniture per office, in room-local metres (x right along the corridor, y away
-# from the corridor; the room interior is 3.8 x 4.0, its door at local x 1.45-2.35).
+# Every office has the same screen: a partition 0.9 m inside the door, 2 m wide,
+# with 0.9 m gaps to the side walls. Through the door it hides the back of the
+# room, so from the corridor and the doorway all offices look alike (paper §4.1:
+# "the robot must move into one of the offices"); tests/sim/office_map_test.cc
+# checks that no corridor pose sees any furniture. Room-local metres: x right along
+# the corridor, y away from it; the interior is 3.8 x 4.0, its door at x 1.45-2.35.
+SCREEN = (0.9, 0.9, 2.9, 1.05)
+
+# Furniture per office, in the same local metres, all at y >= 2.5: beyond what the
+# door shows past the screen (y < 2.4 next to the side walls).
 ROOM_FURNITURE = {
-    "A": [(0.0, 3.2, 1.6, 4.0), (2.9, 1.0, 3.8, 2.6)],
-    "B": [(0.0, 1.6, 0.8, 4.0)],
-    "C": [(2.2, 3.2, 3.8, 4.0), (0.0, 3.2, 1.2, 4.0)],
-    "D": [(1.2, 2.0, 2.6, 2.9)],
-    "E": [(3.0, 1.6, 3.8, 4.0), (0.0, 0.0, 0.6, 1.2)],
-    "F": [(0.0, 2.4, 2.0, 4.0)],
-    "G": [(3.2, 0.0, 3.8, 1.0), (0.0, 3.4, 3.8, 4.0)],
-    "H": [(0.0, 1.0, 0.7, 2.2), (3.1, 1.0, 3.8, 2.2)],
-    "I": [(2.6, 2.6, 3.8, 4.0)],
-    "J": [(0.0, 0.0, 0.5, 0.9), (1.0, 3.3, 2.8, 4.0)],
-    "K": [(0.0, 2.2, 1.0, 4.0), (2.8, 2.2, 3.8, 4.0)],
-    "L": [(1.5, 2.6, 2.3, 3.3), (3.2, 0.0, 3.8, 0.7)],
+    "A": [(0.0, 3.7, 1.6, 4.0), (2.9, 2.9, 3.8, 3.45)],
+    "B": [(0.0, 3.1, 0.8, 4.0)],
+    "C": [(2.2, 3.7, 3.8, 4.0), (0.0, 3.7, 1.2, 4.0)],
+    "D": [(1.2, 3.25, 2.6, 3.6)],
+    "E": [(3.0, 3.1, 3.8, 4.0), (0.0, 2.5, 0.6, 2.95)],
+    "F": [(0.0, 3.4, 2.0, 4.0)],
+    "G": [(3.2, 2.5, 3.8, 2.9), (0.0, 3.8, 3.8, 4.0)],
+    "H": [(0.0, 2.9, 0.7, 3.3), (3.1, 2.9, 3.8, 3.3)],
+    "I": [(2.6, 3.5, 3.8, 4.0)],
+    "J": [(0.0, 2.5, 0.5, 2.85), (1.0, 3.75, 2.8, 4.0)],
+    "K": [(0.0, 3.3, 1.0, 4.0), (2.8, 3.3, 3.8, 4.0)],
+    "L": [(1.5, 3.5, 2.3, 3.75), (3.2, 2.5, 3.8, 2.75)],
 }
 
 
@@ -204,25 +212,33 @@ def office(out):
                 door_y = south_top + wall / 2
             records.append((name, side, (x0, y0, x1, y1), (4 * i + 2.0, door_y)))
     c.walls(0.2)
+    screens = []
     for name, side, (x0, y0, x1, y1), _ in records:
-        for lx0, ly0, lx1, ly1 in ROOM_FURNITURE[name]:
+
+        def to_world(lx0, ly0, lx1, ly1):
             if side == "north":  # local y grows away from the corridor: upwards
-                c.block(x0 + lx0, y0 + ly0, x0 + lx1, y0 + ly1)
-            else:  # downwards; local x still left to right
-                c.block(x0 + lx0, y1 - ly1, x0 + lx1, y1 - ly0)
+                return (x0 + lx0, y0 + ly0, x0 + lx1, y0 + ly1)
+            return (x0 + lx0, y1 - ly1, x0 + lx1, y1 - ly0)  # downwards; x still left to right
+
+        screens.append(to_world(*SCREEN))
+        c.block(*screens[-1])
+        for box in ROOM_FURNITURE[name]:
+            c.block(*to_world(*box))
     labels = [((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, name, 6) for name, _, b, _ in records]
     save(out, "office", c, "amloc office: corridor 23.8 x 2 m, offices A-F north, G-L south",
          labels)
     with open(os.path.join(out, "office.rooms.yaml"), "w") as f:
         f.write("# Offices of office.yaml, world frame, metres. box: [x_min, y_min, x_max, y_max]\n")
         f.write("# of the room's free interior; door: centre of the 0.9 m doorway in the\n")
-        f.write("# corridor wall. corridor: the free box of the corridor.\n")
+        f.write("# corridor wall; screen: the partition inside the door. corridor: the free\n")
+        f.write("# box of the corridor.\n")
         f.write("map: office.yaml\n")
         f.write("corridor: [0.100, %.3f, %.3f, %.3f]\n" % (corr_lo, length - 0.1, corr_hi))
         f.write("door_width: 0.9\nrooms:\n")
-        for name, side, (x0, y0, x1, y1), (dx, dy) in records:
-            f.write("  - {name: %s, side: %s, box: [%.3f, %.3f, %.3f, %.3f], door: [%.3f, %.3f]}\n"
-                    % (name, side, x0, y0, x1, y1, dx, dy))
+        for (name, side, (x0, y0, x1, y1), (dx, dy)), screen in zip(records, screens):
+            f.write("  - {name: %s, side: %s, box: [%.3f, %.3f, %.3f, %.3f], door: [%.3f, %.3f],"
+                    " screen: [%.3f, %.3f, %.3f, %.3f]}\n"
+                    % ((name, side, x0, y0, x1, y1, dx, dy) + screen))
 
 
 W = 1.6  # hallway width of the artificial environments

@@ -57,9 +57,11 @@ TEST_CASE("A simulated robot localizes in the corridor along a path passing the 
 }
 
 TEST_CASE("A simulated robot localizes in the office along a path entering a room") {
-  // Along the corridor, through room D's 0.9 m door (x 14) and back out.
-  const nlohmann::json s = SimulateAndLocalize("office", Pose2{10.0, 5.15, 0.0},
-                                               "14,5.15 14,7.6 15,8 14,7.3 14,5.15 11,5.15", 8);
+  // Along the corridor, through room D's 0.9 m door (x 14), round its screen and back out.
+  const nlohmann::json s = SimulateAndLocalize(
+      "office", Pose2{10.0, 5.15, 0.0},
+      "14,5.15 14,6.75 15.45,6.75 15.45,8.2 14,8.6 15.45,8.2 15.45,6.75 14,6.75 14,5.15 11,5.15",
+      8);
   INFO(s.dump(1));
   REQUIRE(!s["error_final"].is_null());
   CHECK(s["error_final"]["xy_m"].get<double>() < 0.5);

@@ -158,10 +158,11 @@ TEST_CASE("Waypoints are visited and a seed repeats the run exactly") {
     config.seed = seed;
     auto sim = RobotSimulator::Create(map, config);
     REQUIRE(sim.ok());
-    sim.value()->SetController(MakeWaypointController({{6, 5.15, 0}, {6, 7.5, 0}}, false));
+    sim.value()->SetController(MakeWaypointController(
+        {{6, 5.15, 0}, {6, 6.75, 0}, {4.55, 6.75, 0}, {4.55, 8.0, 0}}, false));
     std::vector<std::string> lines = test::RunFor(*sim.value(), 30.0);
     CHECK(sim.value()->controller_finished());
-    CHECK(PositionDistance(sim.value()->truth(), Pose2{6, 7.5, 0}) < 0.25);  // inside room B
+    CHECK(PositionDistance(sim.value()->truth(), Pose2{4.55, 8.0, 0}) < 0.25);  // past B's screen
     return lines;
   };
   const std::vector<std::string> a = run(9), b = run(9), c = run(10);
