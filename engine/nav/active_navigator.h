@@ -40,8 +40,6 @@ struct NavParams {
   double min_target_distance = 1.0;   // metres: nearer targets are not chosen
   double max_target_occupancy = 0.5;  // targets more likely blocked are not chosen
   double stall_target_radius = 1.5;   // metres: targets this near a stalled one are not chosen
-  double stall_block_radius = 0.4;    // metres: points this near a blocked spot are costly
-  double stall_occupancy = 0.8;       // their P_occ is raised to at least this (< blocked)
   OccupancyMethod occupancy_method = OccupancyMethod::kMixture;
   OccupancyFieldParams field;
   PathCostParams cost;

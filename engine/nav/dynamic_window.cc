@@ -24,21 +24,29 @@ std::vector<double> Samples(double lo, double hi, int n) {
 
 }  // namespace
 
-double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point) {
+double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point,
+                          double body) {
   double px = point.x, py = point.y;
   if (v <= 0) return kNoObstacle;
-  // A point already nearer than `radius` blocks only motion that brings it nearer:
-  // every arc starts along +x, so that is motion toward a point ahead.
-  if (std::hypot(px, py) <= radius) return px > 0 ? 0.0 : kNoObstacle;
-  if (std::fabs(w) < 1e-9 || std::fabs(v / w) > 1e6) {
-    if (px <= 0 || std::fabs(py) > radius) return kNoObstacle;
-    return px - std::sqrt(radius * radius - py * py);
-  }
+  if (body < 0) body = radius;
+  const bool straight = std::fabs(w) < 1e-9 || std::fabs(v / w) > 1e6;
   if (w < 0) py = -py;  // mirror a right turn into a left one
-  const double r = v / std::fabs(w);
+  const double r = straight ? 0 : v / std::fabs(w);
   // The centre of the turn is (0, r); the robot's centre at turn angle φ is
   // (r sin φ, r − r cos φ), the point's turn angle is φ_p, its distance from the centre dc.
   const double dc = std::hypot(px, py - r);
+  // A point already nearer than `radius` blocks only motion that brings it within
+  // `body`: every arc starts along +x, so it nears a point ahead, at most to the
+  // closest approach of the line or circle it drives.
+  if (std::hypot(px, py) <= radius) {
+    if (px <= 0) return kNoObstacle;
+    const double closest = straight ? std::fabs(py) : std::fabs(dc - r);
+    return closest < body ? 0.0 : kNoObstacle;
+  }
+  if (straight) {
+    if (px <= 0 || std::fabs(py) > radius) return kNoObstacle;
+    return px - std::sqrt(radius * radius - py * py);
+  }
   if (std::fabs(dc - r) > radius) return kNoObstacle;
   const double phi_p = std::atan2(px, r - py);
   const double c0 = (r * r + dc * dc - radius * radius) / (2 * r * dc);
@@ -49,9 +57,11 @@ double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint
 }
 
 double ArcDistanceToObstacles(double v, double w, double radius,
-                              const std::vector<ObstaclePoint>& points) {
+                              const std::vector<ObstaclePoint>& points, double body) {
   double best = kNoObstacle;
-  for (const ObstaclePoint& p : points) best = std::min(best, ArcDistanceToPoint(v, w, radius, p));
+  for (const ObstaclePoint& p : points) {
+    best = std::min(best, ArcDistanceToPoint(v, w, radius, p, body));
+  }
   return best;
 }
 
@@ -83,7 +93,8 @@ DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
   double best = -std::numeric_limits<double>::infinity();
   for (double v : Samples(v_lo, v_hi, params.speed_samples)) {
     for (double w : Samples(w_lo, w_hi, params.turn_samples)) {
-      const double distance = ArcDistanceToObstacles(v, w, radius, obstacles);
+      const double distance =
+          ArcDistanceToObstacles(v, w, radius, obstacles, robot.radius + params.inner_margin);
       if (!AdmissibleSpeed(v, distance, robot.max_accel)) continue;
       ++choice.admissible;
       const Pose2 ahead = ArcPose(v, w, params.heading_lookahead_s);

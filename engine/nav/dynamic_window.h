@@ -31,10 +31,13 @@ struct ObstaclePoint {
 };
 
 struct DynamicWindowParams {
-  double step_s = 0.05;              // the control step: the window is what one step can reach
-  int speed_samples = 7;             // v values across the window
-  int turn_samples = 15;             // ω values across the window
-  double safety_margin = 0.05;       // metres added to the robot's radius for the collision test
+  double step_s = 0.05;         // the control step: the window is what one step can reach
+  int speed_samples = 7;        // v values across the window
+  int turn_samples = 15;        // ω values across the window
+  double safety_margin = 0.05;  // metres added to the robot's radius for the collision test
+  // Metres added for points already within the safety margin (beside a door jamb):
+  // arcs that keep at least this are still allowed, so the robot can move on.
+  double inner_margin = 0.02;
   double heading_weight = 2.0;       // the paper's α
   double clearance_weight = 0.2;     // β
   double speed_weight = 0.2;         // γ
@@ -46,14 +49,16 @@ inline constexpr double kNoObstacle = std::numeric_limits<double>::infinity();
 
 // Returns the arc length the disc of `radius` drives from the origin (facing +x)
 // along (v, ω) before it touches `point`, within one revolution; kNoObstacle when
-// never (v = 0 never moves the disc). A point already within `radius` gives 0
-// when it lies ahead (x > 0: the arc approaches it) and kNoObstacle otherwise, so
-// a robot inside the margin may move out of it but not deeper.
-double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point);
+// never (v = 0 never moves the disc). A point already within `radius` (the body
+// plus its safety margin) gives 0 when the arc would bring it within `body` and
+// kNoObstacle otherwise: a robot inside the margin, e.g. beside a door jamb, may
+// move along or out of it but not into its body radius. `body` < 0 means `radius`.
+double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point,
+                          double body = -1);
 
 // Returns the smallest ArcDistanceToPoint over `points`.
 double ArcDistanceToObstacles(double v, double w, double radius,
-                              const std::vector<ObstaclePoint>& points);
+                              const std::vector<ObstaclePoint>& points, double body = -1);
 
 // Returns whether a robot moving at `v` can stop within `distance` braking at `brake`:
 // v ≤ √(2 · distance · brake).

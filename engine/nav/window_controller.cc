@@ -64,29 +64,52 @@ SonarObstacleMemory::SonarObstacleMemory(const SensorRig& rig, double max_range,
       points_per_reading_(std::max(1, points_per_reading)) {}
 
 void SonarObstacleMemory::AddScan(const std::vector<double>& ranges, const Pose2& odom) {
-  std::vector<ObstaclePoint> points;
+  Scan scan;
   const std::size_t n = std::min(ranges.size(), beams_.size());
   const int m = points_per_reading_;
   for (std::size_t k = 0; k < n; ++k) {
     const double r = ranges[k];
     if (r < 0 || r >= max_range_ - 0.01) continue;
     const Pose2 sensor = Compose(odom, beams_[k].mount);
+    scan.echoes.push_back({sensor, r, beams_[k].cone_width / 2});
     for (int j = 0; j < m; ++j) {
       const double a =
           m == 1 ? 0.0 : beams_[k].cone_width * (static_cast<double>(j) / (m - 1) - 0.5);
       const Pose2 hit = Compose(sensor, Pose2{r * std::cos(a), r * std::sin(a), 0});
-      points.push_back({hit.x, hit.y});
+      scan.points.push_back({hit.x, hit.y});
     }
   }
-  scans_.push_back(std::move(points));
+  scans_.push_back(std::move(scan));
   while (static_cast<int>(scans_.size()) > scans_kept_) scans_.pop_front();
+  Carve();
+}
+
+void SonarObstacleMemory::Carve() {
+  carved_.clear();
+  for (const Scan& scan : scans_) {
+    for (const ObstaclePoint& p : scan.points) {
+      bool empty = false;
+      for (const Scan& other : scans_) {
+        for (const Echo& e : other.echoes) {
+          const double dx = p.x - e.sensor.x, dy = p.y - e.sensor.y;
+          if (std::hypot(dx, dy) >= e.range - kCarveRangeMargin) continue;
+          const double off_axis = std::abs(WrapAngle(std::atan2(dy, dx) - e.sensor.theta));
+          if (off_axis < e.half_cone - kCarveAngleMargin) {
+            empty = true;
+            break;
+          }
+        }
+        if (empty) break;
+      }
+      if (!empty) carved_.push_back(p);
+    }
+  }
 }
 
 std::vector<ObstaclePoint> SonarObstacleMemory::InRobotFrame(const Pose2& odom) const {
   std::vector<ObstaclePoint> out;
-  for (const std::vector<ObstaclePoint>& scan : scans_) {
-    for (const ObstaclePoint& p : scan) out.push_back(ToRobotFrame(odom, p.x, p.y));
-  }
+  out.reserve(carved_.size());
+  for (const ObstaclePoint& p : carved_) out.push_back(ToRobotFrame(odom, p.x, p.y));
   return out;
 }
 

@@ -6,6 +6,14 @@
 // stay put while the robot moves between scans; every control step they are
 // taken into the current robot frame and the dynamic window picks (v, ω) toward
 // the look-ahead waypoint of the path.
+//
+// A sonar reads the nearest echo anywhere in its cone, so an arc at that range
+// also puts points where there is nothing: across a door, one cone that holds a
+// jamb closes the opening. But every echo also says that its cone is empty up to
+// its range. Points that lie inside another echo's cone, nearer than it, are
+// therefore dropped (free-space carving): as the robot moves, the cones of later
+// scans open the door that earlier arcs closed, and the true jamb, which no
+// cone sees past, stays.
 #ifndef AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
 #define AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
 
@@ -31,15 +39,34 @@ class SonarObstacleMemory {
   // Adds the readings `ranges` (one per beam of the rig; negative = not read)
   // taken at the odometry pose `odom`, dropping the oldest scan when full.
   void AddScan(const std::vector<double>& ranges, const Pose2& odom);
-  // Returns every kept point in the frame of the robot at odometry pose `odom`.
+  // Returns every kept point that no kept echo carves away, in the frame of the
+  // robot at odometry pose `odom`.
   std::vector<ObstaclePoint> InRobotFrame(const Pose2& odom) const;
 
+  // An echo carves a point nearer than its range less this (metres: range noise)…
+  static constexpr double kCarveRangeMargin = 0.1;
+  // …and inside its cone narrowed by this on each side (radians).
+  static constexpr double kCarveAngleMargin = 0.0175;
+
  private:
+  struct Echo {
+    Pose2 sensor;  // odometry frame
+    double range = 0;
+    double half_cone = 0;
+  };
+  struct Scan {
+    std::vector<ObstaclePoint> points;  // odometry frame
+    std::vector<Echo> echoes;
+  };
+  // Recomputes carved_ from scans_.
+  void Carve();
+
   std::vector<BeamMount> beams_;
   double max_range_;
   int scans_kept_;
   int points_per_reading_;
-  std::deque<std::vector<ObstaclePoint>> scans_;  // odometry frame
+  std::deque<Scan> scans_;
+  std::vector<ObstaclePoint> carved_;  // odometry frame: the points that survive
 };
 
 struct WindowFollowerParams {

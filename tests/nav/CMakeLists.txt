@@ -10,3 +10,4 @@ amloc_add_test(nav_test
     dynamic_window_test.cc
     navigate_test.cc
   LIBS amloc_app amloc_nav amloc_sim amloc_entropy amloc_filter amloc_sensor amloc_maps)
+target_compile_definitions(nav_test PRIVATE AMLOC_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")

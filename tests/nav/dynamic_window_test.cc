@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/map/map_loader.h"
 #include "engine/nav/window_controller.h"
 #include "engine/sim/carmen_lines.h"
 #include "engine/sim/robot_simulator.h"
@@ -28,6 +29,12 @@ TEST_CASE("arc distance to an obstacle point, by hand") {
   // Already within the radius: approaching it is blocked at once, leaving it is free.
   CHECK(ArcDistanceToPoint(0.5, 0.3, 0.5, {0.3, 0.2}) == 0);
   CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {-0.3, 0.2}) == kNoObstacle);
+  // Inside the 0.5 m margin but outside a 0.25 m body: driving past it is allowed
+  // (closest approach 0.3 m straight on), driving into it is not.
+  CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {0.3, 0.3}, 0.25) == kNoObstacle);
+  CHECK(ArcDistanceToPoint(0.5, 0, 0.5, {0.3, 0.2}, 0.25) == 0);
+  CHECK(ArcDistanceToPoint(0.5, 1.0, 0.5, {0.3, -0.3}, 0.25) == kNoObstacle);  // turns away
+  CHECK(ArcDistanceToPoint(0.5, -1.0, 0.5, {0.3, -0.3}, 0.25) == 0);           // turns into it
   // A left turn of radius 1 (v = ω = 1) about (0, 1): the point (1, 1) lies on the
   // centre's circle a quarter turn on; a disc of radius 0.2 touches it when the
   // chord between them is 0.2, i.e. acos(1 − 0.2²/2) = acos(0.98) rad earlier.
@@ -64,6 +71,34 @@ TEST_CASE("the window brakes hard when no pair is admissible, and steers round o
   CHECK(around.found);
   CHECK(around.admissible > 0);
   CHECK(around.velocity.v > 0.45);
+}
+
+TEST_CASE("a later echo carves the arc points that lie inside its cone, nearer than it") {
+  // Two sonars at the origin, 7.5° apart, 15° cones: their cones overlap in 0°…7.5°.
+  SensorRig rig;
+  rig.beams = {BeamMount{Pose2{0, 0, 0}, DegreesToRadians(15)},
+               BeamMount{Pose2{0, 0, DegreesToRadians(7.5)}, DegreesToRadians(15)}};
+  SonarObstacleMemory memory(rig, 6.5, 6, 5);
+  memory.AddScan({1.0, -1}, Pose2{});  // an arc of 5 points at 1 m, −7.5° … 7.5°
+  CHECK(memory.InRobotFrame(Pose2{}).size() == 5);
+  // The second sonar then reads 3 m: nothing is in its cone nearer than that, so
+  // the first arc's points at 3.75° and 7.5° cannot be real; its own arc at 3 m,
+  // partly inside the first cone but beyond 1 m, stays.
+  memory.AddScan({-1, 3.0}, Pose2{});
+  const std::vector<ObstaclePoint> points = memory.InRobotFrame(Pose2{});
+  CHECK(points.size() == 8);
+  int near = 0;
+  for (const ObstaclePoint& p : points) {
+    if (std::hypot(p.x, p.y) < 1.5) {
+      ++near;
+      CHECK(p.y < 1e-9);  // only the first arc's points at −7.5°, −3.75° and 0° remain
+    }
+  }
+  CHECK(near == 3);
+  // A max-range reading (no echo: maybe a specular miss) carves nothing.
+  SonarObstacleMemory missed(rig, 6.5, 6, 5);
+  missed.AddScan({1.0, 6.5}, Pose2{});
+  CHECK(missed.InRobotFrame(Pose2{}).size() == 5);
 }
 
 // Runs the simulator with the window path controller (safe-velocity filter off)
@@ -153,6 +188,51 @@ TEST_CASE("the dynamic window does not follow a path that clips the door's jamb"
   INFO("at " << sim->truth().x << ", " << sim->truth().y);
   CHECK(sim->stats().emergency_stops == 0);
   CHECK(sim->truth().x > 3.0);  // it drove up to the door
+}
+
+// Returns points 0.2 m apart along the polyline through `corners`.
+std::vector<Pose2> Polyline(const std::vector<Pose2>& corners) {
+  std::vector<Pose2> path;
+  for (std::size_t leg = 0; leg + 1 < corners.size(); ++leg) {
+    const Pose2 &a = corners[leg], &b = corners[leg + 1];
+    const int steps = static_cast<int>(std::ceil(PositionDistance(a, b) / 0.2));
+    for (int i = 1; i <= steps; ++i) {
+      const double f = static_cast<double>(i) / steps;
+      path.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), 0});
+    }
+  }
+  return path;
+}
+
+TEST_CASE(
+    "the dynamic window takes the robot through an office's 0.9 m door and round its screen") {
+  Result<OccupancyMap> office = LoadMap(std::string(AMLOC_MAPS_DIR) + "/office.yaml");
+  REQUIRE(office.ok());
+  const auto map = std::make_shared<const OccupancyMap>(std::move(office).value());
+  // Room D: door centred at x 14 (y 6.15-6.3), screen x 13-15 at y 7.2-7.35, the
+  // east gap between it and the side wall x 15-15.9.
+  struct Case {
+    Pose2 start;
+    std::vector<Pose2> corners;
+  };
+  const Case cases[] = {
+      {{14.0, 5.0, kPi / 2}, {{14.0, 5.0, 0}, {14.0, 6.75, 0}, {15.45, 6.75, 0}, {15.45, 8.2, 0}}},
+      {{11.5, 4.8, 0.0},
+       {{11.5, 4.8, 0},
+        {13.6, 5.4, 0},
+        {14.0, 6.2, 0},
+        {14.4, 6.8, 0},
+        {15.45, 7.0, 0},
+        {15.45, 8.2, 0}}},
+  };
+  for (const Case& c : cases) {
+    const auto sim = DriveWithWindow(map, c.start, Polyline(c.corners), 90);
+    INFO("from " << c.start.x << ", " << c.start.y << ": t = " << sim->time() << " s, at "
+                 << sim->truth().x << ", " << sim->truth().y);
+    CHECK(sim->controller_finished());
+    CHECK(PositionDistance(sim->truth(), c.corners.back()) < 0.4);
+    CHECK(sim->stats().emergency_stops == 0);
+  }
 }
 
 TEST_CASE("the dynamic window stops in front of a wall the path does not know") {
