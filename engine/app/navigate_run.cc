@@ -211,6 +211,11 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   double progress_time = 0;
   int stuck_replans = 0;
   std::vector<Pose2> path_waypoints;  // of the path being followed (odometry frame)
+  struct StalledTarget {
+    Pose2 odom;  // the target, odometry frame
+    double time_s = 0;
+  };
+  std::vector<StalledTarget> stalled;
 
   while (sim.time() < options.budget_s) {
     lines.clear();
@@ -272,11 +277,15 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
       reason = "stuck";
     }
     if (reason == nullptr) continue;
-    // A stuck re-plan avoids the stalled target: the belief, and so the plan, has
+    // Decisions avoid recently stalled targets: the belief, and so the plan, has
     // barely changed, and the same target would lead back into the same corner.
-    std::vector<NavStall> stalls;
     if (std::string(reason) == "stuck" && !path_waypoints.empty()) {
-      const Pose2 target = RelativeTo(sim.odom(), path_waypoints.back());
+      stalled.push_back({path_waypoints.back(), now});
+    }
+    std::vector<NavStall> stalls;
+    for (const StalledTarget& s : stalled) {
+      if (now - s.time_s > options.stall_memory_s) continue;
+      const Pose2 target = RelativeTo(sim.odom(), s.odom);
       stalls.push_back({target.x, target.y});
     }
     const NavDecision d = DecideTarget(filter.belief(), grid_map, *world.field, *world.model,

@@ -52,11 +52,14 @@ struct NavigateOptions {
   bool stop_on_success = true;
   // Re-planning (active): when the target is reached, when the entropy fell by
   // replan_entropy_drop nats since the last decision, when the robot made less
-  // than 0.15 m of progress in stuck_time_s (that re-plan avoids the stalled target:
-  // NavStall in engine/nav/active_navigator.h), and at least every replan_period_s.
+  // than 0.15 m of progress in stuck_time_s, and at least every replan_period_s.
+  // Every decision avoids the targets stalled on in the last stall_memory_s
+  // (NavStall in engine/nav/active_navigator.h): remembering only the latest let
+  // the robot alternate between two blocked targets.
   double replan_entropy_drop = 1.0;
   double replan_period_s = 20;
   double stuck_time_s = 6;
+  double stall_memory_s = 60;
   int initial_scans = 2;  // scans taken standing before the first decision
   // With `validate`, every decision also runs the sampled full-grid E_a[H] beside
   // the mixture's (seed and threads are set per decision from the run's).
