@@ -4,7 +4,8 @@
 
 namespace amloc::cli {
 
-void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw) {
+void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw,
+                      SensorChoice sensors) {
   command.add_option("--map", options.map_path, "Map: ROS map_server YAML, or a CMU .dat[.gz] map")
       ->required()
       ->check(CLI::ExistingFile);
@@ -14,19 +15,23 @@ void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions
   command.add_option("--angles", options.angles, "Heading bins over 360 degrees")
       ->capture_default_str()
       ->check(CLI::Range(1, 36000));
-  command.add_option("--sensor", raw.sensor, "Range sensor: sonar or laser")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"sonar", "laser"}));
-  command
-      .add_option("--beams", options.laser.beams,
-                  "Laser beams used per scan, evenly spaced (0 = all)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  command
-      .add_option("--laser-max-range", options.laser.max_range,
-                  "Laser readings beyond this (m) are no-readings")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  if (sensors == SensorChoice::kSonarOnly) {
+    raw.sensor = "sonar";
+  } else {
+    command.add_option("--sensor", raw.sensor, "Range sensor: sonar or laser")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"sonar", "laser"}));
+    command
+        .add_option("--beams", options.laser.beams,
+                    "Laser beams used per scan, evenly spaced (0 = all)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    command
+        .add_option("--laser-max-range", options.laser.max_range,
+                    "Laser readings beyond this (m) are no-readings")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+  }
   command.add_option("--sonar-max-range", options.sonar.max_range, "Sonar maximum range (m)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -17,9 +17,14 @@ struct CommonOptions {
   double memory_limit_gb = 0;
 };
 
+// Which range sensors a command can use.
+enum class SensorChoice { kSonarOrLaser, kSonarOnly };
+
 // Adds --map, --xy-res, --angles, --sensor, --beams, model and noise parameters,
 // --backend, --threads and --memory-limit-gb to `command`, bound to `options`.
-void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw);
+// With kSonarOnly (the simulated B21 ring) the laser options are left out.
+void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw,
+                      SensorChoice sensors = SensorChoice::kSonarOrLaser);
 
 // Copies the textual choices into `options`; returns an error for a bad choice.
 Status Resolve(const CommonOptions& raw, LocalizeOptions& options);

@@ -26,13 +26,14 @@ struct NavArgs {
   std::string start;
   std::string occupancy_method = "mixture";
   std::string start_region;
+  double scan_sigma_theta_deg = RadiansToDegrees(ScanEntropyParams{}.scan_sigma_theta);
 };
 
 // Adds the options of the navigation decision and the closed loop.
 void AddNavOptions(CLI::App& command, NavArgs& args) {
   args.options.model.xy_res = kNavXyRes;
   args.options.model.angles = kNavAngles;
-  AddCommonOptions(command, args.options.model, args.raw);
+  AddCommonOptions(command, args.options.model, args.raw, SensorChoice::kSonarOnly);
   NavigateOptions& o = args.options;
   NavParams& nav = o.nav;
   command.add_option("--budget", o.budget_s, "Simulated seconds allowed to localize")
@@ -49,6 +50,16 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
       ->capture_default_str();
   command.add_option("--components", nav.mixture.components, "Gaussians of the belief's mixture")
       ->capture_default_str();
+  command
+      .add_option("--scan-sigma-xy", nav.entropy.scan_sigma_xy,
+                  "E_a[H] (mixture): metres one full scan pins the position down to")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option("--scan-sigma-theta", args.scan_sigma_theta_deg,
+                  "E_a[H] (mixture): degrees one full scan pins the heading down to")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command.add_option("--occupancy-method", args.occupancy_method, "P_occ(a): mixture or exact")
       ->capture_default_str()
       ->check(CLI::IsMember({"mixture", "exact"}));
@@ -66,7 +77,7 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
 }
 
 Status ResolveNav(NavArgs& args) {
-  args.raw.sensor = "sonar";
+  args.options.nav.entropy.scan_sigma_theta = DegreesToRadians(args.scan_sigma_theta_deg);
   Status resolved = Resolve(args.raw, args.options.model);
   if (!resolved.ok()) return resolved;
   Result<OccupancyMethod> method =
@@ -109,10 +120,11 @@ int RunNavigateCommand(NavArgs& args) {
   }
   if (s.contains("validation")) {
     const nlohmann::json& v = s["validation"];
+    const double bias = v["mean_deviation"].is_null() ? 0.0 : v["mean_deviation"].get<double>();
     std::printf(
-        "validation: %d decisions, %d targets; max |mixture - sampled| E[H] %.3f nats (standard "
-        "error %.3f); chosen target agrees in %d\n",
-        v["decisions"].get<int>(), v["targets_compared"].get<int>(),
+        "validation: %d decisions, %d targets; mixture - sampled E[H] %.3f nats on average, at "
+        "most %.3f in size (standard error %.3f); chosen target agrees in %d\n",
+        v["decisions"].get<int>(), v["targets_compared"].get<int>(), bias,
         v["max_abs_deviation"].get<double>(), v["max_deviation_standard_error"].get<double>(),
         v["chosen_agrees"].get<int>());
   }

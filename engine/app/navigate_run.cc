@@ -205,7 +205,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   double plan_time = 0, plan_entropy = 0;
   // Validation against the sampled reference.
   nlohmann::json validated = nlohmann::json::array();
-  double validation_max = 0, validation_max_se = 0, validation_ms = 0;
+  double validation_max = 0, validation_max_se = 0, validation_ms = 0, validation_bias = 0;
   int validation_agrees = 0, validation_targets = 0;
   Pose2 progress_pose = sim.odom();
   double progress_time = 0;
@@ -320,6 +320,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
       validation_ms += v.time_ms;
       nlohmann::json targets = nlohmann::json::array();
       for (const ValidatedTarget& t : v.targets) {
+        validation_bias += t.mixture - t.sampled;
         targets.push_back({{"ahead_m", t.ahead},
                            {"left_m", t.left},
                            {"cost", t.cost},
@@ -404,6 +405,9 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
         {"samples_per_target", options.validation.samples},
         {"max_abs_deviation", validation_max},
         {"max_deviation_standard_error", validation_max_se},
+        {"mean_deviation", validation_targets > 0
+                               ? nlohmann::json(validation_bias / validation_targets)
+                               : nlohmann::json(nullptr)},
         {"chosen_agrees", validation_agrees},
         {"agreement_rate", n > 0 ? nlohmann::json(static_cast<double>(validation_agrees) / n)
                                  : nlohmann::json(nullptr)},

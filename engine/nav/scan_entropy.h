@@ -39,8 +39,10 @@ struct ScanEntropyParams {
   bool unscented = false;         // 7 points per component instead of the mean alone
   int scans_per_point = 8;        // R: scans drawn per point
   bool within_after_move = true;  // see above
-  double scan_sigma_xy = 0.1;     // metres: what one full scan pins down
-  double scan_sigma_theta = DegreesToRadians(3.0);  // radians
+  // What one full scan pins down: calibrated against the sampled reference
+  // (docs/evaluation.md §7). 0.1 m and 3° overestimated E_a[H] by about 2 nats.
+  double scan_sigma_xy = 0.05;                      // metres
+  double scan_sigma_theta = DegreesToRadians(2.0);  // radians
 };
 
 // The mixture estimator, prepared once per belief: the points, the KL table and

@@ -113,6 +113,10 @@ endif()
 # `amloc navigate --validate`: the sampled reference beside the mixture at every decision.
 amloc_cli_test(navigate_help EXPECT zero ARGS navigate --help
   STDOUT "--validate" "--validate-samples")
+# The simulated robot carries the sonar ring only: navigate offers no laser options.
+amloc_cli_test(navigate_sonar_only EXPECT nonzero
+  ARGS navigate --map ${PROJECT_SOURCE_DIR}/maps/office.yaml --sensor laser
+  STDERR "--sensor")
 add_test(NAME "cli: navigate_validate"
          COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc>
                  -DMAP=${PROJECT_SOURCE_DIR}/maps/office.yaml

@@ -21,6 +21,7 @@ endif()
 
 file(READ "${summary}" json)
 foreach(field "decisions" "targets_compared" "samples_per_target" "max_abs_deviation"
+              "mean_deviation"
               "max_deviation_standard_error" "chosen_agrees" "agreement_rate" "time_ms"
               "per_decision")
   string(JSON value ERROR_VARIABLE missing GET "${json}" validation ${field})
@@ -46,6 +47,11 @@ if(max_abs_deviation LESS 0 OR max_abs_deviation GREATER 20 OR
    NOT max_deviation_standard_error GREATER 0 OR max_deviation_standard_error GREATER 5)
   message(FATAL_ERROR "max deviation ${max_abs_deviation} (standard error "
                       "${max_deviation_standard_error})")
+endif()
+# The average signed deviation is no larger in size than the largest.
+string(REGEX REPLACE "^-" "" mean_size "${mean_deviation}")
+if(mean_size GREATER max_abs_deviation)
+  message(FATAL_ERROR "mean deviation ${mean_deviation} beyond the largest ${max_abs_deviation}")
 endif()
 if(chosen_agrees LESS 0 OR chosen_agrees GREATER decisions OR agreement_rate LESS 0 OR
    agreement_rate GREATER 1)
