@@ -153,12 +153,10 @@ std::shared_ptr<const OccupancyMap> DoorMap() {
   return test::MapFromRows(rows, 0.05);
 }
 
-// Returns a diagonal path from (1.2, 1.2) through the door at height `door_y` to
-// `goal`, points 0.2 m apart as hill-climbing would give it.
-std::vector<Pose2> DoorPath(double door_y, const Pose2& goal) {
+// Returns points 0.2 m apart along the polyline through `corners`.
+std::vector<Pose2> Polyline(const std::vector<Pose2>& corners) {
   std::vector<Pose2> path;
-  const Pose2 corners[] = {{1.2, 1.2, 0}, {4.1, door_y, 0}, goal};
-  for (int leg = 0; leg < 2; ++leg) {
+  for (std::size_t leg = 0; leg + 1 < corners.size(); ++leg) {
     const Pose2 &a = corners[leg], &b = corners[leg + 1];
     const int steps = static_cast<int>(std::ceil(PositionDistance(a, b) / 0.2));
     for (int i = 1; i <= steps; ++i) {
@@ -167,6 +165,12 @@ std::vector<Pose2> DoorPath(double door_y, const Pose2& goal) {
     }
   }
   return path;
+}
+
+// Returns a diagonal path from (1.2, 1.2) through the door at height `door_y` to
+// `goal`, points 0.2 m apart as hill-climbing would give it.
+std::vector<Pose2> DoorPath(double door_y, const Pose2& goal) {
+  return Polyline({{1.2, 1.2, 0}, {4.1, door_y, 0}, goal});
 }
 
 TEST_CASE("the dynamic window drives through a door two robot diameters wide") {
@@ -188,20 +192,6 @@ TEST_CASE("the dynamic window does not follow a path that clips the door's jamb"
   INFO("at " << sim->truth().x << ", " << sim->truth().y);
   CHECK(sim->stats().emergency_stops == 0);
   CHECK(sim->truth().x > 3.0);  // it drove up to the door
-}
-
-// Returns points 0.2 m apart along the polyline through `corners`.
-std::vector<Pose2> Polyline(const std::vector<Pose2>& corners) {
-  std::vector<Pose2> path;
-  for (std::size_t leg = 0; leg + 1 < corners.size(); ++leg) {
-    const Pose2 &a = corners[leg], &b = corners[leg + 1];
-    const int steps = static_cast<int>(std::ceil(PositionDistance(a, b) / 0.2));
-    for (int i = 1; i <= steps; ++i) {
-      const double f = static_cast<double>(i) / steps;
-      path.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), 0});
-    }
-  }
-  return path;
 }
 
 TEST_CASE(
