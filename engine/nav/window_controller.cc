@@ -16,13 +16,14 @@ ObstaclePoint ToRobotFrame(const Pose2& odom, double x, double y) {
 
 class WindowPathController : public Controller {
  public:
-  WindowPathController(std::vector<Pose2> waypoints,
-                       std::shared_ptr<const SonarObstacleMemory> obstacles,
+  WindowPathController(std::vector<Pose2> waypoints, std::shared_ptr<SonarObstacleMemory> obstacles,
                        const WindowFollowerParams& params)
       : waypoints_(std::move(waypoints)), obstacles_(std::move(obstacles)), params_(params) {}
 
   Velocity Command(const ControlContext& context) override {
     const Pose2& p = context.odom;
+    if (context.bump_bearing)
+      obstacles_->AddContact(p, *context.bump_bearing, context.robot->radius);
     if (finished_ || waypoints_.empty() ||
         PositionDistance(p, waypoints_.back()) < params_.reach_distance) {
       finished_ = true;
@@ -48,7 +49,7 @@ class WindowPathController : public Controller {
 
  private:
   std::vector<Pose2> waypoints_;
-  std::shared_ptr<const SonarObstacleMemory> obstacles_;
+  std::shared_ptr<SonarObstacleMemory> obstacles_;
   WindowFollowerParams params_;
   std::size_t next_ = 0;
   bool finished_ = false;
@@ -82,6 +83,15 @@ void SonarObstacleMemory::AddScan(const std::vector<double>& ranges, const Pose2
   scans_.push_back(std::move(scan));
   while (static_cast<int>(scans_.size()) > scans_kept_) scans_.pop_front();
   Carve();
+  for (Contact& c : contacts_) --c.scans_left;
+  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
+                                 [](const Contact& c) { return c.scans_left <= 0; }),
+                  contacts_.end());
+}
+
+void SonarObstacleMemory::AddContact(const Pose2& odom, double bearing, double radius) {
+  const Pose2 at = Compose(odom, Pose2{radius * std::cos(bearing), radius * std::sin(bearing), 0});
+  contacts_.push_back({{at.x, at.y}, kContactScansKept});
 }
 
 void SonarObstacleMemory::Carve() {
@@ -108,14 +118,15 @@ void SonarObstacleMemory::Carve() {
 
 std::vector<ObstaclePoint> SonarObstacleMemory::InRobotFrame(const Pose2& odom) const {
   std::vector<ObstaclePoint> out;
-  out.reserve(carved_.size());
+  out.reserve(carved_.size() + contacts_.size());
   for (const ObstaclePoint& p : carved_) out.push_back(ToRobotFrame(odom, p.x, p.y));
+  for (const Contact& c : contacts_) out.push_back(ToRobotFrame(odom, c.point.x, c.point.y));
   return out;
 }
 
-std::unique_ptr<Controller> MakeWindowPathController(
-    std::vector<Pose2> waypoints, std::shared_ptr<const SonarObstacleMemory> obstacles,
-    const WindowFollowerParams& params) {
+std::unique_ptr<Controller> MakeWindowPathController(std::vector<Pose2> waypoints,
+                                                     std::shared_ptr<SonarObstacleMemory> obstacles,
+                                                     const WindowFollowerParams& params) {
   return std::make_unique<WindowPathController>(std::move(waypoints), std::move(obstacles), params);
 }
 

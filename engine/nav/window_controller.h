@@ -13,7 +13,8 @@
 // its range. Points that lie inside another echo's cone, nearer than it, are
 // therefore dropped (free-space carving): as the robot moves, the cones of later
 // scans open the door that earlier arcs closed, and the true jamb, which no
-// cone sees past, stays.
+// cone sees past, stays. Where the bumper stopped the robot (an obstacle up
+// close between two cones, which neither sonar sees) a contact point is kept.
 #ifndef AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
 #define AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
 
@@ -39,9 +40,16 @@ class SonarObstacleMemory {
   // Adds the readings `ranges` (one per beam of the rig; negative = not read)
   // taken at the odometry pose `odom`, dropping the oldest scan when full.
   void AddScan(const std::vector<double>& ranges, const Pose2& odom);
-  // Returns every kept point that no kept echo carves away, in the frame of the
-  // robot at odometry pose `odom`.
+  // Adds a bumper contact at `bearing` (robot frame) of the disc of `radius` at
+  // the odometry pose `odom`: a sure obstacle (no echo carves it), kept for the
+  // next kContactScansKept scans. Up close, an obstacle between two sonars'
+  // cones is seen by neither.
+  void AddContact(const Pose2& odom, double bearing, double radius);
+  // Returns every kept point that no kept echo carves away, and the contacts, in
+  // the frame of the robot at odometry pose `odom`.
   std::vector<ObstaclePoint> InRobotFrame(const Pose2& odom) const;
+
+  static constexpr int kContactScansKept = 20;
 
   // An echo carves a point nearer than its range less this (metres: range noise)…
   static constexpr double kCarveRangeMargin = 0.1;
@@ -58,6 +66,10 @@ class SonarObstacleMemory {
     std::vector<ObstaclePoint> points;  // odometry frame
     std::vector<Echo> echoes;
   };
+  struct Contact {
+    ObstaclePoint point;  // odometry frame
+    int scans_left = 0;
+  };
   // Recomputes carved_ from scans_.
   void Carve();
 
@@ -67,6 +79,7 @@ class SonarObstacleMemory {
   int points_per_reading_;
   std::deque<Scan> scans_;
   std::vector<ObstaclePoint> carved_;  // odometry frame: the points that survive
+  std::vector<Contact> contacts_;
 };
 
 struct WindowFollowerParams {
@@ -78,9 +91,10 @@ struct WindowFollowerParams {
 // Returns a controller that follows `waypoints` (odometry frame) with the dynamic
 // window over the points of `obstacles` (shared with whoever adds the scans),
 // braking to stop at the last waypoint.
-std::unique_ptr<Controller> MakeWindowPathController(
-    std::vector<Pose2> waypoints, std::shared_ptr<const SonarObstacleMemory> obstacles,
-    const WindowFollowerParams& params);
+// Bumper contacts the simulator reports go into `obstacles` too.
+std::unique_ptr<Controller> MakeWindowPathController(std::vector<Pose2> waypoints,
+                                                     std::shared_ptr<SonarObstacleMemory> obstacles,
+                                                     const WindowFollowerParams& params);
 
 }  // namespace amloc
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct ControlContext {
   double time = 0;
   const ClearanceMap* clearance = nullptr;
   const RobotSpec* robot = nullptr;
+  // The bumper: set the step after it stopped the robot, the bearing (robot
+  // frame, radians) of the middle of the touched stretch of the disc.
+  std::optional<double> bump_bearing;
 
   // Returns how far the disc can drive straight along `relative_angle` (robot
   // frame) before touching an obstacle, up to `max_distance` metres.

@@ -9,6 +9,30 @@
 namespace amloc {
 namespace {
 
+// Returns the bearing (robot frame) of the nearest point of a non-free pixel to
+// the robot at `pose`, searched within `reach` metres (0 when none is that near).
+double ContactBearing(const ClearanceMap& clearance, const Pose2& pose, double reach) {
+  const OccupancyMap& map = clearance.map();
+  const Pose2 c = clearance.WorldToMap(pose);
+  const double res = map.resolution;
+  double best = reach, bearing = 0;
+  for (int row = static_cast<int>(std::floor((c.y - reach) / res));
+       row <= static_cast<int>(std::floor((c.y + reach) / res)); ++row) {
+    for (int col = static_cast<int>(std::floor((c.x - reach) / res));
+         col <= static_cast<int>(std::floor((c.x + reach) / res)); ++col) {
+      if (map.At(col, row) == CellState::kFree) continue;
+      const double px = std::clamp(c.x, col * res, (col + 1) * res);
+      const double py = std::clamp(c.y, row * res, (row + 1) * res);
+      const double d = std::hypot(px - c.x, py - c.y);
+      if (d < best) {
+        best = d;
+        bearing = WrapAngle(std::atan2(py - c.y, px - c.x) - c.theta);
+      }
+    }
+  }
+  return bearing;
+}
+
 // Returns the pose after driving the arc (v, w) for `t` seconds from `p`.
 Pose2 Arc(const Pose2& p, double v, double w, double t) {
   if (std::fabs(w) < 1e-9) {
@@ -97,7 +121,8 @@ void RobotSimulator::SetController(std::unique_ptr<Controller> controller) {
 void RobotSimulator::Step(std::vector<std::string>& lines) {
   const double dt = config_.step_s;
   const RobotSpec& robot = config_.robot;
-  ControlContext context{truth_, odom_, velocity_, time(), &clearance_, &robot};
+  ControlContext context{truth_, odom_, velocity_, time(), &clearance_, &robot, bump_bearing_};
+  bump_bearing_.reset();
   Velocity desired = controller_ ? controller_->Command(context) : Velocity{};
   if (controller_ && controller_->Finished()) desired = {};
   const Velocity safe =
@@ -114,6 +139,7 @@ void RobotSimulator::Step(std::vector<std::string>& lines) {
   Pose2 moved = Arc(truth_, next.v, next.w, dt);
   if (!clearance_.Fits(moved.x, moved.y, robot.radius)) {
     ++stats_.emergency_stops;
+    bump_bearing_ = ContactBearing(clearance_, truth_, robot.radius + 0.1);
     next.v = 0;
     moved = Arc(truth_, 0, next.w, dt);
   }

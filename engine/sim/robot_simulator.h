@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,9 @@ struct SimStats {
   double distance_m = 0;
   double turned_rad = 0;
   int scans = 0;
-  int emergency_stops = 0;  // steps where the filter's choice still met an obstacle
+  // Steps where the filter's choice still met an obstacle: the bumper stopped the
+  // robot, and the next control step is told where (ControlContext::bump_bearing).
+  int emergency_stops = 0;
   double min_clearance_m = 0;
 };
 
@@ -121,6 +124,7 @@ class RobotSimulator {
   std::int64_t scan_every_ = 10;
   int only_sonar_next_ = -1;
   bool velocity_filter_ = true;
+  std::optional<double> bump_bearing_;  // for the next control step
   SimStats stats_;
 };
 

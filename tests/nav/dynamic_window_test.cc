@@ -101,6 +101,28 @@ TEST_CASE("a later echo carves the arc points that lie inside its cone, nearer t
   CHECK(missed.InRobotFrame(Pose2{}).size() == 5);
 }
 
+TEST_CASE("a bumper contact blocks driving on into it, and is not carved") {
+  SensorRig rig;
+  rig.beams = {BeamMount{Pose2{0, 0, 0}, DegreesToRadians(15)}};
+  SonarObstacleMemory memory(rig, 6.5, 6, 5);
+  memory.AddContact(Pose2{}, 0.0, 0.26);  // straight ahead on the rim of the disc
+  REQUIRE(memory.InRobotFrame(Pose2{}).size() == 1);
+  CHECK(memory.InRobotFrame(Pose2{})[0].x == Approx(0.26));
+  memory.AddScan({3.0}, Pose2{});  // an echo at 3 m straight ahead: up close it saw nothing
+  CHECK(memory.InRobotFrame(Pose2{}).size() == 1 + 5);
+  const RobotSpec robot;
+  const DynamicWindowParams params;
+  const DynamicWindowChoice on = ChooseDynamicWindowVelocity(
+      {0, 0}, memory.InRobotFrame(Pose2{}), {2, 0}, robot.max_speed, robot, params);
+  CHECK(on.velocity.v == 0);
+  // Turned round, the robot may drive away from it.
+  const DynamicWindowChoice away = ChooseDynamicWindowVelocity(
+      {0, 0}, memory.InRobotFrame(Pose2{0, 0, kPi}), {2, 0}, robot.max_speed, robot, params);
+  CHECK(away.velocity.v > 0);
+  for (int i = 0; i < SonarObstacleMemory::kContactScansKept; ++i) memory.AddScan({-1}, Pose2{});
+  CHECK(memory.InRobotFrame(Pose2{}).empty());  // forgotten, as are the old echoes
+}
+
 // Runs the simulator with the window path controller (safe-velocity filter off)
 // for `seconds`, feeding it every sonar scan; returns the simulator.
 std::unique_ptr<RobotSimulator> DriveWithWindow(std::shared_ptr<const OccupancyMap> map,

@@ -170,6 +170,34 @@ TEST_CASE("Waypoints are visited and a seed repeats the run exactly") {
   CHECK(a != c);
 }
 
+// Drives straight on at 0.3 m/s and keeps the bumper bearings it is told.
+class StraightOn : public Controller {
+ public:
+  Velocity Command(const ControlContext& context) override {
+    if (context.bump_bearing) bumps.push_back(*context.bump_bearing);
+    return {0.3, 0};
+  }
+  std::string Describe() const override { return "straight on"; }
+  std::vector<double> bumps;
+};
+
+TEST_CASE("Without the velocity filter the bumper stops the robot and says where it touched") {
+  // In the corridor (free y ∈ [0, 4.5]) facing the south wall 30° off head-on.
+  SimConfig config = Quiet(Pose2{5, 1.0, DegreesToRadians(-60)});
+  auto sim = RobotSimulator::Create(test::RepoMap("corridor"), config);
+  REQUIRE(sim.ok());
+  sim.value()->SetVelocityFilter(false);
+  auto controller = std::make_unique<StraightOn>();
+  const StraightOn* straight = controller.get();
+  sim.value()->SetController(std::move(controller));
+  test::RunFor(*sim.value(), 10.0);
+  CHECK(sim.value()->stats().emergency_stops > 0);
+  CHECK(sim.value()->truth().y >= config.robot.radius);  // stopped at the wall, not in it
+  REQUIRE(!straight->bumps.empty());
+  // The wall's nearest point lies 30° to the right of the heading.
+  for (double bearing : straight->bumps) CHECK(RadiansToDegrees(bearing) == Approx(-30).margin(8));
+}
+
 TEST_CASE("Odometry drifts from the truth only by its noise") {
   auto map = test::RepoMap("corridor");
   for (bool noisy : {false, true}) {
