@@ -45,12 +45,15 @@ const fs::path& ScratchDir() {
   static const fs::path dir = [] {
     std::string templ = (fs::temp_directory_path() / "amloc_fuzz_XXXXXX").string();
     Check(::mkdtemp(templ.data()) != nullptr, "cannot create a scratch folder");
-    std::atexit([] {
-      std::error_code ignored;
-      fs::remove_all(ScratchDir(), ignored);
-    });
     return fs::path(templ);
   }();
+  // Registered once `dir` is built, so it runs before `dir` is destroyed (exit
+  // handlers run in reverse order of registration).
+  static const bool removed_at_exit = std::atexit([] {
+                                        std::error_code ignored;
+                                        fs::remove_all(dir, ignored);
+                                      }) == 0;
+  (void)removed_at_exit;
   return dir;
 }
 
