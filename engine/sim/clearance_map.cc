@@ -113,22 +113,31 @@ double ClearanceMap::At(double x, double y) const {
 }
 
 bool ClearanceMap::Fits(double x, double y, double radius) const {
-  if (At(x, y) >= radius) return true;
+  return At(x, y) >= radius || !NearestObstacle(x, y, radius);
+}
+
+std::optional<Pose2> ClearanceMap::NearestObstacle(double x, double y, double reach) const {
   const Pose2 p = WorldToMap(Pose2{x, y, 0});
   const double res = map_->resolution;
-  const int col0 = static_cast<int>(std::floor((p.x - radius) / res));
-  const int col1 = static_cast<int>(std::floor((p.x + radius) / res));
-  const int row0 = static_cast<int>(std::floor((p.y - radius) / res));
-  const int row1 = static_cast<int>(std::floor((p.y + radius) / res));
+  const int col0 = static_cast<int>(std::floor((p.x - reach) / res));
+  const int col1 = static_cast<int>(std::floor((p.x + reach) / res));
+  const int row0 = static_cast<int>(std::floor((p.y - reach) / res));
+  const int row1 = static_cast<int>(std::floor((p.y + reach) / res));
+  std::optional<Pose2> nearest;
+  double best = reach * reach;
   for (int row = row0; row <= row1; ++row) {
-    const double dy = std::max({row * res - p.y, 0.0, p.y - (row + 1) * res});
+    const double py = std::clamp(p.y, row * res, (row + 1) * res);
     for (int col = col0; col <= col1; ++col) {
       if (map_->At(col, row) == CellState::kFree) continue;
-      const double dx = std::max({col * res - p.x, 0.0, p.x - (col + 1) * res});
-      if (dx * dx + dy * dy < radius * radius) return false;
+      const double px = std::clamp(p.x, col * res, (col + 1) * res);
+      const double d2 = (px - p.x) * (px - p.x) + (py - p.y) * (py - p.y);
+      if (d2 < best) {
+        best = d2;
+        nearest = MapToWorld(Pose2{px, py, 0});
+      }
     }
   }
-  return true;
+  return nearest;
 }
 
 }  // namespace amloc

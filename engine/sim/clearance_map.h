@@ -5,6 +5,7 @@
 #define AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/common/pose.h"
@@ -27,6 +28,9 @@ class ClearanceMap {
   // no point of a blocked pixel lies nearer than `radius` (exact; At's lower
   // bound, up to 0.7 pixels short, settles the points well clear of the walls).
   bool Fits(double x, double y, double radius) const;
+  // Returns the world point of a non-free pixel nearest to the world point (x, y)
+  // when one lies nearer than `reach` metres (exact, pixel by pixel).
+  std::optional<Pose2> NearestObstacle(double x, double y, double reach) const;
   // Returns the world point (x, y) in the map's frame (metres from pixel (0, 0)'s corner).
   Pose2 WorldToMap(const Pose2& world) const;
   // Returns a map-frame pose in the world.

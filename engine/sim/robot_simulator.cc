@@ -9,28 +9,12 @@
 namespace amloc {
 namespace {
 
-// Returns the bearing (robot frame) of the nearest point of a non-free pixel to
-// the robot at `pose`, searched within `reach` metres (0 when none is that near).
+// Returns the bearing (robot frame) of the nearest obstacle point to the robot
+// at `pose`, searched within `reach` metres (0 when none is that near).
 double ContactBearing(const ClearanceMap& clearance, const Pose2& pose, double reach) {
-  const OccupancyMap& map = clearance.map();
-  const Pose2 c = clearance.WorldToMap(pose);
-  const double res = map.resolution;
-  double best = reach, bearing = 0;
-  for (int row = static_cast<int>(std::floor((c.y - reach) / res));
-       row <= static_cast<int>(std::floor((c.y + reach) / res)); ++row) {
-    for (int col = static_cast<int>(std::floor((c.x - reach) / res));
-         col <= static_cast<int>(std::floor((c.x + reach) / res)); ++col) {
-      if (map.At(col, row) == CellState::kFree) continue;
-      const double px = std::clamp(c.x, col * res, (col + 1) * res);
-      const double py = std::clamp(c.y, row * res, (row + 1) * res);
-      const double d = std::hypot(px - c.x, py - c.y);
-      if (d < best) {
-        best = d;
-        bearing = WrapAngle(std::atan2(py - c.y, px - c.x) - c.theta);
-      }
-    }
-  }
-  return bearing;
+  const std::optional<Pose2> nearest = clearance.NearestObstacle(pose.x, pose.y, reach);
+  if (!nearest) return 0;
+  return WrapAngle(std::atan2(nearest->y - pose.y, nearest->x - pose.x) - pose.theta);
 }
 
 // Returns the pose after driving the arc (v, w) for `t` seconds from `p`.
