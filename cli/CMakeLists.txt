@@ -3,6 +3,7 @@ add_executable(amloc
   common_options.cc
   entropy_command.cc
   experiment_command.cc
+  flag_names.cc
   localize_command.cc
   model_command.cc
   navigate_command.cc

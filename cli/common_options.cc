@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include "cli/flag_names.h"
+
 namespace amloc::cli {
 
 void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw,
@@ -104,7 +106,7 @@ Status Resolve(const CommonOptions& raw, LocalizeOptions& options) {
 }
 
 int ReportError(const Error& error) {
-  std::cerr << "amloc: error: " << error.ToString() << "\n";
+  std::cerr << "amloc: error: " << WithFlagNames(error).ToString() << "\n";
   return 1;
 }
 

@@ -20,4 +20,9 @@ Error MakeError(std::string file, int line, std::string field, std::string messa
   return Error{std::move(file), line, std::move(field), std::move(message)};
 }
 
+Error WithCode(Error error, ErrorCode code) {
+  error.code = code;
+  return error;
+}
+
 }  // namespace amloc

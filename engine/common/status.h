@@ -9,12 +9,24 @@
 
 namespace amloc {
 
-// What went wrong and where: `file:line: field: message` (parts left empty are omitted).
+// What kind of failure an Error is, for callers that react to it (a study keeps
+// going past a grid refused for memory; everything else stops the run).
+enum class ErrorCode {
+  kInvalid,         // bad input: a malformed file or line, a bad option value
+  kRefusedMemory,   // the grid would not fit the memory limit; nothing was allocated
+  kIo,              // a file or connection could not be read or written
+  kInterrupted,     // the run was stopped (a signal, a lost live robot)
+};
+
+// What went wrong and where: `file:line: field: message` (parts left empty are
+// omitted). `field` is the engine's name for the value at fault (an option field
+// such as "xy_res", or a field of a file); the CLI shows an option's flag instead.
 struct Error {
   std::string file;
   int line = 0;  // 1-based; 0 when the error is not tied to a line.
   std::string field;
   std::string message;
+  ErrorCode code = ErrorCode::kInvalid;
 
   // Returns the error as one human-readable line.
   std::string ToString() const;
@@ -24,6 +36,8 @@ struct Error {
 Error MakeError(std::string message);
 // Returns an error located at `file`, `line` (0 = none) and `field` (may be empty).
 Error MakeError(std::string file, int line, std::string field, std::string message);
+// Returns `error` with its code set to `code`.
+Error WithCode(Error error, ErrorCode code);
 
 // Either a value or an Error. Accessing the wrong alternative is a programming error.
 template <typename T>
