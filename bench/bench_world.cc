@@ -3,8 +3,8 @@
 #include <map>
 #include <tuple>
 
-#include "engine/filter/cpu_backend.h"
-#include "engine/filter/reference_backend.h"
+#include "engine/backend/cpu_backend.h"
+#include "engine/backend/reference_backend.h"
 #include "engine/sensor/ray_cast.h"
 
 namespace amloc::bench {
@@ -61,8 +61,8 @@ const BenchWorld& GetBenchWorld(int nx, int ny, int ntheta) {
   return cache.emplace(std::make_tuple(nx, ny, ntheta), std::move(world)).first->second;
 }
 
-std::unique_ptr<FilterBackend> MakeBackend(const BenchWorld& world, bool reference) {
-  std::unique_ptr<FilterBackend> backend;
+std::unique_ptr<ComputeBackend> MakeBackend(const BenchWorld& world, bool reference) {
+  std::unique_ptr<ComputeBackend> backend;
   if (reference) {
     backend = std::make_unique<ReferenceBackend>(world.model->tables, world.grid_map->free);
   } else {

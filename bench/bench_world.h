@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/filter_backend.h"
 #include "engine/filter/markov_filter.h"
 
 namespace amloc::bench {
@@ -25,7 +25,7 @@ const BenchWorld& GetBenchWorld(int nx, int ny, int ntheta);
 
 // Returns a fresh CPU (reference = false) or reference backend over `world`, holding
 // the uniform belief.
-std::unique_ptr<FilterBackend> MakeBackend(const BenchWorld& world, bool reference);
+std::unique_ptr<ComputeBackend> MakeBackend(const BenchWorld& world, bool reference);
 
 }  // namespace amloc::bench
 

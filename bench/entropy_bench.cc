@@ -17,8 +17,8 @@
 
 #include "bench/bench_world.h"
 #include "engine/entropy/entropy_scheduler.h"
-#include "engine/filter/cpu_backend.h"
-#include "engine/filter/reference_backend.h"
+#include "engine/backend/cpu_backend.h"
+#include "engine/backend/reference_backend.h"
 
 namespace amloc::bench {
 namespace {
@@ -112,7 +112,7 @@ void ExpectedEntropy(benchmark::State& state, EntropyMethod method, bool referen
     state.SkipWithError("the sonar ring does not have 24 sensors of 64 range bins");
     return;
   }
-  std::unique_ptr<FilterBackend> backend;
+  std::unique_ptr<ComputeBackend> backend;
   if (reference) {
     backend = std::make_unique<ReferenceBackend>(world.model->tables, grid_map.free);
   } else {

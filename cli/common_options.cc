@@ -6,7 +6,7 @@
 
 namespace amloc::cli {
 
-void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw,
+void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& raw,
                       SensorChoice sensors) {
   command.add_option("--map", options.map_path, "Map: ROS map_server YAML, or a CMU .dat[.gz] map")
       ->required()
@@ -96,7 +96,7 @@ void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions
       ->check(CLI::NonNegativeNumber);
 }
 
-Status Resolve(const CommonOptions& raw, LocalizeOptions& options) {
+Status Resolve(const CommonOptions& raw, WorldOptions& options) {
   options.sensor = raw.sensor == "sonar" ? SensorKind::kSonar : SensorKind::kLaser;
   Result<BackendKind> backend = ParseBackendKind(raw.backend);
   if (!backend.ok()) return backend.error();

@@ -6,11 +6,11 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "engine/app/localize_run.h"
+#include "engine/world/world.h"
 
 namespace amloc::cli {
 
-// Option values as typed, converted into LocalizeOptions by Resolve.
+// Option values as typed, converted into WorldOptions by Resolve.
 struct CommonOptions {
   std::string sensor = "laser";
   std::string backend = "auto";
@@ -23,11 +23,11 @@ enum class SensorChoice { kSonarOrLaser, kSonarOnly };
 // Adds --map, --xy-res, --angles, --sensor, --beams, model and noise parameters,
 // --backend, --threads and --memory-limit-gb to `command`, bound to `options`.
 // With kSonarOnly (the simulated B21 ring) the laser options are left out.
-void AddCommonOptions(CLI::App& command, LocalizeOptions& options, CommonOptions& raw,
+void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& raw,
                       SensorChoice sensors = SensorChoice::kSonarOrLaser);
 
 // Copies the textual choices into `options`; returns an error for a bad choice.
-Status Resolve(const CommonOptions& raw, LocalizeOptions& options);
+Status Resolve(const CommonOptions& raw, WorldOptions& options);
 
 // Prints "amloc: error: …" on stderr and returns the exit code 1.
 int ReportError(const Error& error);

@@ -15,7 +15,7 @@ struct EntropyArgs {
 };
 
 int RunEntropyCommand(EntropyArgs& args) {
-  Status resolved = Resolve(args.raw, args.options.model);
+  Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return ReportError(resolved.error());
   Result<EntropyMethod> method = ParseEntropyMethod(args.method);
   if (!method.ok()) return ReportError(method.error());
@@ -55,7 +55,7 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
   auto args = std::make_shared<EntropyArgs>();
   CLI::App* command = app.add_subcommand(
       "entropy", "Expected entropy of reading each sensor once, from a saved belief");
-  AddCommonOptions(*command, args->options.model, args->raw);
+  AddCommonOptions(*command, args->options.world, args->raw);
   command->add_option("--belief", args->options.belief_path, "Belief .npy with its JSON sidecar")
       ->required()
       ->check(CLI::ExistingFile);

@@ -16,11 +16,11 @@ struct SensingExperimentArgs {
 
 int RunSensingExperimentCommand(SensingExperimentArgs& args) {
   args.raw.sensor = "sonar";
-  Status resolved = Resolve(args.raw, args.options.model);
+  Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return ReportError(resolved.error());
   Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
   if (!method.ok()) return ReportError(method.error());
-  args.options.model.sensing_method = method.value();
+  args.options.method = method.value();
   int last_run = 0;
   Result<nlohmann::json> summary =
       RunSensingExperiment(args.options, [&](int run, const std::string& policy, int step) {
@@ -55,7 +55,7 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
   CLI::App* command = experiment->add_subcommand(
       "active-sensing",
       "Figs. 15-16: one sonar reading per step, by expected entropy or at random");
-  AddCommonOptions(*command, sensing->options.model, sensing->raw);
+  AddCommonOptions(*command, sensing->options.world, sensing->raw);
   command->add_option("--runs", sensing->options.runs, "Runs, each from a random true pose")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -11,10 +11,14 @@ std::string FlagForField(const std::string& field) {
       {"angles", "--angles"},
       {"backend", "--backend"},
       {"connect", "--connect"},
+      {"memory_limit_gb", "--memory-limit-gb"},
       {"method", "--method"},
       {"out_dir", "--out"},
+      {"png_dir", "--png"},
       {"readings", "--readings"},
+      {"runs", "--runs"},
       {"start_scans", "--starts"},
+      {"steps", "--steps"},
       {"xy_res", "--xy-res"},
   };
   const auto found = kFlags.find(field);
@@ -23,6 +27,7 @@ std::string FlagForField(const std::string& field) {
 
 Error WithFlagNames(Error error) {
   error.field = FlagForField(error.field);
+  error.message = ReplaceOptionNames(error.message, FlagForField);
   return error;
 }
 

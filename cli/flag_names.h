@@ -14,7 +14,7 @@ namespace amloc::cli {
 // or `field` itself when it is not an option (a field of a file, say).
 std::string FlagForField(const std::string& field);
 
-// Returns `error` with its field shown as the flag the user typed.
+// Returns `error` with its field, and the `{name}`s of its message, shown as flags.
 Error WithFlagNames(Error error);
 
 }  // namespace amloc::cli

@@ -1,4 +1,3 @@
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -8,6 +7,8 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "engine/app/localize_run.h"
+#include "engine/io/directory.h"
 #include "engine/net/interrupt.h"
 
 namespace amloc::cli {
@@ -60,9 +61,9 @@ class ProgressPrinter {
 };
 
 int RunLocalizeCommand(LocalizeArgs& args) {
-  Status resolved = Resolve(args.raw, args.options);
+  Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return ReportError(resolved.error());
-  if (args.options.log_path.empty() == args.options.connect.empty()) {
+  if (args.options.input.log_path.empty() == args.options.input.connect.empty()) {
     return ReportError(MakeError("", 0, "--log", "give either --log FILE or --connect HOST:PORT"));
   }
   Result<SensingPolicy> sensing = ParseSensingPolicy(args.sensing);
@@ -71,39 +72,37 @@ int RunLocalizeCommand(LocalizeArgs& args) {
   Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
   if (!method.ok()) return ReportError(method.error());
   args.options.sensing_method = method.value();
-  args.options.log_format = args.format == "carmen" ? LogFormat::kCarmen
+  args.options.input.log_format = args.format == "carmen" ? LogFormat::kCarmen
                             : args.format == "wean" ? LogFormat::kWean
                                                     : LogFormat::kAuto;
-  if (!args.options.png_dir.empty() && ::mkdir(args.options.png_dir.c_str(), 0755) != 0 &&
-      errno != EEXIST) {
-    return ReportError(MakeError(args.options.png_dir, 0, "--png", "cannot create directory"));
+  if (!args.options.outputs.png_dir.empty()) {
+    Status made = EnsureDirectory(args.options.outputs.png_dir, "png_dir");
+    if (!made.ok()) return ReportError(made.error());
   }
   InstallInterruptHandler();  // SIGINT/SIGTERM: write what we have, then exit non-zero
   auto printer = std::make_shared<ProgressPrinter>(args.quiet);
-  Result<nlohmann::json> summary =
+  Result<LocalizeSummary> summary =
       RunLocalize(args.options, [printer](const LocalizeProgress& p) { (*printer)(p); });
   printer->EndLine();
   if (!summary.ok()) return ReportError(summary.error());
-  const nlohmann::json& s = summary.value();
-  std::printf("updates %d  final (%.3f, %.3f, %.1f deg)  entropy %.3f\n", s["steps"].get<int>(),
-              s["final"]["x"].get<double>(), s["final"]["y"].get<double>(),
-              s["final"]["theta"].get<double>() * 180.0 / 3.14159265358979,
-              s["final"]["entropy"].get<double>());
-  if (!s["first_within_step"].is_null()) {
+  const LocalizeSummary& s = summary.value();
+  std::printf("updates %d  final (%.3f, %.3f, %.1f deg)  entropy %.3f\n", s.steps,
+              s.final_pose.x, s.final_pose.y, s.final_pose.theta * 180.0 / 3.14159265358979,
+              s.final_entropy);
+  if (s.metrics.first_within_step) {
     std::printf("first within tolerance at update %d, %.1f%% of updates within after it",
-                s["first_within_step"].get<int>(),
-                100.0 * s["fraction_within_after_first"].get<double>());
-    if (!s["converged_step"].is_null()) {
-      std::printf(", converged from update %d", s["converged_step"].get<int>());
+                *s.metrics.first_within_step,
+                100.0 * s.metrics.fraction_within_after_first.value_or(0));
+    if (s.metrics.converged_step) {
+      std::printf(", converged from update %d", *s.metrics.converged_step);
     }
     std::printf("\n");
-  } else if (!s["error_final"].is_null()) {
+  } else if (s.error_final && s.error_final->xy_m) {
     std::printf("never within tolerance of the reference poses\n");
   }
   std::printf("%.1f ms per update on %s, grid %d x %d x %d, peak RSS %.0f MB\n",
-              s["timing"]["per_update_ms"].get<double>(), s["backend"].get<std::string>().c_str(),
-              s["grid"]["nx"].get<int>(), s["grid"]["ny"].get<int>(),
-              s["grid"]["ntheta"].get<int>(), s["peak_rss_mb"].get<double>());
+              s.timing.per_update_ms, s.backend.c_str(), s.grid.nx, s.grid.ny, s.grid.ntheta,
+              s.peak_rss_mb);
   return 0;
 }
 
@@ -113,34 +112,34 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
   auto args = std::make_shared<LocalizeArgs>();
   CLI::App* command = app.add_subcommand(
       "localize", "Passive global localization over a recorded log, from a uniform prior");
-  AddCommonOptions(*command, args->options, args->raw);
-  command->add_option("--log", args->options.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
+  AddCommonOptions(*command, args->options.world, args->raw);
+  command->add_option("--log", args->options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
       ->check(CLI::ExistingFile);
-  command->add_option("--connect", args->options.connect,
+  command->add_option("--connect", args->options.input.connect,
                       "Instead of --log: a live robot's HOST:PORT streaming CARMEN lines");
   command
-      ->add_option("--stall-timeout", args->options.stall_timeout_s,
+      ->add_option("--stall-timeout", args->options.input.stall_timeout_s,
                    "Live robot: seconds of silence after which it counts as lost")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--format", args->format, "Log format")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "carmen", "wean"}));
-  command->add_option("--poses", args->options.poses_csv, "Write one CSV row per sensor update");
-  command->add_option("--summary", args->options.summary_json, "Write the run's summary JSON");
-  command->add_option("--belief-out", args->options.belief_out,
+  command->add_option("--poses", args->options.outputs.poses_csv, "Write one CSV row per sensor update");
+  command->add_option("--summary", args->options.outputs.summary_json, "Write the run's summary JSON");
+  command->add_option("--belief-out", args->options.outputs.belief_out,
                       "Write the final belief (.npy + .json)");
   command
       ->add_option("--belief", args->options.prior_belief,
                    "Start from this belief (.npy) instead of uniform")
       ->check(CLI::ExistingFile);
-  command->add_option("--png", args->options.png_dir, "Write belief pictures into this directory");
+  command->add_option("--png", args->options.outputs.png_dir, "Write belief pictures into this directory");
   command
-      ->add_option("--png-every", args->options.png_every,
+      ->add_option("--png-every", args->options.outputs.png_every,
                    "Picture at updates 1-5, every N-th and the last")
       ->capture_default_str();
   command
-      ->add_option("--max-steps", args->options.max_steps, "Stop after N updates (0 = whole log)")
+      ->add_option("--max-steps", args->options.input.max_steps, "Stop after N updates (0 = whole log)")
       ->capture_default_str();
   command->add_option("--tolerance-xy", args->options.tolerance.xy_m, "Within tolerance: metres")
       ->capture_default_str();
@@ -164,7 +163,7 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
                    "Kidnapped robot: uniform share mixed into the belief each update (0 = off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  command->add_flag("--strict", args->options.strict, "Stop at the first malformed log line");
+  command->add_flag("--strict", args->options.input.strict, "Stop at the first malformed log line");
   command->add_flag("--quiet", args->quiet, "No progress lines");
   return [args, command]() -> int {
     if (!*command) return -1;

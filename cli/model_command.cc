@@ -4,60 +4,42 @@
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "engine/app/model_export.h"
-#include "engine/log/log_reader.h"
-#include "engine/map/map_loader.h"
+#include "engine/world/world.h"
 
 namespace amloc::cli {
 namespace {
 
 struct ModelArgs {
-  LocalizeOptions options;
+  WorldOptions world;
   CommonOptions raw;
   std::string log;
   std::string out;
 };
 
-// Returns the laser geometry from the log's first laser scan, or a 180-beam,
-// 1°-spaced laser starting at −90° when no log is given.
-Result<LaserRecord> LaserGeometry(const std::string& log) {
+// Returns the rig the model is cast for: the sonar ring; the laser of the log's
+// first laser scan; or, without a log, a 180-beam laser 1° apart from −90°.
+Result<SensorRig> ModelRig(const WorldOptions& world, const std::string& log) {
+  if (world.sensor == SensorKind::kSonar) return MakeSonarRing(world.sonar);
+  if (!log.empty()) return RigOfLog(world, log, LogFormat::kAuto);
   LaserRecord record;
   record.start_angle = -3.14159265358979323846 / 2;
   record.angular_resolution = 3.14159265358979323846 / 180;
   record.ranges.assign(180, 0.0);
-  if (log.empty()) return record;
-  Result<std::unique_ptr<LogReader>> reader = LogReader::Open(log);
-  if (!reader.ok()) return reader.error();
-  while (true) {
-    Result<std::optional<LogRecord>> next = reader.value()->Next();
-    if (!next.ok()) continue;
-    if (!next.value()) break;
-    if (const auto* laser = std::get_if<LaserRecord>(&*next.value())) return *laser;
-  }
-  if (!reader.value()->source_status().ok()) return reader.value()->source_status().error();
-  return MakeError(log, 0, "", "no laser scan in the log");
+  return LaserRigFromRecord(record, world.laser);
 }
 
 int RunModelCommand(ModelArgs& args) {
-  Status resolved = Resolve(args.raw, args.options);
+  Status resolved = Resolve(args.raw, args.world);
   if (!resolved.ok()) return ReportError(resolved.error());
-  Result<OccupancyMap> map = LoadMap(args.options.map_path);
+  Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(args.world);
   if (!map.ok()) return ReportError(map.error());
-  Result<GridMap> grid = BuildGridMap(std::make_shared<OccupancyMap>(std::move(map).value()),
-                                      args.options.xy_res, args.options.angles);
+  Result<std::shared_ptr<const GridMap>> grid = BuildWorldGrid(map.value(), args.world);
   if (!grid.ok()) return ReportError(grid.error());
-  SensorRig rig;
-  if (args.options.sensor == SensorKind::kSonar) {
-    rig = MakeSonarRing(args.options.sonar);
-  } else {
-    Result<LaserRecord> laser = LaserGeometry(args.log);
-    if (!laser.ok()) return ReportError(laser.error());
-    Result<SensorRig> laser_rig = LaserRigFromRecord(laser.value(), args.options.laser);
-    if (!laser_rig.ok()) return ReportError(laser_rig.error());
-    rig = laser_rig.value();
-  }
-  const SensorModel model = BuildSensorModel(grid.value(), rig, args.options.beam_model);
+  Result<SensorRig> rig = ModelRig(args.world, args.log);
+  if (!rig.ok()) return ReportError(rig.error());
+  const SensorModel model = BuildSensorModel(*grid.value(), rig.value(), args.world.beam_model);
   Result<nlohmann::json> json =
-      ExportSensorModel(grid.value(), model, args.options.map_path, args.out);
+      ExportSensorModel(*grid.value(), model, args.world.map_path, args.out);
   if (!json.ok()) return ReportError(json.error());
   std::printf("wrote %s/D.npy (%zu table(s), %s), M.npy (%d x %d), model.json\n", args.out.c_str(),
               model.tables->tables.size(), json.value()["D"]["dtype"].get<std::string>().c_str(),
@@ -71,7 +53,7 @@ CommandRunner AddModelCommand(CLI::App& app) {
   auto args = std::make_shared<ModelArgs>();
   CLI::App* command = app.add_subcommand(
       "model", "Export the sensor model: expected ranges D, likelihoods M, geometry");
-  AddCommonOptions(*command, args->options, args->raw);
+  AddCommonOptions(*command, args->world, args->raw);
   command->add_option("--log", args->log, "Take the laser's beam angles from this log's first scan")
       ->check(CLI::ExistingFile);
   command->add_option("--out", args->out, "Output directory")->required();

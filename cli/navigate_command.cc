@@ -31,9 +31,9 @@ struct NavArgs {
 
 // Adds the options of the navigation decision and the closed loop.
 void AddNavOptions(CLI::App& command, NavArgs& args) {
-  args.options.model.xy_res = kNavXyRes;
-  args.options.model.angles = kNavAngles;
-  AddCommonOptions(command, args.options.model, args.raw, SensorChoice::kSonarOnly);
+  args.options.world.xy_res = kNavXyRes;
+  args.options.world.angles = kNavAngles;
+  AddCommonOptions(command, args.options.world, args.raw, SensorChoice::kSonarOnly);
   NavigateOptions& o = args.options;
   NavParams& nav = o.nav;
   command.add_option("--budget", o.budget_s, "Simulated seconds allowed to localize")
@@ -78,7 +78,7 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
 
 Status ResolveNav(NavArgs& args) {
   args.options.nav.entropy.scan_sigma_theta = DegreesToRadians(args.scan_sigma_theta_deg);
-  Status resolved = Resolve(args.raw, args.options.model);
+  Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return resolved;
   Result<OccupancyMethod> method =
       ParseOccupancyMethod(args.occupancy_method, "--occupancy-method");
@@ -100,7 +100,7 @@ int RunNavigateCommand(NavArgs& args) {
     p.theta = DegreesToRadians(p.theta);  // --start takes degrees
     args.options.start = p;
   }
-  Result<NavWorld> world = BuildNavWorld(args.options.model, args.options.nav);
+  Result<NavWorld> world = BuildNavWorld(args.options.world, args.options.nav);
   if (!world.ok()) return ReportError(world.error());
   double last_report = -10;
   Result<nlohmann::json> summary =

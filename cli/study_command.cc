@@ -1,17 +1,19 @@
 // `amloc study resolutions|active-sensing|kidnap`: studies over recorded logs.
-#include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "engine/app/active_sensing_study.h"
 #include "engine/app/resolution_study.h"
+#include "engine/io/directory.h"
+#include "engine/log/log_surgery.h"
 #include "engine/net/interrupt.h"
 
 namespace amloc::cli {
@@ -98,9 +100,9 @@ struct StudyArgs {
 };
 
 Status ResolveStudy(StudyArgs& args) {
-  Status resolved = Resolve(args.raw, args.options);
+  Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return resolved;
-  args.options.log_format = args.format == "carmen" ? LogFormat::kCarmen
+  args.options.input.log_format = args.format == "carmen" ? LogFormat::kCarmen
                             : args.format == "wean" ? LogFormat::kWean
                                                     : LogFormat::kAuto;
   Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
@@ -110,11 +112,13 @@ Status ResolveStudy(StudyArgs& args) {
   return Status();
 }
 
-void PrintOptional(const char* format, const nlohmann::json& value) {
-  if (value.is_null()) {
+// Prints `value` in `format`, or a dash when it is absent.
+template <typename T>
+void PrintOptional(const char* format, const std::optional<T>& value) {
+  if (!value) {
     std::printf("%8s", "-");
   } else {
-    std::printf(format, value.get<double>());
+    std::printf(format, static_cast<double>(*value));
   }
 }
 
@@ -131,33 +135,32 @@ int RunResolutions(StudyArgs& args) {
   study.xy_res = res.value();
   study.angles = angles.value();
   auto bar = std::make_shared<ProgressBar>();
-  Result<nlohmann::json> summary =
+  Result<ResolutionStudyResult> result =
       RunResolutionStudy(study, [bar](const StudyProgress& p) { (*bar)(p); });
   bar->EndLine();
-  if (!summary.ok()) return ReportError(summary.error());
-  const nlohmann::json& s = summary.value();
+  if (!result.ok()) return ReportError(result.error());
   std::printf("%6s %6s %12s %9s %9s %9s %8s %8s %8s %8s %8s\n", "xy_res", "angles", "cells",
               "mem_MB", "rss_MB", "ms/upd", "fix", "within", "median", "1-mode", "after");
-  for (const nlohmann::json& g : s["grids"]) {
-    std::printf("%6.3g %6d %12.0f %9.1f ", g["xy_res"].get<double>(), g["angles"].get<int>(),
-                g["cells"].get<double>(), g["memory_mb"].get<double>());
-    if (g["status"] != "ok") {
-      std::printf("refused: %s\n", g["note"].get<std::string>().c_str());
+  for (const ResolutionRow& g : result.value().rows) {
+    std::printf("%6.3g %6d %12.0f %9.1f ", g.xy_res, g.angles, g.cells, g.memory_mb);
+    if (g.refused) {
+      std::printf("refused: %s\n", g.note.c_str());
       continue;
     }
-    PrintOptional("%9.1f ", g["peak_rss_mb"]);
-    PrintOptional("%9.2f ", g["per_update_ms"]);
-    PrintOptional("%8.0f ", g["first_within_step"]);
-    PrintOptional("%8.3f ", g["fraction_within_after_first"]);
-    PrintOptional("%8.3f ", g["median_error_xy_m"]);
-    PrintOptional("%8.0f ", g["mode_first_collapsed_step"]);
-    PrintOptional("%8.3f", g["mode_fraction_collapsed_after_first"]);
+    PrintOptional("%9.1f ", g.peak_rss_mb);
+    PrintOptional("%9.2f ", g.per_update_ms);
+    PrintOptional("%8.0f ", g.first_within_step);
+    PrintOptional("%8.3f ", g.fraction_within_after_first);
+    PrintOptional("%8.3f ", g.median_error_xy_m);
+    PrintOptional("%8.0f ", g.mode_first_collapsed_step);
+    PrintOptional("%8.3f", g.mode_fraction_collapsed_after_first);
     std::printf("\n");
   }
+  const ResolutionFits& fits = result.value().fits;
   std::printf("log-log slope of time per update against cells: ");
-  PrintOptional("%.2f", s["fit"]["per_update_ms_vs_cells_slope"]);
+  PrintOptional("%.2f", fits.per_update_ms);
   std::printf(" (updates 2-6: ");
-  PrintOptional("%.2f", s["fit"]["first_updates_ms_vs_cells_slope"]);
+  PrintOptional("%.2f", fits.first_updates_ms);
   std::printf(
       ")\n(fix: first update within tolerance; within: share of updates within after it;\n"
       " median: median error in m; 1-mode: first update with >= 0.9 of the mass in one\n"
@@ -187,27 +190,31 @@ int RunActiveSensing(StudyArgs& args) {
     }
   }
   auto bar = std::make_shared<ProgressBar>();
-  Result<nlohmann::json> summary =
+  Result<ActiveSensingStudyResult> result =
       RunActiveSensingStudy(study, [bar](const StudyProgress& p) { (*bar)(p); });
   bar->EndLine();
-  if (!summary.ok()) return ReportError(summary.error());
-  const nlohmann::json& s = summary.value();
-  const int last = s["readings"].get<int>() - 1;
-  std::printf("mean over %zu runs (start scans", s["start_scans"].size());
-  for (const auto& start : s["start_scans"]) std::printf(" %d", start.get<int>());
+  if (!result.ok()) return ReportError(result.error());
+  const ActiveSensingStudyResult& s = result.value();
+  const int last = s.readings - 1;
+  std::printf("mean over %zu runs (start scans", s.start_scans.size());
+  for (int start : s.start_scans) std::printf(" %d", start);
   std::printf("):\n");
-  for (const char* policy : {"entropy", "random"}) {
-    std::printf("  %-8s", policy);
+  // Returns the curve's value at `at`, absent where no run had one.
+  const auto at_reading = [](const MeanCurve& curve, int at) -> std::optional<double> {
+    if (at >= static_cast<int>(curve.mean.size()) || !std::isfinite(curve.mean[at])) return {};
+    return curve.mean[at];
+  };
+  for (const PolicyCurves& policy : s.policies) {
+    std::printf("  %-8s", policy.policy.c_str());
     for (int at : {9, 19, last}) {
       if (at > last) continue;
       std::printf("  after %d: entropy ", at + 1);
-      PrintOptional("%.2f", s[policy]["entropy_mean"][at]);
+      PrintOptional("%.2f", at_reading(policy.entropy, at));
       std::printf(" error ");
-      PrintOptional("%.2f m", s[policy]["error_xy_mean"][at]);
+      PrintOptional("%.2f m", at_reading(policy.error_xy, at));
     }
     std::printf("  within %.1f m at the end: %d/%d\n", args.options.tolerance.xy_m,
-                s[policy]["runs_within_xy_at_end"].get<int>(),
-                s[policy]["runs_with_truth"].get<int>());
+                policy.runs_within_xy_at_end, policy.runs_with_truth);
   }
   std::printf("wrote %s/active_sensing.csv, entropy.png, error_xy.png, summary.json\n",
               args.out_dir.c_str());
@@ -230,30 +237,36 @@ int RunKidnap(StudyArgs& args) {
   if (!resolved.ok()) return ReportError(resolved.error());
   Result<SpliceSpec> spec = ParseSplice(args.first, args.second);
   if (!spec.ok()) return ReportError(spec.error());
-  if (::mkdir(args.out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    return ReportError(MakeError(args.out_dir, 0, "--out", "cannot create directory"));
-  }
+  Status made = EnsureDirectory(args.out_dir, "out_dir");
+  if (!made.ok()) return ReportError(made.error());
   const std::string log = args.out_dir + "/kidnapped.log";
-  Status written = WriteSplicedLog(args.options.log_path, spec.value(), log);
+  Status written = WriteSplicedLog(args.options.input.log_path, spec.value(), log);
   if (!written.ok()) return ReportError(written.error());
   std::vector<double> recoveries;
   std::stringstream in(args.recoveries);
   std::string item;
-  while (std::getline(in, item, ',')) recoveries.push_back(std::stod(item));
+  while (std::getline(in, item, ',')) {
+    std::istringstream number(item);
+    double epsilon = -1;
+    if (!(number >> epsilon) || !number.eof() || !(epsilon >= 0 && epsilon <= 1)) {
+      return ReportError(MakeError("", 0, "--recoveries", "not a share in [0, 1]: '" + item + "'"));
+    }
+    recoveries.push_back(epsilon);
+  }
   const int splice_step = spec.value().first_end - spec.value().first_begin + 1;
   std::printf("wrote %s: scans %d-%d, then %d-%d carried away (kidnap before update %d)\n",
               log.c_str(), spec.value().first_begin, spec.value().first_end - 1,
               spec.value().second_begin, spec.value().second_end - 1, splice_step);
   for (double epsilon : recoveries) {
     LocalizeOptions run = args.options;
-    run.log_path = log;
+    run.input.log_path = log;
     run.recovery = epsilon;
     char name[64];
     std::snprintf(name, sizeof(name), "/recovery_%g", epsilon);
-    run.poses_csv = args.out_dir + name + ".csv";
-    run.summary_json = args.out_dir + name + ".json";
+    run.outputs.poses_csv = args.out_dir + name + ".csv";
+    run.outputs.summary_json = args.out_dir + name + ".json";
     std::vector<double> errors;
-    Result<nlohmann::json> summary = RunLocalize(run, [&](const LocalizeProgress& p) {
+    Result<LocalizeSummary> summary = RunLocalize(run, [&](const LocalizeProgress& p) {
       if (p.stage == LocalizeProgress::Stage::kStep)
         errors.push_back(p.error_xy_m.value_or(std::nan("")));
     });
@@ -287,8 +300,8 @@ CommandRunner AddStudyCommand(CLI::App& app) {
       "study", "Studies over recorded logs: resolutions, active sensing, kidnapping");
   study->require_subcommand(1);
   const auto common = [](CLI::App* command, StudyArgs& args) {
-    AddCommonOptions(*command, args.options, args.raw);
-    command->add_option("--log", args.options.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
+    AddCommonOptions(*command, args.options.world, args.raw);
+    command->add_option("--log", args.options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
         ->required()
         ->check(CLI::ExistingFile);
     command->add_option("--format", args.format, "Log format")
@@ -317,14 +330,14 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   resolutions->add_option("--angles", res->angles, "Comma-separated angle counts")
       ->capture_default_str();
   resolutions
-      ->add_option("--max-steps", res->options.max_steps, "Updates per grid (0 = the whole log)")
+      ->add_option("--max-steps", res->options.input.max_steps, "Updates per grid (0 = the whole log)")
       ->capture_default_str();
 
   CLI::App* active = study->add_subcommand(
       "active-sensing",
       "Replay one beam per scan, by expected entropy and at random, from several starts");
-  sensing->options.xy_res = 0.2;  // each replay ranks every beam by expected entropy: a coarse grid
-  sensing->options.angles = 72;
+  sensing->options.world.xy_res = 0.2;  // each replay ranks every beam by expected entropy: a coarse grid
+  sensing->options.world.angles = 72;
   common(active, *sensing);
   active
       ->add_option("--runs", sensing->runs,

@@ -6,9 +6,9 @@ add_library(amloc_common
   grid/belief.cc
 )
 target_include_directories(amloc_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(amloc_common PUBLIC Eigen3::Eigen)
+target_link_libraries(amloc_common PUBLIC Eigen3::Eigen TBB::tbb)
 
-foreach(part map log io sensor vulkan filter entropy nav net sim app)
+foreach(part map log io sensor backend vulkan registry filter world eval entropy nav net sim app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -16,30 +16,15 @@ namespace {
 // Returns the rig of `options`: sonar as configured, laser from the log's first
 // scan or a 180-beam, 1°-spaced scan starting at −90°.
 Result<SensorRig> EntropyRig(const EntropyOptions& options) {
-  if (options.model.sensor == SensorKind::kSonar) return MakeSonarRing(options.model.sonar);
+  if (options.world.sensor == SensorKind::kSonar) return MakeSonarRing(options.world.sonar);
+  if (!options.log_path.empty()) {
+    return RigOfLog(options.world, options.log_path, LogFormat::kAuto);
+  }
   LaserRecord laser;
   laser.start_angle = -kPi / 2;
   laser.angular_resolution = kPi / 180;
   laser.ranges.assign(180, 0.0);
-  if (!options.log_path.empty()) {
-    Result<std::unique_ptr<LogReader>> reader = LogReader::Open(options.log_path);
-    if (!reader.ok()) return reader.error();
-    bool found = false;
-    while (!found) {
-      Result<std::optional<LogRecord>> next = reader.value()->Next();
-      if (!next.ok()) continue;
-      if (!next.value()) break;
-      if (const auto* scan = std::get_if<LaserRecord>(&*next.value())) {
-        laser = *scan;
-        found = true;
-      }
-    }
-    if (!found && !reader.value()->source_status().ok()) {
-      return reader.value()->source_status().error();
-    }
-    if (!found) return MakeError(options.log_path, 0, "", "no laser scan in the log");
-  }
-  return LaserRigFromRecord(laser, options.model.laser);
+  return LaserRigFromRecord(laser, options.world.laser);
 }
 
 }  // namespace
@@ -74,12 +59,14 @@ Result<nlohmann::json> RunEntropy(const EntropyOptions& options) {
   if (!loaded.ok()) return loaded.error();
   const Belief& belief = loaded.value().belief;
   const GridGeometry& bg = belief.geometry();
-  Result<OccupancyMap> map = LoadMap(options.model.map_path);
+  WorldOptions world_options = options.world;
+  world_options.xy_res = bg.xy_res();
+  world_options.angles = bg.ntheta();
+  Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(world_options);
   if (!map.ok()) return map.error();
-  Result<GridMap> grid = BuildGridMap(std::make_shared<OccupancyMap>(std::move(map).value()),
-                                      bg.xy_res(), bg.ntheta());
+  Result<std::shared_ptr<const GridMap>> grid = BuildWorldGrid(map.value(), world_options);
   if (!grid.ok()) return grid.error();
-  const GridGeometry& g = grid.value().geometry;
+  const GridGeometry& g = grid.value()->geometry;
   if (g.nx() != bg.nx() || g.ny() != bg.ny() || std::fabs(g.origin_x() - bg.origin_x()) > 1e-6 ||
       std::fabs(g.origin_y() - bg.origin_y()) > 1e-6) {
     return MakeError(options.belief_path, 0, "shape",
@@ -89,22 +76,24 @@ Result<nlohmann::json> RunEntropy(const EntropyOptions& options) {
   }
   Result<SensorRig> rig = EntropyRig(options);
   if (!rig.ok()) return rig.error();
-  const SensorModel model = BuildSensorModel(grid.value(), rig.value(), options.model.beam_model);
+  Result<World> world = BuildWorld(grid.value(), rig.value(), world_options);
+  if (!world.ok()) return world.error();
+  const SensorModel& model = *world.value().model;
   std::vector<std::string> warnings;  // a Vulkan failure mid-computation
-  BackendRequest request = options.model.backend;
-  request.warn = [&warnings](const std::string& message) { warnings.push_back(message); };
-  BackendChoice backend = CreateBackend(request, model.tables, grid.value().free);
-  if (!backend.warning.empty()) warnings.push_back(backend.warning);
-  backend.backend->SetBelief(belief);
-  if (backend.backend->Normalize() <= 0) {
+  std::unique_ptr<MarkovFilter> filter =
+      MakeFilter(world.value(), world_options,
+                 [&warnings](const std::string& message) { warnings.push_back(message); });
+  ComputeBackend& backend = filter->backend();
+  backend.SetBelief(belief);
+  if (backend.Normalize() <= 0) {
     return MakeError(options.belief_path, 0, "data", "belief holds no mass");
   }
   const EntropyReport report =
-      ComputeExpectedEntropies(*backend.backend, grid.value(), model, options.request);
+      ComputeExpectedEntropies(backend, *grid.value(), model, options.request);
   nlohmann::json json = EntropyReportJson(report);
   json["sensor"] = SensorKindName(model.rig.kind);
   json["belief"] = options.belief_path;
-  json["map"] = options.model.map_path;
+  json["map"] = options.world.map_path;
   if (!warnings.empty()) {
     std::string joined;
     for (const std::string& w : warnings) joined += (joined.empty() ? "" : "; ") + w;

@@ -7,13 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "engine/app/localize_run.h"
+#include "engine/world/world.h"
 #include "engine/entropy/entropy_scheduler.h"
 
 namespace amloc {
 
 struct EntropyOptions {
-  LocalizeOptions model;  // map, sensor, beam model, backend (the grid comes from the belief)
+  WorldOptions world;  // map, sensor, beam model, backend (the grid comes from the belief)
   std::string belief_path;
   std::string log_path;  // laser beam angles from this log's first scan (else 180 beams)
   EntropyRequest request;

@@ -1,60 +1,60 @@
-// Passive global localization over a recorded log (`amloc localize`): load the
-// map, build the sensor model from the log's first scan, run the filter over
+// Passive global localization over a recorded log or a live robot (`amloc
+// localize`): build the world from the log's first scan, run the filter over
 // every scan from a uniform prior, and write poses, summary, belief and pictures.
 #ifndef AMLOC_ENGINE_APP_LOCALIZE_RUN_H_
 #define AMLOC_ENGINE_APP_LOCALIZE_RUN_H_
 
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include "engine/app/beam_selector.h"
-#include "engine/app/localization_metrics.h"
+#include "engine/app/localize_summary.h"
 #include "engine/common/status.h"
-#include "engine/filter/motion_model.h"
-#include "engine/filter/scheduler.h"
+#include "engine/entropy/beam_selector.h"
+#include "engine/eval/localization_metrics.h"
 #include "engine/log/log_reader.h"
-#include "engine/sensor/beam_model.h"
-#include "engine/sensor/sensor_rig.h"
+#include "engine/world/world.h"
 
 namespace amloc {
 
-struct LocalizeOptions {
-  std::string map_path;
+// Where the scans come from: a log file, or a live robot.
+struct LogInput {
   std::string log_path;
   // A live robot's HOST:PORT (docs/protocol.md); when set it replaces log_path.
   std::string connect;
   double stall_timeout_s = 10;  // live robot: silent this long counts as lost
   LogFormat log_format = LogFormat::kAuto;
-  SensorKind sensor = SensorKind::kLaser;
-  double xy_res = 0.1;
-  int angles = 360;
-  BackendRequest backend;
-  SonarRingSpec sonar;
-  LaserSpec laser;
-  BeamModelParams beam_model;
-  OdometryNoise noise;
-  Tolerance tolerance;
-  std::uint64_t memory_limit_bytes = 0;  // 0 = half of physical memory
-  int max_steps = 0;                     // 0 = the whole log
+  bool strict = false;  // stop at the first malformed line
+  int max_steps = 0;    // 0 = the whole log
+
+  // Returns what the run reads: the live robot's address or the log file.
+  const std::string& source() const { return connect.empty() ? log_path : connect; }
+};
+
+// What a run writes; empty = not written.
+struct LocalizeOutputs {
+  std::string poses_csv;     // a row per update, streamed
+  std::string summary_json;  // LocalizeSummary::ToJson
+  std::string belief_out;    // the final belief (.npy and JSON sidecar)
+  std::string png_dir;       // belief pictures
+  int png_every = 25;        // pictures at updates 1–5, every png_every-th, and the last
+};
+
+struct LocalizeOptions {
+  WorldOptions world;
+  LogInput input;
+  LocalizeOutputs outputs;
+  Tolerance tolerance;  // what counts as localized, against the log's truth
   // Kidnapped robot: before each sensor update after the first, mix this share of
   // a uniform belief over the free cells into Bel (0 = off).
   double recovery = 0;
-  bool strict = false;       // stop at the first malformed line
   std::string prior_belief;  // .npy to start from instead of uniform
   // Active sensing: one beam per scan, chosen by expected entropy or at random
   // (a faithful replay: the robot could have read any beam of the scan).
   SensingPolicy sensing = SensingPolicy::kAllBeams;
   EntropyMethod sensing_method = EntropyMethod::kExact;
   std::uint64_t seed = 1;
-  // Outputs; empty = not written.
-  std::string poses_csv;
-  std::string summary_json;
-  std::string belief_out;
-  std::string png_dir;
-  int png_every = 25;  // pictures at updates 1–5, every png_every-th, and the last
 };
 
 // What the caller hears while the run goes on (printing is the caller's).
@@ -69,16 +69,16 @@ struct LocalizeProgress {
 
 using ProgressCallback = std::function<void(const LocalizeProgress&)>;
 
-// Runs the localization and returns its summary (the JSON also written to
-// options.summary_json). Errors: unreadable map or log, a refused grid, a log
-// without scans of the chosen sensor, a malformed line under `strict`, an output
-// that cannot be written. A run cut short (SIGINT/SIGTERM, a lost or stalled live
-// robot, or any of those errors after the first update) writes its outputs with
-// "complete": false and "stopped": why, and then returns an error. The poses CSV
-// is streamed (a row per update, flushed); the summary, belief and pictures are
-// each replaced atomically.
-Result<nlohmann::json> RunLocalize(const LocalizeOptions& options,
-                                   const ProgressCallback& progress);
+// Runs the localization and returns its summary (also written to
+// outputs.summary_json). Errors: unreadable map or log, a grid refused for memory
+// (code kRefusedMemory), a log without scans of the chosen sensor, a malformed
+// line under `strict`, an output that cannot be written. A run cut short
+// (SIGINT/SIGTERM, a lost or stalled live robot, or any of those errors after the
+// first update) writes its outputs with "complete": false and "stopped": why, and
+// then returns an error. The poses CSV is streamed (a row per update, flushed);
+// the summary, belief and pictures are each replaced atomically.
+Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
+                                    const ProgressCallback& progress);
 
 }  // namespace amloc
 

@@ -1,12 +1,9 @@
 #include "engine/app/model_export.h"
 
-#include <sys/stat.h>
-
-#include <cerrno>
-#include <cstring>
 #include <vector>
 
 #include "engine/io/atomic_file.h"
+#include "engine/io/directory.h"
 #include "engine/io/npy.h"
 
 namespace amloc {
@@ -38,10 +35,8 @@ nlohmann::json PoseJson(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"thet
 
 Result<nlohmann::json> ExportSensorModel(const GridMap& grid_map, const SensorModel& model,
                                          const std::string& map_file, const std::string& out_dir) {
-  if (::mkdir(out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    return MakeError(out_dir, 0, "",
-                     std::string("cannot create directory: ") + std::strerror(errno));
-  }
+  Status made = EnsureDirectory(out_dir, "out_dir");
+  if (!made.ok()) return made.error();
   const RangeTableSet& set = *model.tables;
   const GridGeometry& g = set.geometry;
   const bool shared = set.tables.size() == 1;

@@ -122,16 +122,13 @@ double MassNearPose(const Belief& belief, const Pose2& truth, const Tolerance& t
   return mass;
 }
 
-Result<NavWorld> BuildNavWorld(const LocalizeOptions& model, const NavParams& nav) {
-  Result<OccupancyMap> loaded = LoadMap(model.map_path);
-  if (!loaded.ok()) return loaded.error();
+Result<NavWorld> BuildNavWorld(const WorldOptions& options, const NavParams& nav) {
+  Result<World> built = BuildWorld(options, MakeSonarRing(options.sonar));
+  if (!built.ok()) return built.error();
   NavWorld world;
-  world.map = std::make_shared<const OccupancyMap>(std::move(loaded).value());
-  Result<GridMap> grid = BuildGridMap(world.map, model.xy_res, model.angles);
-  if (!grid.ok()) return grid.error();
-  world.grid_map = std::make_shared<const GridMap>(std::move(grid).value());
-  world.model = std::make_shared<const SensorModel>(
-      BuildSensorModel(*world.grid_map, MakeSonarRing(model.sonar), model.beam_model));
+  world.map = built.value().map;
+  world.grid_map = built.value().grid_map;
+  world.model = built.value().model;
   world.field = std::make_shared<const OccupancyField>(*world.grid_map, nav.field);
   return world;
 }
@@ -142,7 +139,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   if (!made.ok()) return made.error();
   const GridMap& grid_map = *world.grid_map;
   SimConfig config;
-  config.sonar = options.model.sonar;
+  config.sonar = options.world.sonar;
   config.seed = options.seed;
   if (options.start) {
     config.start = *options.start;
@@ -156,7 +153,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   Result<std::unique_ptr<RobotSimulator>> created = RobotSimulator::Create(world.map, config);
   if (!created.ok()) {
     Error e = created.error();
-    if (e.file.empty()) e.file = options.model.map_path;
+    if (e.file.empty()) e.file = options.world.map_path;
     return e;
   }
   RobotSimulator& sim = *created.value();
@@ -164,14 +161,14 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   if (options.policy == NavPolicy::kWall) sim.SetController(MakeWallFollowController());
 
   std::vector<std::string> backend_warnings;  // a Vulkan failure mid-run
-  BackendRequest backend_request = options.model.backend;
+  BackendRequest backend_request = options.world.backend;
   backend_request.warn = [&backend_warnings](const std::string& message) {
     backend_warnings.push_back(message);
   };
   BackendChoice backend = CreateBackend(backend_request, world.model->tables, grid_map.free);
   if (!backend.warning.empty()) backend_warnings.push_back(backend.warning);
   const std::string backend_name = backend.name;
-  MarkovFilter filter(world.grid_map, world.model, std::move(backend.backend), options.model.noise);
+  MarkovFilter filter(world.grid_map, world.model, std::move(backend.backend), options.world.noise);
 
   std::string path_csv =
       "time_s,true_x,true_y,true_theta_deg,odom_x,odom_y,odom_theta_deg,est_x,est_y,est_theta_"
@@ -187,7 +184,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
 
   // The dynamic window's view of the surroundings: the live sonar readings.
   auto obstacles = std::make_shared<SonarObstacleMemory>(
-      sim.sonar_rig(), options.model.sonar.max_range, options.local.scans_kept,
+      sim.sonar_rig(), options.world.sonar.max_range, options.local.scans_kept,
       options.local.points_per_reading);
   WindowFollowerParams follower = options.local.follower;
   follower.window.step_s = config.step_s;
@@ -236,7 +233,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
     if (scans == 1) entropy_first_scan = entropy;
     estimate = filter.Estimate();
     const Pose2 truth_grid = grid_map.WorldToGrid(sim.truth());
-    mass_near = MassNearPose(filter.belief(), truth_grid, options.model.tolerance);
+    mass_near = MassNearPose(filter.belief(), truth_grid, options.tolerance);
     const Pose2 est_world = grid_map.GridToWorld(estimate.pose);
     const Pose2& t = sim.truth();
     const Pose2& o = sim.odom();
@@ -289,7 +286,7 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
       stalls.push_back({target.x, target.y});
     }
     const NavDecision d = DecideTarget(filter.belief(), grid_map, *world.field, *world.model,
-                                       options.model.noise, options.nav, stalls);
+                                       options.world.noise, options.nav, stalls);
     ++decisions;
     decision_ms_sum += d.total_ms;
     decision_ms_max = std::max(decision_ms_max, d.total_ms);
@@ -308,9 +305,9 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
     if (options.validate && d.found) {
       DecisionValidationParams params = options.validation;
       params.seed = options.seed * 1000003ull + static_cast<std::uint64_t>(decisions);
-      params.threads = options.model.backend.threads;
+      params.threads = options.world.backend.threads;
       const DecisionValidation v = ValidateDecision(d, filter.belief(), grid_map, world.model,
-                                                    options.model.noise, options.nav.alpha, params);
+                                                    options.world.noise, options.nav.alpha, params);
       if (validated.empty() || v.max_abs_deviation > validation_max) {
         validation_max = v.max_abs_deviation;
         validation_max_se = v.max_deviation_standard_error;
@@ -360,15 +357,15 @@ Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorl
   const Pose2 truth_grid = grid_map.WorldToGrid(sim.truth());
   nlohmann::json summary = {
       {"policy", NavPolicyName(options.policy)},
-      {"map", options.model.map_path},
+      {"map", options.world.map_path},
       {"seed", options.seed},
       {"start", PoseJson(config.start)},
       {"budget_s", options.budget_s},
       {"success", success},
       {"success_rule",
        {{"mass", options.success_mass},
-        {"xy_m", options.model.tolerance.xy_m},
-        {"theta_deg", options.model.tolerance.theta_deg}}},
+        {"xy_m", options.tolerance.xy_m},
+        {"theta_deg", options.tolerance.theta_deg}}},
       {"time_s", success ? nlohmann::json(success_time) : nlohmann::json(nullptr)},
       {"distance_m", success ? success_distance : sim.stats().distance_m},
       {"scans", scans},

@@ -18,7 +18,8 @@
 #include <optional>
 #include <string>
 
-#include "engine/app/localize_run.h"
+#include "engine/eval/localization_metrics.h"
+#include "engine/world/world.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/nav/active_navigator.h"
 #include "engine/nav/decision_validation.h"
@@ -41,7 +42,8 @@ struct LocalControlOptions {
 };
 
 struct NavigateOptions {
-  LocalizeOptions model;  // map, grid, sonar ring, beam model, odometry noise, backend, tolerance
+  WorldOptions world;   // map, grid, sonar ring, beam model, odometry noise, backend
+  Tolerance tolerance;  // what counts as near the truth
   NavParams nav;
   LocalControlOptions local;
   NavPolicy policy = NavPolicy::kActive;
@@ -82,8 +84,9 @@ struct NavWorld {
   std::shared_ptr<const OccupancyField> field;
 };
 
-// Returns the world for `model` (loads the map, casts the tables) with `nav`'s field.
-Result<NavWorld> BuildNavWorld(const LocalizeOptions& model, const NavParams& nav);
+// Returns the world of `options` for the sonar ring (loads the map, checks the
+// memory, casts the tables) with `nav`'s occupancy field.
+Result<NavWorld> BuildNavWorld(const WorldOptions& options, const NavParams& nav);
 
 // Progress: simulated time, entropy, mass near the truth.
 using NavigateProgress = std::function<void(double time_s, double entropy, double mass_near)>;

@@ -64,13 +64,13 @@ Result<nlohmann::json> RunNavigationExperiment(const NavigationExperimentOptions
     return MakeError(options.out_dir, 0, "--out",
                      std::string("cannot create: ") + std::strerror(errno));
   }
-  Result<NavWorld> world = BuildNavWorld(options.base.model, options.base.nav);
+  Result<NavWorld> world = BuildNavWorld(options.base.world, options.base.nav);
   if (!world.ok()) return world.error();
   std::array<double, 4> region{};
   std::string region_source = "--start-region";
   if (options.start_region) {
     region = *options.start_region;
-  } else if (auto corridor = CorridorOfMap(options.base.model.map_path)) {
+  } else if (auto corridor = CorridorOfMap(options.base.world.map_path)) {
     region = *corridor;
     region_source = "corridor of the rooms sidecar";
   } else {
@@ -148,7 +148,7 @@ Result<nlohmann::json> RunNavigationExperiment(const NavigationExperimentOptions
   }
   const GridGeometry& g = world.value().grid_map->geometry;
   nlohmann::json summary = {
-      {"map", options.base.model.map_path},
+      {"map", options.base.world.map_path},
       {"runs", options.runs},
       {"seed", options.seed},
       {"budget_s", options.base.budget_s},
@@ -156,8 +156,8 @@ Result<nlohmann::json> RunNavigationExperiment(const NavigationExperimentOptions
       {"start_region_source", region_source},
       {"success_rule",
        {{"mass", options.base.success_mass},
-        {"xy_m", options.base.model.tolerance.xy_m},
-        {"theta_deg", options.base.model.tolerance.theta_deg}}},
+        {"xy_m", options.base.tolerance.xy_m},
+        {"theta_deg", options.base.tolerance.theta_deg}}},
       {"medians", "over the successful runs; null when none succeeded"},
       {"grid", {{"nx", g.nx()}, {"ny", g.ny()}, {"ntheta", g.ntheta()}, {"xy_res", g.xy_res()}}},
       {"alpha", options.base.nav.alpha},

@@ -1,17 +1,14 @@
 #include "engine/app/sensing_experiment.h"
 
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <memory>
 #include <vector>
 
-#include "engine/app/beam_selector.h"
+#include "engine/entropy/beam_selector.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/directory.h"
 #include "engine/io/plot.h"
 #include "engine/map/map_loader.h"
 #include "engine/sim/controllers.h"
@@ -69,7 +66,7 @@ std::uint64_t ReadingSeed(std::uint64_t seed, int run, int step, int sensor) {
 Result<std::vector<TrajectoryPoint>> Wander(std::shared_ptr<const OccupancyMap> map,
                                             const SensingExperimentOptions& options, int run) {
   SimConfig config;
-  config.sonar = options.model.sonar;
+  config.sonar = options.world.sonar;
   config.seed = options.seed * 1000003ull + run;
   SimRandom rng(config.seed);
   const ClearanceMap clearance(map);
@@ -151,21 +148,19 @@ Status PlotBoth(const std::string& path, const std::string& title, const std::st
 Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& options,
                                             const ExperimentProgress& progress) {
   if (options.runs <= 0 || options.steps <= 0) {
-    return MakeError("", 0, options.runs <= 0 ? "--runs" : "--steps", "must be positive");
+    return MakeError("", 0, options.runs <= 0 ? "runs" : "steps", "must be positive");
   }
-  if (::mkdir(options.out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    return MakeError(options.out_dir, 0, "--out",
-                     std::string("cannot create: ") + std::strerror(errno));
-  }
-  Result<OccupancyMap> loaded = LoadMap(options.model.map_path);
+  Status made = EnsureDirectory(options.out_dir, "out_dir");
+  if (!made.ok()) return made.error();
+  Result<OccupancyMap> loaded = LoadMap(options.world.map_path);
   if (!loaded.ok()) return loaded.error();
   auto map = std::make_shared<const OccupancyMap>(std::move(loaded).value());
-  Result<GridMap> grid = BuildGridMap(map, options.model.xy_res, options.model.angles);
+  Result<GridMap> grid = BuildGridMap(map, options.world.xy_res, options.world.angles);
   if (!grid.ok()) return grid.error();
   auto grid_map = std::make_shared<const GridMap>(std::move(grid).value());
-  const SensorRig rig = MakeSonarRing(options.model.sonar);
+  const SensorRig rig = MakeSonarRing(options.world.sonar);
   auto model = std::make_shared<const SensorModel>(
-      BuildSensorModel(*grid_map, rig, options.model.beam_model));
+      BuildSensorModel(*grid_map, rig, options.world.beam_model));
   const SonarNoise noise;
 
   const SensingPolicy policies[] = {SensingPolicy::kEntropy, SensingPolicy::kRandom};
@@ -177,10 +172,10 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
     Result<std::vector<TrajectoryPoint>> trajectory = Wander(map, options, run);
     if (!trajectory.ok()) return trajectory.error();
     for (int p = 0; p < 2; ++p) {
-      BackendChoice backend = CreateBackend(options.model.backend, model->tables, grid_map->free);
+      BackendChoice backend = CreateBackend(options.world.backend, model->tables, grid_map->free);
       backend_name = backend.name;
-      MarkovFilter filter(grid_map, model, std::move(backend.backend), options.model.noise);
-      BeamSelector selector(policies[p], options.model.sensing_method, options.seed + run);
+      MarkovFilter filter(grid_map, model, std::move(backend.backend), options.world.noise);
+      BeamSelector selector(policies[p], options.method, options.seed + run);
       std::vector<StepRecord> steps;
       // Index 0: the uniform prior, before any reading.
       const Pose2 start = grid_map->WorldToGrid(trajectory.value().front().truth);
@@ -206,9 +201,9 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
 
   nlohmann::json summary = {{"runs", options.runs},
                             {"steps", options.steps},
-                            {"map", options.model.map_path},
+                            {"map", options.world.map_path},
                             {"seed", options.seed},
-                            {"method", EntropyMethodName(options.model.sensing_method)},
+                            {"method", EntropyMethodName(options.method)},
                             {"backend", backend_name},
                             {"index", "number of readings; 0 is the uniform prior"},
                             {"grid",

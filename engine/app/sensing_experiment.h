@@ -16,7 +16,8 @@
 namespace amloc {
 
 struct SensingExperimentOptions {
-  LocalizeOptions model;  // map, grid, sonar ring, beam model, odometry noise, backend
+  WorldOptions world;  // map, grid, sonar ring, beam model, odometry noise, backend
+  EntropyMethod method = EntropyMethod::kExact;  // of the `entropy` policy
   int runs = 12;
   int steps = 60;  // readings per run
   std::uint64_t seed = 1;

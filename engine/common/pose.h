@@ -43,6 +43,19 @@ inline Pose2 Compose(const Pose2& frame, const Pose2& local) {
           WrapAngle(frame.theta + local.theta)};
 }
 
+// Returns the inverse of the rigid transform `p`: Compose(p, Inverse(p)) is the identity.
+inline Pose2 Inverse(const Pose2& p) {
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  return {-c * p.x - s * p.y, s * p.x - c * p.y, WrapAngle(-p.theta)};
+}
+
+// Returns the pose `b` in the frame of the pose `a` (both in one parent frame).
+inline Pose2 Relative(const Pose2& a, const Pose2& b) {
+  const double c = std::cos(a.theta), s = std::sin(a.theta);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.theta - a.theta)};
+}
+
 }  // namespace amloc
 
 #endif  // AMLOC_ENGINE_COMMON_POSE_H_

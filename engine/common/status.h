@@ -3,6 +3,7 @@
 #ifndef AMLOC_ENGINE_COMMON_STATUS_H_
 #define AMLOC_ENGINE_COMMON_STATUS_H_
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -21,6 +22,8 @@ enum class ErrorCode {
 // What went wrong and where: `file:line: field: message` (parts left empty are
 // omitted). `field` is the engine's name for the value at fault (an option field
 // such as "xy_res", or a field of a file); the CLI shows an option's flag instead.
+// A message names other options in braces ("try {xy_res} 0.2"): ToString shows
+// the name, the CLI the flag.
 struct Error {
   std::string file;
   int line = 0;  // 1-based; 0 when the error is not tied to a line.
@@ -28,9 +31,15 @@ struct Error {
   std::string message;
   ErrorCode code = ErrorCode::kInvalid;
 
-  // Returns the error as one human-readable line.
+  // Returns the error as one human-readable line, with `{name}` shown as `name`.
   std::string ToString() const;
+  // Returns the message alone, with `{name}` shown as `name`.
+  std::string Message() const;
 };
+
+// Returns `message` with each `{name}` (lower case and underscores) replaced by show(name).
+std::string ReplaceOptionNames(const std::string& message,
+                               const std::function<std::string(const std::string&)>& show);
 
 // Returns an error that only carries a message.
 Error MakeError(std::string message);

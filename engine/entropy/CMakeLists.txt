@@ -1,4 +1,5 @@
 add_library(amloc_entropy
+  beam_selector.cc
   entropy_scheduler.cc
   expected_entropy.cc
   gaussian_mixture.cc

@@ -20,7 +20,7 @@ int ArgMin(const std::vector<int>& sensors, const std::vector<double>& values) {
 }
 
 // E_k[H] for each sensor by one method (the prior entropy already known).
-std::vector<double> RunMethod(EntropyMethod method, FilterBackend& backend, const GridMap& grid_map,
+std::vector<double> RunMethod(EntropyMethod method, ComputeBackend& backend, const GridMap& grid_map,
                               const SensorModel& model, const std::vector<int>& sensors,
                               double prior_entropy, const MixtureParams& mixture_params) {
   const RangeTableSet& tables = *model.tables;
@@ -86,7 +86,7 @@ std::vector<double> RunMethod(EntropyMethod method, FilterBackend& backend, cons
 
 }  // namespace
 
-EntropyReport ComputeExpectedEntropies(FilterBackend& backend, const GridMap& grid_map,
+EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& grid_map,
                                        const SensorModel& model, const EntropyRequest& request) {
   EntropyReport report;
   report.method = request.method;

@@ -12,7 +12,7 @@
 
 #include "engine/entropy/expected_entropy.h"
 #include "engine/entropy/gaussian_mixture.h"
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/filter_backend.h"
 #include "engine/filter/markov_filter.h"
 
 namespace amloc {
@@ -47,7 +47,7 @@ struct EntropyReport {
 
 // Returns the expected entropy of reading each asked sensor once, from the belief
 // held by `backend`, with the tables and likelihoods of `model` over `grid_map`.
-EntropyReport ComputeExpectedEntropies(FilterBackend& backend, const GridMap& grid_map,
+EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& grid_map,
                                        const SensorModel& model, const EntropyRequest& request);
 
 }  // namespace amloc

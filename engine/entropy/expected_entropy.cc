@@ -8,7 +8,7 @@ Result<EntropyMethod> ParseEntropyMethod(const std::string& name) {
   if (name == "exhaustive") return EntropyMethod::kExhaustive;
   if (name == "exact") return EntropyMethod::kExact;
   if (name == "gaussian") return EntropyMethod::kGaussian;
-  return MakeError("", 0, "--method", "expected exhaustive, exact or gaussian, got '" + name + "'");
+  return MakeError("", 0, "method", "expected exhaustive, exact or gaussian, got '" + name + "'");
 }
 
 std::string EntropyMethodName(EntropyMethod method) {

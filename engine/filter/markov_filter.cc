@@ -14,7 +14,7 @@ SensorModel BuildSensorModel(const GridMap& grid_map, const SensorRig& rig,
 
 MarkovFilter::MarkovFilter(std::shared_ptr<const GridMap> grid_map,
                            std::shared_ptr<const SensorModel> model,
-                           std::unique_ptr<FilterBackend> backend, const OdometryNoise& noise)
+                           std::unique_ptr<ComputeBackend> backend, const OdometryNoise& noise)
     : grid_map_(std::move(grid_map)),
       model_(std::move(model)),
       backend_(std::move(backend)),

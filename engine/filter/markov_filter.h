@@ -1,6 +1,6 @@
 // Markov localization on a position probability grid (paper §3.1): the belief,
 // its motion update (eq. 1), sensor update (eq. 2), entropy (eq. 3) and estimate.
-// The arithmetic runs in a FilterBackend chosen by the scheduling layer.
+// The arithmetic runs in the ComputeBackend it is handed (engine/registry creates one).
 #ifndef AMLOC_ENGINE_FILTER_MARKOV_FILTER_H_
 #define AMLOC_ENGINE_FILTER_MARKOV_FILTER_H_
 
@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/filter_backend.h"
 #include "engine/filter/motion_model.h"
 #include "engine/filter/pose_estimate.h"
 #include "engine/map/grid_map.h"
@@ -42,7 +42,7 @@ class MarkovFilter {
  public:
   // A filter over `grid_map` with `model`, computing in `backend`; starts uniform.
   MarkovFilter(std::shared_ptr<const GridMap> grid_map, std::shared_ptr<const SensorModel> model,
-               std::unique_ptr<FilterBackend> backend, const OdometryNoise& noise);
+               std::unique_ptr<ComputeBackend> backend, const OdometryNoise& noise);
 
   // Sets the belief to uniform over the free cells.
   void ResetUniform();
@@ -58,7 +58,7 @@ class MarkovFilter {
   // Recovery from a kidnapping: Bel ← (1 − ε)·Bel + ε·uniform over the free
   // cells, normalised. Returns the mass before normalising (ε ≤ 0: no change).
   double MixUniform(double epsilon) {
-    return backend_->MixUniform(epsilon, grid_map_->free.data());
+    return backend_->MixUniform(epsilon);
   }
   // Returns the entropy of the belief (eq. 3).
   double Entropy() { return backend_->Entropy(); }
@@ -70,7 +70,7 @@ class MarkovFilter {
   int resets() const { return resets_; }
 
   // Returns the backend holding the belief, for further operations on it.
-  FilterBackend& backend() { return *backend_; }
+  ComputeBackend& backend() { return *backend_; }
   const GridMap& grid_map() const { return *grid_map_; }
   const SensorModel& model() const { return *model_; }
   const OdometryNoise& noise() const { return noise_; }
@@ -80,7 +80,7 @@ class MarkovFilter {
 
   std::shared_ptr<const GridMap> grid_map_;
   std::shared_ptr<const SensorModel> model_;
-  std::unique_ptr<FilterBackend> backend_;
+  std::unique_ptr<ComputeBackend> backend_;
   OdometryNoise noise_;
   int resets_ = 0;
 };

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "engine/backend/motion_plan.h"
 #include "engine/common/pose.h"
 #include "engine/grid/grid_geometry.h"
 
@@ -31,23 +32,6 @@ struct OdometryIncrement {
 
 // Returns the increment that takes odometry pose `from` to `to`.
 OdometryIncrement IncrementBetween(const Pose2& from, const Pose2& to);
-
-// A 1-D discrete kernel: out[i] = Σ_j weights[j] · in[i − (first + j)].
-struct ShiftKernel {
-  int first = 0;
-  std::vector<float> weights;
-};
-
-// The motion update of the whole grid as per-slice image operations:
-// each source slice it is shifted and blurred by the separable kernels
-// x_kernels[it] ⊗ y_kernels[it] (cells), then output slice it' gathers
-// Σ_j theta.weights[j] · slice[it' − (theta.first + j)] (mod ntheta).
-struct MotionPlan {
-  std::vector<ShiftKernel> x_kernels;
-  std::vector<ShiftKernel> y_kernels;
-  ShiftKernel theta;
-  bool identity = false;  // true when the robot did not move: nothing to do
-};
 
 // Returns the plan of `increment` on `geometry` under `noise`. Sub-cell shifts
 // are split between neighbouring cells (bilinear), and Gaussians are sampled at

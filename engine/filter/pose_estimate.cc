@@ -1,47 +1,9 @@
 #include "engine/filter/pose_estimate.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace amloc {
-namespace {
-
-struct Peak {
-  float value = -1;
-  std::size_t index = 0;
-};
-
-// Returns the largest cell, first in index order on ties, searching slices in parallel.
-Peak FindPeak(const Belief& belief) {
-  const GridGeometry& g = belief.geometry();
-  std::vector<Peak> per_slice(g.ntheta());
-  tbb::parallel_for(tbb::blocked_range<int>(0, g.ntheta(), 1),
-                    [&](const tbb::blocked_range<int>& r) {
-                      for (int it = r.begin(); it != r.end(); ++it) {
-                        Peak best;
-                        for (int iy = 0; iy < g.ny(); ++iy) {
-                          const float* row = belief.Row(it, iy);
-                          for (int ix = 0; ix < g.nx(); ++ix) {
-                            if (row[ix] > best.value) best = Peak{row[ix], g.Index(it, iy, ix)};
-                          }
-                        }
-                        per_slice[it] = best;
-                      }
-                    });
-  Peak best;
-  for (const Peak& p : per_slice) {
-    if (p.value > best.value) best = p;
-  }
-  return best;
-}
-
-}  // namespace
-
-std::size_t PeakIndex(const Belief& belief) { return FindPeak(belief).index; }
 
 PoseEstimate EstimatePose(const Belief& belief, const ModeWindow& window) {
   return EstimatePoseAt(belief, PeakIndex(belief), window);

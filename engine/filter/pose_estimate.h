@@ -31,8 +31,6 @@ PoseEstimate EstimatePose(const Belief& belief, const ModeWindow& window = ModeW
 // as FilterBackend::ArgMax gives it), without searching for it.
 PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index,
                             const ModeWindow& window = ModeWindow());
-// Returns the padded index of the most likely cell, lowest index on ties.
-std::size_t PeakIndex(const Belief& belief);
 
 }  // namespace amloc
 

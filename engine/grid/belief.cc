@@ -1,5 +1,10 @@
 #include "engine/grid/belief.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <vector>
+
 namespace amloc {
 
 Belief UniformBelief(const GridGeometry& geometry, const std::uint8_t* free_mask) {
@@ -35,6 +40,39 @@ double TotalMass(const Belief& belief) {
     }
   }
   return total;
+}
+
+namespace {
+
+struct Peak {
+  float value = -1;
+  std::size_t index = 0;
+};
+
+}  // namespace
+
+std::size_t PeakIndex(const Belief& belief) {
+  const GridGeometry& g = belief.geometry();
+  // The largest cell of each slice, searched in parallel, then the first of them.
+  std::vector<Peak> per_slice(g.ntheta());
+  tbb::parallel_for(tbb::blocked_range<int>(0, g.ntheta(), 1),
+                    [&](const tbb::blocked_range<int>& r) {
+                      for (int it = r.begin(); it != r.end(); ++it) {
+                        Peak best;
+                        for (int iy = 0; iy < g.ny(); ++iy) {
+                          const float* row = belief.Row(it, iy);
+                          for (int ix = 0; ix < g.nx(); ++ix) {
+                            if (row[ix] > best.value) best = Peak{row[ix], g.Index(it, iy, ix)};
+                          }
+                        }
+                        per_slice[it] = best;
+                      }
+                    });
+  Peak best;
+  for (const Peak& p : per_slice) {
+    if (p.value > best.value) best = p;
+  }
+  return best.index;
 }
 
 }  // namespace amloc

@@ -43,6 +43,9 @@ Belief UniformBelief(const GridGeometry& geometry, const std::uint8_t* free_mask
 // Returns Σ Bel over all cells, accumulated in double row by row in index order.
 double TotalMass(const Belief& belief);
 
+// Returns the padded index of the most likely cell, lowest index on ties.
+std::size_t PeakIndex(const Belief& belief);
+
 }  // namespace amloc
 
 #endif  // AMLOC_ENGINE_GRID_BELIEF_H_

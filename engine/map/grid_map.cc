@@ -14,12 +14,6 @@ namespace {
 // boundary, so that rounding does not make a cell overlap a neighbouring pixel.
 constexpr double kBoundaryTolerance = 1e-9;
 
-// Returns the inverse of the rigid transform `p`.
-Pose2 Inverse(const Pose2& p) {
-  const double c = std::cos(p.theta), s = std::sin(p.theta);
-  return {-(c * p.x + s * p.y), -(-s * p.x + c * p.y), WrapAngle(-p.theta)};
-}
-
 // The range of map pixels [first, last] that a grid cell interval overlaps with a
 // positive length, along one axis.
 struct PixelSpan {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "engine/filter/cpu_backend.h"
+#include "engine/backend/cpu_backend.h"
 
 namespace amloc {
 namespace {

@@ -4,4 +4,4 @@ add_library(amloc_sensor
   ray_cast.cc
   sensor_rig.cc
 )
-target_link_libraries(amloc_sensor PUBLIC amloc_common amloc_maps TBB::tbb)
+target_link_libraries(amloc_sensor PUBLIC amloc_common amloc_maps amloc_logs TBB::tbb)

@@ -53,8 +53,14 @@ Result<SensorRig> LaserRigFromRecord(const LaserRecord& record, const LaserSpec&
   return rig;
 }
 
-std::string SensorKindName(SensorKind kind) {
-  return kind == SensorKind::kSonar ? "sonar" : "laser";
+Result<SensorRig> RigForScan(const ScanEvent& scan, const SonarRingSpec& sonar,
+                             const LaserSpec& laser) {
+  if (const auto* record = std::get_if<LaserRecord>(&scan.source)) {
+    return LaserRigFromRecord(*record, laser);
+  }
+  const auto& record = std::get<SonarRecord>(scan.source);
+  if (!record.sensor_poses.empty()) return SonarRigFromRecord(record, sonar);
+  return MakeSonarRing(sonar);
 }
 
 }  // namespace amloc

@@ -9,11 +9,11 @@
 #include "engine/common/pose.h"
 #include "engine/common/status.h"
 #include "engine/log/log_record.h"
+#include "engine/log/scan_assembler.h"
+#include "engine/log/sensor_kind.h"
 #include "engine/sensor/range_binning.h"
 
 namespace amloc {
-
-enum class SensorKind { kSonar, kLaser };
 
 // One range beam: its origin and axis in the robot frame, and its cone's full
 // opening angle (0 for a laser ray; a sonar reads the nearest obstacle in the cone).
@@ -61,8 +61,10 @@ struct LaserSpec {
 // has fewer beams than asked or no angular resolution.
 Result<SensorRig> LaserRigFromRecord(const LaserRecord& record, const LaserSpec& spec);
 
-// Returns "sonar" or "laser".
-std::string SensorKindName(SensorKind kind);
+// Returns the rig that reads `scan`: its laser's, its sonars' as the message
+// places them, or the ring of `sonar` when the message gives no poses.
+Result<SensorRig> RigForScan(const ScanEvent& scan, const SonarRingSpec& sonar,
+                             const LaserSpec& laser);
 
 }  // namespace amloc
 

@@ -14,9 +14,8 @@ add_library(amloc_vulkan
   vulkan_backend.cc
   vulkan_entropy.cc
 )
-# amloc_vulkan implements amloc_filter's FilterBackend and amloc_filter's scheduler
-# creates it: a cycle of two static libraries, which CMake links as such.
-target_link_libraries(amloc_vulkan PUBLIC amloc_common amloc_sensor amloc_filter Vulkan::Vulkan
+# It implements engine/backend's ComputeBackend; the registry above creates it.
+target_link_libraries(amloc_vulkan PUBLIC amloc_common amloc_sensor amloc_backend Vulkan::Vulkan
                                    PRIVATE amloc_shaders)
 # Vulkan structs are initialised as {VK_STRUCTURE_TYPE_…} with the rest zero.
 target_compile_options(amloc_vulkan PRIVATE -Wno-missing-field-initializers)

@@ -1,7 +1,5 @@
 #include "engine/vulkan/device.h"
 
-#include <cstdlib>
-#include <cstring>
 
 #include "engine/vulkan/vk_status.h"
 
@@ -80,15 +78,6 @@ int TypeRank(VkPhysicalDeviceType type) {
 
 }  // namespace
 
-bool EnvFlag(const char* name) {
-  const char* value = std::getenv(name);
-  if (value == nullptr) return false;
-  for (const char* off : {"", "0", "false", "off", "no", "FALSE", "OFF", "NO"}) {
-    if (std::strcmp(value, off) == 0) return false;
-  }
-  return true;
-}
-
 Result<std::vector<PhysicalDeviceInfo>> ListPhysicalDevices() {
   VkInstance instance = VK_NULL_HANDLE;
   const VkResult created = CreateInstance(&instance);
@@ -105,13 +94,12 @@ Result<std::vector<PhysicalDeviceInfo>> ListPhysicalDevices() {
 Result<std::shared_ptr<VulkanDevice>> VulkanDevice::Create(const VulkanDeviceOptions& options) {
   std::shared_ptr<VulkanDevice> self(new VulkanDevice());
   AMLOC_VK_RETURN_IF_ERROR(CreateInstance(&self->instance_), "vkCreateInstance");
-  const bool allow_cpu = options.allow_cpu || EnvFlag("AMLOC_VULKAN_ALLOW_CPU");
   int best_rank = 1 << 30;
   std::string skipped;
   for (VkPhysicalDevice device : PhysicalDevices(self->instance_)) {
     const PhysicalDeviceInfo info = Describe(device);
     if (!info.has_compute_queue) continue;
-    if (info.type == VK_PHYSICAL_DEVICE_TYPE_CPU && !allow_cpu) {
+    if (info.type == VK_PHYSICAL_DEVICE_TYPE_CPU && !options.allow_cpu) {
       skipped += (skipped.empty() ? "" : ", ") + info.name;
       continue;
     }

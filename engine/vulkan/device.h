@@ -2,7 +2,7 @@
 //
 // Selection prefers a discrete GPU, then an integrated one, then a virtual one; CPU
 // implementations (Mesa's lavapipe) are considered only when asked for, by
-// VulkanDeviceOptions::allow_cpu or the environment variable AMLOC_VULKAN_ALLOW_CPU=1.
+// VulkanDeviceOptions::allow_cpu.
 #ifndef AMLOC_ENGINE_VULKAN_DEVICE_H_
 #define AMLOC_ENGINE_VULKAN_DEVICE_H_
 
@@ -37,10 +37,6 @@ struct PhysicalDeviceInfo {
 // Returns the physical devices of this machine (empty when there is no Vulkan
 // loader/driver or no device), or an error when the instance cannot be created.
 Result<std::vector<PhysicalDeviceInfo>> ListPhysicalDevices();
-
-// Returns whether the environment variable `name` is set to a value other than
-// "", "0", "false", "off" or "no".
-bool EnvFlag(const char* name);
 
 class VulkanDevice {
  public:

@@ -9,9 +9,9 @@ FallbackBackend::FallbackBackend(std::unique_ptr<VulkanBackend> vulkan, CpuFacto
     : vulkan_(std::move(vulkan)), make_cpu_(std::move(make_cpu)), warn_(std::move(warn)) {}
 
 template <typename Op>
-auto FallbackBackend::Run(const Op& op) -> decltype(op(std::declval<FilterBackend&>())) {
+auto FallbackBackend::Run(const Op& op) -> decltype(op(std::declval<ComputeBackend&>())) {
   if (!cpu_) {
-    auto result = op(static_cast<FilterBackend&>(*vulkan_));
+    auto result = op(static_cast<ComputeBackend&>(*vulkan_));
     if (vulkan_->status().ok()) return result;
     FallBack();
   }
@@ -39,61 +39,56 @@ std::string FallbackBackend::Describe() const {
 }
 
 void FallbackBackend::SetBelief(const Belief& belief) {
-  Run([&](FilterBackend& b) {
+  Run([&](ComputeBackend& b) {
     b.SetBelief(belief);
     return 0;
   });
 }
 
 const Belief& FallbackBackend::GetBelief() {
-  return *Run([](FilterBackend& b) { return &b.GetBelief(); });
+  return *Run([](ComputeBackend& b) { return &b.GetBelief(); });
 }
 
 UpdateResult FallbackBackend::ApplyMotion(const MotionPlan& plan) {
-  return Run([&](FilterBackend& b) { return b.ApplyMotion(plan); });
+  return Run([&](ComputeBackend& b) { return b.ApplyMotion(plan); });
 }
 
 UpdateResult FallbackBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
-  return Run([&](FilterBackend& b) { return b.ApplyBeams(beams); });
+  return Run([&](ComputeBackend& b) { return b.ApplyBeams(beams); });
 }
 
 double FallbackBackend::Normalize() {
-  return Run([](FilterBackend& b) { return b.Normalize(); });
+  return Run([](ComputeBackend& b) { return b.Normalize(); });
 }
 
 double FallbackBackend::TotalMass() {
-  return Run([](FilterBackend& b) { return b.TotalMass(); });
+  return Run([](ComputeBackend& b) { return b.TotalMass(); });
 }
 
 std::size_t FallbackBackend::ArgMax() {
-  return Run([](FilterBackend& b) { return b.ArgMax(); });
+  return Run([](ComputeBackend& b) { return b.ArgMax(); });
 }
 
 double FallbackBackend::Entropy() {
-  return Run([](FilterBackend& b) { return b.Entropy(); });
-}
-
-std::vector<double> FallbackBackend::RangeHistogram(const RangeTable& table, int offset,
-                                                    int num_bins) {
-  return Run([&](FilterBackend& b) { return b.RangeHistogram(table, offset, num_bins); });
+  return Run([](ComputeBackend& b) { return b.Entropy(); });
 }
 
 std::vector<std::vector<double>> FallbackBackend::RangeHistograms(const RangeTable& table,
                                                                   const std::vector<int>& offsets,
                                                                   int num_bins) {
-  return Run([&](FilterBackend& b) { return b.RangeHistograms(table, offsets, num_bins); });
+  return Run([&](ComputeBackend& b) { return b.RangeHistograms(table, offsets, num_bins); });
 }
 
 double FallbackBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
                                                   const std::vector<double>& likelihood,
                                                   int num_bins) {
-  return Run([&](FilterBackend& b) {
+  return Run([&](ComputeBackend& b) {
     return b.ExhaustiveExpectedEntropy(table, offset, likelihood, num_bins);
   });
 }
 
-double FallbackBackend::MixUniform(double epsilon, const std::uint8_t* free_mask) {
-  return Run([&](FilterBackend& b) { return b.MixUniform(epsilon, free_mask); });
+double FallbackBackend::MixUniform(double epsilon) {
+  return Run([&](ComputeBackend& b) { return b.MixUniform(epsilon); });
 }
 
 }  // namespace amloc::vulkan

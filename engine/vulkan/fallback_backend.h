@@ -13,14 +13,14 @@
 #include <utility>
 #include <vector>
 
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/filter_backend.h"
 #include "engine/vulkan/vulkan_backend.h"
 
 namespace amloc::vulkan {
 
-class FallbackBackend : public FilterBackend {
+class FallbackBackend : public ComputeBackend {
  public:
-  using CpuFactory = std::function<std::unique_ptr<FilterBackend>()>;
+  using CpuFactory = std::function<std::unique_ptr<ComputeBackend>()>;
   using WarnFunction = std::function<void(const std::string&)>;
 
   // Runs on `vulkan`; on its first failure switches to make_cpu()'s backend and
@@ -38,13 +38,12 @@ class FallbackBackend : public FilterBackend {
   double TotalMass() override;
   std::size_t ArgMax() override;
   double Entropy() override;
-  std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
   std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
                                                    const std::vector<int>& offsets,
                                                    int num_bins) override;
   double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
                                    const std::vector<double>& likelihood, int num_bins) override;
-  double MixUniform(double epsilon, const std::uint8_t* free_mask) override;
+  double MixUniform(double epsilon) override;
 
   // Returns whether the run moved to the CPU.
   bool fell_back() const { return cpu_ != nullptr; }
@@ -52,12 +51,12 @@ class FallbackBackend : public FilterBackend {
  private:
   // Runs `op` on the device; if the device failed (during it or before), on the CPU.
   template <typename Op>
-  auto Run(const Op& op) -> decltype(op(std::declval<FilterBackend&>()));
+  auto Run(const Op& op) -> decltype(op(std::declval<ComputeBackend&>()));
   // Moves the belief and the run to the CPU.
   void FallBack();
 
   std::unique_ptr<VulkanBackend> vulkan_;
-  std::unique_ptr<FilterBackend> cpu_;
+  std::unique_ptr<ComputeBackend> cpu_;
   CpuFactory make_cpu_;
   WarnFunction warn_;
   std::string failed_device_;  // "vulkan <device>: <error>" after a failure

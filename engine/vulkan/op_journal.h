@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/filter/filter_backend.h"
-#include "engine/filter/motion_model.h"
+#include "engine/backend/filter_backend.h"
+#include "engine/backend/motion_plan.h"
 
 namespace amloc::vulkan {
 

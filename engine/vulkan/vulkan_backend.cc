@@ -79,6 +79,7 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
   if (free_mask.size() < geometry_.slice_stride()) {
     return MakeError("vulkan: the free mask is smaller than one slice");
   }
+  host_free_mask_ = free_mask;
   const std::uint64_t chunk = static_cast<std::uint64_t>(wg) * items;
   const std::uint64_t groups_x = (geometry_.slice_stride() + chunk - 1) / chunk;
   if (groups_x > limits.maxComputeWorkGroupCount[0] ||

@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "engine/common/status.h"
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/filter_backend.h"
 #include "engine/sensor/range_table.h"
 #include "engine/vulkan/buffers.h"
 #include "engine/vulkan/commands.h"
@@ -55,7 +55,7 @@ struct VulkanBackendOptions {
   std::uint32_t fail_at_submission = 0;
 };
 
-class VulkanBackend : public FilterBackend {
+class VulkanBackend : public ComputeBackend {
  public:
   // Returns a backend on the best allowed device over `tables.geometry` with
   // `free_mask` ([y][x], row stride, 1 = free); the tables and mask are uploaded.
@@ -77,11 +77,15 @@ class VulkanBackend : public FilterBackend {
   double Entropy() override;
   // Σ Bel on the device (no download).
   double TotalMass() override;
+  // The most likely cell of the downloaded belief.
+  std::size_t ArgMax() override;
+  // On the host over the downloaded belief, then uploaded.
+  double MixUniform(double epsilon) override;
   // The histograms on the device over its copy of `table` (a table of this
   // backend's set; another table, or too many bins for the device, runs the host
-  // default). Each A_d is an exact integer sum of Bel·2^k (Σ Bel·2^k ≤ 2^61),
-  // short only of the parts of a cell below 2^-k, then rounded once to double.
-  std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
+  // loops of host_belief_ops.h). Each A_d is an exact integer sum of Bel·2^k
+  // (Σ Bel·2^k ≤ 2^61), short only of the parts of a cell below 2^-k, then
+  // rounded once to double.
   std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
                                                    const std::vector<int>& offsets,
                                                    int num_bins) override;
@@ -178,6 +182,7 @@ class VulkanBackend : public FilterBackend {
   VulkanBuffer belief_buffer_;
   VulkanBuffer scratch_buffer_;  // motion: intermediate passes; sensor: log-likelihoods
   VulkanBuffer mask_buffer_;
+  AlignedBuffer<std::uint8_t> host_free_mask_;  // for MixUniform on the host
   std::vector<VulkanBuffer> table_buffers_;
   VulkanBuffer partials_buffer_;
   VulkanBuffer maxima_buffer_;

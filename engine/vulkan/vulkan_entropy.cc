@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/backend/host_belief_ops.h"
 #include "engine/vulkan/vk_status.h"
 #include "engine/vulkan/vulkan_backend.h"
 
@@ -43,9 +44,14 @@ double VulkanBackend::TotalMass() {
   return total.value();
 }
 
-std::vector<double> VulkanBackend::RangeHistogram(const RangeTable& table, int offset,
-                                                  int num_bins) {
-  return RangeHistograms(table, {offset}, num_bins).front();
+std::size_t VulkanBackend::ArgMax() { return PeakIndex(GetBelief()); }
+
+double VulkanBackend::MixUniform(double epsilon) {
+  if (epsilon <= 0) return 1;
+  Belief mixed = GetBelief();
+  const double total = HostMixUniform(mixed, epsilon, host_free_mask_.data());
+  SetBelief(mixed);
+  return total;
 }
 
 std::vector<std::vector<double>> VulkanBackend::RangeHistograms(const RangeTable& table,
@@ -59,11 +65,7 @@ std::vector<std::vector<double>> VulkanBackend::RangeHistograms(const RangeTable
       num_bins > 0 ? geometry_.padded_size() / words_per_offset : 0;  // offsets per pass
   if (t < 0 || !histogram_pipelines_ || num_bins <= 0 || num_bins > tables_->binning.num_bins() ||
       batch == 0) {
-    std::vector<std::vector<double>> histograms;
-    for (int offset : offsets) {
-      histograms.push_back(FilterBackend::RangeHistogram(table, offset, num_bins));
-    }
-    return histograms;
+    return HostRangeHistograms(GetBelief(), table, offsets, num_bins);
   }
   std::vector<std::vector<double>> histograms;
   const std::vector<std::vector<double>> zeros(offsets.size(), std::vector<double>(num_bins, 0.0));
@@ -139,7 +141,7 @@ double VulkanBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int off
       scratch_words > 2 * bins ? std::min(bins, (scratch_words - 2 * bins) / groups) : 0;
   if (t < 0 || bins == 0 || num_bins > tables_->binning.num_bins() ||
       likelihood.size() < bins * bins || batch == 0) {
-    return FilterBackend::ExhaustiveExpectedEntropy(table, offset, likelihood, num_bins);
+    return HostExhaustiveExpectedEntropy(GetBelief(), table, offset, likelihood, num_bins);
   }
   if (!status_.ok()) return 0.0;
   timings_.clear();

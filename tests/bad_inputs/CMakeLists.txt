@@ -50,7 +50,7 @@ amloc_bad_cli(xy_res_zero ARGS localize --map ${_map} --log ${_log} --xy-res 0 -
 amloc_bad_cli(xy_res_negative ARGS localize --map ${_map} --log ${_log} --xy-res -0.1 --quiet
   STDERR "--xy-res")
 amloc_bad_cli(xy_res_nan ARGS localize --map ${_map} --log ${_log} --xy-res nan --quiet
-  STDERR "xy_res: must be a positive number")
+  STDERR "--xy-res: must be a positive number")
 amloc_bad_cli(angles_zero ARGS localize --map ${_map} --log ${_log} --angles 0 --quiet
   STDERR "--angles")
 amloc_bad_cli(empty_log ARGS localize --map ${_map} --log ${_bad}/empty.log --quiet

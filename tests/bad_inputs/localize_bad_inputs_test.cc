@@ -96,14 +96,14 @@ std::vector<std::string> Split(const std::string& line) {
 
 LocalizeOptions CoarseOptions(const TempDir& dir, const std::string& log) {
   LocalizeOptions options;
-  options.map_path = kIntelMap;
-  options.log_path = log;
-  options.sensor = SensorKind::kLaser;
-  options.xy_res = 0.4;
-  options.angles = 36;
-  options.laser.beams = 24;
-  options.poses_csv = dir.File("poses.csv");
-  options.summary_json = dir.File("summary.json");
+  options.world.map_path = kIntelMap;
+  options.input.log_path = log;
+  options.world.sensor = SensorKind::kLaser;
+  options.world.xy_res = 0.4;
+  options.world.angles = 36;
+  options.world.laser.beams = 24;
+  options.outputs.poses_csv = dir.File("poses.csv");
+  options.outputs.summary_json = dir.File("summary.json");
   return options;
 }
 
@@ -128,23 +128,23 @@ TEST_CASE("Timestamps that go back are kept, counted and warned about", "[bad_in
   const std::string shuffled = WriteLines(dir.File("backwards.log"), lines);
 
   LocalizeOptions options = CoarseOptions(dir, plain);
-  options.poses_csv = dir.File("plain.csv");
+  options.outputs.poses_csv = dir.File("plain.csv");
   REQUIRE(RunLocalize(options, nullptr).ok());
   options = CoarseOptions(dir, shuffled);
   std::vector<std::string> warnings;
-  Result<nlohmann::json> run = RunLocalize(options, [&](const LocalizeProgress& p) {
+  Result<LocalizeSummary> run = RunLocalize(options, [&](const LocalizeProgress& p) {
     if (p.stage == LocalizeProgress::Stage::kWarning) warnings.push_back(p.message);
   });
   if (!run.ok()) FAIL(run.error().ToString());
-  CHECK(run.value()["steps"] == 8);
-  CHECK(run.value()["complete"] == true);
-  CHECK(run.value()["log"]["timestamps_backwards"] == 1);
+  CHECK(run.value().steps == 8);
+  CHECK(run.value().complete);
+  CHECK(run.value().log.timestamps_backwards == 1);
   REQUIRE(warnings.size() == 1);
   CHECK_THAT(warnings[0], Catch::Contains("update 4") && Catch::Contains("before"));
 
   // The filter follows line order and odometry: only the time column differs.
   const std::vector<std::string> a = ReadLines(dir.File("plain.csv"));
-  const std::vector<std::string> b = ReadLines(options.poses_csv);
+  const std::vector<std::string> b = ReadLines(options.outputs.poses_csv);
   REQUIRE(a.size() == 9);
   REQUIRE(b.size() == 9);
   for (std::size_t i = 1; i < a.size(); ++i) {
@@ -175,18 +175,18 @@ TEST_CASE("NaN, infinite, negative, zero and huge ranges are counted no-readings
   for (const std::string& f : fields) line += (line.empty() ? "" : " ") + f;
   lines[third] = line;
   const LocalizeOptions options = CoarseOptions(dir, WriteLines(dir.File("ranges.log"), lines));
-  Result<nlohmann::json> run = RunLocalize(options, nullptr);
+  Result<LocalizeSummary> run = RunLocalize(options, nullptr);
   if (!run.ok()) FAIL(run.error().ToString());
-  const nlohmann::json& readings = run.value()["readings"];
-  INFO(readings.dump());
+  const ReadingCounts& readings = run.value().readings;
+  INFO(run.value().ToJson()["readings"].dump());
   // 24 of the 180 beams are used (every 7.5th), 6 from each quarter.
-  CHECK(readings["not_finite"] == 12);
-  CHECK(readings["non_positive"] >= 6);
-  CHECK(readings["beyond_max"] >= 5);
-  CHECK(readings["used"].get<int>() > 0);
-  CHECK(run.value()["steps"] == 4);
+  CHECK(readings.not_finite == 12);
+  CHECK(readings.non_positive >= 6);
+  CHECK(readings.beyond_max >= 5);
+  CHECK(readings.used > 0);
+  CHECK(run.value().steps == 4);
   // The update with no readings at all still wrote its row.
-  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  const std::vector<std::string> rows = ReadLines(options.outputs.poses_csv);
   REQUIRE(rows.size() == 5);
   CHECK(Split(rows[3])[9] == "0");
 }
@@ -200,25 +200,25 @@ TEST_CASE(
   const std::size_t at = NthLine(lines, "TRUEPOS ", 6) + 1;
   lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), "FLASER 90 1.0 2.0 3.0");
   LocalizeOptions options = CoarseOptions(dir, WriteLines(dir.File("late.log"), lines));
-  options.strict = true;
-  options.belief_out = dir.File("belief.npy");
-  Result<nlohmann::json> run = RunLocalize(options, nullptr);
+  options.input.strict = true;
+  options.outputs.belief_out = dir.File("belief.npy");
+  Result<LocalizeSummary> run = RunLocalize(options, nullptr);
   REQUIRE_FALSE(run.ok());
   INFO(run.error().ToString());
-  CHECK(run.error().file == options.log_path);
+  CHECK(run.error().file == options.input.log_path);
   CHECK(run.error().line == static_cast<int>(at) + 1);
   CHECK(run.error().field == "FLASER n");
 
   // Scans 1-5 were updated (the 6th was still waiting for a possible TRUEPOS).
-  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  const std::vector<std::string> rows = ReadLines(options.outputs.poses_csv);
   REQUIRE(rows.size() >= 6);
   CHECK(rows.size() <= 7);
-  const nlohmann::json summary = ReadJson(options.summary_json);
+  const nlohmann::json summary = ReadJson(options.outputs.summary_json);
   CHECK(summary["complete"] == false);
   CHECK_THAT(summary["stopped"].get<std::string>(),
              Catch::Contains("late.log:" + std::to_string(at + 1)) && Catch::Contains("FLASER n"));
   CHECK(summary["steps"].get<int>() == static_cast<int>(rows.size()) - 1);
-  CHECK(fs::exists(options.belief_out));
+  CHECK(fs::exists(options.outputs.belief_out));
   CHECK(fs::exists(dir.File("belief.json")));
 }
 
@@ -237,13 +237,13 @@ TEST_CASE("A gzip log cut mid-stream keeps the poses so far and an incomplete su
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
   }
   LocalizeOptions options = CoarseOptions(dir, cut);
-  Result<nlohmann::json> run = RunLocalize(options, nullptr);
+  Result<LocalizeSummary> run = RunLocalize(options, nullptr);
   REQUIRE_FALSE(run.ok());
   INFO(run.error().ToString());
   CHECK_THAT(run.error().message, Catch::Contains("truncated gzip"));
-  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  const std::vector<std::string> rows = ReadLines(options.outputs.poses_csv);
   CHECK(rows.size() > 2);
-  const nlohmann::json summary = ReadJson(options.summary_json);
+  const nlohmann::json summary = ReadJson(options.outputs.summary_json);
   CHECK(summary["complete"] == false);
   CHECK_THAT(summary["stopped"].get<std::string>(),
              Catch::Contains("cut.log.gz:") && Catch::Contains("truncated gzip"));
@@ -254,23 +254,23 @@ TEST_CASE("An output folder that vanishes mid-run stops it with the other output
           "[bad_inputs][localize]") {
   TempDir dir("amloc_bad_inputs_vanish");
   LocalizeOptions options = CoarseOptions(dir, WriteLines(dir.File("log.log"), IntelLines(8)));
-  options.png_dir = dir.File("png");
-  fs::create_directories(options.png_dir);
-  Result<nlohmann::json> run = RunLocalize(options, [&](const LocalizeProgress& p) {
-    if (p.stage == LocalizeProgress::Stage::kStep && p.step == 3) fs::remove_all(options.png_dir);
+  options.outputs.png_dir = dir.File("png");
+  fs::create_directories(options.outputs.png_dir);
+  Result<LocalizeSummary> run = RunLocalize(options, [&](const LocalizeProgress& p) {
+    if (p.stage == LocalizeProgress::Stage::kStep && p.step == 3) fs::remove_all(options.outputs.png_dir);
   });
   REQUIRE_FALSE(run.ok());
   INFO(run.error().ToString());
   CHECK_THAT(run.error().ToString(), Catch::Contains("belief_00004.png"));
   // The 4th row was written (and flushed) before its picture failed.
-  const std::vector<std::string> rows = ReadLines(options.poses_csv);
+  const std::vector<std::string> rows = ReadLines(options.outputs.poses_csv);
   CHECK(rows.size() == 5);
-  const nlohmann::json summary = ReadJson(options.summary_json);
+  const nlohmann::json summary = ReadJson(options.outputs.summary_json);
   CHECK(summary["complete"] == false);
   CHECK(summary["steps"] == 4);
   CHECK_THAT(summary["stopped"].get<std::string>(), Catch::Contains("belief_00004.png"));
   // No temporary file is left beside the summary.
-  CHECK_FALSE(fs::exists(options.summary_json + ".tmp"));
+  CHECK_FALSE(fs::exists(options.outputs.summary_json + ".tmp"));
 }
 
 }  // namespace

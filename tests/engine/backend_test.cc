@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/filter/cpu_backend.h"
-#include "engine/filter/reference_backend.h"
+#include "engine/backend/cpu_backend.h"
+#include "engine/backend/reference_backend.h"
+#include "engine/filter/motion_model.h"
 #include "engine/sensor/beam_model.h"
 #include "tests/engine/engine_test_util.h"
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "engine/filter/cpu_backend.h"
-#include "engine/filter/reference_backend.h"
+#include "engine/backend/cpu_backend.h"
+#include "engine/backend/reference_backend.h"
 
 namespace amloc::test {
 
@@ -105,7 +105,7 @@ Belief RandomBelief(const GridGeometry& g, const AlignedBuffer<std::uint8_t>& ma
   return b;
 }
 
-std::unique_ptr<FilterBackend> MakeBackend(const std::string& name,
+std::unique_ptr<ComputeBackend> MakeBackend(const std::string& name,
                                            std::shared_ptr<const RangeTableSet> tables,
                                            const AlignedBuffer<std::uint8_t>& mask) {
   if (name == "reference") return std::make_unique<ReferenceBackend>(std::move(tables), mask);

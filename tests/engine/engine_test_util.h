@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/common/aligned_buffer.h"
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/filter_backend.h"
 #include "engine/grid/belief.h"
 #include "engine/grid/grid_geometry.h"
 #include "engine/map/grid_map.h"
@@ -44,7 +44,7 @@ Belief RandomBelief(const GridGeometry& g, const AlignedBuffer<std::uint8_t>& ma
                     std::uint32_t seed);
 
 // Returns the backends under test by name: "reference", "cpu1", "cpu2" (threads).
-std::unique_ptr<FilterBackend> MakeBackend(const std::string& name,
+std::unique_ptr<ComputeBackend> MakeBackend(const std::string& name,
                                            std::shared_ptr<const RangeTableSet> tables,
                                            const AlignedBuffer<std::uint8_t>& mask);
 

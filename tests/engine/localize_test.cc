@@ -48,14 +48,14 @@ std::vector<std::string> Split(const std::string& line, char sep) {
 
 LocalizeOptions IntelOptions(const TempDir& dir) {
   LocalizeOptions options;
-  options.map_path = kIntelMap;
-  options.log_path = kIntelLog;
-  options.sensor = SensorKind::kLaser;
-  options.xy_res = 0.2;
-  options.angles = 72;
-  options.laser.beams = 24;
-  options.poses_csv = dir.File("poses.csv");
-  options.summary_json = dir.File("summary.json");
+  options.world.map_path = kIntelMap;
+  options.input.log_path = kIntelLog;
+  options.world.sensor = SensorKind::kLaser;
+  options.world.xy_res = 0.2;
+  options.world.angles = 72;
+  options.world.laser.beams = 24;
+  options.outputs.poses_csv = dir.File("poses.csv");
+  options.outputs.summary_json = dir.File("summary.json");
   return options;
 }
 
@@ -64,12 +64,12 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
   const LocalizeOptions options = IntelOptions(dir);
   int steps_heard = 0;
   std::vector<std::string> warnings;
-  Result<nlohmann::json> run = RunLocalize(options, [&](const LocalizeProgress& p) {
+  Result<LocalizeSummary> run = RunLocalize(options, [&](const LocalizeProgress& p) {
     if (p.stage == LocalizeProgress::Stage::kStep) ++steps_heard;
     if (p.stage == LocalizeProgress::Stage::kWarning) warnings.push_back(p.message);
   });
   if (!run.ok()) FAIL(run.error().ToString());
-  const nlohmann::json& s = run.value();
+  const nlohmann::json s = run.value().ToJson();
   CHECK(steps_heard == 60);
   CHECK(warnings.empty());
 
@@ -104,12 +104,12 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
   CHECK_FALSE(s.at("backend").get<std::string>().empty());
 
   // The file written is the summary returned.
-  std::ifstream summary_file(options.summary_json);
+  std::ifstream summary_file(options.outputs.summary_json);
   REQUIRE(summary_file);
   CHECK(nlohmann::json::parse(summary_file) == s);
 
   // The CSV: a header and one row per update.
-  std::ifstream csv(options.poses_csv);
+  std::ifstream csv(options.outputs.poses_csv);
   REQUIRE(csv);
   std::string line;
   std::getline(csv, line);
@@ -137,29 +137,30 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
 TEST_CASE("RunLocalize: max_steps stops early; errors name the file at fault") {
   TempDir dir("amloc_localize_test_errors");
   LocalizeOptions options = IntelOptions(dir);
-  options.max_steps = 3;
-  options.poses_csv.clear();
-  Result<nlohmann::json> run = RunLocalize(options, nullptr);
+  options.input.max_steps = 3;
+  options.outputs.poses_csv.clear();
+  Result<LocalizeSummary> run = RunLocalize(options, nullptr);
   REQUIRE(run.ok());
-  CHECK(run.value().at("steps").get<int>() == 3);
+  CHECK(run.value().steps == 3);
 
-  options.map_path = kDataDir + "/no/such/map.yaml";
-  Result<nlohmann::json> missing = RunLocalize(options, nullptr);
+  options.world.map_path = kDataDir + "/no/such/map.yaml";
+  Result<LocalizeSummary> missing = RunLocalize(options, nullptr);
   REQUIRE_FALSE(missing.ok());
-  CHECK(missing.error().file == options.map_path);
+  CHECK(missing.error().file == options.world.map_path);
 
-  options.map_path = kDataDir + "/engine/no_resolution.yaml";
-  Result<nlohmann::json> bad = RunLocalize(options, nullptr);
+  options.world.map_path = kDataDir + "/engine/no_resolution.yaml";
+  Result<LocalizeSummary> bad = RunLocalize(options, nullptr);
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().field == "resolution");
-  CHECK(bad.error().file == options.map_path);
+  CHECK(bad.error().file == options.world.map_path);
 
-  options.map_path = kIntelMap;
-  options.xy_res = 0.02;
-  options.memory_limit_bytes = 100 << 20;
-  Result<nlohmann::json> big = RunLocalize(options, nullptr);
+  options.world.map_path = kIntelMap;
+  options.world.xy_res = 0.02;
+  options.world.memory_limit_bytes = 100 << 20;
+  Result<LocalizeSummary> big = RunLocalize(options, nullptr);
   REQUIRE_FALSE(big.ok());
-  CHECK_THAT(big.error().message, Catch::Contains("GiB") && Catch::Contains("--xy-res"));
+  CHECK(big.error().code == ErrorCode::kRefusedMemory);
+  CHECK_THAT(big.error().Message(), Catch::Contains("GiB") && Catch::Contains("xy_res"));
 }
 
 }  // namespace

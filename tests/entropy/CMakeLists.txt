@@ -8,4 +8,4 @@ amloc_add_test(entropy_test
     expected_entropy_test.cc
     gaussian_test.cc
     active_choice_test.cc
-  LIBS amloc_entropy amloc_filter amloc_sensor amloc_maps)
+  LIBS amloc_registry amloc_entropy amloc_filter amloc_sensor amloc_maps)

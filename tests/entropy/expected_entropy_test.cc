@@ -24,7 +24,7 @@ namespace {
 EntropyReport Run(const std::string& backend_name, const GridMap& grid_map,
                   const std::shared_ptr<const SensorModel>& model, const Belief& belief,
                   EntropyMethod method, bool validate = false) {
-  std::unique_ptr<FilterBackend> backend =
+  std::unique_ptr<ComputeBackend> backend =
       test::MakeBackend(backend_name, model->tables, grid_map.free);
   backend->SetBelief(belief);
   EntropyRequest request;
@@ -130,8 +130,8 @@ TEST_CASE("RangeHistogram: CPU and reference backends agree, sparse beliefs incl
       INFO("sensor " << k);
       const RangeTable& table = tables.tables[tables.beam_table[k]];
       const std::vector<double> want = DirectHistogram(tables, beliefs[b], k);
-      const std::vector<double> r = reference->RangeHistogram(table, tables.beam_offset[k], bins);
-      const std::vector<double> c = cpu->RangeHistogram(table, tables.beam_offset[k], bins);
+      const std::vector<double> r = reference->RangeHistograms(table, {tables.beam_offset[k]}, bins)[0];
+      const std::vector<double> c = cpu->RangeHistograms(table, {tables.beam_offset[k]}, bins)[0];
       REQUIRE(r.size() == static_cast<std::size_t>(bins));
       REQUIRE(c.size() == static_cast<std::size_t>(bins));
       int occupied_bins = 0;
@@ -260,7 +260,7 @@ TEST_CASE("ParseEntropyMethod: the three names and an error") {
   }
   Result<EntropyMethod> bad = ParseEntropyMethod("sampled");
   REQUIRE_FALSE(bad.ok());
-  CHECK(bad.error().field == "--method");
+  CHECK(bad.error().field == "method");
 }
 
 double BinaryEntropy(double p) {

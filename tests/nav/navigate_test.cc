@@ -12,12 +12,12 @@ namespace {
 TEST_CASE("a short closed-loop active run reduces the entropy") {
   const test::NicheWorld w = test::MakeNicheWorld();
   NavigateOptions options;
-  options.model.map_path = "niche corridor";
-  options.model.xy_res = 0.1;
-  options.model.angles = 24;
-  options.model.sonar = w.sonar;
-  options.model.backend.kind = BackendKind::kCpu;
-  options.model.backend.threads = 2;
+  options.world.map_path = "niche corridor";
+  options.world.xy_res = 0.1;
+  options.world.angles = 24;
+  options.world.sonar = w.sonar;
+  options.world.backend.kind = BackendKind::kCpu;
+  options.world.backend.threads = 2;
   options.nav.target_reach = 6.0;
   options.policy = NavPolicy::kActive;
   options.start = Pose2{6.25, 1.15, kPi};

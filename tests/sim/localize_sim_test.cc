@@ -31,16 +31,16 @@ nlohmann::json SimulateAndLocalize(const std::string& map_name, Pose2 start,
   CHECK(simulated.value().stats.emergency_stops == 0);
 
   LocalizeOptions options;
-  options.map_path = sim.map_path;
-  options.log_path = sim.out_log;
-  options.sensor = SensorKind::kSonar;
-  options.xy_res = 0.2;
-  options.angles = 72;
-  options.backend.threads = 2;
-  Result<nlohmann::json> summary = RunLocalize(options, nullptr);
+  options.world.map_path = sim.map_path;
+  options.input.log_path = sim.out_log;
+  options.world.sensor = SensorKind::kSonar;
+  options.world.xy_res = 0.2;
+  options.world.angles = 72;
+  options.world.backend.threads = 2;
+  Result<LocalizeSummary> summary = RunLocalize(options, nullptr);
   REQUIRE(summary.ok());
   std::remove(sim.out_log.c_str());
-  return summary.value();
+  return summary.value().ToJson();
 }
 
 TEST_CASE("A simulated robot localizes in the corridor along a path passing the obstacle") {

@@ -6,8 +6,9 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/filter/cpu_backend.h"
-#include "engine/filter/reference_backend.h"
+#include "engine/backend/cpu_backend.h"
+#include "engine/backend/reference_backend.h"
+#include "engine/filter/motion_model.h"
 #include "engine/sensor/beam_model.h"
 #include "tests/engine/engine_test_util.h"
 
@@ -47,7 +48,7 @@ TEST_CASE("MixUniform: (1 - eps) Bel + eps U over the free cells, on every backe
     INFO(name);
     auto backend = test::MakeBackend(name, test::NoTables(g), mask);
     backend->SetBelief(peak);
-    CHECK(backend->MixUniform(eps, mask.data()) == Approx(1.0).epsilon(1e-6));
+    CHECK(backend->MixUniform(eps) == Approx(1.0).epsilon(1e-6));
     const Belief& b = backend->GetBelief();
     CHECK(test::Mass(b) == Approx(1.0).epsilon(1e-6));
     CHECK(b.At(3, py, px) == Approx(1 - eps + share).epsilon(1e-5));
@@ -64,7 +65,7 @@ TEST_CASE("MixUniform: (1 - eps) Bel + eps U over the free cells, on every backe
     CHECK(wrong == 0);
     // ε = 0 changes nothing.
     backend->SetBelief(peak);
-    backend->MixUniform(0.0, mask.data());
+    backend->MixUniform(0.0);
     CHECK(backend->GetBelief().At(3, py, px) == 1.0f);
   }
 }
@@ -88,8 +89,8 @@ TEST_CASE("MixUniform on the CPU backend keeps its row spans right for later upd
   const LikelihoodTable likelihood(binning, BeamModelParams());
   for (int round = 0; round < 3; ++round) {
     INFO("round " << round);
-    reference.MixUniform(0.05, mask.data());
-    cpu.MixUniform(0.05, mask.data());
+    reference.MixUniform(0.05);
+    cpu.MixUniform(0.05);
     CheckSame(reference, cpu);
     // Every free row of every slice holds mass.
     const Belief& b = cpu.GetBelief();

@@ -15,13 +15,17 @@
 #include <string>
 #include <vector>
 
-#include "engine/app/memory_budget.h"
+#include "engine/app/active_sensing_study.h"
 #include "engine/app/resolution_study.h"
-#include "engine/app/scan_assembler.h"
+#include "engine/eval/statistics.h"
 #include "engine/filter/motion_model.h"
 #include "engine/log/log_reader.h"
+#include "engine/log/log_surgery.h"
+#include "engine/log/scan_assembler.h"
+#include "engine/log/scan_reader.h"
 #include "engine/map/grid_map.h"
 #include "engine/map/map_loader.h"
+#include "engine/world/memory_budget.h"
 
 namespace amloc {
 namespace {
@@ -64,13 +68,13 @@ std::vector<ScanEvent> ReadScans(const std::string& path) {
 
 LocalizeOptions CoarseIntel(const std::string& log, double xy_res, int angles) {
   LocalizeOptions options;
-  options.map_path = kIntelMap;
-  options.log_path = log;
-  options.sensor = SensorKind::kLaser;
-  options.laser.beams = 24;
-  options.xy_res = xy_res;
-  options.angles = angles;
-  options.backend.kind = BackendKind::kCpu;
+  options.world.map_path = kIntelMap;
+  options.input.log_path = log;
+  options.world.sensor = SensorKind::kLaser;
+  options.world.laser.beams = 24;
+  options.world.xy_res = xy_res;
+  options.world.angles = angles;
+  options.world.backend.kind = BackendKind::kCpu;
   return options;
 }
 
@@ -93,13 +97,14 @@ TEST_CASE("A refused grid names the memory it needs and a coarser grid that fits
   REQUIRE(needed > limit);
   Status refused = CheckMemory(fine.value().geometry, needed, limit);
   REQUIRE_FALSE(refused.ok());
-  const std::string& message = refused.error().message;
+  CHECK(refused.error().code == ErrorCode::kRefusedMemory);
+  const std::string message = refused.error().Message();
   INFO(message);
   CHECK(message.find("needs") != std::string::npos);
   CHECK(message.find("would fit") != std::string::npos);
-  const std::size_t at = message.find("--xy-res ");
+  const std::size_t at = message.find("xy_res ");
   REQUIRE(at != std::string::npos);
-  const double coarser = std::stod(message.substr(at + 9));
+  const double coarser = std::stod(message.substr(at + 7));
   CHECK(coarser > 0.1);
   auto fits = BuildGridMap(shared, coarser, 360);
   REQUIRE(fits.ok());
@@ -112,8 +117,8 @@ TEST_CASE("The resolution study writes a row per grid, refusals included, and it
   const std::string dir = ScratchDir("resolutions");
   ResolutionStudyOptions study;
   study.base = CoarseIntel(kIntelLog, 0.4, 36);
-  study.base.max_steps = 8;
-  study.base.memory_limit_bytes = 4ull << 20;  // 4 MiB: refuses 0.25 m x 36 (7.4 MiB)
+  study.base.input.max_steps = 8;
+  study.base.world.memory_limit_bytes = 4ull << 20;  // 4 MiB: refuses 0.25 m x 36 (7.4 MiB)
   study.xy_res = {0.25, 0.5};
   study.angles = {36, 12};
   study.out_dir = dir;
@@ -121,8 +126,10 @@ TEST_CASE("The resolution study writes a row per grid, refusals included, and it
   auto summary = RunResolutionStudy(study, [&](const StudyProgress&) { ++progress_events; });
   REQUIRE(summary.ok());
   CHECK(progress_events > 8);
-  const nlohmann::json& grids = summary.value()["grids"];
+  const nlohmann::json& grids = summary.value().summary["grids"];
   REQUIRE(grids.size() == 4);
+  REQUIRE(summary.value().rows.size() == 4);
+  CHECK(summary.value().rows.back().refused);
   int refused = 0;
   double previous_cells = 0;
   for (const auto& g : grids) {
@@ -157,9 +164,10 @@ TEST_CASE("The resolution study writes a row per grid, refusals included, and it
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);
   CHECK(csv.find(",refused,") != std::string::npos);
   // Memory grows with the cells (less than linearly here: row padding weighs more on small grids).
-  CHECK(summary.value()["fit"]["memory_mb_vs_cells_slope"].get<double>() ==
-        Approx(0.95).margin(0.15));
-  CHECK(summary.value()["fit"]["per_update_ms_vs_cells_slope"].is_number());
+  CHECK(*summary.value().fits.memory_mb == Approx(0.95).margin(0.15));
+  CHECK(summary.value().fits.per_update_ms.has_value());
+  CHECK(summary.value().summary["fit"]["memory_mb_vs_cells_slope"].get<double>() ==
+        Approx(*summary.value().fits.memory_mb));
   CHECK(Exists(dir + "/time_vs_cells.png"));
   CHECK(Exists(dir + "/memory_vs_cells.png"));
   CHECK(Exists(dir + "/summary.json"));
@@ -266,7 +274,8 @@ TEST_CASE("The active-sensing replay writes both policies' curves") {
   study.out_dir = dir;
   auto summary = RunActiveSensingStudy(study, nullptr);
   REQUIRE(summary.ok());
-  const nlohmann::json& s = summary.value();
+  const nlohmann::json& s = summary.value().summary;
+  CHECK(summary.value().start_scans == std::vector<int>{0, 54});
   CHECK(s["start_scans"] == nlohmann::json({0, 54}));
   for (const char* policy : {"entropy", "random"}) {
     INFO(policy);

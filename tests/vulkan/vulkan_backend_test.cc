@@ -9,10 +9,10 @@
 #include <limits>
 #include <random>
 
-#include "engine/filter/cpu_backend.h"
+#include "engine/backend/cpu_backend.h"
 #include "engine/filter/motion_model.h"
-#include "engine/filter/reference_backend.h"
-#include "engine/filter/scheduler.h"
+#include "engine/backend/reference_backend.h"
+#include "engine/registry/backend_registry.h"
 #include "tests/vulkan/vulkan_test_util.h"
 
 namespace amloc::testing {
@@ -303,7 +303,7 @@ TEST_CASE("Vulkan: the scheduler routes kVulkan, kAuto and AMLOC_NO_VULKAN") {
   const Result<std::vector<vulkan::PhysicalDeviceInfo>> devices = vulkan::ListPhysicalDevices();
   bool gpu = false;
   for (const auto& d : devices.value()) gpu = gpu || d.is_gpu();
-  if (!gpu && !vulkan::EnvFlag("AMLOC_VULKAN_ALLOW_CPU")) {
+  if (!gpu && !ReadBackendEnvironment().vulkan_allow_cpu) {
     request.vulkan_allow_cpu_device = false;
     choice = CreateBackend(request, grid.tables, grid.free_mask);
     CHECK(choice.kind == BackendKind::kCpu);

@@ -9,8 +9,8 @@
 #include <random>
 
 #include "engine/entropy/entropy_scheduler.h"
-#include "engine/filter/reference_backend.h"
-#include "engine/filter/scheduler.h"
+#include "engine/backend/reference_backend.h"
+#include "engine/registry/backend_registry.h"
 #include "tests/vulkan/vulkan_test_util.h"
 
 namespace amloc::testing {
@@ -85,7 +85,7 @@ TEST_CASE("Vulkan: range histograms match the reference, uint8 and uint16 tables
             CHECK(nmse < 1e-24);
           }
           // One offset alone gives what it gave in a batch (the sums are exact).
-          CHECK(vk->RangeHistogram(table, offsets[2], bins) == got[2]);
+          CHECK(vk->RangeHistograms(table, {offsets[2]}, bins)[0] == got[2]);
         }
       }
       REQUIRE(vk->status().ok());

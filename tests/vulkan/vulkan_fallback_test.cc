@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/filter/cpu_backend.h"
+#include "engine/backend/cpu_backend.h"
 #include "engine/filter/markov_filter.h"
-#include "engine/filter/reference_backend.h"
-#include "engine/filter/scheduler.h"
+#include "engine/backend/reference_backend.h"
+#include "engine/registry/backend_registry.h"
 #include "engine/vulkan/fallback_backend.h"
 #include "tests/vulkan/vulkan_test_util.h"
 

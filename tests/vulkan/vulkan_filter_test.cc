@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "engine/filter/markov_filter.h"
-#include "engine/filter/scheduler.h"
+#include "engine/registry/backend_registry.h"
 #include "tests/vulkan/vulkan_test_util.h"
 
 namespace amloc::testing {

@@ -1,9 +1,10 @@
-#include "engine/filter/reference_backend.h"
+#include "engine/backend/reference_backend.h"
 
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "engine/backend/host_belief_ops.h"
 #include "kernels/belief_kernels.h"
 
 namespace amloc {
@@ -132,6 +133,21 @@ double ReferenceBackend::Entropy() {
     }
   }
   return entropy;
+}
+
+double ReferenceBackend::MixUniform(double epsilon) {
+  return HostMixUniform(belief_, epsilon, free_mask_.data());
+}
+
+std::vector<std::vector<double>> ReferenceBackend::RangeHistograms(
+    const RangeTable& table, const std::vector<int>& offsets, int num_bins) {
+  return HostRangeHistograms(belief_, table, offsets, num_bins);
+}
+
+double ReferenceBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
+                                                   const std::vector<double>& likelihood,
+                                                   int num_bins) {
+  return HostExhaustiveExpectedEntropy(belief_, table, offset, likelihood, num_bins);
 }
 
 }  // namespace amloc

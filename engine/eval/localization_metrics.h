@@ -1,7 +1,7 @@
 // How well a run tracked its reference poses: the first fix, convergence and
 // the share of updates within tolerance.
-#ifndef AMLOC_ENGINE_APP_LOCALIZATION_METRICS_H_
-#define AMLOC_ENGINE_APP_LOCALIZATION_METRICS_H_
+#ifndef AMLOC_ENGINE_EVAL_LOCALIZATION_METRICS_H_
+#define AMLOC_ENGINE_EVAL_LOCALIZATION_METRICS_H_
 
 #include <optional>
 #include <vector>
@@ -31,6 +31,17 @@ struct LocalizationMetrics {
 LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors,
                                    const Tolerance& tolerance);
 
+// Without truth, whether the belief collapsed to one mode: the first update with
+// at least `mass_threshold` inside the estimate's mode window, and how often after.
+struct ModeCollapse {
+  double mass_threshold = 0.9;
+  std::optional<int> first_collapsed_step;               // 1-based
+  std::optional<double> fraction_collapsed_after_first;  // updates from that one on
+};
+
+// Returns the collapse of a run's per-update mode masses (index 0 is update 1).
+ModeCollapse ComputeModeCollapse(const std::vector<double>& mode_masses, double mass_threshold);
+
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_APP_LOCALIZATION_METRICS_H_
+#endif  // AMLOC_ENGINE_EVAL_LOCALIZATION_METRICS_H_

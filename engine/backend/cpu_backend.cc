@@ -1,4 +1,4 @@
-#include "engine/filter/cpu_backend.h"
+#include "engine/backend/cpu_backend.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -333,7 +333,9 @@ std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& t
   for (const Span& span : spans_) busy_rows += span.empty() ? 0 : span.rows();
   // A concentrated belief: scattering its few rows beats a sweep over every cell.
   if (busy_rows * 4 < static_cast<std::size_t>(n) * geometry_.ny()) {
-    return FilterBackend::RangeHistograms(table, offsets, num_bins);
+    std::vector<std::vector<double>> histograms;
+    for (int offset : offsets) histograms.push_back(RangeHistogram(table, offset, num_bins));
+    return histograms;
   }
   const BinChanges& changes = BinChangesOf(table, num_bins);
   std::vector<int> wrapped(offsets.size());
@@ -418,7 +420,7 @@ double CpuBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset
   return total > 0 ? expected / total : 0.0;
 }
 
-double CpuBackend::MixUniform(double epsilon, const std::uint8_t*) {
+double CpuBackend::MixUniform(double epsilon) {
   if (epsilon <= 0) return 1;
   const int ny = geometry_.ny(), nx = geometry_.nx();
   const std::size_t stride = geometry_.row_stride();

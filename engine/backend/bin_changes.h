@@ -9,8 +9,8 @@
 // A_{d_next}, and the run that wraps past β = n − 1 adds the cell's whole column
 // mass to its bin. The work is one pass over Bel plus one step per sensor and
 // change: a few times fewer than one per sensor and cell.
-#ifndef AMLOC_ENGINE_FILTER_BIN_CHANGES_H_
-#define AMLOC_ENGINE_FILTER_BIN_CHANGES_H_
+#ifndef AMLOC_ENGINE_BACKEND_BIN_CHANGES_H_
+#define AMLOC_ENGINE_BACKEND_BIN_CHANGES_H_
 
 #include <cstdint>
 #include <vector>
@@ -74,4 +74,4 @@ void AddBlockHistograms(const BinChanges& changes, int b, const RangeTable& tabl
 
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_FILTER_BIN_CHANGES_H_
+#endif  // AMLOC_ENGINE_BACKEND_BIN_CHANGES_H_

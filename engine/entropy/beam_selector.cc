@@ -1,4 +1,4 @@
-#include "engine/app/beam_selector.h"
+#include "engine/entropy/beam_selector.h"
 
 namespace amloc {
 
@@ -6,7 +6,7 @@ Result<SensingPolicy> ParseSensingPolicy(const std::string& name) {
   if (name == "all") return SensingPolicy::kAllBeams;
   if (name == "entropy") return SensingPolicy::kEntropy;
   if (name == "random") return SensingPolicy::kRandom;
-  return MakeError("", 0, "--active-sensing", "expected entropy or random, got '" + name + "'");
+  return MakeError("", 0, "active_sensing", "expected entropy or random, got '" + name + "'");
 }
 
 std::string SensingPolicyName(SensingPolicy policy) {

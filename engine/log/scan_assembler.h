@@ -1,8 +1,8 @@
 // Turns a stream of log records into the scans the filter consumes: each range
 // message with the odometry at its time and, when the log has it, the reference
 // pose (a TRUEPOS line that follows it).
-#ifndef AMLOC_ENGINE_APP_SCAN_ASSEMBLER_H_
-#define AMLOC_ENGINE_APP_SCAN_ASSEMBLER_H_
+#ifndef AMLOC_ENGINE_LOG_SCAN_ASSEMBLER_H_
+#define AMLOC_ENGINE_LOG_SCAN_ASSEMBLER_H_
 
 #include <optional>
 #include <variant>
@@ -10,7 +10,7 @@
 
 #include "engine/common/pose.h"
 #include "engine/log/log_record.h"
-#include "engine/sensor/sensor_rig.h"
+#include "engine/log/sensor_kind.h"
 
 namespace amloc {
 
@@ -50,4 +50,4 @@ class ScanAssembler {
 
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_APP_SCAN_ASSEMBLER_H_
+#endif  // AMLOC_ENGINE_LOG_SCAN_ASSEMBLER_H_

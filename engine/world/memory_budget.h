@@ -1,7 +1,7 @@
 // Up-front memory checks: a grid that would not fit is refused before anything
 // is allocated, with the figure it needs and a coarser grid that would fit.
-#ifndef AMLOC_ENGINE_APP_MEMORY_BUDGET_H_
-#define AMLOC_ENGINE_APP_MEMORY_BUDGET_H_
+#ifndef AMLOC_ENGINE_WORLD_MEMORY_BUDGET_H_
+#define AMLOC_ENGINE_WORLD_MEMORY_BUDGET_H_
 
 #include <cstdint>
 
@@ -24,6 +24,13 @@ Status CheckMemory(const GridGeometry& geometry, std::uint64_t needed, std::uint
 // Returns the peak resident set size of this process in bytes (0 when unknown).
 std::uint64_t PeakResidentBytes();
 
+// Restarts the kernel's count of the peak resident set (Linux), so that
+// PeakResidentSinceReset measures one run of several in a process.
+void ResetPeakResident();
+
+// Returns the peak resident set (VmHWM) since the last reset in bytes (0 when unknown).
+std::uint64_t PeakResidentSinceReset();
+
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_APP_MEMORY_BUDGET_H_
+#endif  // AMLOC_ENGINE_WORLD_MEMORY_BUDGET_H_

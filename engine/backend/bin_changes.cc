@@ -1,4 +1,4 @@
-#include "engine/filter/bin_changes.h"
+#include "engine/backend/bin_changes.h"
 
 #include <tbb/parallel_for.h>
 

@@ -1,18 +1,14 @@
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/host_belief_ops.h"
 
 #include <cmath>
 
-#include "engine/filter/pose_estimate.h"
-
 namespace amloc {
 
-double FilterBackend::TotalMass() { return amloc::TotalMass(GetBelief()); }
+namespace {
 
-std::size_t FilterBackend::ArgMax() { return PeakIndex(GetBelief()); }
-
-std::vector<double> FilterBackend::RangeHistogram(const RangeTable& table, int offset,
-                                                  int num_bins) {
-  const Belief& belief = GetBelief();
+// Returns A_d for one offset (EntropyBackend::RangeHistograms).
+std::vector<double> HostRangeHistogram(const Belief& belief, const RangeTable& table, int offset,
+                                       int num_bins) {
   const GridGeometry& g = belief.geometry();
   std::vector<double> histogram(num_bins, 0.0);
   for (int it = 0; it < g.ntheta(); ++it) {
@@ -26,18 +22,29 @@ std::vector<double> FilterBackend::RangeHistogram(const RangeTable& table, int o
   return histogram;
 }
 
-std::vector<std::vector<double>> FilterBackend::RangeHistograms(const RangeTable& table,
-                                                                const std::vector<int>& offsets,
-                                                                int num_bins) {
+// Returns the number of free (x, y) cells of a [y][x] mask.
+std::size_t CountFree(const GridGeometry& g, const std::uint8_t* free_mask) {
+  std::size_t count = 0;
+  for (int iy = 0; iy < g.ny(); ++iy) {
+    for (int ix = 0; ix < g.nx(); ++ix) count += free_mask[iy * g.row_stride() + ix] != 0;
+  }
+  return count;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> HostRangeHistograms(const Belief& belief, const RangeTable& table,
+                                                     const std::vector<int>& offsets,
+                                                     int num_bins) {
   std::vector<std::vector<double>> histograms;
-  for (int offset : offsets) histograms.push_back(RangeHistogram(table, offset, num_bins));
+  for (int offset : offsets) {
+    histograms.push_back(HostRangeHistogram(belief, table, offset, num_bins));
+  }
   return histograms;
 }
 
-double FilterBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
-                                                const std::vector<double>& likelihood,
-                                                int num_bins) {
-  const Belief& belief = GetBelief();
+double HostExhaustiveExpectedEntropy(const Belief& belief, const RangeTable& table, int offset,
+                                     const std::vector<double>& likelihood, int num_bins) {
   const GridGeometry& g = belief.geometry();
   const auto each_cell = [&](const auto& body) {
     for (int it = 0; it < g.ntheta(); ++it) {
@@ -68,22 +75,8 @@ double FilterBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int off
   return expected;
 }
 
-namespace {
-
-// Returns the number of free (x, y) cells of a [y][x] mask.
-std::size_t CountFree(const GridGeometry& g, const std::uint8_t* free_mask) {
-  std::size_t count = 0;
-  for (int iy = 0; iy < g.ny(); ++iy) {
-    for (int ix = 0; ix < g.nx(); ++ix) count += free_mask[iy * g.row_stride() + ix] != 0;
-  }
-  return count;
-}
-
-}  // namespace
-
-double FilterBackend::MixUniform(double epsilon, const std::uint8_t* free_mask) {
+double HostMixUniform(Belief& mixed, double epsilon, const std::uint8_t* free_mask) {
   if (epsilon <= 0) return 1;
-  Belief mixed = GetBelief();
   const GridGeometry& g = mixed.geometry();
   const std::size_t free_xy = CountFree(g, free_mask);
   if (free_xy == 0) return 1;
@@ -107,7 +100,6 @@ double FilterBackend::MixUniform(double epsilon, const std::uint8_t* free_mask) 
       for (int ix = 0; ix < g.nx(); ++ix) row[ix] *= scale;
     }
   }
-  SetBelief(mixed);
   return total;
 }
 

@@ -4,8 +4,8 @@
 // rows that may hold mass; rows outside are exactly zero and skipped, which
 // changes no result (0 stays 0 under every update) and makes a concentrated
 // belief cheap.
-#ifndef AMLOC_ENGINE_FILTER_CPU_BACKEND_H_
-#define AMLOC_ENGINE_FILTER_CPU_BACKEND_H_
+#ifndef AMLOC_ENGINE_BACKEND_CPU_BACKEND_H_
+#define AMLOC_ENGINE_BACKEND_CPU_BACKEND_H_
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
@@ -14,13 +14,13 @@
 #include <memory>
 #include <vector>
 
-#include "engine/filter/bin_changes.h"
-#include "engine/filter/filter_backend.h"
+#include "engine/backend/bin_changes.h"
+#include "engine/backend/filter_backend.h"
 #include "engine/sensor/range_table.h"
 
 namespace amloc {
 
-class CpuBackend : public FilterBackend {
+class CpuBackend : public ComputeBackend {
  public:
   // A backend over `tables.geometry` with `free_mask` ([y][x], row stride, 1 = free)
   // and `threads` worker threads (0 = all cores).
@@ -37,7 +37,6 @@ class CpuBackend : public FilterBackend {
   double TotalMass() override;
   std::size_t ArgMax() override;
   double Entropy() override;
-  std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins) override;
   // On a dense belief, sweeps θ once with prefix sums over the places where the
   // table's bin changes (bin_changes.h; found on first use, 8 bytes per change),
   // all sensors in the same sweep; on a sparse one, scatters row spans per sensor.
@@ -46,9 +45,8 @@ class CpuBackend : public FilterBackend {
                                                    int num_bins) override;
   double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
                                    const std::vector<double>& likelihood, int num_bins) override;
-  // Mixes in the uniform share over this backend's own free mask (`free_mask` is
-  // not read): one pass over the rows that hold mass or free cells.
-  double MixUniform(double epsilon, const std::uint8_t* free_mask) override;
+  // One pass over the rows that hold mass or free cells.
+  double MixUniform(double epsilon) override;
 
  private:
   // Rows [first, last] of a slice; empty when first > last.
@@ -59,6 +57,8 @@ class CpuBackend : public FilterBackend {
     int rows() const { return last - first + 1; }
   };
 
+  // Returns A_d for one offset by scattering each slice's row spans.
+  std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins);
   // Returns where the bin of `table` changes along θ, found on first use.
   const BinChanges& BinChangesOf(const RangeTable& table, int num_bins);
 
@@ -83,4 +83,4 @@ class CpuBackend : public FilterBackend {
 
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_FILTER_CPU_BACKEND_H_
+#endif  // AMLOC_ENGINE_BACKEND_CPU_BACKEND_H_

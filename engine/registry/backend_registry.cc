@@ -1,9 +1,6 @@
-#include "engine/filter/scheduler.h"
+#include "engine/registry/backend_registry.h"
 
-#include <cstdlib>
-#include <cstring>
-
-#include "engine/filter/cpu_backend.h"
+#include "engine/backend/cpu_backend.h"
 
 #ifdef AMLOC_HAVE_VULKAN
 #include "engine/vulkan/device.h"
@@ -12,19 +9,10 @@
 #endif
 
 namespace amloc {
-namespace {
-
-// Returns whether the environment variable `name` is set and not "0"/"" etc.
-bool EnvSet(const char* name) {
-  const char* value = std::getenv(name);
-  if (value == nullptr) return false;
-  for (const char* off : {"", "0", "false", "off", "no"}) {
-    if (std::strcmp(value, off) == 0) return false;
-  }
-  return true;
-}
 
 #ifdef AMLOC_HAVE_VULKAN
+namespace {
+
 // Returns whether the machine has a real GPU with a Vulkan driver.
 bool HasVulkanGpu() {
   Result<std::vector<vulkan::PhysicalDeviceInfo>> devices = vulkan::ListPhysicalDevices();
@@ -34,22 +22,23 @@ bool HasVulkanGpu() {
   }
   return false;
 }
-#endif
 
 }  // namespace
+#endif
 
 Result<BackendKind> ParseBackendKind(const std::string& name) {
   if (name == "auto") return BackendKind::kAuto;
   if (name == "cpu") return BackendKind::kCpu;
   if (name == "vulkan") return BackendKind::kVulkan;
-  return MakeError("", 0, "--backend", "expected auto, cpu or vulkan, got '" + name + "'");
+  return MakeError("", 0, "backend", "expected auto, cpu or vulkan, got '" + name + "'");
 }
 
 BackendChoice CreateBackend(const BackendRequest& request,
                             std::shared_ptr<const RangeTableSet> tables,
-                            const AlignedBuffer<std::uint8_t>& free_mask) {
+                            const AlignedBuffer<std::uint8_t>& free_mask,
+                            const BackendEnvironment& environment) {
   BackendChoice choice;
-  const bool vulkan_off = EnvSet("AMLOC_NO_VULKAN");
+  const bool vulkan_off = environment.no_vulkan;
   if (request.kind == BackendKind::kVulkan && vulkan_off) {
     choice.warning = "AMLOC_NO_VULKAN is set; running on the CPU";
   }
@@ -61,10 +50,9 @@ BackendChoice CreateBackend(const BackendRequest& request,
   if (want_vulkan) {
     vulkan::VulkanBackendOptions options;
     options.device.allow_cpu =
-        request.kind == BackendKind::kVulkan && request.vulkan_allow_cpu_device;
-    if (const char* fail_at = std::getenv("AMLOC_VULKAN_FAIL_AT")) {
-      options.fail_at_submission = static_cast<std::uint32_t>(std::strtoul(fail_at, nullptr, 10));
-    }
+        request.kind == BackendKind::kVulkan &&
+        (request.vulkan_allow_cpu_device || environment.vulkan_allow_cpu);
+    options.fail_at_submission = environment.vulkan_fail_at;
     Result<std::unique_ptr<vulkan::VulkanBackend>> backend =
         vulkan::VulkanBackend::Create(tables, free_mask, options);
     if (backend.ok()) {

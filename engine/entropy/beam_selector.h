@@ -1,8 +1,8 @@
 // Active sensing (paper §4.2): which single beam to read next — the one with the
 // lowest expected entropy of the next belief, or one at random (the passive
 // baseline).
-#ifndef AMLOC_ENGINE_APP_BEAM_SELECTOR_H_
-#define AMLOC_ENGINE_APP_BEAM_SELECTOR_H_
+#ifndef AMLOC_ENGINE_ENTROPY_BEAM_SELECTOR_H_
+#define AMLOC_ENGINE_ENTROPY_BEAM_SELECTOR_H_
 
 #include <cstdint>
 #include <random>
@@ -46,4 +46,4 @@ class BeamSelector {
 
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_APP_BEAM_SELECTOR_H_
+#endif  // AMLOC_ENGINE_ENTROPY_BEAM_SELECTOR_H_

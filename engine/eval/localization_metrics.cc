@@ -1,4 +1,4 @@
-#include "engine/app/localization_metrics.h"
+#include "engine/eval/localization_metrics.h"
 
 #include <algorithm>
 
@@ -37,6 +37,25 @@ LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors,
     m.converged_step = static_cast<int>(i) + 1;
   }
   return m;
+}
+
+ModeCollapse ComputeModeCollapse(const std::vector<double>& mode_masses, double mass_threshold) {
+  ModeCollapse collapse;
+  collapse.mass_threshold = mass_threshold;
+  int collapsed_after = 0;
+  for (std::size_t i = 0; i < mode_masses.size(); ++i) {
+    const bool one_mode = mode_masses[i] >= mass_threshold;
+    if (!collapse.first_collapsed_step && one_mode) {
+      collapse.first_collapsed_step = static_cast<int>(i) + 1;
+    }
+    if (collapse.first_collapsed_step) collapsed_after += one_mode;
+  }
+  if (collapse.first_collapsed_step) {
+    collapse.fraction_collapsed_after_first =
+        static_cast<double>(collapsed_after) /
+        (static_cast<int>(mode_masses.size()) - *collapse.first_collapsed_step + 1);
+  }
+  return collapse;
 }
 
 }  // namespace amloc

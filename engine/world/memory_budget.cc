@@ -1,10 +1,11 @@
-#include "engine/app/memory_budget.h"
+#include "engine/world/memory_budget.h"
 
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 namespace amloc {
@@ -36,20 +37,36 @@ Status CheckMemory(const GridGeometry& geometry, std::uint64_t needed, std::uint
   const double coarser_res = geometry.xy_res() * std::sqrt(ratio) * 1.05;
   const int fewer_angles = static_cast<int>(std::floor(geometry.ntheta() / ratio));
   char advice[160];
-  std::snprintf(advice, sizeof(advice), "--xy-res %.3g", coarser_res);
+  std::snprintf(advice, sizeof(advice), "{xy_res} %.3g", coarser_res);
   std::string message = "grid " + std::to_string(geometry.nx()) + " x " +
                         std::to_string(geometry.ny()) + " x " + std::to_string(geometry.ntheta()) +
                         " needs " + Gib(needed) + ", over the limit of " + Gib(limit) +
-                        " (--memory-limit-gb); " + advice;
-  if (fewer_angles >= 4) message += " or --angles " + std::to_string(fewer_angles);
+                        " ({memory_limit_gb}); " + advice;
+  if (fewer_angles >= 4) message += " or {angles} " + std::to_string(fewer_angles);
   message += " would fit";
-  return MakeError("", 0, "grid", message);
+  return WithCode(MakeError("", 0, "grid", message), ErrorCode::kRefusedMemory);
 }
 
 std::uint64_t PeakResidentBytes() {
   struct rusage usage {};
   if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
   return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+void ResetPeakResident() {
+  if (std::FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
+    std::fputs("5", f);
+    std::fclose(f);
+  }
+}
+
+std::uint64_t PeakResidentSinceReset() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stoull(line.substr(6)) * 1024;
+  }
+  return 0;
 }
 
 }  // namespace amloc

@@ -1,0 +1,59 @@
+// The files `amloc localize` writes while it runs and at its end: the poses CSV
+// (a row per update, flushed), belief pictures, the final belief and the summary.
+#ifndef AMLOC_ENGINE_APP_LOCALIZE_OUTPUTS_H_
+#define AMLOC_ENGINE_APP_LOCALIZE_OUTPUTS_H_
+
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "engine/app/localize_run.h"
+#include "engine/app/localize_summary.h"
+#include "engine/common/pose.h"
+#include "engine/common/status.h"
+#include "engine/eval/localization_metrics.h"
+#include "engine/grid/belief.h"
+#include "engine/map/grid_map.h"
+
+namespace amloc {
+
+// One update as the poses CSV records it.
+struct UpdateRow {
+  int step = 0;
+  double time = 0;
+  Pose2 estimate;  // the robot, world frame
+  double entropy = 0;
+  StepError error;
+  double mode_mass = 0;
+  int readings_used = 0;
+  int sensor = -1;  // the one beam read, or −1 for every beam
+};
+
+class LocalizeWriter {
+ public:
+  // Writes what `outputs` asks for; `map_path` and `log_path` go into the belief's sidecar.
+  LocalizeWriter(const LocalizeOutputs& outputs, std::string map_path, std::string log_path)
+      : outputs_(outputs), map_path_(std::move(map_path)), log_path_(std::move(log_path)) {}
+
+  // Opens the poses CSV (when asked for) and writes its header.
+  Status Open();
+  // Appends `row` to the poses CSV and flushes it.
+  Status AddUpdate(const UpdateRow& row);
+  // Returns whether the picture of update `step` is due while the run goes on.
+  bool PictureDue(int step) const;
+  // Writes the belief picture of update `step` with the truth and estimate (grid frame).
+  Status WritePicture(int step, const Belief& belief, const GridMap& grid_map,
+                      const std::optional<Pose2>& truth, const Pose2& estimate);
+  // Writes the final belief (after `steps` updates) and the summary; every
+  // output is attempted even when one fails, and the first failure is returned.
+  Status Finish(const LocalizeSummary& summary, const Belief& belief, const GridMap& grid_map);
+
+ private:
+  const LocalizeOutputs& outputs_;
+  std::string map_path_, log_path_;
+  std::ofstream poses_;
+};
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_APP_LOCALIZE_OUTPUTS_H_

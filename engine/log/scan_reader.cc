@@ -1,0 +1,56 @@
+#include "engine/log/scan_reader.h"
+
+#include <utility>
+
+namespace amloc {
+
+Result<ScanReader> ScanReader::Open(const std::string& path, LogFormat format, SensorKind kind) {
+  Result<std::unique_ptr<LogReader>> log = LogReader::Open(path, format);
+  if (!log.ok()) return log.error();
+  return ScanReader(std::move(log).value(), kind);
+}
+
+ScanReader::ScanReader(std::unique_ptr<LogReader> log, SensorKind kind)
+    : log_(std::move(log)), assembler_(kind) {}
+
+Result<std::optional<ScanEvent>> ScanReader::Next() {
+  while (!ended_) {
+    Result<std::optional<LogRecord>> record = log_->Next();
+    if (!record.ok()) return record.error();
+    if (!record.value()) {
+      ended_ = true;
+      return assembler_.Finish();
+    }
+    if (std::optional<ScanEvent> scan = assembler_.Add(*record.value())) return scan;
+  }
+  return std::optional<ScanEvent>();
+}
+
+Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKind kind) {
+  Result<ScanReader> reader = ScanReader::Open(path, format, kind);
+  if (!reader.ok()) return reader.error();
+  while (true) {
+    Result<std::optional<ScanEvent>> scan = reader.value().Next();
+    if (!scan.ok()) continue;
+    if (scan.value()) return std::move(*scan.value());
+    break;
+  }
+  if (!reader.value().source_status().ok()) return reader.value().source_status().error();
+  return MakeError(path, 0, "", "no " + SensorKindName(kind) + " scans in the log");
+}
+
+Result<int> CountLogScans(const std::string& path, LogFormat format, SensorKind kind) {
+  Result<ScanReader> reader = ScanReader::Open(path, format, kind);
+  if (!reader.ok()) return reader.error();
+  int scans = 0;
+  while (true) {
+    Result<std::optional<ScanEvent>> scan = reader.value().Next();
+    if (!scan.ok()) continue;
+    if (!scan.value()) break;
+    ++scans;
+  }
+  if (!reader.value().source_status().ok()) return reader.value().source_status().error();
+  return scans;
+}
+
+}  // namespace amloc

@@ -1,0 +1,49 @@
+// Reads the scans of one sensor kind from a log: its records, assembled into the
+// ScanEvents the filter consumes (scan_assembler.h).
+#ifndef AMLOC_ENGINE_LOG_SCAN_READER_H_
+#define AMLOC_ENGINE_LOG_SCAN_READER_H_
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/common/status.h"
+#include "engine/log/log_reader.h"
+#include "engine/log/scan_assembler.h"
+
+namespace amloc {
+
+class ScanReader {
+ public:
+  // Returns a reader of the `kind` scans of the log at `path`.
+  static Result<ScanReader> Open(const std::string& path, LogFormat format, SensorKind kind);
+  // Returns a reader of the `kind` scans of `log` (a file or a live link).
+  ScanReader(std::unique_ptr<LogReader> log, SensorKind kind);
+
+  // Reads records until a scan is complete and returns it; nullopt at the end of
+  // the log. A malformed line comes back as its error; reading may go on after it.
+  Result<std::optional<ScanEvent>> Next();
+
+  // Returns the counts of lines and records read so far.
+  const LogStats& stats() const { return log_->stats(); }
+  // Returns why the log's lines ended: an error means it did not end cleanly.
+  const Status& source_status() const { return log_->source_status(); }
+  // Returns the number of range messages of the other sensor kind that were ignored.
+  int ignored_other_kind() const { return assembler_.ignored_other_kind(); }
+
+ private:
+  std::unique_ptr<LogReader> log_;
+  ScanAssembler assembler_;
+  bool ended_ = false;
+};
+
+// Returns the first `kind` scan of the log at `path`, skipping malformed lines;
+// an error when the log cannot be read or has no such scan.
+Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKind kind);
+
+// Returns the number of `kind` scans in the log at `path`, skipping malformed lines.
+Result<int> CountLogScans(const std::string& path, LogFormat format, SensorKind kind);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_LOG_SCAN_READER_H_
