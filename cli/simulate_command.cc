@@ -7,7 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
-#include "engine/sim/simulate_run.h"
+#include "engine/app/simulate_run.h"
 
 namespace amloc::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "engine/io/atomic_file.h"
-#include "engine/sim/clearance_map.h"
+#include "engine/control/clearance_map.h"
 #include "engine/sim/controllers.h"
 #include "engine/sim/sim_random.h"
 

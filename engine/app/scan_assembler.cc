@@ -3,16 +3,6 @@
 #include <cmath>
 
 namespace amloc {
-namespace {
-
-// Returns the pose of `b` in the frame of `a`.
-Pose2 Relative(const Pose2& a, const Pose2& b) {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.theta - a.theta)};
-}
-
-}  // namespace
 
 std::optional<ScanEvent> ScanAssembler::Start(ScanEvent next) {
   std::optional<ScanEvent> done = std::move(pending_);

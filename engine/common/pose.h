@@ -43,6 +43,14 @@ inline Pose2 Compose(const Pose2& frame, const Pose2& local) {
           WrapAngle(frame.theta + local.theta)};
 }
 
+// Returns the pose `p` (given in the frame's parent) in the frame of `frame`:
+// the inverse of Compose.
+inline Pose2 Relative(const Pose2& frame, const Pose2& p) {
+  const double c = std::cos(frame.theta), s = std::sin(frame.theta);
+  const double dx = p.x - frame.x, dy = p.y - frame.y;
+  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(p.theta - frame.theta)};
+}
+
 }  // namespace amloc
 
 #endif  // AMLOC_ENGINE_COMMON_POSE_H_

@@ -12,4 +12,4 @@ add_library(amloc_nav
   scan_entropy.cc
   window_controller.cc
 )
-target_link_libraries(amloc_nav PUBLIC amloc_entropy amloc_filter amloc_io amloc_sim TBB::tbb)
+target_link_libraries(amloc_nav PUBLIC amloc_entropy amloc_filter amloc_io amloc_control TBB::tbb)

@@ -20,7 +20,7 @@
 #include <limits>
 #include <vector>
 
-#include "engine/sim/controllers.h"
+#include "engine/control/controller.h"
 
 namespace amloc {
 

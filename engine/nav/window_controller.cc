@@ -9,9 +9,8 @@ namespace {
 
 // Returns the point (x, y) of the odometry frame in the frame of the robot at `odom`.
 ObstaclePoint ToRobotFrame(const Pose2& odom, double x, double y) {
-  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
-  const double dx = x - odom.x, dy = y - odom.y;
-  return {c * dx + s * dy, -s * dx + c * dy};
+  const Pose2 p = Relative(odom, Pose2{x, y, 0});
+  return {p.x, p.y};
 }
 
 class WindowPathController : public Controller {

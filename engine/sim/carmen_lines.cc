@@ -1,7 +1,6 @@
 #include "engine/sim/carmen_lines.h"
 
 #include <cstdio>
-#include <cstdlib>
 
 namespace amloc {
 namespace {
@@ -78,20 +77,10 @@ std::string FormatParamLine(const std::string& name, const std::string& value) {
   return "PARAM " + name + " " + value;
 }
 
-std::vector<double> SonarLineRanges(const std::string& line) {
-  std::vector<double> ranges;
-  if (line.rfind("SONAR", 0) != 0) return ranges;
-  const char* p = line.c_str() + 5;
-  char* end = nullptr;
-  std::strtod(p, &end);  // cone angle
-  p = end;
-  const long n = std::strtol(p, &end, 10);
-  p = end;
-  for (long i = 0; i < n; ++i) {
-    ranges.push_back(std::strtod(p, &end));
-    p = end;
-  }
-  return ranges;
+std::string FormatParamNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
 }
 
 }  // namespace amloc

@@ -1,5 +1,5 @@
 // Formatting CARMEN log lines (DESIGN.md §4): `NAME fields… ipc_timestamp host
-// logger_timestamp`, metres and radians; and reading the ranges back from a SONAR line.
+// logger_timestamp`, metres and radians.
 #ifndef AMLOC_ENGINE_SIM_CARMEN_LINES_H_
 #define AMLOC_ENGINE_SIM_CARMEN_LINES_H_
 
@@ -19,9 +19,6 @@ std::string FormatSonarLine(double cone_angle, const std::vector<double>& ranges
                             const std::vector<Pose2>& mounts, double timestamp,
                             const std::string& host);
 
-// Returns the readings r1..rn of a line FormatSonarLine wrote.
-std::vector<double> SonarLineRanges(const std::string& line);
-
 // Returns `FLASER n r1..rn x y theta odom_x odom_y odom_theta ts host ts` (laser
 // pose and robot pose, both in the odometry frame).
 std::string FormatFlaserLine(const std::vector<double>& ranges, const Pose2& laser_odom,
@@ -30,6 +27,9 @@ std::string FormatFlaserLine(const std::vector<double>& ranges, const Pose2& las
 // Returns `TRUEPOS true_x true_y true_theta odom_x odom_y odom_theta ts host ts`.
 std::string FormatTruePosLine(const Pose2& truth, const Pose2& odom, double timestamp,
                               const std::string& host);
+
+// Returns `value` as PARAM lines write numbers (%.6g).
+std::string FormatParamNumber(double value);
 
 // Returns `PARAM name value`.
 std::string FormatParamLine(const std::string& name, const std::string& value);

@@ -5,20 +5,8 @@
 #include <limits>
 #include <utility>
 
-#include "engine/sensor/ray_cast.h"
-
 namespace amloc {
 namespace {
-
-// Returns the pose after driving the arc (v, w) for `t` seconds from `p`.
-Pose2 DriveArc(const Pose2& p, double v, double w, double t) {
-  if (std::fabs(w) < 1e-9)
-    return {p.x + v * t * std::cos(p.theta), p.y + v * t * std::sin(p.theta), p.theta};
-  const double theta = p.theta + w * t;
-  const double r = v / w;
-  return {p.x + r * (std::sin(theta) - std::sin(p.theta)),
-          p.y - r * (std::cos(theta) - std::cos(p.theta)), WrapAngle(theta)};
-}
 
 // Returns the velocity that steers from `pose` towards the point (gx, gy).
 Velocity SteerTo(const Pose2& pose, double gx, double gy, const GoalParams& params,
@@ -180,22 +168,6 @@ class VelocityController : public Controller {
 };
 
 }  // namespace
-
-double ControlContext::FreeDistance(double relative_angle, double max_distance) const {
-  const OccupancyMap& map = clearance->map();
-  const double angle = truth.theta + relative_angle;
-  const double c = std::cos(angle), s = std::sin(angle);
-  double best = max_distance;
-  // Three parallel rays: the centre line and the disc's two edges.
-  for (double offset : {-robot->radius, 0.0, robot->radius}) {
-    const Pose2 origin =
-        clearance->WorldToMap(Pose2{truth.x - s * offset, truth.y + c * offset, angle});
-    const double reach = max_distance + robot->radius;
-    const double hit = CastRay(map, origin.x, origin.y, origin.theta, reach);
-    best = std::min(best, hit - (offset == 0.0 ? robot->radius : 0.0));
-  }
-  return std::max(0.0, best);
-}
 
 std::unique_ptr<Controller> MakeWaypointController(std::vector<Pose2> points, bool loop,
                                                    GoalParams params) {

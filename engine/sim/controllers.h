@@ -1,68 +1,21 @@
 // How the simulated robot decides its velocities: scripted controllers (a list
 // of waypoints, random wandering, wall following — the paper's passive
 // baselines), remote commands (go to a point relative to the robot, set
-// velocities), and the velocity filter that keeps every one of them off the walls.
+// velocities), and the velocity filter that keeps every one of them off the
+// walls. The Controller interface itself is engine/control/controller.h.
 #ifndef AMLOC_ENGINE_SIM_CONTROLLERS_H_
 #define AMLOC_ENGINE_SIM_CONTROLLERS_H_
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/common/pose.h"
-#include "engine/sim/clearance_map.h"
+#include "engine/control/controller.h"
 #include "engine/sim/sim_random.h"
 
 namespace amloc {
-
-// A differential-drive robot: a disc with speed and acceleration limits (B21-like).
-struct RobotSpec {
-  double radius = 0.26;                             // metres (the B21 is 52 cm across)
-  double max_speed = 0.5;                           // m/s, forward only
-  double max_turn_rate = DegreesToRadians(90.0);    // rad/s
-  double max_accel = 0.8;                           // m/s²
-  double max_turn_accel = DegreesToRadians(180.0);  // rad/s²
-  double safety_margin = 0.05;  // metres the velocity filter keeps free around the disc
-};
-
-// Translational (m/s, ≥ 0) and rotational (rad/s, counter-clockwise) velocity.
-struct Velocity {
-  double v = 0;
-  double w = 0;
-};
-
-// What a controller sees at one control step. The local controller perceives its
-// surroundings through `clearance` around the true pose (as a real robot does
-// through its range sensors); goals given relative to the robot are tracked on
-// odometry, as a real driver would.
-struct ControlContext {
-  Pose2 truth;
-  Pose2 odom;
-  Velocity current;
-  double time = 0;
-  const ClearanceMap* clearance = nullptr;
-  const RobotSpec* robot = nullptr;
-  // The bumper: set the step after it stopped the robot, the bearing (robot
-  // frame, radians) of the middle of the touched stretch of the disc.
-  std::optional<double> bump_bearing;
-
-  // Returns how far the disc can drive straight along `relative_angle` (robot
-  // frame) before touching an obstacle, up to `max_distance` metres.
-  double FreeDistance(double relative_angle, double max_distance = 6.0) const;
-};
-
-class Controller {
- public:
-  virtual ~Controller() = default;
-  // Returns the velocity this controller wants now (the filter makes it safe).
-  virtual Velocity Command(const ControlContext& context) = 0;
-  // Returns true once the controller has nothing left to do (the robot then stops).
-  virtual bool Finished() const { return false; }
-  // Returns a short description for log comments.
-  virtual std::string Describe() const = 0;
-};
 
 // Parameters of goal-seeking (waypoints and go-to).
 struct GoalParams {

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/sim/controllers.h"
+
 namespace amloc {
 namespace {
 

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 #include "engine/sim/carmen_lines.h"
+#include "engine/sim/controllers.h"
+#include "engine/sim/sim_log.h"
 
 namespace amloc {
 namespace {
@@ -17,25 +21,15 @@ double ContactBearing(const ClearanceMap& clearance, const Pose2& pose, double r
   return WrapAngle(std::atan2(nearest->y - pose.y, nearest->x - pose.x) - pose.theta);
 }
 
-// Returns the pose after driving the arc (v, w) for `t` seconds from `p`.
-Pose2 Arc(const Pose2& p, double v, double w, double t) {
-  if (std::fabs(w) < 1e-9) {
-    return {p.x + v * t * std::cos(p.theta), p.y + v * t * std::sin(p.theta), p.theta};
-  }
-  const double theta = p.theta + w * t;
-  const double r = v / w;
-  return {p.x + r * (std::sin(theta) - std::sin(p.theta)),
-          p.y - r * (std::cos(theta) - std::cos(p.theta)), WrapAngle(theta)};
-}
-
 std::int64_t StepsPer(double period, double step) {
   return static_cast<std::int64_t>(std::llround(period / step));
 }
 
-std::string Number(double v) {
+// Returns `range` as a robot's log reports it: printed with `format`, read back.
+double Reported(double range, const char* format) {
   char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", v);
-  return buffer;
+  std::snprintf(buffer, sizeof(buffer), format, range);
+  return std::strtod(buffer, nullptr);
 }
 
 }  // namespace
@@ -60,49 +54,25 @@ Result<std::unique_ptr<RobotSimulator>> RobotSimulator::Create(
     const double ratio = period / config.step_s;
     if (!(ratio >= 1) || std::fabs(ratio - std::round(ratio)) > 1e-6) {
       return MakeError("", 0, name,
-                       "must be a positive multiple of the step (" + Number(config.step_s) + " s)");
+                       "must be a positive multiple of the step (" + FormatParamNumber(config.step_s) + " s)");
     }
   }
   auto sim = std::unique_ptr<RobotSimulator>(new RobotSimulator(std::move(map), config));
   const Pose2& s = config.start;
   if (!sim->clearance_.Fits(s.x, s.y, config.robot.radius)) {
     return MakeError("", 0, "start",
-                     "no room for the robot (radius " + Number(config.robot.radius) + " m) at " +
-                         Number(s.x) + ", " + Number(s.y) + " (clearance " +
-                         Number(sim->clearance_.At(s.x, s.y)) + " m)");
+                     "no room for the robot (radius " + FormatParamNumber(config.robot.radius) + " m) at " +
+                         FormatParamNumber(s.x) + ", " + FormatParamNumber(s.y) + " (clearance " +
+                         FormatParamNumber(sim->clearance_.At(s.x, s.y)) + " m)");
   }
   return sim;
-}
-
-std::vector<std::string> RobotSimulator::HeaderLines() const {
-  const OccupancyMap& map = clearance_.map();
-  std::vector<std::string> lines{
-      "# amloc simulated robot log: CARMEN format, metres and radians",
-      "# map " + map.source + ", seed " + std::to_string(config_.seed) + ", controller " +
-          (controller_ ? controller_->Describe() : std::string("none")),
-      "# TRUEPOS follows each range line: the true pose in the map's world frame; odometry "
-      "starts at 0 0 0",
-      FormatParamLine("robot_radius", Number(config_.robot.radius)),
-      FormatParamLine("robot_max_speed", Number(config_.robot.max_speed)),
-      FormatParamLine("sim_seed", std::to_string(config_.seed)),
-      FormatParamLine("sim_start", Number(config_.start.x) + "," + Number(config_.start.y) + "," +
-                                       Number(config_.start.theta)),
-  };
-  if (config_.sensor == SensorKind::kSonar) {
-    lines.push_back(FormatParamLine("sonar_count", std::to_string(config_.sonar.count)));
-    lines.push_back(FormatParamLine("sonar_max_range", Number(config_.sonar.max_range)));
-    lines.push_back(FormatParamLine("sonar_cone", Number(config_.sonar.cone_width)));
-  } else {
-    lines.push_back(FormatParamLine("laser_max_range", Number(config_.laser.max_range)));
-  }
-  return lines;
 }
 
 void RobotSimulator::SetController(std::unique_ptr<Controller> controller) {
   controller_ = std::move(controller);
 }
 
-void RobotSimulator::Step(std::vector<std::string>& lines) {
+SimStep RobotSimulator::Step() {
   const double dt = config_.step_s;
   const RobotSpec& robot = config_.robot;
   ControlContext context{truth_, odom_, velocity_, time(), &clearance_, &robot, bump_bearing_};
@@ -120,12 +90,12 @@ void RobotSimulator::Step(std::vector<std::string>& lines) {
   next.w = velocity_.w +
            std::clamp(safe.w - velocity_.w, -robot.max_turn_accel * dt, robot.max_turn_accel * dt);
   // A braking robot that still faces the obstacle stops hard (the bumper).
-  Pose2 moved = Arc(truth_, next.v, next.w, dt);
+  Pose2 moved = DriveArc(truth_, next.v, next.w, dt);
   if (!clearance_.Fits(moved.x, moved.y, robot.radius)) {
     ++stats_.emergency_stops;
     bump_bearing_ = ContactBearing(clearance_, truth_, robot.radius + 0.1);
     next.v = 0;
-    moved = Arc(truth_, 0, next.w, dt);
+    moved = DriveArc(truth_, 0, next.w, dt);
   }
   // True increment in the robot frame: forward distance and rotation.
   const double c = std::cos(truth_.theta), s = std::sin(truth_.theta);
@@ -157,49 +127,51 @@ void RobotSimulator::Step(std::vector<std::string>& lines) {
 
   ++steps_;
   stats_.time_s = time();
-  if (steps_ % scan_every_ == 0) {
-    EmitScan(lines);
-  } else if (steps_ % odom_every_ == 0) {
-    lines.push_back(
-        FormatOdomLine(odom_, odom_velocity_.v, odom_velocity_.w, time(), config_.host));
-  }
+  SimStep step;
+  step.odometry_due = steps_ % odom_every_ == 0;
+  if (steps_ % scan_every_ == 0) step.scan = Scan();
+  step.time_s = time();
+  step.truth = truth_;
+  step.odom = odom_;
+  step.odom_velocity = odom_velocity_;
+  return step;
 }
 
-void RobotSimulator::EmitScan(std::vector<std::string>& lines) {
-  const double t = time();
-  lines.push_back(FormatOdomLine(odom_, odom_velocity_.v, odom_velocity_.w, t, config_.host));
+void RobotSimulator::Step(std::vector<std::string>& lines) {
+  AppendSimLogLines(Step(), *this, lines);
+}
+
+SimScan RobotSimulator::Scan() {
   const OccupancyMap& map = clearance_.map();
+  SimScan scan;
   if (config_.sensor == SensorKind::kSonar) {
     const std::size_t n = sonar_rig_.beams.size();
-    std::vector<double> ranges(n, -1.0);
-    std::vector<Pose2> mounts(n);
+    scan.ranges.assign(n, -1.0);
     const double max_range = config_.sonar.max_range;
     for (std::size_t k = 0; k < n; ++k) {
-      mounts[k] = sonar_rig_.beams[k].mount;
-      const double truth_range = TrueSonarRange(map, SensorWorldPose(truth_, mounts[k]),
-                                                sonar_rig_.beams[k].cone_width, max_range);
+      const BeamMount& beam = sonar_rig_.beams[k];
+      const double truth_range =
+          TrueSonarRange(map, SensorWorldPose(truth_, beam.mount), beam.cone_width, max_range);
       // Draw the noise of every sonar, read or not, so a seed gives the same world.
       const double reading = NoisySonarRange(truth_range, max_range, config_.sonar_noise, rng_);
       if (only_sonar_next_ < 0 || static_cast<std::size_t>(only_sonar_next_) == k)
-        ranges[k] = reading;
+        scan.ranges[k] = Reported(reading, "%.4f");
     }
     only_sonar_next_ = -1;
-    lines.push_back(FormatSonarLine(config_.sonar.cone_width, ranges, mounts, t, config_.host));
   } else {
     const SimLaserSpec& laser = config_.laser;
     const Pose2 laser_world = Compose(truth_, laser.mount);
-    std::vector<double> ranges(static_cast<std::size_t>(laser.beams));
+    scan.ranges.resize(static_cast<std::size_t>(laser.beams));
     for (int i = 0; i < laser.beams; ++i) {
       Pose2 ray = laser_world;
       ray.theta = laser_world.theta - kPi / 2 + i * kPi / laser.beams;
       const double truth_range = TrueSonarRange(map, ray, 0.0, laser.max_range);
-      ranges[static_cast<std::size_t>(i)] =
-          NoisyLaserRange(truth_range, laser.max_range, config_.laser_noise, rng_);
+      scan.ranges[static_cast<std::size_t>(i)] = Reported(
+          NoisyLaserRange(truth_range, laser.max_range, config_.laser_noise, rng_), "%.3f");
     }
-    lines.push_back(FormatFlaserLine(ranges, Compose(odom_, laser.mount), odom_, t, config_.host));
   }
-  lines.push_back(FormatTruePosLine(truth_, odom_, t, config_.host));
   ++stats_.scans;
+  return scan;
 }
 
 }  // namespace amloc

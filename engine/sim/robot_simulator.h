@@ -1,6 +1,7 @@
 // A simulated differential-drive robot in an occupancy map (`amloc simulate`):
-// true motion with a reactive velocity filter, noisy odometry, a sonar ring or a
-// laser, and the CARMEN log lines a real robot's logger would write.
+// true motion with a reactive velocity filter, noisy odometry, and a sonar ring
+// or a laser. Each step hands its readings as data (SimStep); engine/sim/sim_log.h
+// writes them as the CARMEN lines a real robot's logger would.
 #ifndef AMLOC_ENGINE_SIM_ROBOT_SIMULATOR_H_
 #define AMLOC_ENGINE_SIM_ROBOT_SIMULATOR_H_
 
@@ -14,8 +15,8 @@
 #include "engine/common/status.h"
 #include "engine/map/occupancy_map.h"
 #include "engine/sensor/sensor_rig.h"
-#include "engine/sim/clearance_map.h"
-#include "engine/sim/controllers.h"
+#include "engine/control/clearance_map.h"
+#include "engine/control/controller.h"
 #include "engine/sim/range_sim.h"
 #include "engine/sim/sim_random.h"
 
@@ -72,6 +73,23 @@ struct SimStats {
   double min_clearance_m = 0;
 };
 
+// A range scan as the robot reports it: a sonar ring's readings to 0.1 mm
+// (negative: not read) or a laser's to 1 mm, in beam order.
+struct SimScan {
+  std::vector<double> ranges;
+};
+
+// What one step produced: the odometry (with the velocity the encoders measure)
+// and the truth after it, and the scan when one was taken.
+struct SimStep {
+  double time_s = 0;
+  Pose2 truth;  // world
+  Pose2 odom;   // odometry frame
+  Velocity odom_velocity;
+  bool odometry_due = false;  // an odometry report is due (every odom_period_s)
+  std::optional<SimScan> scan;  // every scan_period_s, with an odometry report
+};
+
 class RobotSimulator {
  public:
   // Returns a simulator of `map`; an error when the start pose leaves no room for
@@ -79,9 +97,9 @@ class RobotSimulator {
   static Result<std::unique_ptr<RobotSimulator>> Create(std::shared_ptr<const OccupancyMap> map,
                                                         const SimConfig& config);
 
-  // Returns the comment and PARAM lines that open a log.
-  std::vector<std::string> HeaderLines() const;
-  // Advances one step and appends the log lines it produced to `lines`.
+  // Advances one step and returns what it produced.
+  SimStep Step();
+  // Advances one step and appends its log lines (AppendSimLogLines) to `lines`.
   void Step(std::vector<std::string>& lines);
 
   // Replaces the controller (nullptr: stand still).
@@ -108,7 +126,8 @@ class RobotSimulator {
 
  private:
   RobotSimulator(std::shared_ptr<const OccupancyMap> map, const SimConfig& config);
-  void EmitScan(std::vector<std::string>& lines);
+  // Returns the scan of the sensor at the current pose.
+  SimScan Scan();
 
   SimConfig config_;
   ClearanceMap clearance_;

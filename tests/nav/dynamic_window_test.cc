@@ -11,7 +11,6 @@
 
 #include "engine/map/map_loader.h"
 #include "engine/nav/window_controller.h"
-#include "engine/sim/carmen_lines.h"
 #include "engine/sim/robot_simulator.h"
 #include "tests/engine/engine_test_util.h"
 
@@ -148,13 +147,9 @@ std::unique_ptr<RobotSimulator> DriveWithWindow(std::shared_ptr<const OccupancyM
   params.window.step_s = config.step_s;
   sim->SetVelocityFilter(false);
   sim->SetController(MakeWindowPathController(waypoints, obstacles, params));
-  std::vector<std::string> lines;
   while (sim->time() < seconds && !sim->controller_finished()) {
-    lines.clear();
-    sim->Step(lines);
-    for (const std::string& line : lines) {
-      if (line.rfind("SONAR ", 0) == 0) obstacles->AddScan(SonarLineRanges(line), sim->odom());
-    }
+    const SimStep step = sim->Step();
+    if (step.scan) obstacles->AddScan(step.scan->ranges, sim->odom());
   }
   return sim;
 }

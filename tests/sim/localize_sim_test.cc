@@ -6,7 +6,7 @@
 #include <string>
 
 #include "engine/app/localize_run.h"
-#include "engine/sim/simulate_run.h"
+#include "engine/app/simulate_run.h"
 
 namespace amloc {
 namespace {

@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/app/simulate_run.h"
 #include "engine/log/log_reader.h"
+#include "engine/sim/controllers.h"
 #include "engine/sim/robot_commands.h"
-#include "engine/sim/simulate_run.h"
 #include "sim_test_util.h"
 
 namespace amloc {
@@ -130,11 +131,9 @@ TEST_CASE("The robot never touches a wall over long runs of every controller") {
       params.right_hand = c.controller == 1;
       sim.SetController(MakeWallFollowController(params));
     }
-    std::vector<std::string> lines;
     int poses = 0;
     while (sim.time() < 600.0) {
-      sim.Step(lines);
-      lines.clear();
+      sim.Step();
       const Pose2& p = sim.truth();
       ++poses;
       if (!test::DiscIsFree(*map, p.x, p.y, config.robot.radius - 1e-6)) {

@@ -9,6 +9,7 @@
 
 #include "engine/map/map_loader.h"
 #include "engine/sim/robot_simulator.h"
+#include "engine/sim/sim_log.h"
 
 namespace amloc::test {
 
@@ -21,8 +22,8 @@ inline std::shared_ptr<const OccupancyMap> RepoMap(const std::string& name) {
 
 // Runs `sim` for `seconds` and returns every line it wrote (header included).
 inline std::vector<std::string> RunFor(RobotSimulator& sim, double seconds) {
-  std::vector<std::string> lines = sim.HeaderLines();
-  while (sim.time() < seconds - 1e-9) sim.Step(lines);
+  std::vector<std::string> lines = SimLogHeaderLines(sim);
+  while (sim.time() < seconds - 1e-9) AppendSimLogLines(sim.Step(), sim, lines);
   return lines;
 }
 

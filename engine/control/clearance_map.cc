@@ -1,4 +1,4 @@
-#include "engine/sim/clearance_map.h"
+#include "engine/control/clearance_map.h"
 
 #include <algorithm>
 #include <cmath>

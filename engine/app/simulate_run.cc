@@ -1,4 +1,4 @@
-#include "engine/sim/simulate_run.h"
+#include "engine/app/simulate_run.h"
 
 #include <chrono>
 #include <cmath>
@@ -11,7 +11,9 @@
 #include "engine/map/map_loader.h"
 #include "engine/net/interrupt.h"
 #include "engine/net/tcp_link.h"
+#include "engine/sim/random_pose.h"
 #include "engine/sim/robot_commands.h"
+#include "engine/sim/sim_log.h"
 
 namespace amloc {
 namespace {
@@ -78,17 +80,6 @@ Result<std::vector<Pose2>> ParsePoints(const std::string& text, const std::strin
   return points;
 }
 
-Result<Pose2> RandomFreePose(const ClearanceMap& map, double clearance, SimRandom& rng) {
-  const OccupancyMap& m = map.map();
-  for (int i = 0; i < 100000; ++i) {
-    const Pose2 local{rng.Uniform(0, m.width * m.resolution),
-                      rng.Uniform(0, m.height * m.resolution), rng.Uniform(-kPi, kPi)};
-    const Pose2 world = map.MapToWorld(local);
-    if (map.Fits(world.x, world.y, clearance)) return world;
-  }
-  return MakeError(m.source, 0, "start", "found no free pose with room for the robot");
-}
-
 Result<SimulateResult> RunSimulate(const SimulateOptions& options,
                                    const SimulateCallback& callback) {
   const auto say = [&](SimulateEvent::Kind kind, const std::string& message, int port = 0) {
@@ -108,7 +99,7 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
     config.start = start.value();
   }
   if (options.controller == ControllerKind::kWaypoints && options.waypoints.empty()) {
-    return MakeError("", 0, "--waypoints", "the waypoints controller needs at least one point");
+    return MakeError("", 0, "waypoints", "the waypoints controller needs at least one point");
   }
   Result<std::unique_ptr<RobotSimulator>> created = RobotSimulator::Create(map, config);
   if (!created.ok()) {
@@ -121,7 +112,7 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
 
   std::unique_ptr<TcpLineServer> server;
   if (!options.serve.empty()) {
-    Result<HostPort> address = ParseHostPort(options.serve, "--serve");
+    Result<HostPort> address = ParseHostPort(options.serve, "serve");
     if (!address.ok()) return address.error();
     LinkTimeouts timeouts;
     timeouts.stall_s = options.stall_timeout_s;
@@ -138,7 +129,7 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
   SimulateResult result;
   result.start = config.start;
   std::string log;
-  std::vector<std::string> lines = sim.HeaderLines();
+  std::vector<std::string> lines = SimLogHeaderLines(sim);
   const bool keep_log = !options.out_log.empty();
   // Sends (and records) the lines produced so far; a lost client stops the stream.
   const auto emit = [&]() {
@@ -198,7 +189,7 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
       }
     }
     if (server && !server->connected() && !keep_log) break;  // nobody to simulate for
-    sim.Step(lines);
+    AppendSimLogLines(sim.Step(), sim, lines);
     if (goto_active && sim.controller_finished()) {
       goto_active = false;
       lines.push_back("# EVENT GOTO reached");

@@ -1,8 +1,8 @@
 // Distance from every map pixel to the nearest pixel that is not free, and the
 // simulator's collision check (a round robot of radius r fits at a point no
 // blocked pixel comes nearer than r to).
-#ifndef AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
-#define AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
+#ifndef AMLOC_ENGINE_CONTROL_CLEARANCE_MAP_H_
+#define AMLOC_ENGINE_CONTROL_CLEARANCE_MAP_H_
 
 #include <memory>
 #include <optional>
@@ -45,4 +45,4 @@ class ClearanceMap {
 
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_SIM_CLEARANCE_MAP_H_
+#endif  // AMLOC_ENGINE_CONTROL_CLEARANCE_MAP_H_
