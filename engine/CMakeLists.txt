@@ -4,6 +4,7 @@ add_library(amloc_common
   common/status.cc
   grid/grid_geometry.cc
   grid/belief.cc
+  grid/belief_window.cc
 )
 target_include_directories(amloc_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(amloc_common PUBLIC Eigen3::Eigen)

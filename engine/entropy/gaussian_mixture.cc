@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/filter/pose_estimate.h"
+#include "engine/grid/belief_window.h"
 
 namespace amloc {
 namespace {
@@ -41,27 +42,13 @@ bool IsLocalMaximum(const Belief& belief, int it, int iy, int ix) {
 GaussianComponent FitAround(const Belief& belief, const Candidate& seed,
                             const MixtureParams& params) {
   const GridGeometry& g = belief.geometry();
-  const int rxy = static_cast<int>(std::floor(params.merge_radius_xy / g.xy_res()));
-  const int rth = std::min(static_cast<int>(std::floor(params.merge_radius_theta / g.theta_res())),
-                           (g.ntheta() - 1) / 2);
-  double mass = 0;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
-  for (int dt = -rth; dt <= rth; ++dt) {
-    const int it = WrapBin(seed.it + dt, g.ntheta());
-    for (int iy = std::max(0, seed.iy - rxy); iy <= std::min(g.ny() - 1, seed.iy + rxy); ++iy) {
-      for (int ix = std::max(0, seed.ix - rxy); ix <= std::min(g.nx() - 1, seed.ix + rxy); ++ix) {
-        const double w = belief.At(it, iy, ix);
-        if (w == 0) continue;
-        // Offsets from the seed; θ as the signed bin difference, so angles average on the circle.
-        const Eigen::Vector3d d((ix - seed.ix) * g.xy_res(), (iy - seed.iy) * g.xy_res(),
-                                dt * g.theta_res());
-        mass += w;
-        mean += w * d;
-        second += w * d * d.transpose();
-      }
-    }
-  }
+  // Offsets from the seed; θ as the signed bin difference, so angles average on the circle.
+  const WindowMoments m = MomentsAroundCell(belief, seed.it, seed.iy, seed.ix,
+                                            params.merge_radius_xy, params.merge_radius_theta,
+                                            WindowShape::kSquare);
+  const double mass = m.mass;
+  Eigen::Vector3d mean = m.first;
+  const Eigen::Matrix3d& second = m.second;
   GaussianComponent c;
   c.weight = mass;
   mean /= mass;
