@@ -9,6 +9,7 @@ add_library(amloc_nav
   nav_pictures.cc
   occupancy.cc
   path_cost.cc
+  replan_rule.cc
   scan_entropy.cc
   window_controller.cc
 )

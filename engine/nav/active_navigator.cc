@@ -2,17 +2,12 @@
 
 #include <tbb/parallel_for.h>
 
-#include <chrono>
 #include <cmath>
+
+#include "engine/common/stopwatch.h"
 
 namespace amloc {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Returns whether (ahead, left) lies within stall_target_radius of a stalled target.
 bool NearStalledTarget(const std::vector<NavStall>& stalls, double ahead, double left,
@@ -40,29 +35,29 @@ Result<OccupancyMethod> ParseOccupancyMethod(const std::string& name, const std:
 NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const OccupancyField& field,
                          const SensorModel& model, const OdometryNoise& noise,
                          const NavParams& params, const std::vector<NavStall>& stalls) {
-  const Clock::time_point start = Clock::now();
+  const Stopwatch total;
   NavDecision d;
   d.targets = TargetGrid(params.target_spacing, params.target_reach);
   const TargetGrid& t = d.targets;
   d.mixture = FitGaussianMixture(belief, params.mixture);
-  d.fit_ms = MsSince(start);
+  d.fit_ms = total.ElapsedMs();
 
-  Clock::time_point mark = Clock::now();
+  Stopwatch stage;
   const std::vector<WeightedPose> poses = params.occupancy_method == OccupancyMethod::kExact
                                               ? SignificantBeliefPoses(belief, params.significant)
                                               : MixturePoses(d.mixture, /*unscented=*/true);
   d.occupancy = ExpectedOccupancy(poses, field, t);
-  d.occupancy_ms = MsSince(mark);
+  d.occupancy_ms = stage.ElapsedMs();
 
-  mark = Clock::now();
+  stage.Restart();
   d.cost = ComputePathCosts(d.occupancy, t, params.cost);
-  d.cost_ms = MsSince(mark);
+  d.cost_ms = stage.ElapsedMs();
 
-  mark = Clock::now();
+  stage.Restart();
   d.expected_entropy.assign(t.size(), std::nanf(""));
   d.objective.assign(t.size(), std::nanf(""));
   if (d.mixture.empty()) {
-    d.total_ms = MsSince(start);
+    d.total_ms = total.ElapsedMs();
     return d;
   }
   const MixtureScanEntropy estimator(d.mixture, model, grid_map, field, noise, params.entropy);
@@ -84,7 +79,7 @@ NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const Oc
     const int ia = static_cast<int>(i % t.n()), il = static_cast<int>(i / t.n());
     d.expected_entropy[i] = static_cast<float>(estimator.Evaluate(t.Ahead(ia), t.Left(il)));
   });
-  d.entropy_ms = MsSince(mark);
+  d.entropy_ms = stage.ElapsedMs();
   d.evaluated = static_cast<int>(candidates.size());
   // Eq. 9, ties to the lowest index.
   for (std::size_t i : candidates) {
@@ -106,7 +101,7 @@ NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const Oc
     d.best_cost = d.cost[i];
     d.path = HillClimbPath(d.cost, d.occupancy, t, params.cost, d.best_ia, d.best_il);
   }
-  d.total_ms = MsSince(start);
+  d.total_ms = total.ElapsedMs();
   return d;
 }
 

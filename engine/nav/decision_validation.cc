@@ -1,9 +1,10 @@
 #include "engine/nav/decision_validation.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
+
+#include "engine/common/stopwatch.h"
 
 namespace amloc {
 
@@ -12,7 +13,7 @@ DecisionValidation ValidateDecision(const NavDecision& decision, const Belief& b
                                     std::shared_ptr<const SensorModel> model,
                                     const OdometryNoise& noise, double alpha,
                                     const DecisionValidationParams& params) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   const TargetGrid& t = decision.targets;
   // Candidates by objective, best first; the chosen one leads (it is the best).
   std::vector<std::size_t> order;
@@ -61,8 +62,7 @@ DecisionValidation ValidateDecision(const NavDecision& decision, const Belief& b
     v.targets.push_back(target);
   }
   v.chosen_agrees = chosen_objective <= best_other;
-  v.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  v.time_ms = stopwatch.ElapsedMs();
   return v;
 }
 

@@ -2,10 +2,10 @@
 
 #include <Eigen/LU>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <random>
 
+#include "engine/common/stopwatch.h"
 #include "engine/filter/cpu_backend.h"
 
 namespace amloc {
@@ -198,7 +198,7 @@ SampledScanEntropy SampleScanEntropy(const Belief& belief, const GridMap& grid_m
                                      std::shared_ptr<const SensorModel> model,
                                      const OdometryNoise& noise, double ahead, double left,
                                      int samples, std::uint64_t seed, int threads) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   SampledScanEntropy result;
   const GridGeometry& g = belief.geometry();
   CpuBackend backend(model->tables, grid_map.free, threads);
@@ -268,8 +268,7 @@ SampledScanEntropy SampleScanEntropy(const Belief& belief, const GridMap& grid_m
       samples > 1 ? std::max(0.0, (total2 - samples * result.mean * result.mean) / (samples - 1))
                   : 0.0;
   result.standard_error = std::sqrt(var / samples);
-  result.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.time_ms = stopwatch.ElapsedMs();
   return result;
 }
 
