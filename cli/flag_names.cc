@@ -11,10 +11,16 @@ std::string FlagForField(const std::string& field) {
       {"angles", "--angles"},
       {"backend", "--backend"},
       {"connect", "--connect"},
+      {"figures_dir", "--figures"},
       {"method", "--method"},
       {"out_dir", "--out"},
       {"readings", "--readings"},
+      {"runs", "--runs"},
+      {"serve", "--serve"},
+      {"start", "--start"},
+      {"start_region", "--start-region"},
       {"start_scans", "--starts"},
+      {"waypoints", "--waypoints"},
       {"xy_res", "--xy-res"},
   };
   const auto found = kFlags.find(field);

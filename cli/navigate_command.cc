@@ -3,13 +3,14 @@
 #include <array>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "engine/app/navigate_run.h"
 #include "engine/app/navigation_experiment.h"
-#include "engine/sim/simulate_run.h"
+#include "engine/app/simulate_run.h"
 
 namespace amloc::cli {
 namespace {
@@ -103,7 +104,7 @@ int RunNavigateCommand(NavArgs& args) {
   Result<NavWorld> world = BuildNavWorld(args.options.model, args.options.nav);
   if (!world.ok()) return ReportError(world.error());
   double last_report = -10;
-  Result<nlohmann::json> summary =
+  Result<NavigateSummary> summary =
       RunNavigate(args.options, world.value(), [&](double t, double entropy, double mass) {
         if (t - last_report >= 10) {
           std::fprintf(stderr, "amloc: t=%.0f s entropy %.2f nats, mass near truth %.3f\n", t,
@@ -112,33 +113,29 @@ int RunNavigateCommand(NavArgs& args) {
         }
       });
   if (!summary.ok()) return ReportError(summary.error());
-  const nlohmann::json& s = summary.value();
-  if (s.contains("backend_warnings")) {
-    for (const auto& w : s["backend_warnings"]) {
-      std::fprintf(stderr, "amloc: warning: %s\n", w.get<std::string>().c_str());
-    }
+  const NavigateSummary& s = summary.value();
+  for (const std::string& w : s.backend_warnings) {
+    std::fprintf(stderr, "amloc: warning: %s\n", w.c_str());
   }
-  if (s.contains("validation")) {
-    const nlohmann::json& v = s["validation"];
-    const double bias = v["mean_deviation"].is_null() ? 0.0 : v["mean_deviation"].get<double>();
+  if (s.validation) {
+    const ValidationTally& v = *s.validation;
     std::printf(
         "validation: %d decisions, %d targets; mixture - sampled E[H] %.3f nats on average, at "
         "most %.3f in size (standard error %.3f); chosen target agrees in %d\n",
-        v["decisions"].get<int>(), v["targets_compared"].get<int>(), bias,
-        v["max_abs_deviation"].get<double>(), v["max_deviation_standard_error"].get<double>(),
-        v["chosen_agrees"].get<int>());
+        static_cast<int>(v.per_decision.size()), v.targets_compared,
+        v.MeanDeviation().value_or(0.0), v.max_abs_deviation, v.max_deviation_standard_error,
+        v.chosen_agrees);
   }
-  if (s["success"].get<bool>()) {
+  if (s.success) {
     std::printf(
         "%s: localized after %.1f s and %.1f m (%d scans, %d decisions, %.1f ms per decision)\n",
-        args.policy.c_str(), s["time_s"].get<double>(), s["distance_m"].get<double>(),
-        s["scans"].get<int>(), s["decisions"].get<int>(), s["decision_ms_mean"].get<double>());
+        args.policy.c_str(), *s.time_s, s.distance_m, s.scans, s.decisions, s.decision_ms_mean);
   } else {
     std::printf(
         "%s: not localized within %.0f s (%.1f m driven; final entropy %.2f, mass near truth "
         "%.3f)\n",
-        args.policy.c_str(), args.options.budget_s, s["distance_m"].get<double>(),
-        s["final"]["entropy"].get<double>(), s["final"]["mass_near_truth"].get<double>());
+        args.policy.c_str(), args.options.budget_s, s.distance_m, s.final_state.entropy,
+        s.final_state.mass_near_truth);
   }
   return 0;
 }
@@ -150,29 +147,27 @@ int RunExperimentCommand(NavArgs& args, NavigationExperimentOptions& experiment)
     std::array<double, 4> box{};
     if (std::sscanf(args.start_region.c_str(), "%lf,%lf,%lf,%lf", &box[0], &box[1], &box[2],
                     &box[3]) != 4) {
-      return ReportError(MakeError("", 0, "--start-region", "expected x0,y0,x1,y1"));
+      return ReportError(MakeError("", 0, "start_region", "expected x0,y0,x1,y1"));
     }
     experiment.start_region = box;
   }
   experiment.base = args.options;
-  Result<nlohmann::json> summary =
-      RunNavigationExperiment(experiment, [&](int run, NavPolicy policy, const nlohmann::json& r) {
-        const bool ok = r["success"].get<bool>();
+  Result<NavigationExperimentSummary> summary =
+      RunNavigationExperiment(experiment, [&](int run, NavPolicy policy, const NavigateSummary& r) {
         std::fprintf(stderr, "amloc: run %d/%d %-6s %s", run, experiment.runs,
-                     NavPolicyName(policy).c_str(), ok ? "localized" : "failed");
-        if (ok) std::fprintf(stderr, " after %.1f s", r["time_s"].get<double>());
+                     NavPolicyName(policy).c_str(), r.success ? "localized" : "failed");
+        if (r.success) std::fprintf(stderr, " after %.1f s", *r.time_s);
         std::fprintf(stderr, "\n");
       });
   if (!summary.ok()) return ReportError(summary.error());
   std::printf("%-8s %6s %8s %14s %16s\n", "policy", "runs", "success", "median time s",
               "median distance m");
-  for (const auto& [name, p] : summary.value()["policies"].items()) {
-    const auto number = [](const nlohmann::json& v) {
-      return v.is_null() ? std::string("-") : std::to_string(v.get<double>());
+  for (const auto& [name, p] : summary.value().policies) {
+    const auto number = [](const std::optional<double>& v) {
+      return v ? std::to_string(*v) : std::string("-");
     };
-    std::printf("%-8s %6d %8d %14s %16s\n", name.c_str(), p["runs"].get<int>(),
-                p["success"].get<int>(), number(p["time_s_median"]).c_str(),
-                number(p["distance_m_median"]).c_str());
+    std::printf("%-8s %6d %8d %14s %16s\n", name.c_str(), p.runs, p.success,
+                number(p.TimeMedian()).c_str(), number(p.DistanceMedian()).c_str());
   }
   std::printf("wrote %s/summary.json, runs.csv and a CSV per run\n", experiment.out_dir.c_str());
   return 0;

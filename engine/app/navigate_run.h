@@ -14,24 +14,19 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "engine/app/localize_run.h"
+#include "engine/app/nav_policy.h"
+#include "engine/app/navigate_summary.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/nav/active_navigator.h"
 #include "engine/nav/decision_validation.h"
+#include "engine/nav/replan_rule.h"
 #include "engine/nav/window_controller.h"
 
 namespace amloc {
-
-enum class NavPolicy { kActive, kWander, kWall };
-
-// Returns "active", "wander" or "wall".
-std::string NavPolicyName(NavPolicy policy);
-// Returns the policy of that name, or an error naming `field`.
-Result<NavPolicy> ParseNavPolicy(const std::string& name, const std::string& field);
 
 // The active policy's local controller.
 struct LocalControlOptions {
@@ -50,16 +45,7 @@ struct NavigateOptions {
   double budget_s = 600;       // simulated seconds
   double success_mass = 0.9;   // share of the belief within the tolerance of the truth
   bool stop_on_success = true;
-  // Re-planning (active): when the target is reached, when the entropy fell by
-  // replan_entropy_drop nats since the last decision, when the robot made less
-  // than 0.15 m of progress in stuck_time_s, and at least every replan_period_s.
-  // Every decision avoids the targets stalled on in the last stall_memory_s
-  // (NavStall in engine/nav/active_navigator.h): remembering only the latest let
-  // the robot alternate between two blocked targets.
-  double replan_entropy_drop = 1.0;
-  double replan_period_s = 20;
-  double stuck_time_s = 6;
-  double stall_memory_s = 60;
+  ReplanParams replan;    // when the active policy decides again (engine/nav/replan_rule.h)
   int initial_scans = 2;  // scans taken standing before the first decision
   // With `validate`, every decision also runs the sampled full-grid E_a[H] beside
   // the mixture's (seed and threads are set per decision from the run's).
@@ -88,20 +74,11 @@ Result<NavWorld> BuildNavWorld(const LocalizeOptions& model, const NavParams& na
 // Progress: simulated time, entropy, mass near the truth.
 using NavigateProgress = std::function<void(double time_s, double entropy, double mass_near)>;
 
-// Runs one closed loop in `world` and returns its summary (also written to
-// options.summary_json): `policy`, `success`, `time_s` (to success, else null),
-// `distance_m` (driven until success or the end), `scans`, `decisions`,
-// `decision_ms_mean`/`_max`, `final` (entropy, mass near truth, errors), `sim`;
-// with options.validate also `validation`: `decisions` validated,
-// `targets_compared`, `samples_per_target`, `max_abs_deviation` (nats, over all
-// compared targets) and `max_deviation_standard_error` (the reference's there),
-// `chosen_agrees` (decisions whose chosen target is also the reference's best
-// of those compared), `agreement_rate`, `time_ms`, and `per_decision`.
-Result<nlohmann::json> RunNavigate(const NavigateOptions& options, const NavWorld& world,
-                                   const NavigateProgress& progress);
-
-// Returns Σ Bel over the cells within `tolerance` of `truth` (grid frame).
-double MassNearPose(const Belief& belief, const Pose2& truth, const Tolerance& tolerance);
+// Runs one closed loop in `world` and returns its summary (its JSON also written
+// to options.summary_json); with options.validate the summary's `validation`
+// compares each decision's E_a[H] with the sampled full-grid reference.
+Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWorld& world,
+                                    const NavigateProgress& progress);
 
 }  // namespace amloc
 

@@ -1,17 +1,12 @@
 #include "engine/app/navigation_experiment.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
-#include <sstream>
 
-#include "engine/io/atomic_file.h"
 #include "engine/control/clearance_map.h"
-#include "engine/sim/controllers.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/directory.h"
 #include "engine/sim/sim_random.h"
 
 namespace amloc {
@@ -36,10 +31,42 @@ Result<Pose2> RandomStart(const ClearanceMap& map, const std::array<double, 4>& 
                   rng.Uniform(-kPi, kPi)};
     if (map.Fits(p.x, p.y, clearance)) return p;
   }
-  return MakeError("", 0, "--start-region", "found no pose with room for the robot");
+  return MakeError("", 0, "start_region", "found no pose with room for the robot");
 }
 
 }  // namespace
+
+double PolicyTally::SuccessRate() const {
+  return runs > 0 ? static_cast<double>(success) / runs : 0.0;
+}
+
+std::optional<double> PolicyTally::TimeMedian() const { return Median(times); }
+
+std::optional<double> PolicyTally::DistanceMedian() const { return Median(distances); }
+
+nlohmann::json NavigationExperimentSummary::ToJson() const {
+  nlohmann::json by_policy = nlohmann::json::object();
+  for (const auto& [name, t] : policies) {
+    by_policy[name] = {{"runs", t.runs},
+                       {"success", t.success},
+                       {"success_rate", t.SuccessRate()},
+                       {"time_s_median", OrNull(t.TimeMedian())},
+                       {"distance_m_median", OrNull(t.DistanceMedian())}};
+  }
+  return {{"map", map},
+          {"runs", runs},
+          {"seed", seed},
+          {"budget_s", budget_s},
+          {"start_region", start_region},
+          {"start_region_source", start_region_source},
+          {"success_rule",
+           {{"mass", success_mass}, {"xy_m", tolerance.xy_m}, {"theta_deg", tolerance.theta_deg}}},
+          {"medians", "over the successful runs; null when none succeeded"},
+          {"grid",
+           {{"nx", grid.nx()}, {"ny", grid.ny()}, {"ntheta", grid.ntheta()}, {"xy_res", grid.xy_res()}}},
+          {"alpha", alpha},
+          {"policies", by_policy}};
+}
 
 std::optional<std::array<double, 4>> CorridorOfMap(const std::string& map_path) {
   const std::size_t dot = map_path.rfind('.');
@@ -57,32 +84,31 @@ std::optional<std::array<double, 4>> CorridorOfMap(const std::string& map_path) 
   return std::nullopt;
 }
 
-Result<nlohmann::json> RunNavigationExperiment(const NavigationExperimentOptions& options,
-                                               const NavigationExperimentProgress& progress) {
-  if (options.runs <= 0) return MakeError("", 0, "--runs", "must be positive");
-  if (::mkdir(options.out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    return MakeError(options.out_dir, 0, "--out",
-                     std::string("cannot create: ") + std::strerror(errno));
-  }
+Result<NavigationExperimentSummary> RunNavigationExperiment(
+    const NavigationExperimentOptions& options, const NavigationExperimentProgress& progress) {
+  if (options.runs <= 0) return MakeError("", 0, "runs", "must be positive");
+  Status made = MakeDirectory(options.out_dir, "out_dir");
+  if (!made.ok()) return made.error();
   Result<NavWorld> world = BuildNavWorld(options.base.model, options.base.nav);
   if (!world.ok()) return world.error();
-  std::array<double, 4> region{};
-  std::string region_source = "--start-region";
+  NavigationExperimentSummary summary;
+  std::array<double, 4>& region = summary.start_region;
+  summary.start_region_source = "--start-region";
   if (options.start_region) {
     region = *options.start_region;
   } else if (auto corridor = CorridorOfMap(options.base.model.map_path)) {
     region = *corridor;
-    region_source = "corridor of the rooms sidecar";
+    summary.start_region_source = "corridor of the rooms sidecar";
   } else {
     const OccupancyMap& m = *world.value().map;
     const Pose2 a = world.value().grid_map->GridToWorld({0, 0, 0});
     const Pose2 b =
         world.value().grid_map->GridToWorld({m.width * m.resolution, m.height * m.resolution, 0});
     region = {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
-    region_source = "whole map";
+    summary.start_region_source = "whole map";
   }
   if (!(region[2] > region[0] && region[3] > region[1])) {
-    return MakeError("", 0, "--start-region", "needs x0 < x1 and y0 < y1");
+    return MakeError("", 0, "start_region", "needs x0 < x1 and y0 < y1");
   }
   const ClearanceMap clearance(world.value().map);
   const double robot_radius = RobotSpec{}.radius;
@@ -90,17 +116,11 @@ Result<nlohmann::json> RunNavigationExperiment(const NavigationExperimentOptions
   std::string runs_csv =
       "run,policy,start_x,start_y,start_theta_deg,success,time_s,distance_m,scans,decisions,final_"
       "entropy,final_mass_near_truth\n";
-  struct Tally {
-    int runs = 0, success = 0;
-    std::vector<double> times, distances;
-  };
-  std::vector<Tally> tally(options.policies.size());
   for (int run = 1; run <= options.runs; ++run) {
     SimRandom rng(options.seed * 1000003ull + static_cast<std::uint64_t>(run));
     Result<Pose2> start = RandomStart(clearance, region, robot_radius + 0.1, rng);
     if (!start.ok()) return start.error();
-    for (std::size_t p = 0; p < options.policies.size(); ++p) {
-      const NavPolicy policy = options.policies[p];
+    for (const NavPolicy policy : options.policies) {
       NavigateOptions o = options.base;
       o.policy = policy;
       o.start = start.value();
@@ -113,58 +133,37 @@ Result<nlohmann::json> RunNavigationExperiment(const NavigationExperimentOptions
       o.decisions_csv = policy == NavPolicy::kActive ? base + "_decisions.csv" : "";
       o.summary_json = base + "_summary.json";
       o.figures_dir = options.figures ? base + "_figures" : "";
-      Result<nlohmann::json> result = RunNavigate(o, world.value(), nullptr);
+      Result<NavigateSummary> result = RunNavigate(o, world.value(), nullptr);
       if (!result.ok()) return result.error();
-      const nlohmann::json& r = result.value();
-      Tally& t = tally[p];
+      const NavigateSummary& r = result.value();
+      PolicyTally& t = summary.policies[NavPolicyName(policy)];
       ++t.runs;
-      const bool ok = r["success"].get<bool>();
-      if (ok) {
+      if (r.success) {
         ++t.success;
-        t.times.push_back(r["time_s"].get<double>());
-        t.distances.push_back(r["distance_m"].get<double>());
+        t.times.push_back(*r.time_s);
+        t.distances.push_back(r.distance_m);
       }
       char row[400];
       std::snprintf(row, sizeof(row), "%d,%s,%.3f,%.3f,%.1f,%d,%s,%.2f,%d,%d,%.4f,%.4f\n", run,
                     NavPolicyName(policy).c_str(), start.value().x, start.value().y,
-                    RadiansToDegrees(start.value().theta), ok ? 1 : 0,
-                    ok ? std::to_string(r["time_s"].get<double>()).c_str() : "",
-                    r["distance_m"].get<double>(), r["scans"].get<int>(), r["decisions"].get<int>(),
-                    r["final"]["entropy"].get<double>(),
-                    r["final"]["mass_near_truth"].get<double>());
+                    RadiansToDegrees(start.value().theta), r.success ? 1 : 0,
+                    r.success ? std::to_string(*r.time_s).c_str() : "", r.distance_m, r.scans,
+                    r.decisions, r.final_state.entropy, r.final_state.mass_near_truth);
       runs_csv += row;
       if (progress) progress(run, policy, r);
     }
   }
-  nlohmann::json policies = nlohmann::json::object();
-  for (std::size_t p = 0; p < options.policies.size(); ++p) {
-    const Tally& t = tally[p];
-    policies[NavPolicyName(options.policies[p])] = {
-        {"runs", t.runs},
-        {"success", t.success},
-        {"success_rate", t.runs > 0 ? static_cast<double>(t.success) / t.runs : 0.0},
-        {"time_s_median", OrNull(Median(t.times))},
-        {"distance_m_median", OrNull(Median(t.distances))}};
-  }
-  const GridGeometry& g = world.value().grid_map->geometry;
-  nlohmann::json summary = {
-      {"map", options.base.model.map_path},
-      {"runs", options.runs},
-      {"seed", options.seed},
-      {"budget_s", options.base.budget_s},
-      {"start_region", region},
-      {"start_region_source", region_source},
-      {"success_rule",
-       {{"mass", options.base.success_mass},
-        {"xy_m", options.base.model.tolerance.xy_m},
-        {"theta_deg", options.base.model.tolerance.theta_deg}}},
-      {"medians", "over the successful runs; null when none succeeded"},
-      {"grid", {{"nx", g.nx()}, {"ny", g.ny()}, {"ntheta", g.ntheta()}, {"xy_res", g.xy_res()}}},
-      {"alpha", options.base.nav.alpha},
-      {"policies", policies}};
+  summary.map = options.base.model.map_path;
+  summary.runs = options.runs;
+  summary.seed = options.seed;
+  summary.budget_s = options.base.budget_s;
+  summary.success_mass = options.base.success_mass;
+  summary.tolerance = options.base.model.tolerance;
+  summary.grid = world.value().grid_map->geometry;
+  summary.alpha = options.base.nav.alpha;
   for (const auto& [path, text] :
        {std::pair<std::string, std::string>{options.out_dir + "/runs.csv", runs_csv},
-        {options.out_dir + "/summary.json", summary.dump(2) + "\n"}}) {
+        {options.out_dir + "/summary.json", summary.ToJson().dump(2) + "\n"}}) {
     Status written = WriteTextFileAtomically(path, text);
     if (!written.ok()) return written.error();
   }

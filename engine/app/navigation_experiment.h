@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -30,18 +31,48 @@ struct NavigationExperimentOptions {
   bool figures = false;  // decision pictures and the path of every run
 };
 
+// One policy's runs.
+struct PolicyTally {
+  int runs = 0;
+  int success = 0;
+  std::vector<double> times, distances;  // of the successful runs
+
+  // Returns runs that succeeded / runs (0 without runs).
+  double SuccessRate() const;
+  // Returns the median time to success, or nullopt when none succeeded.
+  std::optional<double> TimeMedian() const;
+  // Returns the median distance to success, or nullopt when none succeeded.
+  std::optional<double> DistanceMedian() const;
+};
+
+struct NavigationExperimentSummary {
+  std::string map;
+  int runs = 0;
+  std::uint64_t seed = 0;
+  double budget_s = 0;
+  std::array<double, 4> start_region{};  // world x0, y0, x1, y1
+  std::string start_region_source;
+  double success_mass = 0;
+  Tolerance tolerance;
+  GridGeometry grid;
+  double alpha = 0;
+  std::map<std::string, PolicyTally> policies;  // by NavPolicyName
+
+  // Returns summary.json: the settings and `policies` → name → {`runs`,
+  // `success`, `success_rate`, `time_s_median`, `distance_m_median`} (null when
+  // none succeeded).
+  nlohmann::json ToJson() const;
+};
+
 // Progress: run (1-based), policy, that run's summary.
 using NavigationExperimentProgress =
-    std::function<void(int run, NavPolicy policy, const nlohmann::json& run_summary)>;
+    std::function<void(int run, NavPolicy policy, const NavigateSummary& run_summary)>;
 
 // Runs the experiment and writes into out_dir: per run and policy
 // `<policy>_NN_belief.csv` and `<policy>_NN_path.csv` (and `_decisions.csv` for
-// active), `runs.csv` (one row per run and policy) and summary.json: `policies` →
-// {active, wander, wall} → {`runs`, `success`, `success_rate`, `time_s_median`,
-// `distance_m_median`} (medians over the successful runs; null when none), plus
-// the settings. Returns the summary.
-Result<nlohmann::json> RunNavigationExperiment(const NavigationExperimentOptions& options,
-                                               const NavigationExperimentProgress& progress);
+// active), `runs.csv` (one row per run and policy) and summary.json. Returns the summary.
+Result<NavigationExperimentSummary> RunNavigationExperiment(
+    const NavigationExperimentOptions& options, const NavigationExperimentProgress& progress);
 
 // Returns the `corridor: [x0, y0, x1, y1]` box of the rooms sidecar of the map
 // at `map_path` (`<stem>.rooms.yaml`), or nullopt when there is none.

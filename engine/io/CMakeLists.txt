@@ -1,6 +1,7 @@
 # File formats: .npy arrays, belief files with JSON sidecars, PNG pictures and plots.
 add_library(amloc_io
   atomic_file.cc
+  directory.cc
   npy.cc
   belief_io.cc
   png_image.cc

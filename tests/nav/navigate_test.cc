@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/app/navigate_run.h"
+#include "engine/grid/belief_window.h"
 #include "tests/nav/nav_test_world.h"
 
 namespace amloc {
@@ -23,23 +24,24 @@ TEST_CASE("a short closed-loop active run reduces the entropy") {
   options.start = Pose2{6.25, 1.15, kPi};
   options.budget_s = 30;
   options.seed = 4;
-  Result<nlohmann::json> result = RunNavigate(options, w.world, nullptr);
+  Result<NavigateSummary> result = RunNavigate(options, w.world, nullptr);
   REQUIRE(result.ok());
-  const nlohmann::json& s = result.value();
-  INFO(s.dump(2));
-  CHECK(s["decisions"].get<int>() >= 1);
-  CHECK(s["scans"].get<int>() >= 3);
-  CHECK(s["final"]["entropy"].get<double>() < s["entropy_first_scan"].get<double>() - 1.0);
-  CHECK(s["sim"]["emergency_stops"].get<int>() == 0);
-  CHECK(s["success"].get<bool>());
+  const NavigateSummary& s = result.value();
+  INFO(s.ToJson().dump(2));
+  CHECK(s.decisions >= 1);
+  CHECK(s.scans >= 3);
+  CHECK(s.final_state.entropy < s.entropy_first_scan - 1.0);
+  CHECK(s.sim.emergency_stops == 0);
+  CHECK(s.success);
 }
 
 TEST_CASE("mass near the pose counts the cells within 0.5 m and 15 degrees") {
   const test::NicheWorld w = test::MakeNicheWorld();
   const Belief belief = test::TwinBelief(w);
-  CHECK(MassNearPose(belief, Pose2{4.05, 1.05, 0.1}, Tolerance{}) == Approx(0.5));
-  CHECK(MassNearPose(belief, Pose2{4.05, 1.05, 0.5}, Tolerance{}) == Approx(0.0));  // 29° off
-  CHECK(MassNearPose(belief, Pose2{4.6, 1.05, 0.0}, Tolerance{}) == Approx(0.0));   // 0.55 m off
+  const double xy = 0.5, theta = DegreesToRadians(15);
+  CHECK(MassNearPose(belief, Pose2{4.05, 1.05, 0.1}, xy, theta) == Approx(0.5));
+  CHECK(MassNearPose(belief, Pose2{4.05, 1.05, 0.5}, xy, theta) == Approx(0.0));  // 29° off
+  CHECK(MassNearPose(belief, Pose2{4.6, 1.05, 0.0}, xy, theta) == Approx(0.0));   // 0.55 m off
 }
 
 }  // namespace

@@ -1,0 +1,40 @@
+#include "engine/app/navigate_figures.h"
+
+#include <cstdio>
+
+#include "engine/io/belief_picture.h"
+#include "engine/io/png_image.h"
+#include "engine/nav/nav_pictures.h"
+
+namespace amloc {
+
+Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision& d,
+                            const Belief& belief, const GridMap& grid_map, const Pose2& truth_grid,
+                            const Pose2& estimate) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "/decision_%02d_", index);
+  const std::string stem = dir + name;
+  BeliefPictureOptions picture;
+  picture.truth = truth_grid;
+  picture.estimate = estimate;
+  Result<RgbImage> bel = RenderBeliefPicture(belief, grid_map, picture);
+  if (!bel.ok()) return bel.error();
+  for (const Status& s :
+       {WritePng(stem + "belief.png", bel.value()),
+        WritePng(stem + "pocc.png", RenderTargetField(d, d.occupancy, false)),
+        WritePng(stem + "cost.png", RenderTargetField(d, d.cost, true)),
+        WritePng(stem + "entropy.png", RenderTargetField(d, d.expected_entropy, false)),
+        WritePng(stem + "objective.png", RenderTargetField(d, d.objective, true))}) {
+    if (!s.ok()) return s;
+  }
+  return {};
+}
+
+Status WritePathFigure(const std::string& dir, const GridMap& grid_map,
+                       const NavigateRecords& records) {
+  return WritePng(dir + "/path.png", RenderPathOnMap(grid_map, records.truth_path(),
+                                                     records.estimate_path(),
+                                                     records.decision_marks()));
+}
+
+}  // namespace amloc

@@ -1,0 +1,28 @@
+// The pictures of a navigation run (NavigateOptions::figures_dir): five per
+// decision (Bel, P_occ, v, E[H], E[H] + α·v) and the path on the map.
+#ifndef AMLOC_ENGINE_APP_NAVIGATE_FIGURES_H_
+#define AMLOC_ENGINE_APP_NAVIGATE_FIGURES_H_
+
+#include <string>
+
+#include "engine/app/navigate_records.h"
+#include "engine/common/status.h"
+#include "engine/grid/belief.h"
+#include "engine/map/grid_map.h"
+#include "engine/nav/active_navigator.h"
+
+namespace amloc {
+
+// Writes `dir`/decision_NN_{belief,pocc,cost,entropy,objective}.png of decision
+// `index` (1-based), marking the true pose and the estimate (grid frame).
+Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision& d,
+                            const Belief& belief, const GridMap& grid_map, const Pose2& truth_grid,
+                            const Pose2& estimate);
+
+// Writes `dir`/path.png: the true and estimated paths and the decision points.
+Status WritePathFigure(const std::string& dir, const GridMap& grid_map,
+                       const NavigateRecords& records);
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_APP_NAVIGATE_FIGURES_H_
