@@ -1,15 +1,15 @@
 # The engine is split into small libraries by concept so each can be built and
-# tested alone: common → maps, logs, io → sensor, filter → app.
+# tested alone: common → maps, logs, io → sensor, filter → control → sim, nav → app.
 add_library(amloc_common
   common/status.cc
   grid/grid_geometry.cc
   grid/belief.cc
+  grid/belief_window.cc
 )
 target_include_directories(amloc_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(amloc_common PUBLIC Eigen3::Eigen TBB::tbb)
 
-foreach(part map log io sensor backend vulkan registry filter world eval entropy nav net sim app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+# Lower layers first (docs/architecture.md); a missing folder is an error.
+foreach(part map log io sensor backend vulkan registry filter world eval entropy control nav net sim app)
+  add_subdirectory(${part})
 endforeach()

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/app/localize_outputs.h"
-#include "engine/common/clock.h"
+#include "engine/common/stopwatch.h"
 #include "engine/io/belief_io.h"
 #include "engine/log/scan_reader.h"
 #include "engine/net/interrupt.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/app/resolution_report.h"
-#include "engine/common/clock.h"
+#include "engine/common/stopwatch.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/directory.h"
 #include "engine/log/scan_reader.h"

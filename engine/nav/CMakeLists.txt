@@ -9,7 +9,8 @@ add_library(amloc_nav
   nav_pictures.cc
   occupancy.cc
   path_cost.cc
+  replan_rule.cc
   scan_entropy.cc
   window_controller.cc
 )
-target_link_libraries(amloc_nav PUBLIC amloc_entropy amloc_filter amloc_io amloc_sim TBB::tbb)
+target_link_libraries(amloc_nav PUBLIC amloc_entropy amloc_filter amloc_io amloc_control TBB::tbb)

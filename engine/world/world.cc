@@ -3,7 +3,7 @@
 #include <chrono>
 #include <utility>
 
-#include "engine/common/clock.h"
+#include "engine/common/stopwatch.h"
 #include "engine/log/scan_reader.h"
 #include "engine/map/map_loader.h"
 #include "engine/world/memory_budget.h"

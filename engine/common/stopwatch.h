@@ -1,6 +1,6 @@
 // Wall-clock timing of the engine's steps (reported, never used to decide).
-#ifndef AMLOC_ENGINE_COMMON_CLOCK_H_
-#define AMLOC_ENGINE_COMMON_CLOCK_H_
+#ifndef AMLOC_ENGINE_COMMON_STOPWATCH_H_
+#define AMLOC_ENGINE_COMMON_STOPWATCH_H_
 
 #include <chrono>
 
@@ -26,4 +26,4 @@ class Stopwatch {
 
 }  // namespace amloc
 
-#endif  // AMLOC_ENGINE_COMMON_CLOCK_H_
+#endif  // AMLOC_ENGINE_COMMON_STOPWATCH_H_
