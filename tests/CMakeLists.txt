@@ -7,6 +7,9 @@ target_link_libraries(amloc_catch_main PUBLIC Catch2::Catch2)
 
 # Folder of small real and hand-made inputs that tests read.
 set(AMLOC_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# The real Intel Research Lab map and the head of its log, which the end-to-end tests run on.
+set(AMLOC_INTEL_MAP ${PROJECT_SOURCE_DIR}/maps/intel/intel.yaml)
+set(AMLOC_INTEL_LOG ${AMLOC_TEST_DATA_DIR}/intel_head.log.gz)
 
 # amloc_add_test(NAME SOURCES … LIBS …): a Catch2 program whose test cases CTest lists.
 function(amloc_add_test name)
@@ -17,7 +20,9 @@ function(amloc_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-# One folder of tests per part of the project.
+# Helpers shared by the test programs (amloc_test_support), then one folder of
+# tests per part of the project.
+add_subdirectory(support)
 add_subdirectory(map)
 add_subdirectory(log)
 add_subdirectory(kernels)

@@ -2,10 +2,9 @@
 # the pose estimate, and localization end to end (in process) on the Intel log.
 amloc_add_test(engine_test
   SOURCES
-    engine_test_util.cc
     motion_test.cc
     sensor_test.cc
     backend_test.cc
     pose_estimate_test.cc
     localize_test.cc
-  LIBS amloc_app amloc_filter amloc_sensor amloc_maps)
+  LIBS amloc_test_support)

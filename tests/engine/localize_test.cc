@@ -1,61 +1,28 @@
 // End to end, in process: global localization over the first 60 scans of the
 // real Intel Research Lab log (tests/data/intel_head.log.gz) on its map
 // (maps/intel), at a coarse grid.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/app/localize_run.h"
+#include "tests/support/files.h"
+#include "tests/support/intel.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
+using test::Split;
+using test::TempDir;
+
 const std::string kDataDir = AMLOC_TEST_DATA_DIR;
-const std::string kIntelMap = kDataDir + "/../../maps/intel/intel.yaml";
-const std::string kIntelLog = kDataDir + "/intel_head.log.gz";
 
-// A fresh folder under the system's temporary folder, removed at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::vector<std::string> Split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, sep)) out.push_back(field);
-  if (!line.empty() && line.back() == sep) out.emplace_back();
-  return out;
-}
-
+// Returns the Intel options at 0.2 m and 72 headings, writing poses and summary to `dir`.
 LocalizeOptions IntelOptions(const TempDir& dir) {
-  LocalizeOptions options;
-  options.map_path = kIntelMap;
-  options.log_path = kIntelLog;
-  options.sensor = SensorKind::kLaser;
-  options.xy_res = 0.2;
-  options.angles = 72;
-  options.laser.beams = 24;
-  options.poses_csv = dir.File("poses.csv");
-  options.summary_json = dir.File("summary.json");
+  LocalizeOptions options = test::IntelLaserOptions(test::IntelLogPath(), 0.2, 72);
+  test::WriteOutputsIn(dir, &options);
   return options;
 }
 
@@ -154,7 +121,7 @@ TEST_CASE("RunLocalize: max_steps stops early; errors name the file at fault") {
   CHECK(bad.error().field == "resolution");
   CHECK(bad.error().file == options.map_path);
 
-  options.map_path = kIntelMap;
+  options.map_path = test::IntelMapPath();
   options.xy_res = 0.02;
   options.memory_limit_bytes = 100 << 20;
   Result<nlohmann::json> big = RunLocalize(options, nullptr);

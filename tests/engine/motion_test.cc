@@ -9,7 +9,9 @@
 
 #include "engine/filter/markov_filter.h"
 #include "engine/filter/motion_model.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/backends.h"
+#include "tests/support/belief_stats.h"
+#include "tests/support/grids.h"
 
 namespace amloc {
 namespace {
@@ -44,6 +46,11 @@ KernelMoments MomentsOf(const ShiftKernel& k) {
   m.mean = s1 / m.sum;
   m.var = s2 / m.sum - m.mean * m.mean;
   return m;
+}
+
+// Returns the backend `name` over `g` with every cell free and no range tables.
+std::unique_ptr<FilterBackend> MotionBackend(const std::string& name, const GridGeometry& g) {
+  return MakeBackend(name, NoTables(g), AllFreeMask(g));
 }
 
 TEST_CASE("IncrementBetween decomposes a motion into rotate, translate, rotate") {
@@ -151,8 +158,7 @@ TEST_CASE("Motion without noise: a delta moves by whole cells along its heading"
   const std::string name = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
   INFO("backend " << name);
   const GridGeometry g = MakeGeometry(40, 36, 16, 0.1);
-  const auto mask = AllFreeMask(g);
-  auto backend = MakeBackend(name, NoTables(g), mask);
+  auto backend = MotionBackend(name, g);
   for (int it = 0; it < 16; it += 2) {  // every 45°
     for (int cells : {1, 3, 7}) {
       const bool diagonal = it % 4 == 2;
@@ -175,7 +181,7 @@ TEST_CASE("Motion without noise: rotate, translate, rotate in the robot's frame"
   const std::string name = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
   INFO("backend " << name);
   const GridGeometry g = MakeGeometry(40, 36, 16, 0.1);
-  auto backend = MakeBackend(name, NoTables(g), AllFreeMask(g));
+  auto backend = MotionBackend(name, g);
   // The robot turned left by 90° and drove 0.3 m: in odometry (1, 1, 0) → (1, 1.3, π/2).
   const MotionPlan plan = PlanMotion(IncrementBetween({1, 1, 0}, {1, 1.3, kPi / 2}), kNoNoise, g);
   SECTION("facing +x: ends 3 cells up, facing +y") {
@@ -199,9 +205,8 @@ TEST_CASE("Motion without noise: a pure rotation by k bins shifts θ by k") {
   const std::string name = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
   INFO("backend " << name);
   const GridGeometry g = MakeGeometry(21, 13, 16, 0.1);
-  const auto mask = AllFreeMask(g);
-  auto backend = MakeBackend(name, NoTables(g), mask);
-  const Belief before = test::RandomBelief(g, mask, 5);
+  auto backend = MotionBackend(name, g);
+  const Belief before = test::RandomBelief(g, AllFreeMask(g), 5);
   for (int k : {1, 3, -2, 7, 9, -8, 15}) {
     INFO("k = " << k);
     const OdometryIncrement inc = IncrementBetween({2, 3, 0.4}, {2, 3, 0.4 + k * g.theta_res()});
@@ -228,7 +233,7 @@ TEST_CASE("Motion without noise: sub-cell shifts split the mass bilinearly") {
   const std::string name = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
   INFO("backend " << name);
   const GridGeometry g = MakeGeometry(40, 36, 16, 0.1);
-  auto backend = MakeBackend(name, NoTables(g), AllFreeMask(g));
+  auto backend = MotionBackend(name, g);
   SECTION("0.3 cells along +x") {
     backend->SetBelief(Delta(g, 0, 18, 20));
     backend->ApplyMotion(PlanMotion({0, 0.03, 0}, kNoNoise, g));
@@ -263,7 +268,7 @@ TEST_CASE("Motion with noise: mass is conserved on free cells and spreads as pla
   const std::string name = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
   INFO("backend " << name);
   const GridGeometry g = MakeGeometry(64, 48, 72, 0.05);
-  auto backend = MakeBackend(name, NoTables(g), AllFreeMask(g));
+  auto backend = MotionBackend(name, g);
   // 1 m straight ahead with the default noise: σ_trans = 0.1 m, σ_rot1 = σ_rot2 = 0.05 rad,
   // σ_xy = sqrt((0.1² + (1·0.05)²) / 2) = 0.0791 m = 1.581 cells, σ_θ = 0.0707 rad = 0.810 bins.
   const OdometryNoise noise;

@@ -4,7 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/belief_stats.h"
+#include "tests/support/grids.h"
 
 namespace amloc {
 namespace {

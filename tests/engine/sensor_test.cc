@@ -14,7 +14,10 @@
 #include "engine/sensor/range_table.h"
 #include "engine/sensor/ray_cast.h"
 #include "engine/sensor/sensor_rig.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/backends.h"
+#include "tests/support/belief_stats.h"
+#include "tests/support/grids.h"
+#include "tests/support/worlds.h"
 
 namespace amloc {
 namespace {
@@ -26,36 +29,24 @@ using test::MakeBackend;
 // x ∈ [0.1, 5.9), y ∈ [0.1, 1.9) minus the obstacle; mirror-symmetric about
 // y = 1 away from the obstacle.
 std::shared_ptr<const OccupancyMap> CorridorMap() {
-  std::vector<std::string> bottom_up;
-  for (int r = 0; r < 40; ++r) {
-    std::string row;
-    for (int c = 0; c < 120; ++c) {
-      const bool wall = r < 2 || r >= 38 || c < 2 || c >= 118;
-      const bool obstacle = c >= 40 && c < 60 && r >= 30;
-      row += wall || obstacle ? '#' : '.';
-    }
-    bottom_up.push_back(row);
-  }
-  return test::MapFromRows({bottom_up.rbegin(), bottom_up.rend()}, 0.05);
+  return test::MapFromPixels(120, 40, 0.05, [](int c, int r) {
+    const bool wall = r < 2 || r >= 38 || c < 2 || c >= 118;
+    const bool obstacle = c >= 40 && c < 60 && r >= 30;
+    return wall || obstacle ? '#' : '.';
+  });
 }
 
 // A 4 m × 3 m room (5 cm pixels) with a box, a diagonal-ish wall and an unknown patch.
 std::shared_ptr<const OccupancyMap> RoomMap() {
-  std::vector<std::string> bottom_up;
-  for (int r = 0; r < 60; ++r) {
-    std::string row;
-    for (int c = 0; c < 80; ++c) {
-      char v = '.';
-      if (r < 2 || r >= 58 || c < 2 || c >= 78) v = '#';
-      if (c >= 20 && c < 30 && r >= 15 && r < 27) v = '#';  // box
-      if (c >= 50 && c < 53 && r >= 30 + (c - 50) * 4 && r < 50) v = '#';
-      if (c >= 60 && c < 70 && r >= 5 && r < 12) v = '?';          // unknown patch
-      if (std::abs(c - r - 20) <= 1 && c > 35 && c < 50) v = '#';  // a diagonal wall
-      row += v;
-    }
-    bottom_up.push_back(row);
-  }
-  return test::MapFromRows({bottom_up.rbegin(), bottom_up.rend()}, 0.05);
+  return test::MapFromPixels(80, 60, 0.05, [](int c, int r) {
+    char v = '.';
+    if (r < 2 || r >= 58 || c < 2 || c >= 78) v = '#';
+    if (c >= 20 && c < 30 && r >= 15 && r < 27) v = '#';  // box
+    if (c >= 50 && c < 53 && r >= 30 + (c - 50) * 4 && r < 50) v = '#';
+    if (c >= 60 && c < 70 && r >= 5 && r < 12) v = '?';          // unknown patch
+    if (std::abs(c - r - 20) <= 1 && c > 35 && c < 50) v = '#';  // a diagonal wall
+    return v;
+  });
 }
 
 SensorRig OneBeamLaser() {
@@ -116,51 +107,63 @@ TEST_CASE("Uniform belief: entropy is log(free cells · angle bins)") {
   CHECK(test::Mass(filter.belief()) == Approx(1).epsilon(1e-6));
 }
 
+// A random sensor-update world: `geometry` with about 80% of its cells free,
+// `num_tables` random tables of 0.1 m bins to 6.5 m for `num_beams` beams, and
+// backend `name` holding a random belief; the seeds are seed, seed + 1, seed + 2.
+struct RandomUpdate {
+  RandomUpdate(const std::string& name, const GridGeometry& geometry, int num_tables, int num_beams,
+               std::uint32_t seed)
+      : g(geometry),
+        mask(test::RandomMask(g, 0.8, seed)),
+        tables(test::RandomTables(g, mask, binning, num_tables, num_beams, seed + 1)),
+        backend(MakeBackend(name, tables, mask)),
+        before(test::RandomBelief(g, mask, seed + 2)) {
+    backend->SetBelief(before);
+  }
+
+  // Returns beam k of the tables with the log-likelihood row `log_row`.
+  BeamLikelihood Beam(int k, const float* log_row) const {
+    return {tables->beam_table[k], tables->beam_offset[k], log_row};
+  }
+
+  GridGeometry g;
+  AlignedBuffer<std::uint8_t> mask;
+  RangeBinning binning{0.1, 6.5};
+  std::shared_ptr<const RangeTableSet> tables;
+  std::unique_ptr<FilterBackend> backend;
+  Belief before;
+};
+
 TEST_CASE("Sensor update: a constant likelihood leaves the belief unchanged") {
   const std::string name = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
   INFO("backend " << name);
-  const GridGeometry g = test::MakeGeometry(37, 23, 12, 0.1);
-  const auto mask = test::RandomMask(g, 0.8, 1);
-  const RangeBinning binning{0.1, 6.5};
-  auto tables = test::RandomTables(g, mask, binning, 2, 5, 2);
-  auto backend = MakeBackend(name, tables, mask);
-  const Belief before = test::RandomBelief(g, mask, 3);
-  backend->SetBelief(before);
-  const std::vector<float> flat(binning.num_bins(), -2.3f);
+  const RandomUpdate u(name, test::MakeGeometry(37, 23, 12, 0.1), 2, 5, 1);
+  const std::vector<float> flat(u.binning.num_bins(), -2.3f);
   std::vector<BeamLikelihood> beams;
-  for (int k = 0; k < 5; ++k)
-    beams.push_back({tables->beam_table[k], tables->beam_offset[k], flat.data()});
-  const UpdateResult r = backend->ApplyBeams(beams);
+  for (int k = 0; k < 5; ++k) beams.push_back(u.Beam(k, flat.data()));
+  const UpdateResult r = u.backend->ApplyBeams(beams);
   CHECK(r.mass_kept == Approx(1).epsilon(1e-5));
-  CHECK(test::MaxRelativeDifference(before, backend->GetBelief()) < 1e-6);
+  CHECK(test::MaxRelativeDifference(u.before, u.backend->GetBelief()) < 1e-6);
 }
 
 TEST_CASE("Sensor update: Bel' ∝ Bel · Π exp(log P(s_k | d_k)) cell by cell") {
   const std::string name = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
   INFO("backend " << name);
-  const GridGeometry g = test::MakeGeometry(29, 17, 10, 0.1);
-  const auto mask = test::RandomMask(g, 0.8, 4);
-  const RangeBinning binning{0.1, 6.5};
-  auto tables = test::RandomTables(g, mask, binning, 3, 7, 5);
-  const LikelihoodTable likelihood(binning, BeamModelParams());
-  auto backend = MakeBackend(name, tables, mask);
-  const Belief before = test::RandomBelief(g, mask, 6);
-  backend->SetBelief(before);
+  const RandomUpdate u(name, test::MakeGeometry(29, 17, 10, 0.1), 3, 7, 4);
+  const GridGeometry& g = u.g;
+  const LikelihoodTable likelihood(u.binning, BeamModelParams());
   const int readings[7] = {3, 10, 65, 0, 22, 22, 40};
   std::vector<BeamLikelihood> beams;
-  for (int k = 0; k < 7; ++k) {
-    beams.push_back(
-        {tables->beam_table[k], tables->beam_offset[k], likelihood.LogRow(readings[k])});
-  }
-  backend->ApplyBeams(beams);
+  for (int k = 0; k < 7; ++k) beams.push_back(u.Beam(k, likelihood.LogRow(readings[k])));
+  u.backend->ApplyBeams(beams);
   Belief expected(g);
   double total = 0;
   for (int it = 0; it < g.ntheta(); ++it) {
     for (int iy = 0; iy < g.ny(); ++iy) {
       for (int ix = 0; ix < g.nx(); ++ix) {
-        double p = before.At(it, iy, ix);
+        double p = u.before.At(it, iy, ix);
         for (int k = 0; k < 7; ++k)
-          p *= likelihood.Probability(readings[k], tables->ExpectedBin(k, it, iy, ix));
+          p *= likelihood.Probability(readings[k], u.tables->ExpectedBin(k, it, iy, ix));
         expected.At(it, iy, ix) = static_cast<float>(p);
         total += p;
       }
@@ -171,7 +174,30 @@ TEST_CASE("Sensor update: Bel' ∝ Bel · Π exp(log P(s_k | d_k)) cell by cell"
       for (int ix = 0; ix < g.nx(); ++ix) expected.At(it, iy, ix) /= static_cast<float>(total);
     }
   }
-  CHECK(test::MaxRelativeDifference(expected, backend->GetBelief()) < 1e-5);
+  CHECK(test::MaxRelativeDifference(expected, u.backend->GetBelief()) < 1e-5);
+}
+
+// Calls visit(k, it, iy, ix, pose) for each of `beams` of `rig` at every cell of
+// `grid_map` and every heading bin it, `pose` being the beam's pose when the robot
+// stands at the cell's centre facing bin it.
+template <typename Visit>
+void ForEachSensorPose(const GridMap& grid_map, const SensorRig& rig, const std::vector<int>& beams,
+                       const Visit& visit) {
+  const GridGeometry& g = grid_map.geometry;
+  for (int k : beams) {
+    const Pose2& m = rig.beams[k].mount;
+    for (int it = 0; it < g.ntheta(); ++it) {
+      const double heading = g.BinTheta(it);
+      const double c = std::cos(heading), s = std::sin(heading);
+      for (int iy = 0; iy < g.ny(); ++iy) {
+        for (int ix = 0; ix < g.nx(); ++ix) {
+          visit(k, it, iy, ix,
+                Pose2{g.CellCenterX(ix) + c * m.x - s * m.y, g.CellCenterY(iy) + s * m.x + c * m.y,
+                      heading + m.theta});
+        }
+      }
+    }
+  }
 }
 
 // The range-table tests use 15 cm cells on 5 cm pixels, so cell centres sit on pixel
@@ -191,32 +217,20 @@ TEST_CASE("RangeTable: laser bins agree with an independent ray cast from each c
   CHECK(set.beam_table[0] == set.beam_table[1]);
   CHECK(set.beam_offset[1] == (set.beam_offset[0] + 1) % 18);
   long compared = 0, exact = 0, not_free_nonzero = 0, short_of_max = 0;
-  for (int k = 0; k < 4; ++k) {
-    const Pose2& m = rig.beams[k].mount;
-    for (int it = 0; it < g.ntheta(); ++it) {
-      const double heading = g.BinTheta(it);
-      const double c = std::cos(heading), s = std::sin(heading);
-      for (int iy = 0; iy < g.ny(); ++iy) {
-        for (int ix = 0; ix < g.nx(); ++ix) {
-          const int bin = set.ExpectedBin(k, it, iy, ix);
-          if (!grid_map.IsFree(ix, iy)) {
-            not_free_nonzero += bin != 0;
-            continue;
-          }
-          const double x = g.CellCenterX(ix) + c * m.x - s * m.y;
-          const double y = g.CellCenterY(iy) + s * m.x + c * m.y;
-          const double range = CastRay(*grid_map.map, x, y, heading + m.theta, 5.0);
-          const int want = rig.binning.BinOf(range);
-          ++compared;
-          exact += bin == want;
-          short_of_max += want < rig.binning.max_bin();
-          INFO("sensor " << k << " cell (" << it << ", " << iy << ", " << ix << ") range "
-                         << range);
-          CHECK(std::abs(bin - want) <= 1);
-        }
-      }
+  ForEachSensorPose(grid_map, rig, {0, 1, 2, 3}, [&](int k, int it, int iy, int ix, Pose2 p) {
+    const int bin = set.ExpectedBin(k, it, iy, ix);
+    if (!grid_map.IsFree(ix, iy)) {
+      not_free_nonzero += bin != 0;
+      return;
     }
-  }
+    const double range = CastRay(*grid_map.map, p.x, p.y, p.theta, 5.0);
+    const int want = rig.binning.BinOf(range);
+    ++compared;
+    exact += bin == want;
+    short_of_max += want < rig.binning.max_bin();
+    INFO("sensor " << k << " cell (" << it << ", " << iy << ", " << ix << ") range " << range);
+    CHECK(std::abs(bin - want) <= 1);
+  });
   CHECK(not_free_nonzero == 0);
   CHECK(compared > 4000);
   CHECK(short_of_max > compared / 2);  // the casts mostly hit something
@@ -225,36 +239,24 @@ TEST_CASE("RangeTable: laser bins agree with an independent ray cast from each c
 
 TEST_CASE("RangeTable: a sonar's cone minimum is at most its centre ray") {
   auto grid_map = test::MakeGridMap(RoomMap(), 0.15, 24);
-  const GridGeometry& g = grid_map.geometry;
   const SensorRig rig = MakeSonarRing(SonarRingSpec());
   const RangeTableSet set = BuildRangeTables(grid_map, rig);
   // 24 radial sonars 15° apart on 15° bins: one shared table, offsets 0 … 23.
   REQUIRE(set.tables.size() == 1);
   for (int k = 0; k < 24; ++k) CHECK(set.beam_offset[k] == k);
   long compared = 0, shorter = 0;
-  for (int k = 0; k < 24; k += 5) {
-    const Pose2& m = rig.beams[k].mount;
-    for (int it = 0; it < g.ntheta(); ++it) {
-      const double heading = g.BinTheta(it);
-      const double c = std::cos(heading), s = std::sin(heading);
-      for (int iy = 0; iy < g.ny(); ++iy) {
-        for (int ix = 0; ix < g.nx(); ++ix) {
-          if (!grid_map.IsFree(ix, iy)) continue;
-          const double x = g.CellCenterX(ix) + c * m.x - s * m.y;
-          const double y = g.CellCenterY(iy) + s * m.x + c * m.y;
-          // Ranges here often fall exactly on a bin edge (whole pixels away), where
-          // rounding may tip either way: allow for that.
-          const int centre = rig.binning.BinOf(
-              CastRay(*grid_map.map, x, y, heading + m.theta, rig.binning.max_range) + 1e-6);
-          const int bin = set.ExpectedBin(k, it, iy, ix);
-          ++compared;
-          shorter += bin < centre;
-          INFO("sensor " << k << " cell (" << it << ", " << iy << ", " << ix << ")");
-          CHECK(bin <= centre);
-        }
-      }
-    }
-  }
+  ForEachSensorPose(grid_map, rig, {0, 5, 10, 15, 20}, [&](int k, int it, int iy, int ix, Pose2 p) {
+    if (!grid_map.IsFree(ix, iy)) return;
+    // Ranges here often fall exactly on a bin edge (whole pixels away), where
+    // rounding may tip either way: allow for that.
+    const int centre =
+        rig.binning.BinOf(CastRay(*grid_map.map, p.x, p.y, p.theta, rig.binning.max_range) + 1e-6);
+    const int bin = set.ExpectedBin(k, it, iy, ix);
+    ++compared;
+    shorter += bin < centre;
+    INFO("sensor " << k << " cell (" << it << ", " << iy << ", " << ix << ")");
+    CHECK(bin <= centre);
+  });
   CHECK(compared > 1000);
   CHECK(shorter > compared / 20);  // the cone does see more than the axis
 }

@@ -3,9 +3,8 @@
 # the active choice on a hand-built corridor.
 amloc_add_test(entropy_test
   SOURCES
-    ${PROJECT_SOURCE_DIR}/tests/engine/engine_test_util.cc
     entropy_test_util.cc
     expected_entropy_test.cc
     gaussian_test.cc
     active_choice_test.cc
-  LIBS amloc_entropy amloc_filter amloc_sensor amloc_maps)
+  LIBS amloc_test_support)

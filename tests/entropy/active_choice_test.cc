@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "engine/entropy/entropy_scheduler.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/backends.h"
+#include "tests/support/worlds.h"
 
 namespace amloc {
 namespace {
@@ -19,17 +20,11 @@ namespace {
 // at both ends. With `bump`, a 0.1 m wide, 0.4 m deep block stands out of the upper
 // wall at x ∈ [1.2, 1.3].
 std::shared_ptr<const OccupancyMap> Corridor(bool bump) {
-  std::vector<std::string> bottom_up;
-  for (int r = 0; r < 26; ++r) {
-    std::string row;
-    for (int c = 0; c < 72; ++c) {
-      const bool wall = r == 0 || r == 25 || c == 0 || c == 71;
-      const bool block = bump && c == 12 && r >= 21;
-      row.push_back(wall || block ? '#' : '.');
-    }
-    bottom_up.push_back(row);
-  }
-  return test::MapFromRows({bottom_up.rbegin(), bottom_up.rend()}, 0.1);
+  return test::MapFromPixels(72, 26, 0.1, [bump](int c, int r) {
+    const bool wall = r == 0 || r == 25 || c == 0 || c == 71;
+    const bool block = bump && c == 12 && r >= 21;
+    return wall || block ? '#' : '.';
+  });
 }
 
 // Hypothesis A: cell (12, 12) facing +x, 1.2 m from the left end, the block 0.6 m

@@ -6,26 +6,20 @@
 #include <string>
 
 #include "engine/sensor/sensor_rig.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/worlds.h"
 
 namespace amloc::test {
 
 std::shared_ptr<const GridMap> SmallRoom(double xy_res, int ntheta) {
-  std::vector<std::string> bottom_up;
-  for (int r = 0; r < 40; ++r) {
-    std::string row;
-    for (int c = 0; c < 60; ++c) {
-      char v = '.';
-      if (r < 1 || r >= 39 || c < 1 || c >= 59) v = '#';
-      if (c >= 12 && c < 20 && r >= 8 && r < 16) v = '#';                  // box
-      if (c >= 38 && c < 40 && r >= 18 + (c - 38) * 6 && r < 32) v = '#';  // slanted wall
-      if (c >= 45 && c < 50 && r >= 5 && r < 9) v = '?';                   // unknown patch
-      row.push_back(v);
-    }
-    bottom_up.push_back(row);
-  }
-  return std::make_shared<GridMap>(
-      MakeGridMap(MapFromRows({bottom_up.rbegin(), bottom_up.rend()}, 0.05), xy_res, ntheta));
+  const auto map = MapFromPixels(60, 40, 0.05, [](int c, int r) {
+    char v = '.';
+    if (r < 1 || r >= 39 || c < 1 || c >= 59) v = '#';
+    if (c >= 12 && c < 20 && r >= 8 && r < 16) v = '#';                  // box
+    if (c >= 38 && c < 40 && r >= 18 + (c - 38) * 6 && r < 32) v = '#';  // slanted wall
+    if (c >= 45 && c < 50 && r >= 5 && r < 9) v = '?';                   // unknown patch
+    return v;
+  });
+  return std::make_shared<GridMap>(MakeGridMap(map, xy_res, ntheta));
 }
 
 std::shared_ptr<const SensorModel> SonarModel(const GridMap& grid_map) {

@@ -14,8 +14,9 @@
 #include <vector>
 
 #include "engine/entropy/entropy_scheduler.h"
-#include "tests/engine/engine_test_util.h"
 #include "tests/entropy/entropy_test_util.h"
+#include "tests/support/backends.h"
+#include "tests/support/grids.h"
 
 namespace amloc {
 namespace {
@@ -56,18 +57,34 @@ std::vector<double> DirectHistogram(const RangeTableSet& tables, const Belief& b
   return h;
 }
 
+// A rig checked on the small room: its name, headings, and whether it is the sonar ring.
 struct Rig {
   std::string name;
   int ntheta;
   bool sonar;
 };
 
+// The small room at 0.1 m with `rig`'s headings, and the rig's sensor model on it.
+struct RigWorld {
+  explicit RigWorld(const Rig& r)
+      : rig(r),
+        grid_map(test::SmallRoom(0.1, r.ntheta)),
+        model(r.sonar ? test::SonarModel(*grid_map) : test::LaserModel(*grid_map)),
+        tables(*model->tables),
+        bins(model->likelihood.num_bins()) {}
+
+  Rig rig;
+  std::shared_ptr<const GridMap> grid_map;
+  std::shared_ptr<const SensorModel> model;
+  const RangeTableSet& tables;
+  int bins;
+};
+
 TEST_CASE("exact and exhaustive agree to 1e-9 on random beliefs with real sensor models") {
-  const Rig rig = GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false});
+  const RigWorld world(GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false}));
   const std::string backend = GENERATE(as<std::string>(), "reference", "cpu1", "cpu2");
+  const auto& [rig, grid_map, model, tables, bins] = world;
   INFO(rig.name << " on " << backend);
-  const auto grid_map = test::SmallRoom(0.1, rig.ntheta);
-  const auto model = rig.sonar ? test::SonarModel(*grid_map) : test::LaserModel(*grid_map);
   REQUIRE(model->rig.beams.size() == 24);
   // Real tables, one byte per bin: 64 sonar bins, 81 laser bins.
   REQUIRE(model->likelihood.num_bins() == (rig.sonar ? 64 : 81));
@@ -109,12 +126,9 @@ TEST_CASE("exact and exhaustive agree to 1e-9 on random beliefs with real sensor
 }
 
 TEST_CASE("RangeHistogram: CPU and reference backends agree, sparse beliefs included") {
-  const Rig rig = GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false});
+  const RigWorld world(GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false}));
+  const auto& [rig, grid_map, model, tables, bins] = world;
   INFO(rig.name);
-  const auto grid_map = test::SmallRoom(0.1, rig.ntheta);
-  const auto model = rig.sonar ? test::SonarModel(*grid_map) : test::LaserModel(*grid_map);
-  const RangeTableSet& tables = *model->tables;
-  const int bins = model->likelihood.num_bins();
   const std::vector<Belief> beliefs = {
       test::RandomBelief(grid_map->geometry, grid_map->free, 21),
       test::SparseBelief(*grid_map, 0.002, true, 22),
@@ -149,12 +163,9 @@ TEST_CASE("RangeHistogram: CPU and reference backends agree, sparse beliefs incl
 }
 
 TEST_CASE("RangeHistograms: the θ sweep over bin changes matches each sensor's histogram") {
-  const Rig rig = GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false});
+  const RigWorld world(GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false}));
+  const auto& [rig, grid_map, model, tables, bins] = world;
   INFO(rig.name);
-  const auto grid_map = test::SmallRoom(0.1, rig.ntheta);
-  const auto model = rig.sonar ? test::SonarModel(*grid_map) : test::LaserModel(*grid_map);
-  const RangeTableSet& tables = *model->tables;
-  const int bins = model->likelihood.num_bins();
   // Dense beliefs take the sweep; the second also holds mass on non-free cells,
   // which the sweep must count in bin 0 like the reference.
   Belief spilled = test::RandomBelief(grid_map->geometry, grid_map->free, 24);

@@ -9,8 +9,9 @@
 
 #include "engine/entropy/entropy_scheduler.h"
 #include "engine/entropy/gaussian_mixture.h"
-#include "tests/engine/engine_test_util.h"
 #include "tests/entropy/entropy_test_util.h"
+#include "tests/support/backends.h"
+#include "tests/support/grids.h"
 
 namespace amloc {
 namespace {

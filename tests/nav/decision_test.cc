@@ -15,15 +15,25 @@
 namespace amloc {
 namespace {
 
-TEST_CASE("in a symmetric corridor the chosen target leads to the distinguishing niche") {
-  const test::NicheWorld w = test::MakeNicheWorld();
-  const Belief belief = test::TwinBelief(w);
+// Returns the parameters of the decisions here: targets within 5 m, α = 0.2.
+NavParams DecisionParams() {
   NavParams params;
   params.target_reach = 5.0;
-  params.entropy_stride = 1;
   params.alpha = 0.2;
-  const NavDecision d =
-      DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params);
+  return params;
+}
+
+// Returns the decision on `belief` in `w` with `params`, after the robot stalled at `stalls`.
+NavDecision Decide(const test::NicheWorld& w, const Belief& belief, const NavParams& params,
+                   const std::vector<NavStall>& stalls = {}) {
+  return DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params, stalls);
+}
+
+TEST_CASE("in a symmetric corridor the chosen target leads to the distinguishing niche") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  NavParams params = DecisionParams();
+  params.entropy_stride = 1;
+  const NavDecision d = Decide(w, test::TwinBelief(w), params);
   REQUIRE(d.found);
   REQUIRE(d.mixture.size() == 2);
   // Twin A stands at x = 4 facing +x with the niche (x ∈ [0.8, 2.0], north) 2 m
@@ -44,21 +54,16 @@ TEST_CASE("in a symmetric corridor the chosen target leads to the distinguishing
 TEST_CASE("after a stall the next decision picks a target away from the stalled one") {
   const test::NicheWorld w = test::MakeNicheWorld();
   const Belief belief = test::TwinBelief(w);
-  NavParams params;
-  params.target_reach = 5.0;
-  params.alpha = 0.2;
-  const NavDecision first =
-      DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params);
+  const NavParams params = DecisionParams();
+  const NavDecision first = Decide(w, belief, params);
   REQUIRE(first.found);
   // The robot stalled on its way, and the belief has not changed: without the
   // stall the same target comes out again.
-  const NavDecision same =
-      DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params);
+  const NavDecision same = Decide(w, belief, params);
   CHECK(same.ahead == first.ahead);
   CHECK(same.left == first.left);
   const NavStall stall{first.ahead, first.left};
-  const NavDecision next =
-      DecideTarget(belief, *w.grid_map, *w.field, *w.model, OdometryNoise{}, params, {stall});
+  const NavDecision next = Decide(w, belief, params, {stall});
   REQUIRE(next.found);
   INFO("first " << first.ahead << ", " << first.left << "; next " << next.ahead << ", "
                 << next.left);

@@ -13,7 +13,7 @@
 #include "engine/nav/window_controller.h"
 #include "engine/sim/carmen_lines.h"
 #include "engine/sim/robot_simulator.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/worlds.h"
 
 namespace amloc {
 namespace {
@@ -162,17 +162,11 @@ std::unique_ptr<RobotSimulator> DriveWithWindow(std::shared_ptr<const OccupancyM
 // Two 4 m × 6 m rooms (0.05 m pixels) split at x ∈ [4.0, 4.2) by a wall with a
 // door 1.05 m wide at y ∈ [2.5, 3.55).
 std::shared_ptr<const OccupancyMap> DoorMap() {
-  std::vector<std::string> rows;
-  for (int r = 121; r >= 0; --r) {
-    std::string row;
-    for (int col = 0; col < 170; ++col) {
-      const bool border = r == 0 || r == 121 || col == 0 || col == 169;
-      const bool wall = col >= 80 && col < 84 && !(r >= 50 && r < 71);
-      row.push_back(border || wall ? '#' : '.');
-    }
-    rows.push_back(row);
-  }
-  return test::MapFromRows(rows, 0.05);
+  return test::MapFromPixels(170, 122, 0.05, [](int col, int r) {
+    const bool border = r == 0 || r == 121 || col == 0 || col == 169;
+    const bool wall = col >= 80 && col < 84 && !(r >= 50 && r < 71);
+    return border || wall ? '#' : '.';
+  });
 }
 
 // Returns points 0.2 m apart along the polyline through `corners`.
@@ -250,17 +244,11 @@ TEST_CASE(
 TEST_CASE("the dynamic window stops in front of a wall the path does not know") {
   // A corridor 2 m wide and 10 m long (0.05 m pixels), closed at x = 5 by a wall
   // the waypoints ignore (as if missing from the planner's map).
-  std::vector<std::string> rows;
-  for (int r = 41; r >= 0; --r) {
-    std::string row;
-    for (int col = 0; col < 202; ++col) {
-      const bool border = r == 0 || r == 41 || col == 0 || col == 201;
-      const bool wall = col >= 100 && col < 104;
-      row.push_back(border || wall ? '#' : '.');
-    }
-    rows.push_back(row);
-  }
-  const auto map = test::MapFromRows(rows, 0.05);
+  const auto map = test::MapFromPixels(202, 42, 0.05, [](int col, int r) {
+    const bool border = r == 0 || r == 41 || col == 0 || col == 201;
+    const bool wall = col >= 100 && col < 104;
+    return border || wall ? '#' : '.';
+  });
   const auto sim = DriveWithWindow(map, Pose2{1.0, 1.05, 0}, {{9.0, 1.05, 0}}, 30);
   INFO("at " << sim->truth().x << ", " << sim->truth().y);
   CHECK_FALSE(sim->controller_finished());

@@ -3,25 +3,19 @@
 #include <string>
 #include <vector>
 
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/worlds.h"
 
 namespace amloc::test {
 
 NicheWorld MakeNicheWorld() {
   // Pixels 0.1 m: free x ∈ [0.1, 10.2), y ∈ [0.1, 2.1); the niche adds x ∈ [0.8, 2.0), y ∈
   // [2.1, 2.6).
-  std::vector<std::string> bottom_up;
-  for (int r = 0; r < 28; ++r) {
-    std::string row;
-    for (int c = 0; c < 103; ++c) {
-      const bool corridor = r >= 1 && r <= 20 && c >= 1 && c <= 101;
-      const bool niche = r >= 21 && r <= 25 && c >= 8 && c <= 19;
-      row.push_back(corridor || niche ? '.' : '#');
-    }
-    bottom_up.push_back(row);
-  }
+  auto map = MapFromPixels(103, 28, 0.1, [](int c, int r) {
+    const bool corridor = r >= 1 && r <= 20 && c >= 1 && c <= 101;
+    const bool niche = r >= 21 && r <= 25 && c >= 8 && c <= 19;
+    return corridor || niche ? '.' : '#';
+  });
   NicheWorld w;
-  auto map = MapFromRows({bottom_up.rbegin(), bottom_up.rend()}, 0.1);
   w.grid_map = std::make_shared<const GridMap>(MakeGridMap(map, 0.1, 24));
   w.sonar.max_range = 2.0;
   w.model = std::make_shared<const SensorModel>(

@@ -8,24 +8,18 @@
 #include <vector>
 
 #include "engine/entropy/gaussian_mixture.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/worlds.h"
 
 namespace amloc {
 namespace {
 
 // A 6.0 m × 3.0 m room (0.1 m pixels, one-pixel walls) with a 1.0 × 0.5 m box.
 std::shared_ptr<const OccupancyMap> Room() {
-  std::vector<std::string> bottom_up;
-  for (int r = 0; r < 30; ++r) {
-    std::string row;
-    for (int c = 0; c < 60; ++c) {
-      const bool wall = r == 0 || r == 29 || c == 0 || c == 59;
-      const bool box = c >= 40 && c < 50 && r >= 20 && r < 25;
-      row.push_back(wall || box ? '#' : '.');
-    }
-    bottom_up.push_back(row);
-  }
-  return test::MapFromRows({bottom_up.rbegin(), bottom_up.rend()}, 0.1);
+  return test::MapFromPixels(60, 30, 0.1, [](int c, int r) {
+    const bool wall = r == 0 || r == 29 || c == 0 || c == 59;
+    const bool box = c >= 40 && c < 50 && r >= 20 && r < 25;
+    return wall || box ? '#' : '.';
+  });
 }
 
 TEST_CASE("the occupancy field blocks walls and the robot's radius around them") {

@@ -3,7 +3,6 @@
 # and the active-sensing replay, all on coarse grids.
 amloc_add_test(study_test
   SOURCES
-    ${PROJECT_SOURCE_DIR}/tests/engine/engine_test_util.cc
     recovery_test.cc
     study_test.cc
-  LIBS amloc_app amloc_filter amloc_sensor amloc_maps)
+  LIBS amloc_test_support)

@@ -9,7 +9,9 @@
 #include "engine/filter/cpu_backend.h"
 #include "engine/filter/reference_backend.h"
 #include "engine/sensor/beam_model.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/backends.h"
+#include "tests/support/belief_stats.h"
+#include "tests/support/grids.h"
 
 namespace amloc {
 namespace {

@@ -3,13 +3,8 @@
 // fit, memory refusals with a coarser grid that fits, the resolution sweep's
 // outputs, log slicing and splicing, the kidnapped robot with and without
 // recovery, and the active-sensing replay.
-#include <unistd.h>
-
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -22,27 +17,17 @@
 #include "engine/log/log_reader.h"
 #include "engine/map/grid_map.h"
 #include "engine/map/map_loader.h"
+#include "tests/support/files.h"
+#include "tests/support/intel.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-const std::string kDataDir = AMLOC_TEST_DATA_DIR;
-const std::string kIntelLog = kDataDir + "/intel_head.log.gz";
-const std::string kIntelMap = kDataDir + "/../../maps/intel/intel.yaml";
+using test::TempDir;
 
-// A fresh scratch directory for one test case.
-std::string ScratchDir(const std::string& name) {
-  const std::string dir = "/tmp/amloc_study_test_" + std::to_string(::getpid()) + "_" + name;
-  std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
-  return dir;
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+const std::string kIntelLog = test::IntelLogPath();
+const std::string kIntelMap = test::IntelMapPath();
 
 bool Exists(const std::string& path) { return std::ifstream(path).good(); }
 
@@ -62,14 +47,9 @@ std::vector<ScanEvent> ReadScans(const std::string& path) {
   return scans;
 }
 
+// Returns the Intel options for `log` at `xy_res` and `angles` on the CPU backend.
 LocalizeOptions CoarseIntel(const std::string& log, double xy_res, int angles) {
-  LocalizeOptions options;
-  options.map_path = kIntelMap;
-  options.log_path = log;
-  options.sensor = SensorKind::kLaser;
-  options.laser.beams = 24;
-  options.xy_res = xy_res;
-  options.angles = angles;
+  LocalizeOptions options = test::IntelLaserOptions(log, xy_res, angles);
   options.backend.kind = BackendKind::kCpu;
   return options;
 }
@@ -109,7 +89,8 @@ TEST_CASE("A refused grid names the memory it needs and a coarser grid that fits
 }
 
 TEST_CASE("The resolution study writes a row per grid, refusals included, and its plots") {
-  const std::string dir = ScratchDir("resolutions");
+  const TempDir scratch("amloc_study_resolutions");
+  const std::string dir = scratch.path();
   ResolutionStudyOptions study;
   study.base = CoarseIntel(kIntelLog, 0.4, 36);
   study.base.max_steps = 8;
@@ -148,7 +129,7 @@ TEST_CASE("The resolution study writes a row per grid, refusals included, and it
   CHECK(grids.back()["status"] == "refused");
   CHECK(grids.back()["xy_res"] == 0.25);
   CHECK(grids.back()["angles"] == 36);
-  const std::string csv = ReadText(dir + "/resolutions.csv");
+  const std::string csv = test::ReadBytes(dir + "/resolutions.csv");
   for (const char* column : {"xy_res", "angles", "cells", "memory_mb", "per_update_ms",
                              "converged_step", "fraction_within_after_first", "median_error_xy_m",
                              "first_within_step", "peak_rss_mb", "status"}) {
@@ -166,7 +147,8 @@ TEST_CASE("The resolution study writes a row per grid, refusals included, and it
 }
 
 TEST_CASE("WriteLogSlice keeps the scans asked for, with their truth") {
-  const std::string dir = ScratchDir("slice");
+  const TempDir scratch("amloc_study_slice");
+  const std::string dir = scratch.path();
   const std::vector<ScanEvent> all = ReadScans(kIntelLog);
   REQUIRE(all.size() == 60);
   REQUIRE(WriteLogSlice(kIntelLog, SensorKind::kLaser, 10, 5, dir + "/slice.log").ok());
@@ -181,7 +163,8 @@ TEST_CASE("WriteLogSlice keeps the scans asked for, with their truth") {
 }
 
 TEST_CASE("WriteSplicedLog continues the odometry and keeps the real truth") {
-  const std::string dir = ScratchDir("splice");
+  const TempDir scratch("amloc_study_splice");
+  const std::string dir = scratch.path();
   const std::vector<ScanEvent> all = ReadScans(kIntelLog);
   REQUIRE(WriteSplicedLog(kIntelLog, SpliceSpec{0, 25, 35, 60}, dir + "/kidnapped.log").ok());
   const std::vector<ScanEvent> spliced = ReadScans(dir + "/kidnapped.log");
@@ -227,7 +210,8 @@ int BackWithin(const std::vector<double>& errors, int from, double tolerance) {
 }
 
 TEST_CASE("Kidnapped robot: with --recovery the estimate returns after the splice") {
-  const std::string dir = ScratchDir("kidnap");
+  const TempDir scratch("amloc_study_kidnap");
+  const std::string dir = scratch.path();
   REQUIRE(WriteSplicedLog(kIntelLog, SpliceSpec{0, 25, 35, 60}, dir + "/kidnapped.log").ok());
   constexpr int kSplice = 26;  // the first update after the robot was carried away
   LocalizeOptions options = CoarseIntel(dir + "/kidnapped.log", 0.25, 36);
@@ -258,7 +242,8 @@ TEST_CASE("Kidnapped robot: with --recovery the estimate returns after the splic
 }
 
 TEST_CASE("The active-sensing replay writes both policies' curves") {
-  const std::string dir = ScratchDir("active");
+  const TempDir scratch("amloc_study_active");
+  const std::string dir = scratch.path();
   ActiveSensingStudyOptions study;
   study.base = CoarseIntel(kIntelLog, 0.4, 36);
   study.runs = 2;
@@ -278,7 +263,7 @@ TEST_CASE("The active-sensing replay writes both policies' curves") {
   }
   CHECK(Exists(dir + "/entropy.png"));
   CHECK(Exists(dir + "/error_xy.png"));
-  const std::string csv = ReadText(dir + "/active_sensing.csv");
+  const std::string csv = test::ReadBytes(dir + "/active_sensing.csv");
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 2 * 2 * 6);
   CHECK_FALSE(Exists(dir + "/.slice.log"));
 }
