@@ -1,68 +1,28 @@
 #include "engine/log/log_reader.h"
 
-#include <unistd.h>
-#include <zlib.h>
-
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "tests/support/files.h"
+#include "tests/support/intel.h"
+#include "tests/support/temp_dir.h"
+
 namespace amloc {
 namespace {
 
-namespace fs = std::filesystem;
+using test::ReadBytes;
+using test::TempDir;
+using test::WriteBytes;
+using test::WriteGzip;
 
 const std::string kDataDir = std::string(AMLOC_TEST_DATA_DIR) + "/logs";
-
-// A fresh folder under the system temp folder, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("amloc_log_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  // Returns the path of `name` inside the folder.
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
-
-// Returns the bytes of the file at `path`.
-std::string ReadFileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-// Writes `bytes` to `path` as they are.
-void WriteFileBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-// Writes `bytes` to `path` gzip-compressed.
-void WriteGzip(const std::string& path, const std::string& bytes) {
-  gzFile gz = gzopen(path.c_str(), "wb9");
-  REQUIRE(gz != nullptr);
-  REQUIRE(gzwrite(gz, bytes.data(), static_cast<unsigned>(bytes.size())) ==
-          static_cast<int>(bytes.size()));
-  REQUIRE(gzclose(gz) == Z_OK);
-}
 
 // Returns every line of `path` through OpenLineSource.
 std::vector<std::string> ReadLines(const std::string& path) {
@@ -181,23 +141,23 @@ TEST_CASE("Line sources split plain text into lines", "[log][lines]") {
   TempDir dir;
   SECTION("LF, CRLF, blank lines and a last line without end-of-line") {
     const std::string path = dir.File("a.txt");
-    WriteFileBytes(path, "one\r\ntwo\n\nthree\r\n  \nlast");
+    WriteBytes(path, "one\r\ntwo\n\nthree\r\n  \nlast");
     CHECK(ReadLines(path) == std::vector<std::string>{"one", "two", "", "three", "  ", "last"});
   }
   SECTION("an empty file has no lines") {
     const std::string path = dir.File("empty.txt");
-    WriteFileBytes(path, "");
+    WriteBytes(path, "");
     CHECK(ReadLines(path).empty());
   }
   SECTION("a one-byte file") {
     const std::string path = dir.File("x.txt");
-    WriteFileBytes(path, "x");
+    WriteBytes(path, "x");
     CHECK(ReadLines(path) == std::vector<std::string>{"x"});
   }
   SECTION("lines longer than any buffer") {
     const std::string path = dir.File("long.txt");
     const std::string long_line(1000003, 'a');
-    WriteFileBytes(path, "short\n" + long_line + "\r\n" + long_line);
+    WriteBytes(path, "short\n" + long_line + "\r\n" + long_line);
     const auto lines = ReadLines(path);
     REQUIRE(lines.size() == 3);
     CHECK(lines[0] == "short");
@@ -207,7 +167,7 @@ TEST_CASE("Line sources split plain text into lines", "[log][lines]") {
   SECTION("a NUL byte stays inside its line") {
     const std::string path = dir.File("nul.txt");
     const char kBytes[] = "ab\0cd\nnext\n";
-    WriteFileBytes(path, std::string(kBytes, sizeof(kBytes) - 1));
+    WriteBytes(path, std::string(kBytes, sizeof(kBytes) - 1));
     const auto lines = ReadLines(path);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == std::string("ab\0cd", 5));
@@ -234,8 +194,8 @@ TEST_CASE("Gzip files read the same as plain ones", "[log][gzip]") {
   TempDir dir;
   const std::string plain = kDataDir + "/intel_excerpt.log";
   const std::string gz = dir.File("intel_excerpt.log.gz");
-  WriteGzip(gz, ReadFileBytes(plain));
-  REQUIRE(ReadFileBytes(gz).substr(0, 2) == "\x1f\x8b");
+  WriteGzip(gz, ReadBytes(plain));
+  REQUIRE(ReadBytes(gz).substr(0, 2) == "\x1f\x8b");
   CHECK(ReadLines(gz) == ReadLines(plain));
 
   LogStats plain_stats, gz_stats;
@@ -262,8 +222,8 @@ TEST_CASE("A truncated gzip log delivers its whole lines, then ends with an erro
   TempDir dir;
   const std::string plain = kDataDir + "/intel_excerpt.log";
   const std::string whole = dir.File("whole.log.gz");
-  WriteGzip(whole, ReadFileBytes(plain));
-  const std::string bytes = ReadFileBytes(whole);
+  WriteGzip(whole, ReadBytes(plain));
+  const std::string bytes = ReadBytes(whole);
   const std::vector<std::string> want = ReadLines(plain);
 
   auto intact = OpenLineSource(whole);
@@ -275,7 +235,7 @@ TEST_CASE("A truncated gzip log delivers its whole lines, then ends with an erro
   for (const double keep : {0.3, 0.6, 0.95}) {
     INFO("kept " << keep << " of the compressed bytes");
     const std::string cut = dir.File("cut.log.gz");
-    WriteFileBytes(cut, bytes.substr(0, static_cast<std::size_t>(keep * bytes.size())));
+    WriteBytes(cut, bytes.substr(0, static_cast<std::size_t>(keep * bytes.size())));
     auto source = OpenLineSource(cut);
     REQUIRE(source.ok());
     std::vector<std::string> got;
@@ -309,7 +269,7 @@ TEST_CASE("A line longer than the cap ends a file's lines with an error naming i
     if (gzip) {
       WriteGzip(path, text);
     } else {
-      WriteFileBytes(path, text);
+      WriteBytes(path, text);
     }
     auto source = OpenLineSource(path, 100);
     REQUIRE(source.ok());
@@ -325,12 +285,18 @@ TEST_CASE("A line longer than the cap ends a file's lines with an error naming i
   }
 }
 
+// Checks the line, record and malformed-line counts of `stats`.
+void CheckCounts(const LogStats& stats, std::int64_t lines, std::int64_t records,
+                 std::int64_t malformed) {
+  CHECK(stats.lines == lines);
+  CHECK(stats.records == records);
+  CHECK(stats.malformed == malformed);
+}
+
 TEST_CASE("The Intel CARMEN excerpt parses to its values", "[log][carmen]") {
   LogStats stats;
   const auto items = ReadAll(kDataDir + "/intel_excerpt.log", LogFormat::kAuto, &stats);
-  CHECK(stats.lines == 37);
-  CHECK(stats.records == 34);
-  CHECK(stats.malformed == 0);
+  CheckCounts(stats, 37, 34, 0);
   CHECK(stats.skipped_by_type.empty());
 
   const auto params = RecordsOf<ParamRecord>(items);
@@ -488,22 +454,20 @@ TEST_CASE("Comments, blank lines and unknown types give no record", "[log][carme
 
   TempDir dir;
   const std::string path = dir.File("mixed.log");
-  WriteFileBytes(path,
-                 "# header\n"
-                 "SYNC 1 2 3\n"
-                 "ODOM 1 2 3 0 0 0 1 h 1\n"
-                 "RAWLASER1 0 0 0 0 0 0 0 1 h 1\n"
-                 "\n"
-                 "SYNC 4\n"
-                 "RLASER 2 1 1 0 0 0 0 0 0 1 h 1\n"
-                 "TRUEPOS 1 2 3 4 5 6 2 h 2\n");
+  WriteBytes(path,
+             "# header\n"
+             "SYNC 1 2 3\n"
+             "ODOM 1 2 3 0 0 0 1 h 1\n"
+             "RAWLASER1 0 0 0 0 0 0 0 1 h 1\n"
+             "\n"
+             "SYNC 4\n"
+             "RLASER 2 1 1 0 0 0 0 0 0 1 h 1\n"
+             "TRUEPOS 1 2 3 4 5 6 2 h 2\n");
   const auto items = ReadAll(path, LogFormat::kAuto, &stats);
   REQUIRE(items.size() == 2);
   CHECK(std::holds_alternative<OdometryRecord>(*items[0].record));
   CHECK(std::holds_alternative<TruePoseRecord>(*items[1].record));
-  CHECK(stats.lines == 8);
-  CHECK(stats.records == 2);
-  CHECK(stats.malformed == 0);
+  CheckCounts(stats, 8, 2, 0);
   CHECK(stats.skipped_by_type ==
         std::map<std::string, std::int64_t>{{"RAWLASER1", 1}, {"RLASER", 1}, {"SYNC", 2}});
 }
@@ -511,9 +475,7 @@ TEST_CASE("Comments, blank lines and unknown types give no record", "[log][carme
 TEST_CASE("The Wean excerpt parses in metres", "[log][wean]") {
   LogStats stats;
   const auto items = ReadAll(kDataDir + "/wean_excerpt.log", LogFormat::kAuto, &stats);
-  CHECK(stats.lines == 12);
-  CHECK(stats.records == 12);
-  CHECK(stats.malformed == 0);
+  CheckCounts(stats, 12, 12, 0);
   const auto scans = RecordsOf<LaserRecord>(items);
   const auto odoms = RecordsOf<OdometryRecord>(items);
   REQUIRE(scans.size() == 3);
@@ -555,7 +517,7 @@ TEST_CASE("Auto-detection looks at the first message line", "[log][auto]") {
   TempDir dir;
   SECTION("comments before a Wean line") {
     const std::string path = dir.File("w.log");
-    WriteFileBytes(path, "# notes\n\nO 100 200 0.5 1.0\n");
+    WriteBytes(path, "# notes\n\nO 100 200 0.5 1.0\n");
     const auto items = ReadAll(path);
     REQUIRE(items.size() == 1);
     const auto odom = std::get<OdometryRecord>(*items[0].record);
@@ -564,7 +526,7 @@ TEST_CASE("Auto-detection looks at the first message line", "[log][auto]") {
   }
   SECTION("once CARMEN, a later O line is an unknown CARMEN type") {
     const std::string path = dir.File("c.log");
-    WriteFileBytes(path, "ODOM 1 2 3 0 0 0 1 h 1\nO 100 200 0.5 1.0\n");
+    WriteBytes(path, "ODOM 1 2 3 0 0 0 1 h 1\nO 100 200 0.5 1.0\n");
     LogStats stats;
     const auto items = ReadAll(path, LogFormat::kAuto, &stats);
     REQUIRE(items.size() == 1);
@@ -572,7 +534,7 @@ TEST_CASE("Auto-detection looks at the first message line", "[log][auto]") {
   }
   SECTION("a forced format is used") {
     const std::string path = dir.File("f.log");
-    WriteFileBytes(path, "O 100 200 0.5 1.0\n");
+    WriteBytes(path, "O 100 200 0.5 1.0\n");
     LogStats stats;
     CHECK(ReadAll(path, LogFormat::kCarmen, &stats).empty());
     CHECK(stats.skipped_by_type["O"] == 1);
@@ -580,8 +542,8 @@ TEST_CASE("Auto-detection looks at the first message line", "[log][auto]") {
 }
 
 TEST_CASE("The end-to-end Intel head log holds 60 scans", "[log][gzip]") {
-  const std::string path = std::string(AMLOC_TEST_DATA_DIR) + "/intel_head.log.gz";
-  REQUIRE(ReadFileBytes(path).substr(0, 2) == "\x1f\x8b");
+  const std::string path = test::IntelLogPath();
+  REQUIRE(ReadBytes(path).substr(0, 2) == "\x1f\x8b");
   LogStats stats;
   const auto items = ReadAll(path, LogFormat::kAuto, &stats);
   CHECK(stats.malformed == 0);
@@ -606,76 +568,103 @@ void CheckError(const Error& error, const std::string& field) {
   CHECK_THAT(error.ToString(), Catch::StartsWith("test.log:7: " + field + ": "));
 }
 
+// A malformed line and the field its error names.
+struct BadLine {
+  std::string line;
+  std::string field;
+};
+
+// Checks that each of `lines`, parsed in `format`, gives its error (see CheckError).
+void CheckErrors(const std::vector<BadLine>& lines, LogFormat format = LogFormat::kCarmen) {
+  for (const BadLine& bad : lines) {
+    INFO(bad.line);
+    CheckError(ParseError(bad.line, format), bad.field);
+  }
+}
+
 TEST_CASE("Malformed CARMEN lines name the file, line and field", "[log][malformed]") {
   SECTION("too few fields") {
-    CheckError(ParseError("ODOM 1 2"), "ODOM theta");
-    CheckError(ParseError("ODOM"), "ODOM x");
-    CheckError(ParseError("TRUEPOS 1 2 3 4 5"), "TRUEPOS odom_theta");
-    CheckError(ParseError("PARAM name_only"), "PARAM value");
-    CheckError(ParseError("FLASER"), "FLASER n");
+    CheckErrors({
+        {"ODOM 1 2", "ODOM theta"},
+        {"ODOM", "ODOM x"},
+        {"TRUEPOS 1 2 3 4 5", "TRUEPOS odom_theta"},
+        {"PARAM name_only", "PARAM value"},
+        {"FLASER", "FLASER n"},
+    });
   }
   SECTION("non-numeric fields") {
-    CheckError(ParseError("ODOM 1 2 3abc 0 0 0 1 h 1"), "ODOM theta");
-    CheckError(ParseError("ODOM 1 2 3 fast 0 0 1 h 1"), "ODOM tv");
-    CheckError(ParseError("ODOM 1 2 3 0 0 0 noon h 1"), "ODOM ipc_timestamp");
-    CheckError(ParseError("FLASER 3 1 x 3 0 0 0 0 0 0 1 h 1"), "FLASER r2");
-    CheckError(ParseError("FLASER 3 1 2 3 0 0 0 0 0 0x10 1 h 1"), "FLASER odom_theta");
-    CheckError(ParseError("FLASER 3.0 1 2 3 0 0 0 0 0 0 1 h 1"), "FLASER n");
-    CheckError(ParseError("FLASER three 1 2 3 0 0 0 0 0 0 1 h 1"), "FLASER n");
-    CheckError(ParseError("ODOM 1 2 +-3 0 0 0 1 h 1"), "ODOM theta");
-    CheckError(ParseError("ODOM 1 2 3.0.1 0 0 0 1 h 1"), "ODOM theta");
+    CheckErrors({
+        {"ODOM 1 2 3abc 0 0 0 1 h 1", "ODOM theta"},
+        {"ODOM 1 2 3 fast 0 0 1 h 1", "ODOM tv"},
+        {"ODOM 1 2 3 0 0 0 noon h 1", "ODOM ipc_timestamp"},
+        {"FLASER 3 1 x 3 0 0 0 0 0 0 1 h 1", "FLASER r2"},
+        {"FLASER 3 1 2 3 0 0 0 0 0 0x10 1 h 1", "FLASER odom_theta"},
+        {"FLASER 3.0 1 2 3 0 0 0 0 0 0 1 h 1", "FLASER n"},
+        {"FLASER three 1 2 3 0 0 0 0 0 0 1 h 1", "FLASER n"},
+        {"ODOM 1 2 +-3 0 0 0 1 h 1", "ODOM theta"},
+        {"ODOM 1 2 3.0.1 0 0 0 1 h 1", "ODOM theta"},
+    });
   }
   SECTION("counts: negative, absurd, larger than the line") {
-    CheckError(ParseError("FLASER -1 0 0 0 0 0 0 1 h 1"), "FLASER n");
-    CheckError(ParseError("FLASER 100001 1 2 3"), "FLASER n");
-    CheckError(ParseError("FLASER 99999999999999999999 1 2"), "FLASER n");
-    CheckError(ParseError("FLASER 184 " + Flaser(180).substr(11)), "FLASER n");
+    CheckErrors({
+        {"FLASER -1 0 0 0 0 0 0 1 h 1", "FLASER n"},
+        {"FLASER 100001 1 2 3", "FLASER n"},
+        {"FLASER 99999999999999999999 1 2", "FLASER n"},
+        {"FLASER 184 " + Flaser(180).substr(11), "FLASER n"},
+        {"FLASER 190 1 2 3 0 0 0 0 0 0 1 h 1", "FLASER n"},
+        {"SONAR 0.3 3 1 2 0 0 0 1 h 1", "SONAR n"},
+        {"SONAR 0.3 2 1 2 0 0 0 1 h 1", "SONAR y2"},
+        {"ROBOTLASER1 0 -1.5 3 0.75 30 0.01 0 2 1 2 5 1 2 3", "ROBOTLASER1 n"},
+        {"ROBOTLASER1 0 -1.5 3 0.75 30 0.01 0 2 1 2 5 1 2 3 0 0 0 0 0 0 0 0 0 0 0",
+         "ROBOTLASER1 n_rem"},
+    });
     // Without the optional trailer this n would fit: the shift shows at the timestamp.
     const Error shifted = ParseError("FLASER 181 " + Flaser(180).substr(11));
     CheckError(shifted, "FLASER ipc_timestamp");
     CHECK_THAT(shifted.message, Catch::Contains("count"));
-    CheckError(ParseError("FLASER 190 1 2 3 0 0 0 0 0 0 1 h 1"), "FLASER n");
-    CheckError(ParseError("SONAR 0.3 3 1 2 0 0 0 1 h 1"), "SONAR n");
-    CheckError(ParseError("SONAR 0.3 2 1 2 0 0 0 1 h 1"), "SONAR y2");
-    CheckError(ParseError("ROBOTLASER1 0 -1.5 3 0.75 30 0.01 0 2 1 2 5 1 2 3"), "ROBOTLASER1 n");
-    CheckError(
-        ParseError("ROBOTLASER1 0 -1.5 3 0.75 30 0.01 0 2 1 2 5 1 2 3 0 0 0 0 0 0 0 0 0 0 0"),
-        "ROBOTLASER1 n_rem");
   }
   SECTION("a count smaller than the readings shows as extra fields") {
     CheckError(ParseError("FLASER 179 " + Flaser(180).substr(11)), "FLASER");
   }
   SECTION("NaN or inf in a pose, geometry or timestamp") {
-    CheckError(ParseError("TRUEPOS nan 0 0 0 0 0 1 h 1"), "TRUEPOS true_x");
-    CheckError(ParseError("FLASER 2 1 2 inf 0 0 0 0 0 1 h 1"), "FLASER x");
-    CheckError(ParseError("FLASER 2 1 2 0 0 0 0 0 -nan 1 h 1"), "FLASER odom_theta");
-    CheckError(ParseError("ODOM 1 2 3 0 0 0 nan h 1"), "ODOM ipc_timestamp");
-    CheckError(ParseError("SONAR 0.3 1 1.0 0 inf 0 1 h 1"), "SONAR y1");
-    CheckError(ParseError("SONAR 0.3 2 1.0 1.0 0 0 0 0 0 nan 1 h 1"), "SONAR theta2");
-    CheckError(ParseError("ROBOTLASER1 0 -1.5 3 0.75 inf 0.01 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1 h 1"),
-               "ROBOTLASER1 max_range");
+    CheckErrors({
+        {"TRUEPOS nan 0 0 0 0 0 1 h 1", "TRUEPOS true_x"},
+        {"FLASER 2 1 2 inf 0 0 0 0 0 1 h 1", "FLASER x"},
+        {"FLASER 2 1 2 0 0 0 0 0 -nan 1 h 1", "FLASER odom_theta"},
+        {"ODOM 1 2 3 0 0 0 nan h 1", "ODOM ipc_timestamp"},
+        {"SONAR 0.3 1 1.0 0 inf 0 1 h 1", "SONAR y1"},
+        {"SONAR 0.3 2 1.0 1.0 0 0 0 0 0 nan 1 h 1", "SONAR theta2"},
+        {"ROBOTLASER1 0 -1.5 3 0.75 inf 0.01 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1 h 1",
+         "ROBOTLASER1 max_range"},
+    });
   }
   SECTION("binary garbage") {
     const char kNul[] = "ODOM 1 2\0 3 0 0 0 1 h 1";
-    CheckError(ParseError(std::string(kNul, sizeof(kNul) - 1)), "line");
     const char kPng[] = "\x89PNG\x0d\x0a\x1a\x0a\x00\x00";
-    CheckError(ParseError(std::string(kPng, sizeof(kPng) - 1)), "line");
-    CheckError(ParseError("ODOM 1 2 3 0 0 0 1 h\xff 1"), "line");
-    CheckError(ParseError("\x1b[31mODOM 1 2 3"), "line");
-    CheckError(ParseError("12.5 3 4"), "message name");
-    CheckError(ParseError("OD-OM 1 2 3"), "message name");
+    CheckErrors({
+        {std::string(kNul, sizeof(kNul) - 1), "line"},
+        {std::string(kPng, sizeof(kPng) - 1), "line"},
+        {"ODOM 1 2 3 0 0 0 1 h\xff 1", "line"},
+        {"\x1b[31mODOM 1 2 3", "line"},
+        {"12.5 3 4", "message name"},
+        {"OD-OM 1 2 3", "message name"},
+    });
   }
 }
 
 TEST_CASE("Malformed Wean lines name the file, line and field", "[log][malformed]") {
-  CheckError(ParseError("O 1 2 3", LogFormat::kWean), "O ts");
-  CheckError(ParseError("O 1 2 3 4 5", LogFormat::kWean), "O");
-  CheckError(ParseError("O 1 2 x 4", LogFormat::kWean), "O theta");
-  CheckError(ParseError("O 1 2 nan 4", LogFormat::kWean), "O theta");
-  CheckError(ParseError(WeanLaser(179), LogFormat::kWean), "L ts");
-  CheckError(ParseError(WeanLaser(100), LogFormat::kWean), "L r102");
-  CheckError(ParseError(WeanLaser(181), LogFormat::kWean), "L");
-  CheckError(ParseError("L 1 2 3 4 5", LogFormat::kWean), "L thetal");
+  CheckErrors(
+      {
+          {"O 1 2 3", "O ts"},
+          {"O 1 2 3 4 5", "O"},
+          {"O 1 2 x 4", "O theta"},
+          {"O 1 2 nan 4", "O theta"},
+          {WeanLaser(179), "L ts"},
+          {WeanLaser(100), "L r102"},
+          {WeanLaser(181), "L"},
+          {"L 1 2 3 4 5", "L thetal"},
+      },
+      LogFormat::kWean);
   CHECK(ParseRecord<LaserRecord>(WeanLaser(180), LogFormat::kWean).ranges.size() == 180);
 }
 
@@ -690,7 +679,7 @@ TEST_CASE("The reader reports a malformed line and reads on", "[log][malformed]"
       "# fine\n"
       "ODOM 4 5 6 0 0 0 2 h 2\n"
       "FLASER 180 1.0 1.0 1.";
-  WriteFileBytes(path, std::string(kBytes, sizeof(kBytes) - 1));
+  WriteBytes(path, std::string(kBytes, sizeof(kBytes) - 1));
   LogStats stats;
   const auto items = ReadAll(path, LogFormat::kAuto, &stats);
   REQUIRE(items.size() == 6);
@@ -711,14 +700,12 @@ TEST_CASE("The reader reports a malformed line and reads on", "[log][malformed]"
   REQUIRE(items[5].error);
   CHECK(items[5].error->line == 7);
   CHECK(items[5].error->field == "FLASER n");
-  CHECK(stats.lines == 7);
-  CHECK(stats.records == 2);
-  CHECK(stats.malformed == 4);
+  CheckCounts(stats, 7, 2, 4);
 }
 
 TEST_CASE("Mangled real lines never crash the parser", "[log][malformed]") {
-  const std::string text = ReadFileBytes(kDataDir + "/intel_excerpt.log") + "\n" +
-                           ReadFileBytes(kDataDir + "/wean_excerpt.log");
+  const std::string text =
+      ReadBytes(kDataDir + "/intel_excerpt.log") + "\n" + ReadBytes(kDataDir + "/wean_excerpt.log");
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
