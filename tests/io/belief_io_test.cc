@@ -6,16 +6,18 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "engine/io/npy.h"
-#include "tests/io/io_test_util.h"
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-using testing::ReadBytes;
-using testing::TempDir;
-using testing::WriteBytes;
+using test::ReadBytes;
+using test::TempDir;
+using test::WriteBytes;
 
 Belief MakeBelief() {
   const GridGeometry g = GridGeometry::Create(1.5, -2.25, 0.1, 7, 5, 8).value();
@@ -117,39 +119,24 @@ TEST_CASE("belief sidecar faults name the sidecar and the field") {
   REQUIRE(SaveBelief(path, MakeBelief(), {}).ok());
   const nlohmann::json good = nlohmann::json::parse(ReadBytes(sidecar));
 
-  SECTION("missing field") {
-    nlohmann::json j = good;
-    j.erase("nx");
-    WriteBytes(sidecar, j.dump());
-    Result<LoadedBelief> r = LoadBelief(path);
-    REQUIRE_FALSE(r.ok());
-    CHECK(r.error().file == sidecar);
-    CHECK(r.error().field == "nx");
-  }
-  SECTION("ill-typed field") {
-    nlohmann::json j = good;
-    j["xy_res"] = "ten centimetres";
-    WriteBytes(sidecar, j.dump());
-    Result<LoadedBelief> r = LoadBelief(path);
-    REQUIRE_FALSE(r.ok());
-    CHECK(r.error().field == "xy_res");
-  }
-  SECTION("resolution the grid refuses") {
-    nlohmann::json j = good;
-    j["xy_res"] = -0.1;
-    WriteBytes(sidecar, j.dump());
-    Result<LoadedBelief> r = LoadBelief(path);
-    REQUIRE_FALSE(r.ok());
-    CHECK(r.error().file == sidecar);
-    CHECK(r.error().field == "xy_res");
-  }
-  SECTION("inconsistent angle bins") {
-    nlohmann::json j = good;
-    j["theta_res"] = 0.1;
-    WriteBytes(sidecar, j.dump());
-    Result<LoadedBelief> r = LoadBelief(path);
-    REQUIRE_FALSE(r.ok());
-    CHECK(r.error().field == "theta_res");
+  SECTION("a field missing, ill-typed, refused by the grid or inconsistent") {
+    // Each fault: a sidecar field and its new value (null: the field is removed).
+    const std::pair<std::string, nlohmann::json> faults[] = {
+        {"nx", nullptr}, {"xy_res", "ten centimetres"}, {"xy_res", -0.1}, {"theta_res", 0.1}};
+    for (const auto& [field, value] : faults) {
+      INFO(field << " = " << value);
+      nlohmann::json j = good;
+      if (value.is_null()) {
+        j.erase(field);
+      } else {
+        j[field] = value;
+      }
+      WriteBytes(sidecar, j.dump());
+      Result<LoadedBelief> r = LoadBelief(path);
+      REQUIRE_FALSE(r.ok());
+      CHECK(r.error().file == sidecar);
+      CHECK(r.error().field == field);
+    }
   }
   SECTION("not JSON") {
     WriteBytes(sidecar, "{\"nx\": 7,");

@@ -10,14 +10,16 @@
 #include <vector>
 
 #include "engine/grid/belief.h"
-#include "tests/io/io_test_util.h"
+#include "tests/support/files.h"
+#include "tests/support/refusals.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-using testing::ReadBytes;
-using testing::TempDir;
-using testing::WriteBytes;
+using test::ReadBytes;
+using test::TempDir;
+using test::WriteBytes;
 
 // Returns a .npy file with the given version and raw dict text (padded to 64 bytes
 // with a final newline) followed by `data`.
@@ -33,6 +35,14 @@ std::string MakeNpy(int major, std::string dict, const std::string& data) {
   return out + dict + data;
 }
 
+// Returns a v1 header dictionary of `descr`, `fortran_order` and `shape`, as numpy writes it.
+std::string Dict(const std::string& descr, const std::string& shape = "(2, 2)",
+                 const std::string& fortran_order = "False") {
+  return "{'descr': " + descr + ", 'fortran_order': " + fortran_order + ", 'shape': " + shape +
+         ", }";
+}
+
+// Returns the bytes of `v` as float32 values.
 std::string FloatBytes(const std::vector<float>& v) {
   return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
 }
@@ -128,8 +138,7 @@ TEST_CASE("npy reader accepts v2.0 and v3.0 headers and Python 2 longs") {
   const std::string data = FloatBytes({1.5f, -2.0f, 3.25f});
   for (int major : {2, 3}) {
     const std::string path = dir.File("v" + std::to_string(major) + ".npy");
-    WriteBytes(path,
-               MakeNpy(major, "{'descr': '<f4', 'fortran_order': False, 'shape': (3,), }", data));
+    WriteBytes(path, MakeNpy(major, Dict("'<f4'", "(3,)"), data));
     Result<NpyArray<float>> r = ReadNpyFloat32(path);
     REQUIRE(r.ok());
     CHECK(r.value().data == std::vector<float>{1.5f, -2.0f, 3.25f});
@@ -144,58 +153,37 @@ TEST_CASE("npy reader accepts v2.0 and v3.0 headers and Python 2 longs") {
 
 TEST_CASE("malformed npy files give errors naming the file and the field") {
   TempDir dir;
-  const std::string good = "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2), }";
   const std::string data = FloatBytes({1, 2, 3, 4});
-  struct Case {
-    std::string name, bytes, field, message_part;
-  };
-  const std::string npy = MakeNpy(1, good, data);
+  const std::string npy = MakeNpy(1, Dict("'<f4'"), data);
   std::string bad_magic = npy;
   bad_magic[1] = 'X';
   std::string bad_version = npy;
   bad_version[6] = '\x04';
-  const std::vector<Case> cases = {
-      {"bad magic", bad_magic, "magic", "not a .npy"},
-      {"empty file", "", "magic", "not a .npy"},
-      {"version 4", bad_version, "version", "4.0"},
-      {"header past the end", npy.substr(0, 40), "header_len", "past the end"},
-      {"truncated data", npy.substr(0, npy.size() - 3), "data", "truncated"},
-      {"trailing data", npy + "xx", "data", "over-long"},
-      {"float64", MakeNpy(1, "{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), }", data),
-       "descr", "'<f8'"},
-      {"big-endian",
-       MakeNpy(1, "{'descr': '>f4', 'fortran_order': False, 'shape': (2, 2), }", data), "descr",
-       "big-endian"},
-      {"fortran order",
-       MakeNpy(1, "{'descr': '<f4', 'fortran_order': True, 'shape': (2, 2), }", data),
-       "fortran_order", "Fortran"},
-      {"structured",
-       MakeNpy(1, "{'descr': [('a', '<f4')], 'fortran_order': False, 'shape': (2,), }", data),
-       "descr", "structured"},
-      {"missing shape", MakeNpy(1, "{'descr': '<f4', 'fortran_order': False, }", data), "shape",
-       "missing"},
-      {"bad shape", MakeNpy(1, "{'descr': '<f4', 'fortran_order': False, 'shape': (2, x), }", data),
-       "shape", "integer"},
-      {"negative shape",
-       MakeNpy(1, "{'descr': '<f4', 'fortran_order': False, 'shape': (-2, 2), }", data), "shape",
-       "integer"},
-      {"unknown key",
-       MakeNpy(1, "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2), 'x': 1}", data), "x",
-       "unexpected"},
-      {"uint8 read as float",
-       MakeNpy(1, "{'descr': '|u1', 'fortran_order': False, 'shape': (2, 2), }", "abcd"), "descr",
-       "expected '<f4'"},
-  };
-  for (const Case& c : cases) {
-    INFO(c.name);
-    const std::string path = dir.File("bad.npy");
-    WriteBytes(path, c.bytes);
-    Result<NpyArray<float>> r = ReadNpyFloat32(path);
-    REQUIRE_FALSE(r.ok());
-    CHECK(r.error().file == path);
-    CHECK(r.error().field == c.field);
-    CHECK_THAT(r.error().message, Catch::Contains(c.message_part));
-  }
+  test::CheckRefused(
+      dir, "bad.npy",
+      {
+          {"bad magic", bad_magic, 0, "magic", "not a .npy"},
+          {"empty file", "", 0, "magic", "not a .npy"},
+          {"version 4", bad_version, 0, "version", "4.0"},
+          {"header past the end", npy.substr(0, 40), 0, "header_len", "past the end"},
+          {"truncated data", npy.substr(0, npy.size() - 3), 0, "data", "truncated"},
+          {"trailing data", npy + "xx", 0, "data", "over-long"},
+          {"float64", MakeNpy(1, Dict("'<f8'"), data), 0, "descr", "'<f8'"},
+          {"big-endian", MakeNpy(1, Dict("'>f4'"), data), 0, "descr", "big-endian"},
+          {"fortran order", MakeNpy(1, Dict("'<f4'", "(2, 2)", "True"), data), 0, "fortran_order",
+           "Fortran"},
+          {"structured", MakeNpy(1, Dict("[('a', '<f4')]", "(2,)"), data), 0, "descr",
+           "structured"},
+          {"missing shape", MakeNpy(1, "{'descr': '<f4', 'fortran_order': False, }", data), 0,
+           "shape", "missing"},
+          {"bad shape", MakeNpy(1, Dict("'<f4'", "(2, x)"), data), 0, "shape", "integer"},
+          {"negative shape", MakeNpy(1, Dict("'<f4'", "(-2, 2)"), data), 0, "shape", "integer"},
+          {"unknown key",
+           MakeNpy(1, "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2), 'x': 1}", data), 0,
+           "x", "unexpected"},
+          {"uint8 read as float", MakeNpy(1, Dict("'|u1'"), "abcd"), 0, "descr", "expected '<f4'"},
+      },
+      ReadNpyFloat32);
   Result<NpyArray<float>> missing = ReadNpyFloat32(dir.File("none.npy"));
   REQUIRE_FALSE(missing.ok());
   CHECK(missing.error().file == dir.File("none.npy"));

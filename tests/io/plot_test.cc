@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "engine/io/bitmap_font.h"
-#include "tests/io/io_test_util.h"
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-using testing::ReadBytes;
-using testing::TempDir;
+using test::ReadBytes;
+using test::TempDir;
 
 int CountColour(const RgbImage& image, Rgb c) {
   int n = 0;

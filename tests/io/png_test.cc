@@ -9,13 +9,14 @@
 
 #include "engine/io/belief_picture.h"
 #include "engine/io/png_image.h"
-#include "tests/io/io_test_util.h"
+#include "tests/support/files.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-using testing::ReadBytes;
-using testing::TempDir;
+using test::ReadBytes;
+using test::TempDir;
 
 // A PNG decoded by libpng's simplified reader (independent of our writer).
 struct Decoded {
