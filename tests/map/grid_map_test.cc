@@ -8,29 +8,13 @@
 
 #include "engine/map/map_loader.h"
 #include "tests/map/test_files.h"
+#include "tests/support/worlds.h"
 
 namespace amloc {
 namespace {
 
-// Returns a map from rows of '.' free, '#' occupied, '?' unknown, the first
-// string being the top row (highest y), as in an image.
-std::shared_ptr<const OccupancyMap> MakeMap(const std::vector<std::string>& rows,
-                                            double resolution) {
-  auto map = std::make_shared<OccupancyMap>();
-  map->height = static_cast<int>(rows.size());
-  map->width = static_cast<int>(rows[0].size());
-  map->resolution = resolution;
-  map->cells.resize(static_cast<std::size_t>(map->width) * map->height);
-  for (int row = 0; row < map->height; ++row) {
-    const std::string& s = rows[map->height - 1 - row];
-    for (int col = 0; col < map->width; ++col) {
-      map->cells[static_cast<std::size_t>(row) * map->width + col] =
-          s[col] == '.' ? CellState::kFree
-                        : (s[col] == '#' ? CellState::kOccupied : CellState::kUnknown);
-    }
-  }
-  return map;
-}
+using test::MakeGridMap;
+using test::MapFromRows;
 
 // Returns the free mask as strings, top row (highest iy) first.
 std::vector<std::string> FreeRows(const GridMap& g) {
@@ -44,14 +28,12 @@ std::vector<std::string> FreeRows(const GridMap& g) {
 }
 
 TEST_CASE("Grid map at the map's resolution: one cell per pixel plus a border", "[map][grid]") {
-  const auto map = MakeMap({"????",  //
-                            "?..#",  //
-                            "?.#.",  //
-                            "????"},
-                           0.1);
-  const Result<GridMap> r = BuildGridMap(map, 0.1, 36);
-  REQUIRE(r.ok());
-  const GridMap& g = r.value();
+  const auto map = MapFromRows({"????",  //
+                                "?..#",  //
+                                "?.#.",  //
+                                "????"},
+                               0.1);
+  const GridMap g = MakeGridMap(map, 0.1, 36);
   // Free pixels span columns 1..3, rows 1..2; one border cell each side.
   CHECK(g.geometry.nx() == 5);
   CHECK(g.geometry.ny() == 4);
@@ -75,7 +57,7 @@ TEST_CASE("Grid map at the map's resolution: one cell per pixel plus a border", 
 }
 
 TEST_CASE("Grid map: the box may extend past the map edge", "[map][grid]") {
-  const auto map = MakeMap({"..", ".."}, 0.5);
+  const auto map = MapFromRows({"..", ".."}, 0.5);
   const Result<GridMap> r = BuildGridMap(map, 0.5, 1);
   REQUIRE(r.ok());
   CHECK(r.value().geometry.origin_x() == Approx(-0.5));
@@ -85,16 +67,14 @@ TEST_CASE("Grid map: the box may extend past the map edge", "[map][grid]") {
 
 TEST_CASE("Grid map coarser than the map: free only when every pixel is free", "[map][grid]") {
   // 8 x 6 pixels of 0.1 m; cells of 0.2 m hold 2 x 2 pixels.
-  const auto map = MakeMap({"########",  //
-                            "#......#",  //
-                            "#..?...#",  //
-                            "#......#",  //
-                            "#.....##",  //
-                            "########"},
-                           0.1);
-  const Result<GridMap> r = BuildGridMap(map, 0.2, 4);
-  REQUIRE(r.ok());
-  const GridMap& g = r.value();
+  const auto map = MapFromRows({"########",  //
+                                "#......#",  //
+                                "#..?...#",  //
+                                "#......#",  //
+                                "#.....##",  //
+                                "########"},
+                               0.1);
+  const GridMap g = MakeGridMap(map, 0.2, 4);
   // Free pixels: columns 1..6, rows 1..4 → x ∈ [0.1, 0.7) → cells [0, 4) → with
   // border cells -1..4: origin -0.2, nx 6; y ∈ [0.1, 0.5) → cells 0..2, border → ny 5.
   CHECK(g.geometry.origin_x() == Approx(-0.2));
@@ -113,14 +93,12 @@ TEST_CASE("Grid map coarser than the map: free only when every pixel is free", "
 
 TEST_CASE("Grid map: cells that straddle pixels need all of them free", "[map][grid]") {
   // One row of free pixels 0.1 m wide except pixel 4 occupied; cells of 0.15 m.
-  const auto map = MakeMap({"##########",  //
-                            "#...#....#",  //
-                            "#...#....#",  //
-                            "##########"},
-                           0.1);
-  const Result<GridMap> r = BuildGridMap(map, 0.15, 1);
-  REQUIRE(r.ok());
-  const GridMap& g = r.value();
+  const auto map = MapFromRows({"##########",  //
+                                "#...#....#",  //
+                                "#...#....#",  //
+                                "##########"},
+                               0.1);
+  const GridMap g = MakeGridMap(map, 0.15, 1);
   // Origin snapped to a multiple of 0.15 below the box start (x 0.1 → cell 0, minus border).
   CHECK(g.geometry.origin_x() == Approx(-0.15));
   const double x0 = g.geometry.origin_x();
@@ -152,13 +130,11 @@ TEST_CASE("Grid map: cells that straddle pixels need all of them free", "[map][g
 }
 
 TEST_CASE("Grid map finer than the map: cells take their pixel's state", "[map][grid]") {
-  const auto map = MakeMap({"#?#",  //
-                            "#.#",  //
-                            "###"},
-                           0.2);
-  const Result<GridMap> r = BuildGridMap(map, 0.05, 8);
-  REQUIRE(r.ok());
-  const GridMap& g = r.value();
+  const auto map = MapFromRows({"#?#",  //
+                                "#.#",  //
+                                "###"},
+                               0.2);
+  const GridMap g = MakeGridMap(map, 0.05, 8);
   // The one free pixel covers [0.2, 0.4)²: 4 x 4 cells, plus the border.
   CHECK(g.geometry.origin_x() == Approx(0.15));
   CHECK(g.geometry.origin_y() == Approx(0.15));
@@ -173,7 +149,7 @@ TEST_CASE("Grid map finer than the map: cells take their pixel's state", "[map][
 }
 
 TEST_CASE("Grid map from the Wean crop matches its free pixels", "[map][grid][wean]") {
-  const Result<OccupancyMap> loaded = LoadWeanMap(testing::MapFixture("wean_crop.dat"));
+  const Result<OccupancyMap> loaded = LoadWeanMap(test::MapFixture("wean_crop.dat"));
   REQUIRE(loaded.ok());
   auto map = std::make_shared<const OccupancyMap>(loaded.value());
   std::size_t free_pixels = 0;
@@ -191,12 +167,12 @@ TEST_CASE("Grid map from the Wean crop matches its free pixels", "[map][grid][we
 }
 
 TEST_CASE("Grid map errors", "[map][grid][errors]") {
-  const auto blocked = MakeMap({"#?", "?#"}, 0.1);
+  const auto blocked = MapFromRows({"#?", "?#"}, 0.1);
   const Result<GridMap> none = BuildGridMap(blocked, 0.1, 36);
   REQUIRE_FALSE(none.ok());
   CHECK(none.error().message.find("no free pixel") != std::string::npos);
 
-  const auto open = MakeMap({".."}, 0.1);
+  const auto open = MapFromRows({".."}, 0.1);
   for (double res : {0.0, -0.1, std::nan("")}) {
     const Result<GridMap> bad = BuildGridMap(open, res, 36);
     REQUIRE_FALSE(bad.ok());
@@ -211,13 +187,11 @@ TEST_CASE("Grid map errors", "[map][grid][errors]") {
 }
 
 TEST_CASE("Grid ↔ world transforms with a rotated map origin", "[map][grid]") {
-  auto map = std::make_shared<OccupancyMap>(*MakeMap({"..", ".."}, 1.0));
+  auto map = std::make_shared<OccupancyMap>(*MapFromRows({"..", ".."}, 1.0));
   map->origin_x = 2.0;
   map->origin_y = 3.0;
   map->origin_yaw = kPi / 2;
-  const Result<GridMap> r = BuildGridMap(map, 0.5, 4);
-  REQUIRE(r.ok());
-  const GridMap& g = r.value();
+  const GridMap g = MakeGridMap(map, 0.5, 4);
   CHECK(g.map_to_world.x == 2.0);
   CHECK(g.map_to_world.y == 3.0);
   CHECK(g.map_to_world.theta == Approx(kPi / 2));

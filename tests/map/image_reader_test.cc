@@ -5,23 +5,25 @@
 #include <zlib.h>
 
 #include <catch2/catch.hpp>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "tests/map/test_files.h"
+#include "tests/support/files.h"
+#include "tests/support/refusals.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-using testing::PngSpec;
-using testing::ScratchDir;
-using testing::WritePng;
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test::BigEndian16;
+using test::CheckRefused;
+using test::kLineUnchecked;
+using test::MakePng;
+using test::PatternPng;
+using test::PngSpec;
+using test::ReadBytes;
+using test::TempDir;
+using test::WritePng;
 
 // Returns a PNG chunk with its length and CRC.
 std::string Chunk(const std::string& tag, const std::string& data) {
@@ -36,7 +38,7 @@ std::string Chunk(const std::string& tag, const std::string& data) {
 }
 
 TEST_CASE("PGM: binary 8-bit pixels, top row first", "[map][pgm]") {
-  ScratchDir dir;
+  TempDir dir;
   const std::string path = dir.Write("a.pgm", std::string("P5\n2 2\n255\n") + "\x01\x02\x03\xff");
   const Result<Image> r = ReadImage(path);
   REQUIRE(r.ok());
@@ -50,13 +52,9 @@ TEST_CASE("PGM: binary 8-bit pixels, top row first", "[map][pgm]") {
 }
 
 TEST_CASE("PGM: 16-bit and small maxvals scale to 0..255", "[map][pgm]") {
-  ScratchDir dir;
-  std::string bytes = "P5 4 1 1000\n";
-  for (int v : {0, 1000, 500, 2}) {
-    bytes.push_back(static_cast<char>(v >> 8));
-    bytes.push_back(static_cast<char>(v & 0xff));
-  }
-  const Result<Image> r = ReadPgm(dir.Write("b.pgm", bytes));
+  TempDir dir;
+  const Result<Image> r =
+      ReadPgm(dir.Write("b.pgm", "P5 4 1 1000\n" + BigEndian16({0, 1000, 500, 2})));
   REQUIRE(r.ok());
   CHECK(r.value().pixels == std::vector<std::uint8_t>{0, 255, 128, 1});
   const Result<Image> a = ReadPgm(dir.Write("c.pgm", "P2\n2 1\n1\n1 0\n"));
@@ -64,67 +62,55 @@ TEST_CASE("PGM: 16-bit and small maxvals scale to 0..255", "[map][pgm]") {
   CHECK(a.value().pixels == std::vector<std::uint8_t>{255, 0});
 }
 
-struct BadImage {
-  const char* name;
-  std::string bytes;
-  const char* field;
-  const char* message_part;
-};
-
 TEST_CASE("PGM: malformed files are refused with the reason", "[map][pgm][errors]") {
-  ScratchDir dir;
-  const BadImage cases[] = {
-      {"bad magic", "P7\n1 1\n255\n\x01", "", "unrecognised"},
-      {"text", "hello", "", "unrecognised"},
-      {"empty", "", "", "empty"},
-      {"truncated header", "P5\n4", "height", "truncated header"},
-      {"header letters", "P5\nfour 4 255\n", "width", "not a decimal"},
-      {"zero width", "P5\n0 4\n255\n", "size", "at least one pixel"},
-      {"absurd size", "P5\n100000 100000\n255\n\x01", "size", "exceeds the limit"},
-      {"absurd digits", "P5\n99999999999999999999 1\n255\n", "width", "too large"},
-      {"maxval 0", "P5\n1 1\n0\n\x00", "maxval", "between 1 and 65535"},
-      {"maxval too large", "P5\n1 1\n70000\n\x00\x00", "maxval", "too large"},
-      {"truncated pixels", "P5\n4 4\n255\n\x01\x02\x03", "pixel data", "truncated"},
-      {"truncated 16-bit", "P5\n2 1\n65535\n\x01\x02\x03", "pixel data", "truncated"},
-      {"16-bit over maxval", std::string("P5\n1 1\n1000\n\x10\x00", 15), "pixel data",
-       "exceeds maxval"},
-      {"ascii truncated", "P2\n3 2\n255\n1 2 3 4 5", "pixel data", "truncated"},
-      {"ascii few values", "P2\n3 3\n255\n1 2 3 4 5 6 7 8        ", "pixel data",
-       "expected 9 values, found 8"},
-      {"ascii over maxval", "P2\n2 1\n15\n3 16\n", "pixel data", "pixel (1, 0) exceeds maxval"},
-      {"ascii junk", "P2\n2 1\n255\n3 x\n", "pixel data", "pixel (1, 0) is not a decimal"},
-  };
-  for (const BadImage& c : cases) {
-    INFO(c.name);
-    const std::string path = dir.Write("bad.pgm", c.bytes);
-    const Result<Image> r = ReadImage(path);
-    REQUIRE_FALSE(r.ok());
-    INFO(r.error().ToString());
-    CHECK(r.error().file == path);
-    CHECK(r.error().field == c.field);
-    CHECK(r.error().message.find(c.message_part) != std::string::npos);
-  }
-  const Result<Image> missing = ReadImage(dir.Path("none.pgm"));
+  TempDir dir;
+  CheckRefused(
+      dir, "bad.pgm",
+      {
+          {"bad magic", "P7\n1 1\n255\n\x01", kLineUnchecked, "", "unrecognised"},
+          {"text", "hello", kLineUnchecked, "", "unrecognised"},
+          {"empty", "", kLineUnchecked, "", "empty"},
+          {"truncated header", "P5\n4", kLineUnchecked, "height", "truncated header"},
+          {"header letters", "P5\nfour 4 255\n", kLineUnchecked, "width", "not a decimal"},
+          {"zero width", "P5\n0 4\n255\n", kLineUnchecked, "size", "at least one pixel"},
+          {"absurd size", "P5\n100000 100000\n255\n\x01", kLineUnchecked, "size",
+           "exceeds the limit"},
+          {"absurd digits", "P5\n99999999999999999999 1\n255\n", kLineUnchecked, "width",
+           "too large"},
+          {"maxval 0", "P5\n1 1\n0\n\x00", kLineUnchecked, "maxval", "between 1 and 65535"},
+          {"maxval too large", "P5\n1 1\n70000\n\x00\x00", kLineUnchecked, "maxval", "too large"},
+          {"truncated pixels", "P5\n4 4\n255\n\x01\x02\x03", kLineUnchecked, "pixel data",
+           "truncated"},
+          {"truncated 16-bit", "P5\n2 1\n65535\n\x01\x02\x03", kLineUnchecked, "pixel data",
+           "truncated"},
+          {"16-bit over maxval", std::string("P5\n1 1\n1000\n\x10\x00", 15), kLineUnchecked,
+           "pixel data", "exceeds maxval"},
+          {"ascii truncated", "P2\n3 2\n255\n1 2 3 4 5", kLineUnchecked, "pixel data", "truncated"},
+          {"ascii few values", "P2\n3 3\n255\n1 2 3 4 5 6 7 8        ", kLineUnchecked,
+           "pixel data", "expected 9 values, found 8"},
+          {"ascii over maxval", "P2\n2 1\n15\n3 16\n", kLineUnchecked, "pixel data",
+           "pixel (1, 0) exceeds maxval"},
+          {"ascii junk", "P2\n2 1\n255\n3 x\n", kLineUnchecked, "pixel data",
+           "pixel (1, 0) is not a decimal"},
+      },
+      ReadImage);
+  const Result<Image> missing = ReadImage(dir.File("none.pgm"));
   REQUIRE_FALSE(missing.ok());
   CHECK(missing.error().message.find("cannot open") != std::string::npos);
 }
 
 TEST_CASE("PGM: ASCII errors carry the line number", "[map][pgm][errors]") {
-  ScratchDir dir;
+  TempDir dir;
   const Result<Image> r = ReadImage(dir.Write("l.pgm", "P2\n# c\n2 2\n255\n1 2\n3 oops\n"));
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().line == 6);
 }
 
 TEST_CASE("PNG: gray, RGB and alpha keep their channels", "[map][png]") {
-  ScratchDir dir;
-  PngSpec spec;
-  spec.width = 2;
-  spec.height = 1;
-  spec.color_type = PNG_COLOR_TYPE_RGB_ALPHA;
-  spec.samples = {1, 2, 3, 4, 5, 6, 7, 8};
-  REQUIRE(WritePng(dir.Path("rgba.png"), spec));
-  const Result<Image> r = ReadImage(dir.Path("rgba.png"));
+  TempDir dir;
+  PngSpec spec = MakePng(2, 1, PNG_COLOR_TYPE_RGB_ALPHA, {1, 2, 3, 4, 5, 6, 7, 8});
+  REQUIRE(WritePng(dir.File("rgba.png"), spec));
+  const Result<Image> r = ReadImage(dir.File("rgba.png"));
   REQUIRE(r.ok());
   CHECK(r.value().channels == 4);
   CHECK(r.value().has_alpha());
@@ -133,24 +119,18 @@ TEST_CASE("PNG: gray, RGB and alpha keep their channels", "[map][png]") {
   spec.color_type = PNG_COLOR_TYPE_GRAY;
   spec.bit_depth = 4;
   spec.samples = {15, 5};
-  REQUIRE(WritePng(dir.Path("g4.png"), spec));
-  const Result<Image> g = ReadImage(dir.Path("g4.png"));
+  REQUIRE(WritePng(dir.File("g4.png"), spec));
+  const Result<Image> g = ReadImage(dir.File("g4.png"));
   REQUIRE(g.ok());
   CHECK(g.value().channels == 1);
   CHECK(g.value().pixels == std::vector<std::uint8_t>{255, 85});
 }
 
 TEST_CASE("PNG: truncated, corrupt and oversized files are refused", "[map][png][errors]") {
-  ScratchDir dir;
-  PngSpec spec;
-  spec.width = 64;
-  spec.height = 64;
-  spec.color_type = PNG_COLOR_TYPE_GRAY;
-  spec.samples.resize(64 * 64);
-  for (std::size_t i = 0; i < spec.samples.size(); ++i) spec.samples[i] = (i * 37) % 256;
-  REQUIRE(WritePng(dir.Path("good.png"), spec));
-  const std::string good = ReadAll(dir.Path("good.png"));
-  REQUIRE(ReadImage(dir.Path("good.png")).ok());
+  TempDir dir;
+  REQUIRE(WritePng(dir.File("good.png"), PatternPng(64, 64, PNG_COLOR_TYPE_GRAY, 37)));
+  const std::string good = ReadBytes(dir.File("good.png"));
+  REQUIRE(ReadImage(dir.File("good.png")).ok());
 
   const std::string signature = good.substr(0, 8);
   auto ihdr = [](std::uint32_t w, std::uint32_t h) {
@@ -190,15 +170,9 @@ TEST_CASE("PNG: truncated, corrupt and oversized files are refused", "[map][png]
 }
 
 TEST_CASE("Images: every truncation and byte flip fails cleanly", "[map][png][pgm][errors]") {
-  ScratchDir dir;
-  PngSpec spec;
-  spec.width = 9;
-  spec.height = 7;
-  spec.color_type = PNG_COLOR_TYPE_RGB_ALPHA;
-  spec.samples.resize(9 * 7 * 4);
-  for (std::size_t i = 0; i < spec.samples.size(); ++i) spec.samples[i] = (i * 53) % 256;
-  REQUIRE(WritePng(dir.Path("p.png"), spec));
-  const std::string png = ReadAll(dir.Path("p.png"));
+  TempDir dir;
+  REQUIRE(WritePng(dir.File("p.png"), PatternPng(9, 7, PNG_COLOR_TYPE_RGB_ALPHA, 53)));
+  const std::string png = ReadBytes(dir.File("p.png"));
   std::string pgm = "P5\n# c\n9 7\n255\n";
   for (int i = 0; i < 63; ++i) pgm.push_back(static_cast<char>(i * 4));
   for (const std::string& good : {png, pgm}) {

@@ -6,33 +6,48 @@
 
 #include <catch2/catch.hpp>
 #include <string>
+#include <utility>
 
 #include "tests/map/test_files.h"
+#include "tests/support/refusals.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-using testing::MapFixture;
-using testing::PngSpec;
-using testing::RosYaml;
-using testing::ScratchDir;
-using testing::WritePng;
-
-constexpr CellState kF = CellState::kFree;
-constexpr CellState kO = CellState::kOccupied;
-constexpr CellState kU = CellState::kUnknown;
+using test::BigEndian16;
+using test::CheckRefused;
+using test::kAnyLine;
+using test::kF;
+using test::kO;
+using test::kU;
+using test::MakePng;
+using test::MapFixture;
+using test::PngSpec;
+using test::RosYaml;
+using test::TempDir;
+using test::WritePng;
 
 // Writes a one-row 8-bit binary PGM with `values`.
-std::string WriteRowPgm(const ScratchDir& dir, const std::string& name,
+std::string WriteRowPgm(const TempDir& dir, const std::string& name,
                         const std::vector<int>& values) {
   std::string bytes = "P5 " + std::to_string(values.size()) + " 1 255\n";
   for (int v : values) bytes.push_back(static_cast<char>(v));
   return dir.Write(name, bytes);
 }
 
-// Returns the states of row 0 of `map`.
-std::vector<CellState> Row0(const OccupancyMap& map) {
-  return std::vector<CellState>(map.cells.begin(), map.cells.begin() + map.width);
+// Returns the states of row `r` of `map` (row 0 is the lowest y).
+std::vector<CellState> Row(const OccupancyMap& map, int r) {
+  std::vector<CellState> row;
+  for (int c = 0; c < map.width; ++c) row.push_back(map.At(c, r));
+  return row;
+}
+
+// Returns row 0 of the ROS map the YAML file at `yaml_path` describes (fails the test on error).
+std::vector<CellState> RosRow0(const std::string& yaml_path) {
+  const Result<OccupancyMap> r = LoadRosMap(yaml_path);
+  if (!r.ok()) FAIL(r.error().ToString());
+  return Row(r.value(), 0);
 }
 
 TEST_CASE("ROS map: geometry and top image row is the highest y", "[map][ros]") {
@@ -46,83 +61,60 @@ TEST_CASE("ROS map: geometry and top image row is the highest y", "[map][ros]") 
   CHECK(m.origin_y == -2.0);
   CHECK(m.origin_yaw == 0.0);
   CHECK(m.source == MapFixture("small.yaml"));
-  // The bottom image row (254 0 205 254) is row 0.
-  CHECK(m.At(0, 0) == kF);
-  CHECK(m.At(1, 0) == kO);
-  CHECK(m.At(2, 0) == kU);  // 205: p = 0.19608 > free_thresh 0.196.
-  CHECK(m.At(3, 0) == kF);
-  for (int c = 0; c < 4; ++c) CHECK(m.At(c, 1) == kF);
+  // The bottom image row (254 0 205 254) is row 0; 205: p = 0.19608 > free_thresh 0.196.
+  CHECK(Row(m, 0) == std::vector<CellState>{kF, kO, kU, kF});
+  CHECK(Row(m, 1) == std::vector<CellState>{kF, kF, kF, kF});
   // Image top row (0 254 254 205) is row 2.
-  CHECK(m.At(0, 2) == kO);
-  CHECK(m.At(1, 2) == kF);
-  CHECK(m.At(2, 2) == kF);
-  CHECK(m.At(3, 2) == kU);
+  CHECK(Row(m, 2) == std::vector<CellState>{kO, kF, kF, kU});
   CHECK(m.At(-1, 0) == kU);
   CHECK(m.At(4, 0) == kU);
 }
 
 TEST_CASE("ROS map: negate inverts occupancy, image path may be absolute", "[map][ros]") {
-  ScratchDir dir;
-  for (const std::string negate : {"1", "true"}) {
+  TempDir dir;
+  // Bottom row 254 0 205 254: negated, p = v/255 → occupied, free, occupied (0.804), occupied.
+  const std::vector<CellState> negated = {kO, kF, kO, kO}, plain = {kF, kO, kU, kF};
+  const std::pair<std::string, std::vector<CellState>> cases[] = {
+      {"1", negated}, {"true", negated}, {"0", plain}, {"false", plain}};
+  for (const auto& [negate, want] : cases) {
+    INFO("negate: " << negate);
     const std::string yaml =
         dir.Write("neg.yaml", RosYaml(MapFixture("small.pgm"), "negate: " + negate + "\n"));
-    const Result<OccupancyMap> r = LoadRosMap(yaml);
-    REQUIRE(r.ok());
-    // Bottom row 254 0 205 254: p = v/255 → occupied, free, occupied (0.804), occupied.
-    CHECK(Row0(r.value()) == std::vector<CellState>{kO, kF, kO, kO});
-  }
-  for (const std::string negate : {"0", "false"}) {
-    const std::string yaml =
-        dir.Write("pos.yaml", RosYaml(MapFixture("small.pgm"), "negate: " + negate + "\n"));
-    const Result<OccupancyMap> r = LoadRosMap(yaml);
-    REQUIRE(r.ok());
-    CHECK(Row0(r.value()) == std::vector<CellState>{kF, kO, kU, kF});
+    CHECK(RosRow0(yaml) == want);
   }
 }
 
 TEST_CASE("ROS map: thresholds are strict inequalities on p = (255 - v) / 255", "[map][ros]") {
-  ScratchDir dir;
+  TempDir dir;
   // p: 1, 0.902, 0.898, 0.498, 0.102, 0.098, 0.
   WriteRowPgm(dir, "row.pgm", {0, 25, 26, 128, 229, 230, 255});
   const std::string yaml = dir.Write(
       "t.yaml",
       "image: row.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.9\nfree_thresh: 0.1\n");
-  const Result<OccupancyMap> r = LoadRosMap(yaml);
-  REQUIRE(r.ok());
-  CHECK(Row0(r.value()) == std::vector<CellState>{kO, kO, kU, kU, kU, kF, kF});
+  CHECK(RosRow0(yaml) == std::vector<CellState>{kO, kO, kU, kU, kU, kF, kF});
 }
 
 TEST_CASE("ROS map: raw mode reads percent occupancy, above 100 unknown", "[map][ros]") {
-  ScratchDir dir;
+  TempDir dir;
   WriteRowPgm(dir, "raw.pgm", {0, 19, 20, 50, 65, 66, 100, 101, 255});
   for (const std::string negate : {"0", "1"}) {  // Negation does not apply to raw values.
     const std::string yaml =
         dir.Write("raw.yaml", RosYaml("raw.pgm", "mode: raw\nnegate: " + negate + "\n"));
-    const Result<OccupancyMap> r = LoadRosMap(yaml);
-    REQUIRE(r.ok());
-    CHECK(Row0(r.value()) == std::vector<CellState>{kF, kF, kU, kU, kU, kO, kO, kU, kU});
+    CHECK(RosRow0(yaml) == std::vector<CellState>{kF, kF, kU, kU, kU, kO, kO, kU, kU});
   }
 }
 
 TEST_CASE("ROS map: trinary and scale agree, transparent pixels are unknown", "[map][ros]") {
-  ScratchDir dir;
-  PngSpec spec;
-  spec.width = 4;
-  spec.height = 1;
-  spec.color_type = PNG_COLOR_TYPE_GRAY_ALPHA;
+  TempDir dir;
   // (gray, alpha): free opaque, free transparent, occupied transparent, occupied half.
-  spec.samples = {255, 255, 255, 0, 0, 0, 0, 128};
-  REQUIRE(WritePng(dir.Path("ga.png"), spec));
+  const PngSpec spec = MakePng(4, 1, PNG_COLOR_TYPE_GRAY_ALPHA, {255, 255, 255, 0, 0, 0, 0, 128});
+  REQUIRE(WritePng(dir.File("ga.png"), spec));
   for (const std::string mode : {"trinary", "scale"}) {
     const std::string yaml = dir.Write("ga.yaml", RosYaml("ga.png", "mode: " + mode + "\n"));
-    const Result<OccupancyMap> r = LoadRosMap(yaml);
-    REQUIRE(r.ok());
-    CHECK(Row0(r.value()) == std::vector<CellState>{kF, kU, kU, kO});
+    CHECK(RosRow0(yaml) == std::vector<CellState>{kF, kU, kU, kO});
   }
   // Without a mode field the default is trinary.
-  const Result<OccupancyMap> r = LoadRosMap(dir.Write("d.yaml", RosYaml("ga.png")));
-  REQUIRE(r.ok());
-  CHECK(Row0(r.value()) == std::vector<CellState>{kF, kU, kU, kO});
+  CHECK(RosRow0(dir.Write("d.yaml", RosYaml("ga.png"))) == std::vector<CellState>{kF, kU, kU, kO});
 }
 
 TEST_CASE("ROS map: RGBA PNG averages the colour channels", "[map][ros][png]") {
@@ -132,23 +124,19 @@ TEST_CASE("ROS map: RGBA PNG averages the colour channels", "[map][ros][png]") {
   REQUIRE(m.width == 3);
   REQUIRE(m.height == 2);
   // Top image row → row 1: white, black, transparent.
-  CHECK(m.At(0, 1) == kF);
-  CHECK(m.At(1, 1) == kO);
-  CHECK(m.At(2, 1) == kU);
+  CHECK(Row(m, 1) == std::vector<CellState>{kF, kO, kU});
   // Bottom image row → row 0: mean 169.3 (p 0.336), mean 85 (p 0.667), mean 220 (p 0.137).
-  CHECK(m.At(0, 0) == kU);
-  CHECK(m.At(1, 0) == kO);
-  CHECK(m.At(2, 0) == kF);
+  CHECK(Row(m, 0) == std::vector<CellState>{kU, kO, kF});
 }
 
 // Loads a one-row map from `spec` written as a PNG.
 std::vector<CellState> LoadPngRow(const PngSpec& spec) {
-  ScratchDir dir;
-  REQUIRE(WritePng(dir.Path("img.png"), spec));
+  TempDir dir;
+  REQUIRE(WritePng(dir.File("img.png"), spec));
   const Result<OccupancyMap> r = LoadRosMap(dir.Write("img.yaml", RosYaml("img.png")));
   if (!r.ok()) FAIL(r.error().ToString());
   REQUIRE(r.value().height == 1);
-  return Row0(r.value());
+  return Row(r.value(), 0);
 }
 
 TEST_CASE("ROS map: PNG colour types and bit depths are normalised", "[map][ros][png]") {
@@ -188,99 +176,75 @@ TEST_CASE("ROS map: PNG colour types and bit depths are normalised", "[map][ros]
 }
 
 TEST_CASE("ROS map: 16-bit and ASCII PGM", "[map][ros][pgm]") {
-  ScratchDir dir;
+  TempDir dir;
   SECTION("P5 maxval 65535, big-endian") {
-    std::string bytes = "P5\n# sixteen bits\n3 1\n65535\n";
-    for (int v : {65535, 0, 205 * 257}) {
-      bytes.push_back(static_cast<char>(v >> 8));
-      bytes.push_back(static_cast<char>(v & 0xff));
-    }
-    dir.Write("img.pgm", bytes);
+    dir.Write("img.pgm", "P5\n# sixteen bits\n3 1\n65535\n" + BigEndian16({65535, 0, 205 * 257}));
   }
   SECTION("P2 with comments and maxval 15") {
     dir.Write("img.pgm", "P2\n# comment\n3 # width\n1\n15\n15 0 # comment in data\n 12\n");
   }
-  const Result<OccupancyMap> r = LoadRosMap(dir.Write("img.yaml", RosYaml("img.pgm")));
-  REQUIRE(r.ok());
   // P2 12/15 → 204 (p 0.2): unknown; P5 205·257 → 205: unknown.
-  CHECK(Row0(r.value()) == std::vector<CellState>{kF, kO, kU});
+  CHECK(RosRow0(dir.Write("img.yaml", RosYaml("img.pgm"))) == std::vector<CellState>{kF, kO, kU});
 }
 
-struct BadYaml {
-  const char* name;
-  std::string text;
-  int line;
-  const char* field;
-  const char* message_part;
-};
-
 TEST_CASE("ROS map: malformed descriptions name the file, line and field", "[map][ros][errors]") {
-  ScratchDir dir;
+  TempDir dir;
   WriteRowPgm(dir, "ok.pgm", {0, 255});
   const std::string th = "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
   const std::string head = "image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
-  const BadYaml cases[] = {
-      {"missing image", "resolution: 0.1\norigin: [0, 0, 0]\n" + th, 0, "image", "missing"},
-      {"missing resolution", "image: ok.pgm\norigin: [0, 0, 0]\n" + th, 0, "resolution", "missing"},
-      {"missing origin", "image: ok.pgm\nresolution: 0.1\n" + th, 0, "origin", "missing"},
-      {"missing occupied_thresh", head + "free_thresh: 0.196\n", 0, "occupied_thresh", "missing"},
-      {"missing free_thresh", head + "occupied_thresh: 0.65\n", 0, "free_thresh", "missing"},
-      {"empty resolution", "image: ok.pgm\nresolution:\norigin: [0, 0, 0]\n" + th, 2, "resolution",
-       "no value"},
-      {"text resolution", "image: ok.pgm\nresolution: fine\norigin: [0, 0, 0]\n" + th, 2,
-       "resolution", "number"},
-      {"negative resolution", "image: ok.pgm\nresolution: -0.1\norigin: [0, 0, 0]\n" + th, 2,
-       "resolution", "positive"},
-      {"zero resolution", "image: ok.pgm\nresolution: 0\norigin: [0, 0, 0]\n" + th, 2, "resolution",
-       "positive"},
-      {"infinite resolution", "image: ok.pgm\nresolution: .inf\norigin: [0, 0, 0]\n" + th, 2,
-       "resolution", "finite"},
-      {"list resolution", "image: ok.pgm\nresolution: [1]\norigin: [0, 0, 0]\n" + th, 2,
-       "resolution", "number"},
-      {"short origin", "image: ok.pgm\nresolution: 0.1\norigin: [0, 0]\n" + th, 3, "origin",
-       "three"},
-      {"scalar origin", "image: ok.pgm\nresolution: 0.1\norigin: 5\n" + th, 3, "origin", "three"},
-      {"text in origin", "image: ok.pgm\nresolution: 0.1\norigin: [0, x, 0]\n" + th, 3, "origin",
-       "number"},
-      {"occupied above 1", head + "occupied_thresh: 1.5\nfree_thresh: 0.196\n", 4,
-       "occupied_thresh", "[0, 1]"},
-      {"free below 0", head + "occupied_thresh: 0.65\nfree_thresh: -0.1\n", 5, "free_thresh",
-       "[0, 1]"},
-      {"free not below occupied", head + "occupied_thresh: 0.5\nfree_thresh: 0.5\n", 5,
-       "free_thresh", "less than"},
-      {"negate 2", head + th + "negate: 2\n", 6, "negate", "0, 1"},
-      {"negate text", head + th + "negate: maybe\n", 6, "negate", "0, 1"},
-      {"unknown mode", head + th + "mode: fancy\n", 6, "mode", "trinary, scale or raw"},
-      {"image list", "image: [a, b]\nresolution: 0.1\norigin: [0, 0, 0]\n" + th, 1, "image",
-       "file name"},
-      {"missing image file", "image: nowhere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n" + th, 1,
-       "image", "nowhere.pgm"},
-      {"not a mapping", "- image\n- resolution\n", 1, "", "mapping"},
-      {"empty file", "", 0, "", "mapping"},
-      {"syntax error", "image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0\n" + th, 0, "", "syntax"},
-      {"bad indentation", "image: ok.pgm\nresolution: 0.1\n  origin: [0, 0, 0]\n" + th, 3, "",
-       "syntax"},
-  };
-  for (const BadYaml& c : cases) {
-    INFO(c.name);
-    const std::string yaml = dir.Write("bad.yaml", c.text);
-    const Result<OccupancyMap> r = LoadRosMap(yaml);
-    REQUIRE_FALSE(r.ok());
-    const Error& e = r.error();
-    INFO(e.ToString());
-    CHECK(e.file == yaml);
-    if (std::string(c.name) == "syntax error") {
-      CHECK(e.line > 0);  // yaml-cpp reports where it noticed the unclosed list.
-    } else {
-      CHECK(e.line == c.line);
-    }
-    CHECK(e.field == c.field);
-    CHECK(e.message.find(c.message_part) != std::string::npos);
-  }
+  CheckRefused(
+      dir, "bad.yaml",
+      {
+          {"missing image", "resolution: 0.1\norigin: [0, 0, 0]\n" + th, 0, "image", "missing"},
+          {"missing resolution", "image: ok.pgm\norigin: [0, 0, 0]\n" + th, 0, "resolution",
+           "missing"},
+          {"missing origin", "image: ok.pgm\nresolution: 0.1\n" + th, 0, "origin", "missing"},
+          {"missing occupied_thresh", head + "free_thresh: 0.196\n", 0, "occupied_thresh",
+           "missing"},
+          {"missing free_thresh", head + "occupied_thresh: 0.65\n", 0, "free_thresh", "missing"},
+          {"empty resolution", "image: ok.pgm\nresolution:\norigin: [0, 0, 0]\n" + th, 2,
+           "resolution", "no value"},
+          {"text resolution", "image: ok.pgm\nresolution: fine\norigin: [0, 0, 0]\n" + th, 2,
+           "resolution", "number"},
+          {"negative resolution", "image: ok.pgm\nresolution: -0.1\norigin: [0, 0, 0]\n" + th, 2,
+           "resolution", "positive"},
+          {"zero resolution", "image: ok.pgm\nresolution: 0\norigin: [0, 0, 0]\n" + th, 2,
+           "resolution", "positive"},
+          {"infinite resolution", "image: ok.pgm\nresolution: .inf\norigin: [0, 0, 0]\n" + th, 2,
+           "resolution", "finite"},
+          {"list resolution", "image: ok.pgm\nresolution: [1]\norigin: [0, 0, 0]\n" + th, 2,
+           "resolution", "number"},
+          {"short origin", "image: ok.pgm\nresolution: 0.1\norigin: [0, 0]\n" + th, 3, "origin",
+           "three"},
+          {"scalar origin", "image: ok.pgm\nresolution: 0.1\norigin: 5\n" + th, 3, "origin",
+           "three"},
+          {"text in origin", "image: ok.pgm\nresolution: 0.1\norigin: [0, x, 0]\n" + th, 3,
+           "origin", "number"},
+          {"occupied above 1", head + "occupied_thresh: 1.5\nfree_thresh: 0.196\n", 4,
+           "occupied_thresh", "[0, 1]"},
+          {"free below 0", head + "occupied_thresh: 0.65\nfree_thresh: -0.1\n", 5, "free_thresh",
+           "[0, 1]"},
+          {"free not below occupied", head + "occupied_thresh: 0.5\nfree_thresh: 0.5\n", 5,
+           "free_thresh", "less than"},
+          {"negate 2", head + th + "negate: 2\n", 6, "negate", "0, 1"},
+          {"negate text", head + th + "negate: maybe\n", 6, "negate", "0, 1"},
+          {"unknown mode", head + th + "mode: fancy\n", 6, "mode", "trinary, scale or raw"},
+          {"image list", "image: [a, b]\nresolution: 0.1\norigin: [0, 0, 0]\n" + th, 1, "image",
+           "file name"},
+          {"missing image file", "image: nowhere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n" + th, 1,
+           "image", "nowhere.pgm"},
+          {"not a mapping", "- image\n- resolution\n", 1, "", "mapping"},
+          {"empty file", "", 0, "", "mapping"},
+          {"syntax error", "image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0\n" + th, kAnyLine, "",
+           "syntax"},  // yaml-cpp reports where it noticed the unclosed list
+          {"bad indentation", "image: ok.pgm\nresolution: 0.1\n  origin: [0, 0, 0]\n" + th, 3, "",
+           "syntax"},
+      },
+      LoadRosMap);
 }
 
 TEST_CASE("ROS map: a broken image is reported at the image field", "[map][ros][errors]") {
-  ScratchDir dir;
+  TempDir dir;
   dir.Write("img.pgm", "P5\n4 4\n255\nab");  // 2 of 16 bytes
   const std::string yaml =
       dir.Write("m.yaml", "# header\n" + RosYaml("img.pgm"));  // image on line 2
@@ -290,7 +254,7 @@ TEST_CASE("ROS map: a broken image is reported at the image field", "[map][ros][
   CHECK(r.error().file == yaml);
   CHECK(r.error().line == 2);
   CHECK(r.error().field == "image");
-  CHECK(r.error().message.find(dir.Path("img.pgm")) != std::string::npos);
+  CHECK(r.error().message.find(dir.File("img.pgm")) != std::string::npos);
   CHECK(r.error().message.find("truncated") != std::string::npos);
 }
 

@@ -1,41 +1,12 @@
 #include "tests/map/test_files.h"
 
 #include <png.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <csetjmp>
 #include <cstdio>
-#include <fstream>
+#include <utility>
 
-namespace amloc::testing {
-
-ScratchDir::ScratchDir() {
-  static std::atomic<int> counter{0};
-  dir_ = std::filesystem::temp_directory_path() /
-         ("amloc_map_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::remove_all(dir_);
-  std::filesystem::create_directories(dir_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(dir_, ec);
-}
-
-std::string ScratchDir::Path(const std::string& name) const { return (dir_ / name).string(); }
-
-std::string ScratchDir::Write(const std::string& name, const std::string& bytes) const {
-  const std::string path = Path(name);
-  std::ofstream out(path, std::ios::binary);
-  out << bytes;
-  return path;
-}
-
-std::string ScratchDir::WriteBytes(const std::string& name,
-                                   const std::vector<std::uint8_t>& bytes) const {
-  return Write(name, std::string(bytes.begin(), bytes.end()));
-}
+namespace amloc::test {
 
 std::string MapFixture(const std::string& name) {
   return std::string(AMLOC_TEST_DATA_DIR) + "/maps/" + name;
@@ -116,10 +87,34 @@ bool WritePng(const std::string& path, const PngSpec& spec) {
   return ok;
 }
 
+PngSpec MakePng(int width, int height, int color_type, std::vector<int> samples) {
+  PngSpec spec;
+  spec.width = width;
+  spec.height = height;
+  spec.color_type = color_type;
+  spec.samples = std::move(samples);
+  return spec;
+}
+
+PngSpec PatternPng(int width, int height, int color_type, int step) {
+  std::vector<int> samples(static_cast<std::size_t>(width) * height * ChannelsOf(color_type));
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = (i * step) % 256;
+  return MakePng(width, height, color_type, std::move(samples));
+}
+
+std::string BigEndian16(const std::vector<int>& values) {
+  std::string bytes;
+  for (int v : values) {
+    bytes.push_back(static_cast<char>(v >> 8));
+    bytes.push_back(static_cast<char>(v & 0xff));
+  }
+  return bytes;
+}
+
 std::string RosYaml(const std::string& image, const std::string& extra) {
   return "image: " + image +
          "\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n" +
          extra;
 }
 
-}  // namespace amloc::testing
+}  // namespace amloc::test

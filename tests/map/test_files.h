@@ -1,32 +1,19 @@
-// Helpers for map tests: a scratch folder and writers for small image files.
+// Helpers for map tests: the map fixtures and writers for small image and YAML files.
 #ifndef AMLOC_TESTS_MAP_TEST_FILES_H_
 #define AMLOC_TESTS_MAP_TEST_FILES_H_
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-namespace amloc::testing {
+#include "engine/map/occupancy_map.h"
 
-// A fresh temporary folder, removed with its contents on destruction.
-class ScratchDir {
- public:
-  ScratchDir();
-  ~ScratchDir();
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
+namespace amloc::test {
 
-  // Returns the path of `name` inside the folder.
-  std::string Path(const std::string& name) const;
-  // Writes `bytes` to `name` and returns its path.
-  std::string Write(const std::string& name, const std::string& bytes) const;
-  // Writes raw bytes to `name` and returns its path.
-  std::string WriteBytes(const std::string& name, const std::vector<std::uint8_t>& bytes) const;
-
- private:
-  std::filesystem::path dir_;
-};
+// Short names of the cell states, for tables of expected cells.
+inline constexpr CellState kF = CellState::kFree;
+inline constexpr CellState kO = CellState::kOccupied;
+inline constexpr CellState kU = CellState::kUnknown;
 
 // Returns the path of a file in tests/data/maps.
 std::string MapFixture(const std::string& name);
@@ -43,12 +30,21 @@ struct PngSpec {
   std::vector<std::uint8_t> trns;         // palette alpha, one byte an entry
 };
 
+// Returns an 8-bit spec of `width` × `height` pixels of `color_type` with `samples`.
+PngSpec MakePng(int width, int height, int color_type, std::vector<int> samples);
+
+// Returns an 8-bit spec of `width` × `height` pixels whose sample i is (i · step) mod 256.
+PngSpec PatternPng(int width, int height, int color_type, int step);
+
 // Writes `spec` as a PNG file with libpng; returns false on failure.
 bool WritePng(const std::string& path, const PngSpec& spec);
+
+// Returns `values` (0..65535) as big-endian 16-bit samples, as in a PGM of maxval > 255.
+std::string BigEndian16(const std::vector<int>& values);
 
 // Returns a map_server YAML text for `image` with the usual thresholds plus `extra` lines.
 std::string RosYaml(const std::string& image, const std::string& extra = "");
 
-}  // namespace amloc::testing
+}  // namespace amloc::test
 
 #endif  // AMLOC_TESTS_MAP_TEST_FILES_H_

@@ -1,23 +1,22 @@
 // The CMU Wean Hall .dat map: axis convention, thresholds, gzip, malformed files.
-#include <zlib.h>
-
 #include <catch2/catch.hpp>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "engine/map/map_loader.h"
 #include "tests/map/test_files.h"
+#include "tests/support/files.h"
+#include "tests/support/refusals.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-using testing::MapFixture;
-using testing::ScratchDir;
-
-constexpr CellState kF = CellState::kFree;
-constexpr CellState kO = CellState::kOccupied;
-constexpr CellState kU = CellState::kUnknown;
+using test::CheckRefused;
+using test::kF;
+using test::kO;
+using test::kU;
+using test::MapFixture;
+using test::TempDir;
 
 const std::string kHeader =
     "robot_specifications->global_mapsize_x                 30\n"
@@ -55,7 +54,7 @@ TEST_CASE("Wean map: line i is x = i, value j on it is y = j", "[map][wean]") {
 }
 
 TEST_CASE("Wean map: values are P(free) with thresholds 0.8 and 0.2", "[map][wean]") {
-  ScratchDir dir;
+  TempDir dir;
   const std::string path = dir.Write(
       "t.dat", kHeader + "global_map[0]: 9 1\n-1 -0.5 0.8 0.7999 0.2 0.2001 1.000 0.0 0.5\n");
   const Result<OccupancyMap> r = LoadWeanMap(path);
@@ -64,15 +63,9 @@ TEST_CASE("Wean map: values are P(free) with thresholds 0.8 and 0.2", "[map][wea
 }
 
 TEST_CASE("Wean map: gzip and plain files give the same map", "[map][wean]") {
-  ScratchDir dir;
-  std::ifstream in(MapFixture("wean_crop.dat"), std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string gz_path = dir.Path("wean_crop.dat.gz");
-  gzFile gz = gzopen(gz_path.c_str(), "wb");
-  REQUIRE(gz != nullptr);
-  REQUIRE(gzwrite(gz, text.data(), static_cast<unsigned>(text.size())) ==
-          static_cast<int>(text.size()));
-  gzclose(gz);
+  TempDir dir;
+  const std::string gz_path = dir.File("wean_crop.dat.gz");
+  test::WriteGzip(gz_path, test::ReadBytes(MapFixture("wean_crop.dat")));
   const Result<OccupancyMap> plain = LoadWeanMap(MapFixture("wean_crop.dat"));
   const Result<OccupancyMap> packed = LoadMap(gz_path);
   REQUIRE(plain.ok());
@@ -81,56 +74,43 @@ TEST_CASE("Wean map: gzip and plain files give the same map", "[map][wean]") {
   CHECK(packed.value().width == plain.value().width);
 }
 
-struct BadWean {
-  const char* name;
-  std::string text;
-  int line;
-  const char* field;
-  const char* message_part;
-};
-
 TEST_CASE("Wean map: malformed files name the file, line and field", "[map][wean][errors]") {
-  ScratchDir dir;
+  TempDir dir;
   const std::string map23 = "global_map[0]: 3 2\n";  // 2 lines of 3 values
-  const BadWean cases[] = {
-      {"short file", kHeader + map23 + "1 1 1\n", 8, "global_map", "truncated"},
-      {"no data", kHeader + map23, 7, "global_map", "truncated"},
-      {"bad value", kHeader + map23 + "1 1 1\n1 x 1\n", 9, "global_map", "'x' is not a number"},
-      {"value above 1", kHeader + map23 + "1 1.5 1\n1 1 1\n", 8, "global_map", "not a probability"},
-      {"nan value", kHeader + map23 + "1 nan 1\n1 1 1\n", 8, "global_map", "not a number"},
-      {"short row", kHeader + map23 + "1 1\n1 1 1\n", 8, "global_map", "row has 2 values"},
-      {"long row", kHeader + map23 + "1 1 1 1\n1 1 1\n", 8, "global_map", "more than 3"},
-      {"no size line", kHeader, 6, "global_map[0]", "file ended"},
-      {"bad size line", kHeader + "global_map[0]: 3\n", 7, "global_map[0]", "two positive"},
-      {"zero size", kHeader + "global_map[0]: 0 3\n", 7, "global_map[0]", "two positive"},
-      {"huge size", kHeader + "global_map[0]: 100000 100000\n", 7, "global_map[0]", "too large"},
-      {"bad header line", "hello world\n" + map23, 1, "header", "robot_specifications"},
-      {"bad resolution", "robot_specifications->resolution ten\n" + map23, 1, "resolution",
-       "one number"},
-      {"zero resolution", "robot_specifications->resolution 0\n" + map23, 1, "resolution",
-       "positive"},
-      {"no resolution", "robot_specifications->global_mapsize_x 30\n" + map23 + "1 1 1\n1 1 1\n", 0,
-       "resolution", "no 'robot_specifications->resolution'"},
-      {"empty file", "", 0, "global_map[0]", "file ended"},
-  };
-  for (const BadWean& c : cases) {
-    INFO(c.name);
-    const std::string path = dir.Write("bad.dat", c.text);
-    const Result<OccupancyMap> r = LoadWeanMap(path);
-    REQUIRE_FALSE(r.ok());
-    INFO(r.error().ToString());
-    CHECK(r.error().file == path);
-    CHECK(r.error().line == c.line);
-    CHECK(r.error().field == c.field);
-    CHECK(r.error().message.find(c.message_part) != std::string::npos);
-  }
-  const Result<OccupancyMap> missing = LoadWeanMap(dir.Path("none.dat"));
+  CheckRefused(
+      dir, "bad.dat",
+      {
+          {"short file", kHeader + map23 + "1 1 1\n", 8, "global_map", "truncated"},
+          {"no data", kHeader + map23, 7, "global_map", "truncated"},
+          {"bad value", kHeader + map23 + "1 1 1\n1 x 1\n", 9, "global_map", "'x' is not a number"},
+          {"value above 1", kHeader + map23 + "1 1.5 1\n1 1 1\n", 8, "global_map",
+           "not a probability"},
+          {"nan value", kHeader + map23 + "1 nan 1\n1 1 1\n", 8, "global_map", "not a number"},
+          {"short row", kHeader + map23 + "1 1\n1 1 1\n", 8, "global_map", "row has 2 values"},
+          {"long row", kHeader + map23 + "1 1 1 1\n1 1 1\n", 8, "global_map", "more than 3"},
+          {"no size line", kHeader, 6, "global_map[0]", "file ended"},
+          {"bad size line", kHeader + "global_map[0]: 3\n", 7, "global_map[0]", "two positive"},
+          {"zero size", kHeader + "global_map[0]: 0 3\n", 7, "global_map[0]", "two positive"},
+          {"huge size", kHeader + "global_map[0]: 100000 100000\n", 7, "global_map[0]",
+           "too large"},
+          {"bad header line", "hello world\n" + map23, 1, "header", "robot_specifications"},
+          {"bad resolution", "robot_specifications->resolution ten\n" + map23, 1, "resolution",
+           "one number"},
+          {"zero resolution", "robot_specifications->resolution 0\n" + map23, 1, "resolution",
+           "positive"},
+          {"no resolution",
+           "robot_specifications->global_mapsize_x 30\n" + map23 + "1 1 1\n1 1 1\n", 0,
+           "resolution", "no 'robot_specifications->resolution'"},
+          {"empty file", "", 0, "global_map[0]", "file ended"},
+      },
+      LoadWeanMap);
+  const Result<OccupancyMap> missing = LoadWeanMap(dir.File("none.dat"));
   REQUIRE_FALSE(missing.ok());
   CHECK(missing.error().message.find("cannot open") != std::string::npos);
 }
 
 TEST_CASE("Wean map: blank lines between rows are skipped", "[map][wean]") {
-  ScratchDir dir;
+  TempDir dir;
   const Result<OccupancyMap> r =
       LoadWeanMap(dir.Write("b.dat", kHeader + "global_map[0]: 2 2\n1 0\n\n-1 1\n"));
   REQUIRE(r.ok());
