@@ -1,23 +1,20 @@
 // Simulated runs localize: the corridor along a path that passes the obstacle,
 // the office along a path that enters a room (coarse grids so the tests are fast).
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "engine/app/localize_run.h"
 #include "engine/sim/simulate_run.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return std::string(AMLOC_TEST_TMP_DIR) + "/" + name;
-}
-
 // Simulates `waypoints` from `start` in maps/MAP and localizes the log from a uniform prior.
 nlohmann::json SimulateAndLocalize(const std::string& map_name, Pose2 start,
                                    const std::string& waypoints, std::uint64_t seed) {
+  const test::TempDir dir("amloc_localize_sim");
   SimulateOptions sim;
   sim.map_path = std::string(AMLOC_MAPS_DIR) + "/" + map_name + ".yaml";
   sim.start = start;
@@ -25,7 +22,7 @@ nlohmann::json SimulateAndLocalize(const std::string& map_name, Pose2 start,
   sim.waypoints = ParsePoints(waypoints, "waypoints").value();
   sim.config.seed = seed;
   sim.duration_s = 200;
-  sim.out_log = TempPath(map_name + "_sim_" + std::to_string(seed) + ".log");
+  sim.out_log = dir.File(map_name + "_sim_" + std::to_string(seed) + ".log");
   Result<SimulateResult> simulated = RunSimulate(sim, nullptr);
   REQUIRE(simulated.ok());
   CHECK(simulated.value().stats.emergency_stops == 0);
@@ -39,7 +36,6 @@ nlohmann::json SimulateAndLocalize(const std::string& map_name, Pose2 start,
   options.backend.threads = 2;
   Result<nlohmann::json> summary = RunLocalize(options, nullptr);
   REQUIRE(summary.ok());
-  std::remove(sim.out_log.c_str());
   return summary.value();
 }
 
