@@ -9,15 +9,14 @@ amloc_add_test(bad_inputs_test
     fuzz_replay_test.cc
     localize_bad_inputs_test.cc
     pipe_log_test.cc
-    ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cc
-  LIBS amloc_app amloc_maps amloc_logs amloc_io amloc_sim Threads::Threads)
+  LIBS amloc_test_support amloc_fuzz_targets Threads::Threads)
 
 if(NOT TARGET amloc)
   return()
 endif()
 set(_bad ${AMLOC_TEST_DATA_DIR}/bad_inputs)
-set(_map ${PROJECT_SOURCE_DIR}/maps/intel/intel.yaml)
-set(_log ${AMLOC_TEST_DATA_DIR}/intel_head.log.gz)
+set(_map ${AMLOC_INTEL_MAP})
+set(_log ${AMLOC_INTEL_LOG})
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # amloc_bad_cli(NAME ARGS … STDERR regex…): amloc must fail cleanly (a non-zero

@@ -7,8 +7,6 @@
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -16,6 +14,7 @@
 #include "engine/map/map_loader.h"
 #include "engine/sim/robot_commands.h"
 #include "tests/fuzz/fuzz_targets.h"
+#include "tests/support/files.h"
 
 namespace amloc {
 namespace {
@@ -24,9 +23,14 @@ namespace fs = std::filesystem;
 
 const fs::path kData = AMLOC_TEST_DATA_DIR;
 
-std::string ReadBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+// Checks that reading `input` gave an error that names it and `field`; returns the error.
+template <typename T>
+Error RequireRefused(const Result<T>& result, const fs::path& input, const std::string& field) {
+  REQUIRE_FALSE(result.ok());
+  INFO(result.error().ToString());
+  CHECK(result.error().file == input.string());
+  CHECK(result.error().field == field);
+  return result.error();
 }
 
 // Returns the files of `dir` (none when it does not exist), sorted.
@@ -54,7 +58,7 @@ TEST_CASE("Every fuzz target runs its seed corpus and its regressions cleanly",
     }
     for (const fs::path& input : inputs) {
       INFO("input " << input.string());
-      const std::string bytes = ReadBytes(input);
+      const std::string bytes = test::ReadBytes(input.string());
       // A broken promise aborts the program (see fuzz_targets.h).
       CHECK(target.run(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()) == 0);
     }
@@ -66,13 +70,9 @@ TEST_CASE("Fuzz finding: a Wean map header with absurd sizes is refused, not ove
           "[bad_inputs][fuzz][wean]") {
   // size_x · size_y overflowed a long (undefined behaviour) before the size check.
   const fs::path input = kData / "fuzz_regressions" / "wean_map" / "size_overflow.dat";
-  const Result<OccupancyMap> map = LoadWeanMap(input.string());
-  REQUIRE_FALSE(map.ok());
-  INFO(map.error().ToString());
-  CHECK(map.error().file == input.string());
-  CHECK(map.error().line == 5);
-  CHECK(map.error().field == "global_map[0]");
-  CHECK_THAT(map.error().message, Catch::Contains("too large"));
+  const Error error = RequireRefused(LoadWeanMap(input.string()), input, "global_map[0]");
+  CHECK(error.line == 5);
+  CHECK_THAT(error.message, Catch::Contains("too large"));
 }
 
 TEST_CASE("Fuzz finding: a sonar index beyond int is refused, not cast",
@@ -94,12 +94,8 @@ TEST_CASE("Fuzz finding: a PNG header with 2^32 - 1 x 2^32 - 1 pixels is refused
           "[bad_inputs][fuzz][png]") {
   // width · height overflowed a signed 64-bit product (undefined behaviour).
   const fs::path input = kData / "fuzz_regressions" / "image" / "png_ihdr_size_overflow.png";
-  const Result<Image> image = ReadImage(input.string());
-  REQUIRE_FALSE(image.ok());
-  INFO(image.error().ToString());
-  CHECK(image.error().file == input.string());
-  CHECK(image.error().field == "size");
-  CHECK_THAT(image.error().message,
+  const Error error = RequireRefused(ReadImage(input.string()), input, "size");
+  CHECK_THAT(error.message,
              Catch::Contains("4294967295 x 4294967295") && Catch::Contains("exceeds the limit"));
 }
 
@@ -108,13 +104,9 @@ TEST_CASE("A small PNG that claims a huge image is refused before its pixels are
   // 16000 x 16000 RGBA (1 GB of pixels, within the 2^28-pixel cap) in 45 bytes:
   // a valid signature, IHDR (with its CRC) and IEND, no IDAT.
   const fs::path input = kData / "bad_inputs" / "claims_16000x16000.png";
-  const Result<Image> image = ReadImage(input.string());
-  REQUIRE_FALSE(image.ok());
-  INFO(image.error().ToString());
-  CHECK(image.error().file == input.string());
-  CHECK(image.error().field == "size");
-  CHECK_THAT(image.error().message, Catch::Contains("16000 x 16000"));
-  CHECK_THAT(image.error().message, Catch::Contains("bytes of compressed data"));
+  const Error error = RequireRefused(ReadImage(input.string()), input, "size");
+  CHECK_THAT(error.message, Catch::Contains("16000 x 16000"));
+  CHECK_THAT(error.message, Catch::Contains("bytes of compressed data"));
 }
 
 }  // namespace

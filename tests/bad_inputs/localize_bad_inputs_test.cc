@@ -3,50 +3,32 @@
 // coarse grid: timestamps that go back, NaN/inf/negative/huge ranges, a malformed
 // line under --strict late in the log, and an output folder that vanishes. Each
 // run keeps the poses so far and a summary that says what happened.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/app/localize_run.h"
 #include "engine/log/log_reader.h"
+#include "tests/support/files.h"
+#include "tests/support/intel.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kDataDir = AMLOC_TEST_DATA_DIR;
-const std::string kIntelMap = kDataDir + "/../../maps/intel/intel.yaml";
-const std::string kIntelLog = kDataDir + "/intel_head.log.gz";
-
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using test::ReadJson;
+using test::ReadLines;
+using test::Split;
+using test::TempDir;
+using test::WriteLines;
 
 // Returns the lines of the Intel head log up to and including the TRUEPOS of its
 // `scans`-th FLASER.
 std::vector<std::string> IntelLines(int scans) {
-  Result<std::unique_ptr<LineSource>> source = OpenLineSource(kIntelLog);
+  Result<std::unique_ptr<LineSource>> source = OpenLineSource(test::IntelLogPath());
   REQUIRE(source.ok());
   std::vector<std::string> lines;
   int flasers = 0;
@@ -68,42 +50,10 @@ std::size_t NthLine(const std::vector<std::string>& lines, const std::string& pr
   return 0;
 }
 
-std::string WriteLines(const std::string& path, const std::vector<std::string>& lines) {
-  std::ofstream out(path);
-  for (const std::string& line : lines) out << line << '\n';
-  return path;
-}
-
-std::vector<std::string> ReadLines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-nlohmann::json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  return nlohmann::json::parse(in);
-}
-
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) out.push_back(field);
-  return out;
-}
-
+// Returns the Intel options at 0.4 m and 36 headings on `log`, writing poses and summary to `dir`.
 LocalizeOptions CoarseOptions(const TempDir& dir, const std::string& log) {
-  LocalizeOptions options;
-  options.map_path = kIntelMap;
-  options.log_path = log;
-  options.sensor = SensorKind::kLaser;
-  options.xy_res = 0.4;
-  options.angles = 36;
-  options.laser.beams = 24;
-  options.poses_csv = dir.File("poses.csv");
-  options.summary_json = dir.File("summary.json");
+  LocalizeOptions options = test::IntelLaserOptions(log, 0.4, 36);
+  test::WriteOutputsIn(dir, &options);
   return options;
 }
 
@@ -225,17 +175,9 @@ TEST_CASE(
 TEST_CASE("A gzip log cut mid-stream keeps the poses so far and an incomplete summary",
           "[bad_inputs][localize]") {
   TempDir dir("amloc_bad_inputs_truncated");
-  std::string bytes;
-  {
-    std::ifstream in(kIntelLog, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const std::string bytes = test::ReadBytes(test::IntelLogPath());
   REQUIRE(bytes.size() > 1000);
-  const std::string cut = dir.File("cut.log.gz");
-  {
-    std::ofstream out(cut, std::ios::binary);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
-  }
+  const std::string cut = dir.Write("cut.log.gz", bytes.substr(0, bytes.size() / 2));
   LocalizeOptions options = CoarseOptions(dir, cut);
   Result<nlohmann::json> run = RunLocalize(options, nullptr);
   REQUIRE_FALSE(run.ok());

@@ -3,39 +3,30 @@
 // do), lines arrive as soon as they are written, and a gzip pipe is refused with
 // the reason.
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <thread>
 #include <variant>
 
 #include "engine/log/log_reader.h"
+#include "tests/support/temp_dir.h"
 
 namespace amloc {
 namespace {
 
-namespace fs = std::filesystem;
-
 // A FIFO in a fresh folder, removed at the end.
 class Fifo {
  public:
-  Fifo() : dir_(fs::temp_directory_path() / ("amloc_fifo_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    path_ = (dir_ / "log.fifo").string();
+  Fifo() : dir_("amloc_fifo"), path_(dir_.File("log.fifo")) {
     REQUIRE(::mkfifo(path_.c_str(), 0600) == 0);
   }
-  ~Fifo() {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
+  // Returns the FIFO's path.
   const std::string& path() const { return path_; }
 
  private:
-  fs::path dir_;
+  test::TempDir dir_;
   std::string path_;
 };
 

@@ -3,15 +3,16 @@
 # tests/data/fuzz_corpus/NAME. .ci/fuzz.sh builds and runs them; docs/hardening.md
 # has the commands. The whole project should then be compiled with
 # -fsanitize=fuzzer-no-link,address,undefined so the engine is instrumented too.
+# The targets themselves are always built: bad_inputs_test replays their corpus.
+add_library(amloc_fuzz_targets STATIC fuzz_targets.cc)
+target_link_libraries(amloc_fuzz_targets PUBLIC amloc_maps amloc_logs amloc_io amloc_sim)
+
 if(NOT AMLOC_BUILD_FUZZERS)
   return()
 endif()
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "AMLOC_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
-
-add_library(amloc_fuzz_targets STATIC fuzz_targets.cc)
-target_link_libraries(amloc_fuzz_targets PUBLIC amloc_maps amloc_logs amloc_io amloc_sim)
 
 set(_amloc_fuzzers
   map_yaml:FuzzMapYaml image:FuzzImage wean_map:FuzzWeanMap carmen_line:FuzzCarmenLine
