@@ -20,6 +20,28 @@ function(amloc_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
+# amloc_command_test(TEST_NAME WORK_DIR dir EXPECT zero|nonzero ARGS … [STDOUT regex…]
+#                    [STDERR regex…] [STDERR_NOT regex]): runs the amloc program with
+# ARGS in the emptied WORK_DIR and checks exit status and output (cli/run_amloc.cmake).
+function(amloc_command_test test_name)
+  cmake_parse_arguments(ARG "" "WORK_DIR;EXPECT;STDERR_NOT" "ARGS;STDOUT;STDERR" ${ARGN})
+  string(REPLACE ";" "|" args "${ARG_ARGS}")
+  set(defs -DAMLOC=$<TARGET_FILE:amloc> "-DARGS=${args}" -DEXPECT=${ARG_EXPECT}
+      -DWORK_DIR=${ARG_WORK_DIR})
+  foreach(stream STDOUT STDERR)
+    set(i 1)
+    foreach(regex ${ARG_${stream}})
+      list(APPEND defs "-D${stream}_${i}=${regex}")
+      math(EXPR i "${i} + 1")
+    endforeach()
+  endforeach()
+  if(ARG_STDERR_NOT)
+    list(APPEND defs "-DSTDERR_NOT=${ARG_STDERR_NOT}")
+  endif()
+  add_test(NAME "${test_name}" COMMAND ${CMAKE_COMMAND} ${defs} -P
+           ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cli/run_amloc.cmake)
+endfunction()
+
 # Helpers shared by the test programs (amloc_test_support), then one folder of
 # tests per part of the project.
 add_subdirectory(support)

@@ -20,18 +20,9 @@ set(_log ${AMLOC_INTEL_LOG})
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # amloc_bad_cli(NAME ARGS … STDERR regex…): amloc must fail cleanly (a non-zero
-# exit, not a crash) with stderr matching each regex (tests/cli/run_amloc.cmake).
+# exit, not a crash) with stderr matching each regex (amloc_command_test).
 function(amloc_bad_cli name)
-  cmake_parse_arguments(ARG "" "" "ARGS;STDERR" ${ARGN})
-  string(REPLACE ";" "|" args "${ARG_ARGS}")
-  set(defs -DAMLOC=$<TARGET_FILE:amloc> "-DARGS=${args}" -DEXPECT=nonzero -DWORK_DIR=${_work}/${name})
-  set(i 1)
-  foreach(regex ${ARG_STDERR})
-    list(APPEND defs "-DSTDERR_${i}=${regex}")
-    math(EXPR i "${i} + 1")
-  endforeach()
-  add_test(NAME "bad_inputs: ${name}"
-           COMMAND ${CMAKE_COMMAND} ${defs} -P ${PROJECT_SOURCE_DIR}/tests/cli/run_amloc.cmake)
+  amloc_command_test("bad_inputs: ${name}" WORK_DIR ${_work}/${name} EXPECT nonzero ${ARGN})
 endfunction()
 
 amloc_bad_cli(binary_yaml_map ARGS localize --map ${_bad}/garbage.yaml --log ${_log} --quiet

@@ -4,6 +4,7 @@
 #
 #   -DAMLOC=<program> -DMAP=<map yaml> -DLOG=<log> -DWORK_DIR=<output folder>
 cmake_minimum_required(VERSION 3.22)
+include("${CMAKE_CURRENT_LIST_DIR}/../cli/check_util.cmake")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -13,14 +14,9 @@ foreach(run "t1" "t2" "t2_again")
   else()
     set(threads 2)
   endif()
-  execute_process(
-    COMMAND "${AMLOC}" localize --map "${MAP}" --log "${LOG}" --xy-res 0.2 --angles 72
-            --sensor laser --beams 24 --threads ${threads} --max-steps 30
-            --poses "${WORK_DIR}/${run}.csv" --belief-out "${WORK_DIR}/${run}.npy" --quiet
-    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "amloc localize --threads ${threads} failed (${rc})\n${out}\n${err}")
-  endif()
+  run_amloc(localize --map "${MAP}" --log "${LOG}" --xy-res 0.2 --angles 72 --sensor laser
+            --beams 24 --threads ${threads} --max-steps 30 --poses "${WORK_DIR}/${run}.csv"
+            --belief-out "${WORK_DIR}/${run}.npy" --quiet)
 endforeach()
 file(STRINGS "${WORK_DIR}/t1.csv" rows)
 list(LENGTH rows n)

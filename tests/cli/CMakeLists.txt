@@ -5,32 +5,14 @@ if(NOT TARGET amloc)
   return()
 endif()
 
-set(AMLOC_CLI_MAP ${PROJECT_SOURCE_DIR}/maps/intel/intel.yaml)
-set(AMLOC_CLI_LOG ${AMLOC_TEST_DATA_DIR}/intel_head.log.gz)
+set(AMLOC_CLI_MAP ${AMLOC_INTEL_MAP})
+set(AMLOC_CLI_LOG ${AMLOC_INTEL_LOG})
 set(AMLOC_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # amloc_cli_test(NAME EXPECT zero|nonzero ARGS … [STDOUT regex…] [STDERR regex…]
-#                [STDERR_NOT regex]): runs amloc ARGS and checks it (run_amloc.cmake).
+#                [STDERR_NOT regex]): the test "cli: NAME" (amloc_command_test).
 function(amloc_cli_test name)
-  cmake_parse_arguments(ARG "" "EXPECT;STDERR_NOT" "ARGS;STDOUT;STDERR" ${ARGN})
-  string(REPLACE ";" "|" args "${ARG_ARGS}")
-  set(defs -DAMLOC=$<TARGET_FILE:amloc> "-DARGS=${args}" -DEXPECT=${ARG_EXPECT}
-      -DWORK_DIR=${AMLOC_CLI_WORK}/${name})
-  set(i 1)
-  foreach(regex ${ARG_STDOUT})
-    list(APPEND defs "-DSTDOUT_${i}=${regex}")
-    math(EXPR i "${i} + 1")
-  endforeach()
-  set(i 1)
-  foreach(regex ${ARG_STDERR})
-    list(APPEND defs "-DSTDERR_${i}=${regex}")
-    math(EXPR i "${i} + 1")
-  endforeach()
-  if(ARG_STDERR_NOT)
-    list(APPEND defs "-DSTDERR_NOT=${ARG_STDERR_NOT}")
-  endif()
-  add_test(NAME "cli: ${name}"
-           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_amloc.cmake)
+  amloc_command_test("cli: ${name}" WORK_DIR ${AMLOC_CLI_WORK}/${name} ${ARGN})
 endfunction()
 
 amloc_cli_test(help EXPECT zero ARGS --help

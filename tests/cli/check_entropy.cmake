@@ -6,19 +6,10 @@
 #   -DAMLOC=<program> -DMAP=<map yaml> -DLOG=<log> -DOTHER_MAP=<another map yaml>
 #   -DWORK_DIR=<output folder>
 cmake_minimum_required(VERSION 3.22)
+include("${CMAKE_CURRENT_LIST_DIR}/check_util.cmake")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-
-# Runs amloc with the given arguments and stops on a non-zero exit.
-function(run_amloc)
-  execute_process(COMMAND "${AMLOC}" ${ARGN}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "amloc ${ARGN} failed (${rc})\n${out}\n${err}")
-  endif()
-  set(stdout "${out}" PARENT_SCOPE)
-endfunction()
 
 run_amloc(localize --map "${MAP}" --log "${LOG}" --xy-res 0.4 --angles 36 --sensor laser
           --beams 24 --max-steps 1 --threads 2 --belief-out "${WORK_DIR}/b.npy" --quiet)
@@ -26,12 +17,7 @@ run_amloc(localize --map "${MAP}" --log "${LOG}" --xy-res 0.4 --angles 36 --sens
 # Checks the fields every report has; sets <prefix>_best and <prefix>_values.
 function(check_report file method sensor count prefix)
   file(READ "${file}" json)
-  foreach(path "method" "prior_entropy" "sensors" "best" "time_ms" "backend" "sensor")
-    string(JSON value ERROR_VARIABLE missing GET "${json}" ${path})
-    if(missing)
-      message(FATAL_ERROR "${file} lacks ${path}: ${missing}")
-    endif()
-  endforeach()
+  json_require("${json}" "${file}" method prior_entropy sensors best time_ms backend sensor)
   string(JSON m GET "${json}" method)
   string(JSON s GET "${json}" sensor)
   string(JSON n LENGTH "${json}" sensors)
@@ -78,13 +64,9 @@ if(NOT stdout MATCHES "best sensor [0-9]+" OR NOT stdout MATCHES "against exhaus
   message(FATAL_ERROR "unexpected stdout:\n${stdout}")
 endif()
 check_report("${WORK_DIR}/exact.json" exact sonar 24 exact)
-foreach(path "reference" "exhaustive" "max_abs_deviation" "max_rel_deviation" "exhaustive_best"
-        "best_agrees" "exhaustive_ms")
-  string(JSON value ERROR_VARIABLE missing GET "${exact_json}" validation ${path})
-  if(missing)
-    message(FATAL_ERROR "exact.json lacks validation.${path}: ${missing}")
-  endif()
-endforeach()
+json_require("${exact_json}" exact.json validation.reference validation.exhaustive
+             validation.max_abs_deviation validation.max_rel_deviation validation.exhaustive_best
+             validation.best_agrees validation.exhaustive_ms)
 string(JSON rel GET "${exact_json}" validation max_rel_deviation)
 string(JSON agrees GET "${exact_json}" validation best_agrees)
 string(JSON reference_best GET "${exact_json}" validation exhaustive_best)

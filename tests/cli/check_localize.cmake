@@ -3,19 +3,15 @@
 #
 #   -DAMLOC=<program> -DMAP=<map yaml> -DLOG=<log> -DWORK_DIR=<output folder>
 cmake_minimum_required(VERSION 3.22)
+include("${CMAKE_CURRENT_LIST_DIR}/check_util.cmake")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-execute_process(
-  COMMAND "${AMLOC}" localize --map "${MAP}" --log "${LOG}" --xy-res 0.2 --angles 72
-          --sensor laser --beams 24 --threads 2 --poses "${WORK_DIR}/poses.csv"
-          --summary "${WORK_DIR}/summary.json" --quiet
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "amloc localize failed (${rc})\n${out}\n${err}")
-endif()
-if(NOT out MATCHES "updates 60 " OR NOT out MATCHES "first within tolerance at update")
-  message(FATAL_ERROR "unexpected stdout:\n${out}")
+run_amloc(localize --map "${MAP}" --log "${LOG}" --xy-res 0.2 --angles 72 --sensor laser
+          --beams 24 --threads 2 --poses "${WORK_DIR}/poses.csv"
+          --summary "${WORK_DIR}/summary.json" --quiet)
+if(NOT stdout MATCHES "updates 60 " OR NOT stdout MATCHES "first within tolerance at update")
+  message(FATAL_ERROR "unexpected stdout:\n${stdout}")
 endif()
 
 file(STRINGS "${WORK_DIR}/poses.csv" rows)
@@ -33,15 +29,10 @@ if(NOT last MATCHES "^60,")
 endif()
 
 file(READ "${WORK_DIR}/summary.json" json)
-foreach(path "steps" "final;x" "final;y" "final;theta" "final;entropy" "first_within_step"
-        "fraction_within_after_first" "converged_step" "error_final;xy_m"
-        "error_final;theta_deg" "timing;total_s" "timing;per_update_ms" "grid;nx" "grid;ny"
-        "grid;ntheta" "grid;xy_res" "grid;cells" "backend")
-  string(JSON value ERROR_VARIABLE missing GET "${json}" ${path})
-  if(missing)
-    message(FATAL_ERROR "summary.json lacks ${path}: ${missing}")
-  endif()
-endforeach()
+json_require("${json}" summary.json steps final.x final.y final.theta final.entropy
+             first_within_step fraction_within_after_first converged_step error_final.xy_m
+             error_final.theta_deg timing.total_s timing.per_update_ms grid.nx grid.ny
+             grid.ntheta grid.xy_res grid.cells backend)
 string(JSON steps GET "${json}" steps)
 string(JSON first GET "${json}" first_within_step)
 string(JSON ntheta GET "${json}" grid ntheta)

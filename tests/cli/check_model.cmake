@@ -4,17 +4,12 @@
 #   -DAMLOC=<program> -DMAP=<map yaml> -DWORK_DIR=<output folder>
 cmake_minimum_required(VERSION 3.22)
 include("${CMAKE_CURRENT_LIST_DIR}/check_npy.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/check_util.cmake")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
-execute_process(
-  COMMAND "${AMLOC}" model --map "${MAP}" --sensor sonar --xy-res 0.4 --angles 36
-          --out "${WORK_DIR}"
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "amloc model failed (${rc})\n${out}\n${err}")
-endif()
-if(NOT out MATCHES "wrote .*D\\.npy")
-  message(FATAL_ERROR "unexpected stdout: ${out}")
+run_amloc(model --map "${MAP}" --sensor sonar --xy-res 0.4 --angles 36 --out "${WORK_DIR}")
+if(NOT stdout MATCHES "wrote .*D\\.npy")
+  message(FATAL_ERROR "unexpected stdout: ${stdout}")
 endif()
 
 file(READ "${WORK_DIR}/model.json" json)

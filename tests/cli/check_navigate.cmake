@@ -4,19 +4,15 @@
 #
 #   -DAMLOC=<program> -DMAP=<map yaml> -DWORK_DIR=<output folder>
 cmake_minimum_required(VERSION 3.22)
+include("${CMAKE_CURRENT_LIST_DIR}/check_util.cmake")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(summary "${WORK_DIR}/summary.json")
-execute_process(COMMAND "${AMLOC}" navigate --map "${MAP}" --start 12,5.15,0 --seed 3
-                        --budget 6 --xy-res 0.2 --angles 36 --threads 2 --validate
-                        --validate-targets 3 --validate-samples 8 --summary "${summary}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "amloc navigate failed (${rc})\n${out}\n${err}")
-endif()
-if(NOT out MATCHES "validation: [0-9]+ decisions")
-  message(FATAL_ERROR "no validation line in\n${out}")
+run_amloc(navigate --map "${MAP}" --start 12,5.15,0 --seed 3 --budget 6 --xy-res 0.2 --angles 36
+          --threads 2 --validate --validate-targets 3 --validate-samples 8 --summary "${summary}")
+if(NOT stdout MATCHES "validation: [0-9]+ decisions")
+  message(FATAL_ERROR "no validation line in\n${stdout}")
 endif()
 
 file(READ "${summary}" json)
