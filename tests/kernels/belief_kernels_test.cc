@@ -16,13 +16,13 @@
 #include "hwy/highway.h"
 #include "kernels/reference_kernels.h"
 #include "tests/kernels/for_each_target.h"
+#include "tests/kernels/kernel_inputs.h"
 
 namespace amloc::kernels {
 namespace {
 
 namespace ref = reference;
 
-const std::size_t kSizes[] = {0, 1, 2, 3, 7, 8, 15, 16, 17, 31, 32, 33, 63, 100, 1000, 4099};
 constexpr double kFloatEps = 1.0 / (1 << 23);            // 2^-23
 constexpr double kDoubleEps = 1.0 / 9007199254740992.0;  // 2^-53
 
@@ -39,18 +39,6 @@ void SprinkleZeros(std::mt19937& rng, std::vector<float>& v, double fraction) {
   for (float& x : v) {
     if (zero(rng)) x = 0.0f;
   }
-}
-
-std::uint32_t Bits(float x) {
-  std::uint32_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
-
-std::uint64_t Bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
 }
 
 TEST_CASE("dispatch switches to each compiled target and back") {
@@ -254,42 +242,40 @@ TEST_CASE("EntropySum edge cases: zeros; ones; tiny values; uniform") {
   });
 }
 
+// Checks AddLookup of `table` at `bins` onto `sums` against the reference, bit for bit.
+template <typename Bin>
+void CheckAddLookup(const std::vector<Bin>& bins, const std::vector<float>& table,
+                    std::vector<float> sums) {
+  std::vector<float> want = sums;
+  AddLookup(bins.data(), table.data(), bins.size(), sums.data());
+  ref::AddLookup(bins.data(), table.data(), bins.size(), want.data());
+  for (std::size_t i = 0; i < bins.size(); ++i) REQUIRE(Bits(sums[i]) == Bits(want[i]));
+}
+
 TEST_CASE("AddLookup with 8-bit bins matches the reference bit for bit") {
   std::mt19937 rng(6);
-  std::uniform_int_distribution<int> bin(0, 255);
   const std::vector<float> table = RandomFloats(rng, 256, -30.0f, 0.0f);
   ForEachTarget([&] {
     for (const std::size_t n : kSizes) {
       INFO("n " << n);
-      std::vector<std::uint8_t> bins(n);
-      for (auto& b : bins) b = static_cast<std::uint8_t>(bin(rng));
+      std::vector<std::uint8_t> bins = RandomBins<std::uint8_t>(rng, n, 256);
       if (n > 1) bins[0] = 255, bins[n - 1] = 0;
-      std::vector<float> got = RandomFloats(rng, n, -50.0f, 0.0f);
-      std::vector<float> want = got;
-      AddLookup(bins.data(), table.data(), n, got.data());
-      ref::AddLookup(bins.data(), table.data(), n, want.data());
-      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+      CheckAddLookup(bins, table, RandomFloats(rng, n, -50.0f, 0.0f));
     }
   });
 }
 
 TEST_CASE("AddLookup with 16-bit bins reaches the whole 65536-entry table") {
   std::mt19937 rng(7);
-  std::uniform_int_distribution<int> bin(0, 65535);
   std::vector<float> table(65536);
   for (std::size_t k = 0; k < table.size(); ++k) table[k] = -0.001f * float(k) - 0.5f;
   ForEachTarget([&] {
     for (const std::size_t n : kSizes) {
       INFO("n " << n);
-      std::vector<std::uint16_t> bins(n);
-      for (auto& b : bins) b = static_cast<std::uint16_t>(bin(rng));
+      std::vector<std::uint16_t> bins = RandomBins<std::uint16_t>(rng, n, 65536);
       for (std::size_t i = 0; i < n; i += 3) bins[i] = 65535;  // sign-extension would break
       if (n > 1) bins[1] = 0;
-      std::vector<float> got(n, 1.0f);
-      std::vector<float> want = got;
-      AddLookup(bins.data(), table.data(), n, got.data());
-      ref::AddLookup(bins.data(), table.data(), n, want.data());
-      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+      CheckAddLookup(bins, table, std::vector<float>(n, 1.0f));
     }
   });
 }
@@ -300,18 +286,12 @@ template <typename Bin>
 void CheckSmallTables(std::mt19937& rng) {
   for (const int entries :
        {1, 2, 4, 5, 8, 9, 15, 16, 17, 31, 32, 33, 48, 63, 64, 65, 96, 100, 127, 128, 129, 200}) {
-    std::uniform_int_distribution<int> bin(0, entries - 1);
     const std::vector<float> table = RandomFloats(rng, std::size_t(entries), -30.0f, 0.0f);
     for (const std::size_t n : kSizes) {
       INFO("entries " << entries << " n " << n << " bin bytes " << sizeof(Bin));
-      std::vector<Bin> bins(n);
-      for (auto& b : bins) b = static_cast<Bin>(bin(rng));
+      std::vector<Bin> bins = RandomBins<Bin>(rng, n, entries);
       if (n > 0) bins[n / 2] = static_cast<Bin>(entries - 1);
-      std::vector<float> got = RandomFloats(rng, n, -50.0f, 0.0f);
-      std::vector<float> want = got;
-      AddLookup(bins.data(), table.data(), n, got.data());
-      ref::AddLookup(bins.data(), table.data(), n, want.data());
-      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(got[i]) == Bits(want[i]));
+      CheckAddLookup(bins, table, RandomFloats(rng, n, -50.0f, 0.0f));
     }
   }
 }

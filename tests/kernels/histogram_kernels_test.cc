@@ -5,7 +5,6 @@
 
 #include <catch2/catch.hpp>
 #include <cstdint>
-#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,17 +13,10 @@
 #include "kernels/belief_kernels.h"
 #include "kernels/reference_kernels.h"
 #include "tests/kernels/for_each_target.h"
+#include "tests/kernels/kernel_inputs.h"
 
 namespace amloc::kernels {
 namespace {
-
-const std::size_t kSizes[] = {0, 1, 2, 3, 7, 8, 15, 16, 17, 31, 32, 33, 63, 100, 1000, 4099};
-
-std::uint64_t Bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
 
 // Values in (0, 1] with about `zero_fraction` of them zero, some in long runs
 // (whole vectors of zero mass, the case the SIMD code skips) and some isolated;
@@ -41,14 +33,6 @@ std::vector<float> SparseValues(std::mt19937& rng, std::size_t n, double zero_fr
     for (std::size_t i = n / 2; i < n / 2 + 40; ++i) v[i] = 0.0f;
   }
   return v;
-}
-
-template <typename Bin>
-std::vector<Bin> RandomBins(std::mt19937& rng, std::size_t n, int num_bins) {
-  std::uniform_int_distribution<int> bin(0, num_bins - 1);
-  std::vector<Bin> b(n);
-  for (Bin& x : b) x = static_cast<Bin>(bin(rng));
-  return b;
 }
 
 // The histogram of the kernel and of the reference, both starting from `start`.
@@ -82,29 +66,29 @@ TEST_CASE("AccumulateHistogram: a hand-worked example on every target") {
   });
 }
 
-TEST_CASE("AccumulateHistogram: uint8 bins match the reference bit for bit on every target") {
-  std::mt19937 rng(11);
+// Checks random bins below `num_bins` and sparse values against the reference at
+// every size and zero fraction, the histogram starting at `start` in every bin.
+template <typename Bin>
+void CheckRandomInputs(std::uint32_t seed, int num_bins, std::vector<double> zero_fractions,
+                       double start) {
+  std::mt19937 rng(seed);
   for (const std::size_t n : kSizes) {
-    for (const double zero_fraction : {0.0, 0.5, 0.97, 1.0}) {
+    for (const double zero_fraction : zero_fractions) {
       INFO("n " << n << ", zero fraction " << zero_fraction);
-      const std::vector<std::uint8_t> bins = RandomBins<std::uint8_t>(rng, n, 256);
+      const std::vector<Bin> bins = RandomBins<Bin>(rng, n, num_bins);
       const std::vector<float> values = SparseValues(rng, n, zero_fraction);
-      CheckAgainstReference(bins, values, std::vector<double>(256, 0.25));
+      CheckAgainstReference(bins, values, std::vector<double>(num_bins, start));
     }
   }
 }
 
+TEST_CASE("AccumulateHistogram: uint8 bins match the reference bit for bit on every target") {
+  CheckRandomInputs<std::uint8_t>(11, 256, {0.0, 0.5, 0.97, 1.0}, 0.25);
+}
+
 TEST_CASE("AccumulateHistogram: uint16 bins match the reference bit for bit on every target") {
-  std::mt19937 rng(12);
-  for (const std::size_t n : kSizes) {
-    for (const double zero_fraction : {0.0, 0.5, 0.97}) {
-      INFO("n " << n << ", zero fraction " << zero_fraction);
-      // 1001 bins: indices above 255, so a truncating load of the bins would show.
-      const std::vector<std::uint16_t> bins = RandomBins<std::uint16_t>(rng, n, 1001);
-      const std::vector<float> values = SparseValues(rng, n, zero_fraction);
-      CheckAgainstReference(bins, values, std::vector<double>(1001, 0.0));
-    }
-  }
+  // 1001 bins: indices above 255, so a truncating load of the bins would show.
+  CheckRandomInputs<std::uint16_t>(12, 1001, {0.0, 0.5, 0.97}, 0.0);
 }
 
 TEST_CASE("AccumulateHistogram: unaligned starts and tails match the reference") {
