@@ -20,11 +20,6 @@ namespace {
 
 constexpr double kMaxNmse = 1e-10;
 
-struct NamedBelief {
-  std::string name;
-  Belief belief;
-};
-
 std::vector<NamedBelief> Beliefs(const SyntheticGrid& grid) {
   return {{"random", RandomBelief(grid, 7)},
           {"sparse", SparseBelief(grid, 25, 11)},
@@ -45,6 +40,25 @@ std::vector<std::vector<float>> LogRows(int beams, int bins, std::uint32_t seed)
 void CheckClose(double got, double want, double rel, const std::string& what) {
   INFO(what << ": got " << got << " want " << want);
   CHECK(std::abs(got - want) <= rel * std::max(1e-300, std::abs(want)));
+}
+
+// Applies `update` to the reference, the Vulkan and the CPU backend, prints the
+// Vulkan belief's errors, and checks its belief and mass kept against both;
+// `what` names the update.
+template <typename Update>
+void CheckUpdate(const std::string& what, FilterBackend& reference, FilterBackend& vk,
+                 FilterBackend& cpu, const Update& update) {
+  const double want = update(reference).mass_kept;
+  const double got = update(vk).mass_kept;
+  const double cpu_mass = update(cpu).mass_kept;
+  const double nmse = Nmse(vk.GetBelief(), reference.GetBelief());
+  const double nmse_cpu = Nmse(vk.GetBelief(), cpu.GetBelief());
+  std::printf("NMSE %s: vs reference %.3g, vs cpu %.3g\n", what.c_str(), nmse, nmse_cpu);
+  INFO(what);
+  CHECK(nmse < kMaxNmse);
+  CHECK(nmse_cpu < kMaxNmse);
+  CheckClose(got, want, 1e-5, "mass kept");
+  CheckClose(got, cpu_mass, 1e-5, "mass kept vs cpu");
 }
 
 }  // namespace
@@ -85,18 +99,9 @@ TEST_CASE("Vulkan: motion update matches the reference") {
         reference.SetBelief(start.belief);
         cpu.SetBelief(start.belief);
         vk->SetBelief(start.belief);
-        const double want = reference.ApplyMotion(plan).mass_kept;
-        const double got = vk->ApplyMotion(plan).mass_kept;
-        const double cpu_mass = cpu.ApplyMotion(plan).mass_kept;
-        const double nmse = Nmse(vk->GetBelief(), reference.GetBelief());
-        const double nmse_cpu = Nmse(vk->GetBelief(), cpu.GetBelief());
-        std::printf("NMSE motion %-6s plan %zu %s: vs reference %.3g, vs cpu %.3g\n",
-                    start.name.c_str(), k, float_partials ? "f32" : "f64", nmse, nmse_cpu);
-        INFO(start.name << " plan " << k << " float_partials " << float_partials);
-        CHECK(nmse < kMaxNmse);
-        CHECK(nmse_cpu < kMaxNmse);
-        CheckClose(got, want, 1e-5, "mass kept");
-        CheckClose(got, cpu_mass, 1e-5, "mass kept vs cpu");
+        CheckUpdate(
+            "motion " + start.name + " plan " + std::to_string(k) + " " + Partials(float_partials),
+            reference, *vk, cpu, [&](FilterBackend& backend) { return backend.ApplyMotion(plan); });
       }
     }
     REQUIRE(vk->status().ok());
@@ -124,19 +129,10 @@ TEST_CASE("Vulkan: sensor update matches the reference, uint8 and uint16 tables"
         vk->SetBelief(start.belief);
         // Two updates in a row: the second sees the first's flushed zeros.
         for (int round = 0; round < 2; ++round) {
-          const double want = reference.ApplyBeams(beams).mass_kept;
-          const double got = vk->ApplyBeams(beams).mass_kept;
-          const double cpu_mass = cpu.ApplyBeams(beams).mass_kept;
-          const double nmse = Nmse(vk->GetBelief(), reference.GetBelief());
-          const double nmse_cpu = Nmse(vk->GetBelief(), cpu.GetBelief());
-          std::printf("NMSE beams  %-6s bins %d round %d %s: vs reference %.3g, vs cpu %.3g\n",
-                      start.name.c_str(), bins, round, float_partials ? "f32" : "f64", nmse,
-                      nmse_cpu);
-          INFO(start.name << " bins " << bins << " round " << round << " f32 " << float_partials);
-          CHECK(nmse < kMaxNmse);
-          CHECK(nmse_cpu < kMaxNmse);
-          CheckClose(got, want, 1e-5, "mass kept");
-          CheckClose(got, cpu_mass, 1e-5, "mass kept vs cpu");
+          CheckUpdate("beams " + start.name + " bins " + std::to_string(bins) + " round " +
+                          std::to_string(round) + " " + Partials(float_partials),
+                      reference, *vk, cpu,
+                      [&](FilterBackend& backend) { return backend.ApplyBeams(beams); });
         }
       }
       REQUIRE(vk->status().ok());
@@ -161,7 +157,7 @@ TEST_CASE("Vulkan: normalization and entropy match the reference") {
       const double nmse = Nmse(vk->GetBelief(), reference.GetBelief());
       const double h_vk = vk->Entropy(), h_ref = reference.Entropy();
       std::printf("NMSE normalize %-6s %s: %.3g; entropy %.9f vs %.9f (rel %.2g)\n",
-                  start.name.c_str(), float_partials ? "f32" : "f64", nmse, h_vk, h_ref,
+                  start.name.c_str(), Partials(float_partials), nmse, h_vk, h_ref,
                   std::abs(h_vk - h_ref) / h_ref);
       CHECK(nmse < 1e-12);
       CheckClose(h_vk, h_ref, 1e-6, start.name + " entropy");

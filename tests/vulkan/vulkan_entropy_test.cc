@@ -16,11 +16,6 @@
 namespace amloc::testing {
 namespace {
 
-struct NamedBelief {
-  std::string name;
-  Belief belief;
-};
-
 std::vector<NamedBelief> Beliefs(const SyntheticGrid& grid) {
   return {{"dense", RandomBelief(grid, 17)},
           {"sparse", SparseBelief(grid, 12, 19)},
@@ -79,8 +74,7 @@ TEST_CASE("Vulkan: range histograms match the reference, uint8 and uint16 tables
           for (std::size_t o = 0; o < offsets.size(); ++o) {
             const double nmse = Nmse(got[o], want[o]);
             std::printf("NMSE histogram %-6s bins %d table %d offset %3d %s: %.3g\n",
-                        start.name.c_str(), bins, t, offsets[o], float_partials ? "f32" : "f64",
-                        nmse);
+                        start.name.c_str(), bins, t, offsets[o], Partials(float_partials), nmse);
             INFO(start.name << " bins " << bins << " table " << t << " offset " << offsets[o]);
             CHECK(nmse < 1e-24);
           }
@@ -134,8 +128,7 @@ TEST_CASE("Vulkan: exhaustive expected entropy matches the reference") {
           const double got = vk->ExhaustiveExpectedEntropy(table, offset, likelihood, bins);
           const double rel = std::abs(got - want) / std::abs(want);
           std::printf("exhaustive %-6s bins %d offset %d %s: %.12f vs %.12f (rel %.2g)\n",
-                      start.name.c_str(), bins, offset, float_partials ? "f32" : "f64", got, want,
-                      rel);
+                      start.name.c_str(), bins, offset, Partials(float_partials), got, want, rel);
           INFO(start.name << " bins " << bins << " offset " << offset << " f32 " << float_partials);
           CHECK(rel < (float_partials ? 1e-5 : 1e-11));
         }

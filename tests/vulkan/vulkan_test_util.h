@@ -50,8 +50,17 @@ Belief RandomBelief(const SyntheticGrid& grid, std::uint32_t seed);
 Belief SparseBelief(const SyntheticGrid& grid, int cells, std::uint32_t seed);
 Belief BlobBelief(const SyntheticGrid& grid, double cx, double cy, double sigma_cells);
 
+// A belief the backends are compared on, and its name in the output.
+struct NamedBelief {
+  std::string name;
+  Belief belief;
+};
+
 // Returns Σ (a − b)² / Σ b² over the real cells (0 when both are zero).
 double Nmse(const Belief& a, const Belief& b);
+
+// Returns "f32" for float partials, else "f64" (for the printed comparisons).
+inline const char* Partials(bool float_partials) { return float_partials ? "f32" : "f64"; }
 
 // Returns a Vulkan backend allowed on CPU devices (lavapipe), with float partials
 // when `float_partials`; fails the test on error.
