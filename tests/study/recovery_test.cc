@@ -10,7 +10,9 @@
 #include "engine/backend/reference_backend.h"
 #include "engine/filter/motion_model.h"
 #include "engine/sensor/beam_model.h"
-#include "tests/engine/engine_test_util.h"
+#include "tests/support/backends.h"
+#include "tests/support/belief_stats.h"
+#include "tests/support/grids.h"
 
 namespace amloc {
 namespace {
