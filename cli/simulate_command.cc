@@ -52,8 +52,8 @@ int RunSimulateCommand(SimulateArgs& args) {
   o.config.odometry.rot_bias_per_m = DegreesToRadians(args.rot_bias_deg_per_m);
   o.config.odometry.rot_sigma_per_sqrt_m = DegreesToRadians(args.rot_sigma_deg_per_sqrt_m);
   if (args.no_noise) {
-    o.config.sonar_noise = SonarNoise::None();
-    o.config.laser_noise = LaserNoise::None();
+    o.config.sonar_noise = RangeNoise::None();
+    o.config.laser_noise = RangeNoise::None();
     o.config.odometry = OdometryError::None();
   }
   const bool quiet = args.quiet;
@@ -174,7 +174,7 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
   command->add_option("--laser-max-range", c.laser.max_range, "Laser maximum range (m)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  SonarNoise& sn = c.sonar_noise;
+  RangeNoise& sn = c.sonar_noise;
   command
       ->add_option("--sonar-sigma", sn.range_sigma, "Sonar noise: std. dev. of a correct echo (m)")
       ->capture_default_str()
@@ -185,7 +185,7 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
-      ->add_option("--sonar-specular", sn.specular_miss_prob,
+      ->add_option("--sonar-specular", sn.miss_prob,
                    "Sonar noise: probability of a specular miss (reads max range)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
@@ -196,7 +196,7 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
       ->add_option("--sonar-random", sn.random_prob, "Sonar noise: probability of a random reading")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  LaserNoise& ln = c.laser_noise;
+  RangeNoise& ln = c.laser_noise;
   command->add_option("--laser-sigma", ln.range_sigma, "Laser noise: std. dev. of a reading (m)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -148,12 +148,12 @@ int RunResolutions(StudyArgs& args) {
       continue;
     }
     PrintOptional("%9.1f ", g.peak_rss_mb);
-    PrintOptional("%9.2f ", g.per_update_ms);
-    PrintOptional("%8.0f ", g.first_within_step);
-    PrintOptional("%8.3f ", g.fraction_within_after_first);
-    PrintOptional("%8.3f ", g.median_error_xy_m);
-    PrintOptional("%8.0f ", g.mode_first_collapsed_step);
-    PrintOptional("%8.3f", g.mode_fraction_collapsed_after_first);
+    PrintOptional("%9.2f ", g.per_update_ms());
+    PrintOptional("%8.0f ", g.metrics.first_within_step);
+    PrintOptional("%8.3f ", g.metrics.fraction_within_after_first);
+    PrintOptional("%8.3f ", g.metrics.median_error_xy_m);
+    PrintOptional("%8.0f ", g.mode.first_collapsed_step);
+    PrintOptional("%8.3f", g.mode.fraction_collapsed_after_first);
     std::printf("\n");
   }
   const ResolutionFits& fits = result.value().fits;

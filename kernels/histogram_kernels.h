@@ -1,5 +1,5 @@
 // The kernel of the exact expected entropy: the belief mass per expected-range
-// bin, A_d = Σ_{i: bins[i] = d} values[i] (DESIGN.md §1).
+// bin, A_d = Σ_{i: bins[i] = d} values[i] (docs/model.md §1).
 //
 // Dispatched at run time like belief_kernels.h. A scatter-add has no profitable
 // SIMD form on these targets; the vector code skips runs of zero mass a whole

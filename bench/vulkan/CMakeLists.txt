@@ -2,6 +2,6 @@
 if(NOT TARGET amloc_vulkan)
   return()
 endif()
-add_executable(amloc_vulkan_bench ${PROJECT_SOURCE_DIR}/bench/vulkan_bench.cc)
+add_executable(amloc_vulkan_bench vulkan_bench.cc)
 target_link_libraries(amloc_vulkan_bench PRIVATE amloc_bench_world amloc_vulkan
                                                  benchmark::benchmark)

@@ -1,24 +1,19 @@
 #include "engine/app/nav_policy.h"
 
-namespace amloc {
+#include "engine/common/enum_names.h"
 
-std::string NavPolicyName(NavPolicy policy) {
-  switch (policy) {
-    case NavPolicy::kActive:
-      return "active";
-    case NavPolicy::kWander:
-      return "wander";
-    case NavPolicy::kWall:
-      return "wall";
-  }
-  return "?";
-}
+namespace amloc {
+namespace {
+
+constexpr EnumName<NavPolicy> kNavPolicyNames[] = {
+    {NavPolicy::kActive, "active"}, {NavPolicy::kWander, "wander"}, {NavPolicy::kWall, "wall"}};
+
+}  // namespace
+
+std::string NavPolicyName(NavPolicy policy) { return NameOf(policy, kNavPolicyNames); }
 
 Result<NavPolicy> ParseNavPolicy(const std::string& name, const std::string& field) {
-  if (name == "active") return NavPolicy::kActive;
-  if (name == "wander") return NavPolicy::kWander;
-  if (name == "wall") return NavPolicy::kWall;
-  return MakeError("", 0, field, "expected active, wander or wall, got '" + name + "'");
+  return ParseName(name, kNavPolicyNames, field);
 }
 
 }  // namespace amloc

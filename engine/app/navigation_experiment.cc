@@ -93,7 +93,7 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
   if (!world.ok()) return world.error();
   NavigationExperimentSummary summary;
   std::array<double, 4>& region = summary.start_region;
-  summary.start_region_source = "--start-region";
+  summary.start_region_source = "given";
   if (options.start_region) {
     region = *options.start_region;
   } else if (auto corridor = CorridorOfMap(options.base.world.map_path)) {

@@ -51,7 +51,7 @@ struct NavigationExperimentSummary {
   std::uint64_t seed = 0;
   double budget_s = 0;
   std::array<double, 4> start_region{};  // world x0, y0, x1, y1
-  std::string start_region_source;
+  std::string start_region_source;  // "given", "corridor of the rooms sidecar" or "whole map"
   double success_mass = 0;
   Tolerance tolerance;
   GridGeometry grid;

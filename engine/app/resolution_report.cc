@@ -21,6 +21,16 @@ std::string Csv(const std::optional<double>& v, const char* format = "%.6g") {
 }
 std::string Csv(const std::optional<int>& v) { return v ? std::to_string(*v) : ""; }
 
+// Returns the `field` of the row's run timing, absent where the grid was refused.
+std::optional<double> TimingOf(const ResolutionRow& r, double LocalizeSummary::Timing::*field) {
+  return r.timing ? std::optional<double>((*r.timing).*field) : std::nullopt;
+}
+
+// Returns the `field` of the row's final estimate, absent where the grid was refused.
+std::optional<double> FinalOf(const ResolutionRow& r, double Pose2::*field) {
+  return r.final_pose ? std::optional<double>((*r.final_pose).*field) : std::nullopt;
+}
+
 // The columns of the rows that ran, as the fits and the plots use them.
 struct RunColumns {
   std::vector<double> cells, per_update, first_updates, memory, peak;
@@ -31,7 +41,7 @@ RunColumns ColumnsOf(const std::vector<ResolutionRow>& rows) {
   for (const ResolutionRow& r : rows) {
     if (r.refused) continue;
     c.cells.push_back(r.cells);
-    c.per_update.push_back(r.per_update_ms.value_or(std::nan("")));
+    c.per_update.push_back(r.per_update_ms().value_or(std::nan("")));
     c.first_updates.push_back(r.first_updates_ms.value_or(std::nan("")));
     c.memory.push_back(r.memory_mb);
     c.peak.push_back(r.peak_rss_mb.value_or(std::nan("")));
@@ -50,19 +60,22 @@ Status WriteResolutionCsv(const std::string& path, const std::vector<ResolutionR
       "mode_first_collapsed_step,mode_fraction_collapsed_after_first,final_x,final_y,final_theta,"
       "note\n";
   for (const ResolutionRow& r : rows) {
+    const LocalizationMetrics& m = r.metrics;
     std::string note = r.note;
     std::replace(note.begin(), note.end(), '"', '\'');
     csv += Csv(std::optional<double>(r.xy_res)) + "," + std::to_string(r.angles) + "," +
            std::to_string(r.nx) + "," + std::to_string(r.ny) + "," +
            Csv(std::optional<double>(r.cells), "%.0f") + "," + r.status() + "," +
            Csv(std::optional<double>(r.memory_mb), "%.1f") + "," + Csv(r.peak_rss_mb, "%.1f") +
-           "," + Csv(r.per_update_ms, "%.3f") + "," + Csv(r.first_updates_ms, "%.3f") + "," +
-           Csv(r.model_s, "%.3f") + "," + Csv(r.total_s, "%.3f") + "," + std::to_string(r.steps) +
-           "," + Csv(r.first_within_step) + "," + Csv(r.converged_step) + "," +
-           Csv(r.fraction_within_after_first, "%.4f") + "," + Csv(r.median_error_xy_m, "%.4f") +
-           "," + Csv(r.mode_first_collapsed_step) + "," +
-           Csv(r.mode_fraction_collapsed_after_first, "%.4f") + "," + Csv(r.final_x, "%.3f") + "," +
-           Csv(r.final_y, "%.3f") + "," + Csv(r.final_theta, "%.4f") + ",\"" + note + "\"\n";
+           "," + Csv(r.per_update_ms(), "%.3f") + "," + Csv(r.first_updates_ms, "%.3f") + "," +
+           Csv(TimingOf(r, &LocalizeSummary::Timing::model_s), "%.3f") + "," +
+           Csv(TimingOf(r, &LocalizeSummary::Timing::total_s), "%.3f") + "," + std::to_string(r.steps) +
+           "," + Csv(m.first_within_step) + "," + Csv(m.converged_step) + "," +
+           Csv(m.fraction_within_after_first, "%.4f") + "," + Csv(m.median_error_xy_m, "%.4f") +
+           "," + Csv(r.mode.first_collapsed_step) + "," +
+           Csv(r.mode.fraction_collapsed_after_first, "%.4f") + "," + Csv(FinalOf(r, &Pose2::x), "%.3f") +
+           "," + Csv(FinalOf(r, &Pose2::y), "%.3f") + "," + Csv(FinalOf(r, &Pose2::theta), "%.4f") +
+           ",\"" + note + "\"\n";
   }
   return WriteTextFileAtomically(path, csv);
 }
@@ -80,19 +93,21 @@ nlohmann::json ResolutionRowsJson(const std::vector<ResolutionRow>& rows) {
          {"note", r.note},
          {"memory_mb", r.memory_mb},
          {"peak_rss_mb", OrNull(r.peak_rss_mb)},
-         {"per_update_ms", OrNull(r.per_update_ms)},
+         {"per_update_ms", OrNull(r.per_update_ms())},
          {"first_updates_ms", OrNull(r.first_updates_ms)},
-         {"model_s", OrNull(r.model_s)},
-         {"total_s", OrNull(r.total_s)},
+         {"model_s", OrNull(TimingOf(r, &LocalizeSummary::Timing::model_s))},
+         {"total_s", OrNull(TimingOf(r, &LocalizeSummary::Timing::total_s))},
          {"steps", r.steps},
-         {"first_within_step", OrNull(r.first_within_step)},
-         {"converged_step", OrNull(r.converged_step)},
-         {"fraction_within_after_first", OrNull(r.fraction_within_after_first)},
-         {"median_error_xy_m", OrNull(r.median_error_xy_m)},
+         {"first_within_step", OrNull(r.metrics.first_within_step)},
+         {"converged_step", OrNull(r.metrics.converged_step)},
+         {"fraction_within_after_first", OrNull(r.metrics.fraction_within_after_first)},
+         {"median_error_xy_m", OrNull(r.metrics.median_error_xy_m)},
          {"final",
-          {{"x", OrNull(r.final_x)}, {"y", OrNull(r.final_y)}, {"theta", OrNull(r.final_theta)}}},
-         {"mode_first_collapsed_step", OrNull(r.mode_first_collapsed_step)},
-         {"mode_fraction_collapsed_after_first", OrNull(r.mode_fraction_collapsed_after_first)}});
+          {{"x", OrNull(FinalOf(r, &Pose2::x))},
+           {"y", OrNull(FinalOf(r, &Pose2::y))},
+           {"theta", OrNull(FinalOf(r, &Pose2::theta))}}},
+         {"mode_first_collapsed_step", OrNull(r.mode.first_collapsed_step)},
+         {"mode_fraction_collapsed_after_first", OrNull(r.mode.fraction_collapsed_after_first)}});
   }
   return grid_rows;
 }
@@ -163,18 +178,18 @@ nlohmann::json WriteResolutionPlots(const std::string& out_dir,
     PlotSeries fix = error, mode = error;
     for (const ResolutionRow* r : list) {
       error.x.push_back(r->xy_res);
-      error.y.push_back(r->median_error_xy_m.value_or(std::nan("")));
+      error.y.push_back(r->metrics.median_error_xy_m.value_or(std::nan("")));
       fix.x.push_back(r->xy_res);
-      fix.y.push_back(r->first_within_step ? *r->first_within_step : std::nan(""));
+      fix.y.push_back(r->metrics.first_within_step ? *r->metrics.first_within_step : std::nan(""));
       mode.x.push_back(r->xy_res);
-      mode.y.push_back(r->mode_first_collapsed_step ? *r->mode_first_collapsed_step : std::nan(""));
+      mode.y.push_back(r->mode.first_collapsed_step ? *r->mode.first_collapsed_step : std::nan(""));
     }
     error_series.push_back(error);
     fix_series.push_back(fix);
     mode_series.push_back(mode);
   }
   const bool has_truth = std::any_of(rows.begin(), rows.end(), [](const ResolutionRow& r) {
-    return r.median_error_xy_m.has_value();
+    return r.metrics.median_error_xy_m.has_value();
   });
   if (!by_angles.empty()) {
     PlotOptions accuracy;

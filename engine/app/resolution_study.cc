@@ -64,18 +64,10 @@ std::vector<ResolutionRow> PlanGrids(const ResolutionStudyOptions& options,
 // Fills `row` from the summary of its grid's run.
 void RecordRun(const LocalizeSummary& s, ResolutionRow& row) {
   row.steps = s.steps;
-  row.per_update_ms = s.timing.per_update_ms;
-  row.model_s = s.timing.model_s;
-  row.total_s = s.timing.total_s;
-  row.first_within_step = s.metrics.first_within_step;
-  row.converged_step = s.metrics.converged_step;
-  row.fraction_within_after_first = s.metrics.fraction_within_after_first;
-  row.median_error_xy_m = s.metrics.median_error_xy_m;
-  row.final_x = s.final_pose.x;
-  row.final_y = s.final_pose.y;
-  row.final_theta = s.final_pose.theta;
-  row.mode_first_collapsed_step = s.mode.first_collapsed_step;
-  row.mode_fraction_collapsed_after_first = s.mode.fraction_collapsed_after_first;
+  row.timing = s.timing;
+  row.metrics = s.metrics;
+  row.mode = s.mode;
+  row.final_pose = s.final_pose;
 }
 
 }  // namespace

@@ -31,15 +31,18 @@ struct ResolutionRow {
   std::string note;                     // the refusal's message
   double memory_mb = 0;                 // the filter's estimate: belief, scratch and range tables
   std::optional<double> peak_rss_mb;    // measured over this grid's run
-  std::optional<double> per_update_ms;  // mean over the run's updates
   std::optional<double> first_updates_ms;  // mean of updates 2–6 (the belief still spread)
-  std::optional<double> model_s, total_s;
+  // What the grid's run found (empty where it was refused).
   int steps = 0;
-  std::optional<int> first_within_step, converged_step;
-  std::optional<double> fraction_within_after_first, median_error_xy_m;
-  std::optional<double> final_x, final_y, final_theta;  // the last estimate (world)
-  std::optional<int> mode_first_collapsed_step;
-  std::optional<double> mode_fraction_collapsed_after_first;
+  std::optional<LocalizeSummary::Timing> timing;
+  LocalizationMetrics metrics;
+  ModeCollapse mode;
+  std::optional<Pose2> final_pose;  // the last estimate (world)
+
+  // Returns the mean time per update, absent where the grid was refused.
+  std::optional<double> per_update_ms() const {
+    return timing ? std::optional<double>(timing->per_update_ms) : std::nullopt;
+  }
 
   // Returns "refused" or "ok", as resolutions.csv and the summary say.
   const char* status() const { return refused ? "refused" : "ok"; }

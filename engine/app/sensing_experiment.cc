@@ -161,7 +161,7 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
   const SensorRig rig = MakeSonarRing(options.world.sonar);
   auto model = std::make_shared<const SensorModel>(
       BuildSensorModel(*grid_map, rig, options.world.beam_model));
-  const SonarNoise noise;
+  const RangeNoise noise = RangeNoise::Sonar();
 
   const SensingPolicy policies[] = {SensingPolicy::kEntropy, SensingPolicy::kRandom};
   std::vector<std::vector<StepRecord>> records[2];
@@ -190,7 +190,7 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
         const double truth_range = TrueSonarRange(*map, Compose(point.truth, beam.mount),
                                                   beam.cone_width, rig.binning.max_range);
         filter.CorrectBeam(k,
-                           NoisySonarRange(truth_range, rig.binning.max_range, noise, reading_rng));
+                           NoisyRange(truth_range, rig.binning.max_range, noise, reading_rng));
         const auto [xy, theta] = L1Errors(filter.belief(), grid_map->WorldToGrid(point.truth));
         steps.push_back(StepRecord{k, filter.Entropy(), xy, theta});
         if (progress) progress(run, SensingPolicyName(policies[p]), i + 1);

@@ -1,5 +1,5 @@
 // The exact range histograms of every sensor that shares one range table, from
-// where the table's bin changes along θ (DESIGN.md §1, exact expected entropy).
+// where the table's bin changes along θ (docs/model.md §1, exact expected entropy).
 //
 // Along θ at a fixed cell (x, y) the expected bin is piecewise constant: a wall
 // stays in a beam over many headings. With P(β) = Σ_{θ<β} Bel(θ) the prefix sum

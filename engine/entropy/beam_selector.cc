@@ -1,24 +1,22 @@
 #include "engine/entropy/beam_selector.h"
 
+#include "engine/common/enum_names.h"
+
 namespace amloc {
+namespace {
+
+constexpr EnumName<SensingPolicy> kSensingPolicyNames[] = {{SensingPolicy::kAllBeams, "all"},
+                                                           {SensingPolicy::kEntropy, "entropy"},
+                                                           {SensingPolicy::kRandom, "random"}};
+
+}  // namespace
 
 Result<SensingPolicy> ParseSensingPolicy(const std::string& name) {
-  if (name == "all") return SensingPolicy::kAllBeams;
-  if (name == "entropy") return SensingPolicy::kEntropy;
-  if (name == "random") return SensingPolicy::kRandom;
-  return MakeError("", 0, "active_sensing", "expected entropy or random, got '" + name + "'");
+  return ParseName(name, kSensingPolicyNames, "active_sensing");
 }
 
 std::string SensingPolicyName(SensingPolicy policy) {
-  switch (policy) {
-    case SensingPolicy::kAllBeams:
-      return "all";
-    case SensingPolicy::kEntropy:
-      return "entropy";
-    case SensingPolicy::kRandom:
-      return "random";
-  }
-  return "";
+  return NameOf(policy, kSensingPolicyNames);
 }
 
 int BeamSelector::Choose(MarkovFilter& filter, const std::vector<int>& candidates) {

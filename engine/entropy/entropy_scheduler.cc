@@ -1,18 +1,13 @@
 #include "engine/entropy/entropy_scheduler.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 
+#include "engine/common/stopwatch.h"
+
 namespace amloc {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 int ArgMin(const std::vector<int>& sensors, const std::vector<double>& values) {
   if (values.empty()) return -1;
@@ -100,22 +95,22 @@ EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& g
   report.ran_on = request.method == EntropyMethod::kGaussian || !backend.Supports(op)
                       ? "host"
                       : backend.Describe();
-  const Clock::time_point start = Clock::now();
+  const Stopwatch stopwatch;
   // H of the belief normalised in double: H = H_raw / T + ln T with T = Σ Bel, so
   // that float rounding of the stored belief's sum does not reach the result.
   const double total = backend.TotalMass();
   report.prior_entropy = total > 0 ? backend.Entropy() / total + std::log(total) : 0.0;
   report.expected_entropy = RunMethod(request.method, backend, grid_map, model, report.sensors,
                                       report.prior_entropy, request.mixture);
-  report.time_ms = MillisecondsSince(start);
+  report.time_ms = stopwatch.Milliseconds();
   report.best = ArgMin(report.sensors, report.expected_entropy);
 
   if (request.validate) {
     EntropyValidation v;
-    const Clock::time_point reference_start = Clock::now();
+    const Stopwatch reference_stopwatch;
     v.exhaustive = RunMethod(EntropyMethod::kExhaustive, backend, grid_map, model, report.sensors,
                              report.prior_entropy, request.mixture);
-    v.exhaustive_ms = MillisecondsSince(reference_start);
+    v.exhaustive_ms = reference_stopwatch.Milliseconds();
     for (std::size_t i = 0; i < v.exhaustive.size(); ++i) {
       const double deviation = std::fabs(report.expected_entropy[i] - v.exhaustive[i]);
       v.max_abs_deviation = std::max(v.max_abs_deviation, deviation);

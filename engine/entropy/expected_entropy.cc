@@ -1,27 +1,24 @@
 #include "engine/entropy/expected_entropy.h"
 
+#include "engine/common/enum_names.h"
+
 #include <cmath>
 
 namespace amloc {
+namespace {
+
+constexpr EnumName<EntropyMethod> kEntropyMethodNames[] = {
+    {EntropyMethod::kExhaustive, "exhaustive"},
+    {EntropyMethod::kExact, "exact"},
+    {EntropyMethod::kGaussian, "gaussian"}};
+
+}  // namespace
 
 Result<EntropyMethod> ParseEntropyMethod(const std::string& name) {
-  if (name == "exhaustive") return EntropyMethod::kExhaustive;
-  if (name == "exact") return EntropyMethod::kExact;
-  if (name == "gaussian") return EntropyMethod::kGaussian;
-  return MakeError("", 0, "method", "expected exhaustive, exact or gaussian, got '" + name + "'");
+  return ParseName(name, kEntropyMethodNames, "method");
 }
 
-std::string EntropyMethodName(EntropyMethod method) {
-  switch (method) {
-    case EntropyMethod::kExhaustive:
-      return "exhaustive";
-    case EntropyMethod::kExact:
-      return "exact";
-    case EntropyMethod::kGaussian:
-      return "gaussian";
-  }
-  return "";
-}
+std::string EntropyMethodName(EntropyMethod method) { return NameOf(method, kEntropyMethodNames); }
 
 double MutualInformation(const std::vector<double>& mass_per_bin,
                          const LikelihoodTable& likelihood) {

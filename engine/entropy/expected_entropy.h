@@ -1,4 +1,4 @@
-// Expected entropy of reading one beam (paper eqs. 4–6), three ways (DESIGN.md §1):
+// Expected entropy of reading one beam (paper eqs. 4–6), three ways (docs/model.md §1):
 // `exhaustive`, the literal double sum over cells and readings (the reference);
 // `exact`, the identity E[H] = H(Bel) − I(D; S) over the histogram of belief mass
 // per expected-range bin; `gaussian`, the paper's §3.4 mixture approximation.

@@ -46,13 +46,10 @@ GaussianComponent FitAround(const Belief& belief, const Candidate& seed,
   const WindowMoments m = MomentsAroundCell(belief, seed.it, seed.iy, seed.ix,
                                             params.merge_radius_xy, params.merge_radius_theta,
                                             WindowShape::kSquare);
-  const double mass = m.mass;
-  Eigen::Vector3d mean = m.first;
-  const Eigen::Matrix3d& second = m.second;
+  const Eigen::Vector3d mean = m.Mean();
   GaussianComponent c;
-  c.weight = mass;
-  mean /= mass;
-  c.covariance = second / mass - mean * mean.transpose();
+  c.weight = m.mass;
+  c.covariance = m.Covariance();
   // Floor the spread at a quarter cell and bin, so the covariance is invertible and
   // a one-cell mode stays (almost all) in its cell when the mixture is sampled.
   const Eigen::Vector3d floor(std::pow(0.25 * g.xy_res(), 2), std::pow(0.25 * g.xy_res(), 2),

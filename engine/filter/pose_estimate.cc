@@ -23,12 +23,9 @@ PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index,
   const WindowMoments m = MomentsAroundCell(belief, est.cell_it, est.cell_iy, est.cell_ix,
                                             window.radius_xy, window.radius_theta,
                                             WindowShape::kDisc);
-  const double mass = m.mass;
-  Eigen::Vector3d mean = m.first;
-  const Eigen::Matrix3d& second = m.second;
-  mean /= mass;
-  est.mode_mass = mass;
-  est.covariance = second / mass - mean * mean.transpose();
+  const Eigen::Vector3d mean = m.Mean();
+  est.mode_mass = m.mass;
+  est.covariance = m.Covariance();
   est.pose = Pose2{g.CellCenterX(est.cell_ix) + mean.x(), g.CellCenterY(est.cell_iy) + mean.y(),
                    WrapAngle(peak_theta + mean.z())};
   return est;

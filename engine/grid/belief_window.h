@@ -23,6 +23,14 @@ struct WindowMoments {
   double mass = 0;                                     // Σ w
   Eigen::Vector3d first = Eigen::Vector3d::Zero();     // Σ w·d
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();    // Σ w·d·dᵀ
+
+  // Returns the mean offset Σ w·d / Σ w (mass must be positive).
+  Eigen::Vector3d Mean() const { return first / mass; }
+  // Returns the covariance of the offsets about their mean (mass must be positive).
+  Eigen::Matrix3d Covariance() const {
+    const Eigen::Vector3d mean = Mean();
+    return second / mass - mean * mean.transpose();
+  }
 };
 
 // Returns the moments of the offsets d = (Δx, Δy, Δθ) of the non-empty cells

@@ -1,7 +1,7 @@
 // The (x, y, θ) position grid: where cells lie in the world and how they are laid
 // out in memory.
 //
-// Layout (DESIGN.md §2): index (it, iy, ix) with x contiguous; each row holds
+// Layout (docs/model.md §2): index (it, iy, ix) with x contiguous; each row holds
 // `row_stride()` floats (nx rounded up to a multiple of 16, so a row is a whole
 // number of 64-byte lines); a θ slice holds ny rows. Cell (ix, iy) covers
 // [origin_x + ix·res, origin_x + (ix+1)·res) × [origin_y + iy·res, …); angle bin it

@@ -1,4 +1,4 @@
-// Beliefs on disk (DESIGN.md §4): `b.npy` holds the float32 array of shape
+// Beliefs on disk (docs/model.md §3): `b.npy` holds the float32 array of shape
 // (nθ, ny, nx) in C order, without the in-memory row padding, so numpy.load
 // opens it as is; `b.json` (same stem) holds the geometry:
 //

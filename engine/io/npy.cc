@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "engine/common/enum_names.h"
 #include "engine/io/atomic_file.h"
 
 namespace amloc {
@@ -286,15 +287,9 @@ Result<NpyArray<T>> ReadNpyImpl(const std::string& path, NpyDtype want) {
 }  // namespace
 
 const char* NpyDescr(NpyDtype dtype) {
-  switch (dtype) {
-    case NpyDtype::kFloat32:
-      return "<f4";
-    case NpyDtype::kUint8:
-      return "|u1";
-    case NpyDtype::kUint16:
-      return "<u2";
-  }
-  return "?";
+  static constexpr EnumName<NpyDtype> kDescrs[] = {
+      {NpyDtype::kFloat32, "<f4"}, {NpyDtype::kUint8, "|u1"}, {NpyDtype::kUint16, "<u2"}};
+  return NameOf(dtype, kDescrs);
 }
 
 std::size_t NpyItemSize(NpyDtype dtype) {

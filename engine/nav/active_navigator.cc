@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/common/enum_names.h"
 #include "engine/common/stopwatch.h"
 
 namespace amloc {
@@ -22,14 +23,19 @@ bool NearStalledTarget(const std::vector<NavStall>& stalls, double ahead, double
 
 }  // namespace
 
+namespace {
+
+constexpr EnumName<OccupancyMethod> kOccupancyMethodNames[] = {
+    {OccupancyMethod::kMixture, "mixture"}, {OccupancyMethod::kExact, "exact"}};
+
+}  // namespace
+
 std::string OccupancyMethodName(OccupancyMethod method) {
-  return method == OccupancyMethod::kExact ? "exact" : "mixture";
+  return NameOf(method, kOccupancyMethodNames);
 }
 
 Result<OccupancyMethod> ParseOccupancyMethod(const std::string& name, const std::string& field) {
-  if (name == "mixture") return OccupancyMethod::kMixture;
-  if (name == "exact") return OccupancyMethod::kExact;
-  return MakeError("", 0, field, "expected mixture or exact, got '" + name + "'");
+  return ParseName(name, kOccupancyMethodNames, field);
 }
 
 NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const OccupancyField& field,

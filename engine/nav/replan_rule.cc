@@ -1,22 +1,19 @@
 #include "engine/nav/replan_rule.h"
 
-namespace amloc {
+#include "engine/common/enum_names.h"
 
-std::string ReplanReasonName(ReplanReason reason) {
-  switch (reason) {
-    case ReplanReason::kFirst:
-      return "first";
-    case ReplanReason::kReached:
-      return "reached";
-    case ReplanReason::kBelief:
-      return "belief";
-    case ReplanReason::kPeriod:
-      return "period";
-    case ReplanReason::kStuck:
-      return "stuck";
-  }
-  return "?";
-}
+namespace amloc {
+namespace {
+
+constexpr EnumName<ReplanReason> kReplanReasonNames[] = {{ReplanReason::kFirst, "first"},
+                                                         {ReplanReason::kReached, "reached"},
+                                                         {ReplanReason::kBelief, "belief"},
+                                                         {ReplanReason::kPeriod, "period"},
+                                                         {ReplanReason::kStuck, "stuck"}};
+
+}  // namespace
+
+std::string ReplanReasonName(ReplanReason reason) { return NameOf(reason, kReplanReasonNames); }
 
 ReplanRule::ReplanRule(const ReplanParams& params, const Pose2& odom)
     : params_(params), progress_pose_(odom) {}

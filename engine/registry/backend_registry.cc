@@ -1,6 +1,7 @@
 #include "engine/registry/backend_registry.h"
 
 #include "engine/backend/cpu_backend.h"
+#include "engine/common/enum_names.h"
 
 #ifdef AMLOC_HAVE_VULKAN
 #include "engine/vulkan/device.h"
@@ -27,10 +28,9 @@ bool HasVulkanGpu() {
 #endif
 
 Result<BackendKind> ParseBackendKind(const std::string& name) {
-  if (name == "auto") return BackendKind::kAuto;
-  if (name == "cpu") return BackendKind::kCpu;
-  if (name == "vulkan") return BackendKind::kVulkan;
-  return MakeError("", 0, "backend", "expected auto, cpu or vulkan, got '" + name + "'");
+  static constexpr EnumName<BackendKind> kBackendNames[] = {
+      {BackendKind::kAuto, "auto"}, {BackendKind::kCpu, "cpu"}, {BackendKind::kVulkan, "vulkan"}};
+  return ParseName(name, kBackendNames, "backend");
 }
 
 BackendChoice CreateBackend(const BackendRequest& request,

@@ -1,5 +1,5 @@
 // The expected-range tables D: for every grid cell and heading, the range bin a
-// beam would read in the map (DESIGN.md §1, sensor update).
+// beam would read in the map (docs/model.md §1, sensor update).
 //
 // Sensor k mounted at angle β_k reads, at cell (it, iy, ix), table
 // `beam_table[k]` at slice (it + beam_offset[k]) mod ntheta. A table is cast for a

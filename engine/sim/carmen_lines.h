@@ -1,4 +1,4 @@
-// Formatting CARMEN log lines (DESIGN.md §4): `NAME fields… ipc_timestamp host
+// Formatting CARMEN log lines (docs/model.md §3): `NAME fields… ipc_timestamp host
 // logger_timestamp`, metres and radians.
 #ifndef AMLOC_ENGINE_SIM_CARMEN_LINES_H_
 #define AMLOC_ENGINE_SIM_CARMEN_LINES_H_

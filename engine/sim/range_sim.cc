@@ -25,15 +25,14 @@ double TrueSonarRange(const OccupancyMap& map, const Pose2& sensor, double cone_
   return range;
 }
 
-double NoisySonarRange(double true_range, double max_range, const SonarNoise& noise,
-                       SimRandom& rng) {
+double NoisyRange(double true_range, double max_range, const RangeNoise& noise, SimRandom& rng) {
   const double u = rng.Uniform();
   double reading;
-  if (u < noise.specular_miss_prob) {
+  if (u < noise.miss_prob) {
     reading = max_range;
-  } else if (u < noise.specular_miss_prob + noise.short_prob) {
+  } else if (u < noise.miss_prob + noise.short_prob) {
     reading = rng.TruncatedExponential(noise.short_lambda, true_range);
-  } else if (u < noise.specular_miss_prob + noise.short_prob + noise.random_prob) {
+  } else if (u < noise.miss_prob + noise.short_prob + noise.random_prob) {
     reading = rng.Uniform(0, max_range);
   } else if (true_range >= max_range) {
     reading = max_range;  // nothing in reach: no echo
@@ -41,22 +40,6 @@ double NoisySonarRange(double true_range, double max_range, const SonarNoise& no
     reading = true_range + rng.Gaussian(noise.range_sigma + noise.range_sigma_per_m * true_range);
   }
   return std::clamp(reading, noise.min_range, max_range);
-}
-
-double NoisyLaserRange(double true_range, double max_range, const LaserNoise& noise,
-                       SimRandom& rng) {
-  const double u = rng.Uniform();
-  double reading;
-  if (u < noise.max_reading_prob) {
-    reading = max_range;
-  } else if (u < noise.max_reading_prob + noise.random_prob) {
-    reading = rng.Uniform(0, max_range);
-  } else if (true_range >= max_range) {
-    reading = max_range;
-  } else {
-    reading = true_range + rng.Gaussian(noise.range_sigma);
-  }
-  return std::clamp(reading, 0.0, max_range);
 }
 
 }  // namespace amloc

@@ -12,32 +12,26 @@
 
 namespace amloc {
 
-// Sonar noise: each reading is one of a correct echo (Gaussian about the true
-// range), a specular miss (the echo bounced away: reads the maximum range), a
-// short reading (crosstalk, an unmapped obstacle: exponential below the true
-// range) or a random reading (uniform over [0, max]). The probabilities of the
-// last three are given; a correct echo takes the rest.
-struct SonarNoise {
-  double range_sigma = 0.03;         // metres, standard deviation of a correct echo
-  double range_sigma_per_m = 0.01;   // metres added to it per metre of range
-  double specular_miss_prob = 0.05;  // reads max_range
-  double short_prob = 0.03;          // exponential below the true range
-  double short_lambda = 0.5;         // 1/metres, rate of the short readings
-  double random_prob = 0.02;         // uniform in [0, max_range]
-  double min_range = 0.05;           // metres: no reading is shorter (the transducer's ring-down)
+// Range noise: each reading is one of a correct echo (Gaussian about the true
+// range), a missed echo (it bounced away: reads the maximum range), a short
+// reading (crosstalk, an unmapped obstacle: exponential below the true range) or a
+// random reading (uniform over [0, max]). The probabilities of the last three are
+// given; a correct echo takes the rest.
+struct RangeNoise {
+  double range_sigma = 0;        // metres, standard deviation of a correct echo
+  double range_sigma_per_m = 0;  // metres added to it per metre of range
+  double miss_prob = 0;          // reads max_range
+  double short_prob = 0;         // exponential below the true range
+  double short_lambda = 0.5;     // 1/metres, rate of the short readings
+  double random_prob = 0;        // uniform in [0, max_range]
+  double min_range = 0;          // metres: no reading is shorter
 
+  // Returns a sonar's noise: specular misses, crosstalk and a ring-down of 5 cm.
+  static RangeNoise Sonar() { return RangeNoise{0.03, 0.01, 0.05, 0.03, 0.5, 0.02, 0.05}; }
+  // Returns a laser's noise: a tight echo, rare maximum and random readings.
+  static RangeNoise Laser() { return RangeNoise{0.01, 0, 0.005, 0, 0.5, 0.005, 0}; }
   // Returns a model without noise (every reading is the true range).
-  static SonarNoise None() { return SonarNoise{0, 0, 0, 0, 0.5, 0, 0}; }
-};
-
-// Laser noise: Gaussian on range, occasional max-range (no return) and random readings.
-struct LaserNoise {
-  double range_sigma = 0.01;
-  double max_reading_prob = 0.005;
-  double random_prob = 0.005;
-
-  // Returns a model without noise.
-  static LaserNoise None() { return LaserNoise{0, 0, 0}; }
+  static RangeNoise None() { return RangeNoise{}; }
 };
 
 // Returns the true range a sonar at `sensor` (its world pose, axis along theta)
@@ -47,13 +41,8 @@ struct LaserNoise {
 double TrueSonarRange(const OccupancyMap& map, const Pose2& sensor, double cone_width,
                       double max_range, double max_ray_spacing = DegreesToRadians(1.0));
 
-// Returns `true_range` with sonar noise drawn from `rng` (ranges in [min_range, max_range]).
-double NoisySonarRange(double true_range, double max_range, const SonarNoise& noise,
-                       SimRandom& rng);
-
-// Returns `true_range` with laser noise drawn from `rng` (ranges in [0, max_range]).
-double NoisyLaserRange(double true_range, double max_range, const LaserNoise& noise,
-                       SimRandom& rng);
+// Returns `true_range` with `noise` drawn from `rng` (ranges in [min_range, max_range]).
+double NoisyRange(double true_range, double max_range, const RangeNoise& noise, SimRandom& rng);
 
 // Returns the world pose of a sensor mounted at `mount` (robot frame) on a robot at `robot`.
 inline Pose2 SensorWorldPose(const Pose2& robot, const Pose2& mount) {

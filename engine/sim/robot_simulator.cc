@@ -153,7 +153,7 @@ SimScan RobotSimulator::Scan() {
       const double truth_range =
           TrueSonarRange(map, SensorWorldPose(truth_, beam.mount), beam.cone_width, max_range);
       // Draw the noise of every sonar, read or not, so a seed gives the same world.
-      const double reading = NoisySonarRange(truth_range, max_range, config_.sonar_noise, rng_);
+      const double reading = NoisyRange(truth_range, max_range, config_.sonar_noise, rng_);
       if (only_sonar_next_ < 0 || static_cast<std::size_t>(only_sonar_next_) == k)
         scan.ranges[k] = Reported(reading, "%.4f");
     }
@@ -167,7 +167,7 @@ SimScan RobotSimulator::Scan() {
       ray.theta = laser_world.theta - kPi / 2 + i * kPi / laser.beams;
       const double truth_range = TrueSonarRange(map, ray, 0.0, laser.max_range);
       scan.ranges[static_cast<std::size_t>(i)] = Reported(
-          NoisyLaserRange(truth_range, laser.max_range, config_.laser_noise, rng_), "%.3f");
+          NoisyRange(truth_range, laser.max_range, config_.laser_noise, rng_), "%.3f");
     }
   }
   ++stats_.scans;

@@ -50,9 +50,9 @@ struct SimConfig {
   OdometryError odometry;
   SensorKind sensor = SensorKind::kSonar;
   SonarRingSpec sonar;  // the ring's geometry (B21 by default)
-  SonarNoise sonar_noise;
+  RangeNoise sonar_noise = RangeNoise::Sonar();
   SimLaserSpec laser;
-  LaserNoise laser_noise;
+  RangeNoise laser_noise = RangeNoise::Laser();
   double step_s = 0.05;        // simulation and control step
   double odom_period_s = 0.1;  // an ODOM line this often
   double scan_period_s = 0.5;  // a range scan (with ODOM and TRUEPOS) this often

@@ -1,4 +1,4 @@
-// The simulator's readings as CARMEN log lines (DESIGN.md §4), what a real
+// The simulator's readings as CARMEN log lines (docs/model.md §3), what a real
 // robot's logger would write: the header, then per step ODOM every
 // odom_period_s, and with each scan ODOM, SONAR or FLASER, and TRUEPOS.
 #ifndef AMLOC_ENGINE_SIM_SIM_LOG_H_

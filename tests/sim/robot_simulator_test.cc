@@ -55,7 +55,7 @@ double MarchedSonarRange(const OccupancyMap& map, const Pose2& sensor, double co
 SimConfig Quiet(Pose2 start) {
   SimConfig config;
   config.start = start;
-  config.sonar_noise = SonarNoise::None();
+  config.sonar_noise = RangeNoise::None();
   config.odometry = OdometryError::None();
   return config;
 }
@@ -222,18 +222,18 @@ TEST_CASE("Odometry drifts from the truth only by its noise") {
 
 TEST_CASE("Sensor noise: specular misses read max range, others stay in range") {
   SimRandom rng(3);
-  SonarNoise noise;
-  noise.specular_miss_prob = 0.2;
+  RangeNoise noise = RangeNoise::Sonar();
+  noise.miss_prob = 0.2;
   int at_max = 0;
   for (int i = 0; i < 10000; ++i) {
-    const double r = NoisySonarRange(2.0, 6.5, noise, rng);
+    const double r = NoisyRange(2.0, 6.5, noise, rng);
     REQUIRE(r >= noise.min_range);
     REQUIRE(r <= 6.5);
     at_max += r == 6.5;
   }
   CHECK(at_max == Approx(0.2 * 10000).margin(150));  // random readings never hit 6.5 exactly
-  SonarNoise none = SonarNoise::None();
-  CHECK(NoisySonarRange(2.0, 6.5, none, rng) == 2.0);
+  RangeNoise none = RangeNoise::None();
+  CHECK(NoisyRange(2.0, 6.5, none, rng) == 2.0);
 }
 
 TEST_CASE("Remote commands: parse, read one sonar, go to a relative point, stop") {
