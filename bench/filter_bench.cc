@@ -20,19 +20,26 @@ void ReportCells(benchmark::State& state, const BenchWorld& world, double bytes_
   state.counters["cells"] = cells;
 }
 
+// Times `update` of `backend`, each time from a uniform belief (the reset untimed).
+template <typename Update>
+void TimeFromUniform(benchmark::State& state, const BenchWorld& world, FilterBackend& backend,
+                     const Update& update) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    backend.SetBelief(UniformBelief(world.grid_map->geometry, world.grid_map->free.data()));
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(update());
+  }
+  ReportCells(state, world, 2 * sizeof(float));
+}
+
 // One odometry step: 0.3 m ahead and a 5° turn, default noise, on a uniform belief.
 void MotionUpdate(benchmark::State& state, bool reference) {
   const BenchWorld& world = WorldOf(state);
   auto backend = MakeBackend(world, reference);
   const MotionPlan plan = PlanMotion(IncrementBetween(Pose2{0, 0, 0}, Pose2{0.3, 0.02, 0.087}),
                                      OdometryNoise{}, world.grid_map->geometry);
-  for (auto _ : state) {
-    state.PauseTiming();
-    backend->SetBelief(UniformBelief(world.grid_map->geometry, world.grid_map->free.data()));
-    state.ResumeTiming();
-    benchmark::DoNotOptimize(backend->ApplyMotion(plan));
-  }
-  ReportCells(state, world, 2 * sizeof(float));
+  TimeFromUniform(state, world, *backend, [&] { return backend->ApplyMotion(plan); });
 }
 
 // A 24-sonar scan's update with normalisation, on a uniform belief.
@@ -40,13 +47,7 @@ void SensorUpdate(benchmark::State& state, bool reference) {
   const BenchWorld& world = WorldOf(state);
   auto backend = MakeBackend(world, reference);
   const std::vector<BeamLikelihood> beams = world.ScanLikelihoods();
-  for (auto _ : state) {
-    state.PauseTiming();
-    backend->SetBelief(UniformBelief(world.grid_map->geometry, world.grid_map->free.data()));
-    state.ResumeTiming();
-    benchmark::DoNotOptimize(backend->ApplyBeams(beams));
-  }
-  ReportCells(state, world, 2 * sizeof(float));
+  TimeFromUniform(state, world, *backend, [&] { return backend->ApplyBeams(beams); });
 }
 
 void Normalize(benchmark::State& state, bool reference) {

@@ -5,10 +5,19 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 
 namespace amloc::cli {
 
+// Runs the chosen command and returns its exit code; -1 when it was not chosen.
 using CommandRunner = std::function<int()>;
+
+// Returns the runner of `command`: run(*args) once it was chosen on the command line.
+template <typename Args>
+CommandRunner RunWhenChosen(const CLI::App* command, std::shared_ptr<Args> args,
+                            int (*run)(Args&)) {
+  return [command, args, run]() -> int { return *command ? run(*args) : -1; };
+}
 
 // `amloc localize`: passive global localization over a log.
 CommandRunner AddLocalizeCommand(CLI::App& app);

@@ -12,88 +12,84 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
       ->required()
       ->check(CLI::ExistingFile);
   command.add_option("--xy-res", options.xy_res, "Grid cell size in metres")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command.add_option("--angles", options.angles, "Heading bins over 360 degrees")
-      ->capture_default_str()
       ->check(CLI::Range(1, 36000));
   if (sensors == SensorChoice::kSonarOnly) {
     raw.sensor = "sonar";
   } else {
     command.add_option("--sensor", raw.sensor, "Range sensor: sonar or laser")
-        ->capture_default_str()
         ->check(CLI::IsMember({"sonar", "laser"}));
     command
         .add_option("--beams", options.laser.beams,
                     "Laser beams used per scan, evenly spaced (0 = all)")
-        ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
     command
         .add_option("--laser-max-range", options.laser.max_range,
                     "Laser readings beyond this (m) are no-readings")
-        ->capture_default_str()
         ->check(CLI::PositiveNumber);
   }
   command.add_option("--sonar-max-range", options.sonar.max_range, "Sonar maximum range (m)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       .add_option("--range-bin", options.laser.bin_width,
                   "Range bin width in metres (both sensors)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber)
       ->each([&options](const std::string&) { options.sonar.bin_width = options.laser.bin_width; });
   BeamModelParams& beam = options.beam_model;
   command.add_option("--hit-sigma", beam.hit_sigma, "Beam model: std. dev. of a hit (m)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       .add_option("--short-lambda", beam.short_lambda, "Beam model: rate of short readings (1/m)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command.add_option("--weight-hit", beam.weight_hit, "Beam model: weight of hits")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command.add_option("--weight-short", beam.weight_short, "Beam model: weight of short readings")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command.add_option("--weight-max", beam.weight_max, "Beam model: weight of max-range readings")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       .add_option("--weight-random", beam.weight_random, "Beam model: weight of random readings")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   OdometryNoise& noise = options.noise;
   command
       .add_option("--noise-rot-per-rot", noise.rot_per_rot, "Odometry: rad of noise per rad turned")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       .add_option("--noise-rot-per-trans", noise.rot_per_trans, "Odometry: rad of noise per metre")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       .add_option("--noise-trans-per-trans", noise.trans_per_trans,
                   "Odometry: m of noise per metre")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       .add_option("--noise-trans-per-rot", noise.trans_per_rot,
                   "Odometry: m of noise per rad turned")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command.add_option("--backend", raw.backend, "Compute backend: auto, cpu or vulkan")
-      ->capture_default_str()
       ->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
   command.add_option("--threads", options.backend.threads, "Worker threads (0 = all cores)")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       .add_option("--memory-limit-gb", raw.memory_limit_gb,
                   "Refuse grids needing more (GiB; 0 = half of physical memory)")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+}
+
+void AddToleranceOptions(CLI::App& command, Tolerance& tolerance) {
+  command.add_option("--tolerance-xy", tolerance.xy_m, "Within tolerance: metres");
+  command.add_option("--tolerance-theta", tolerance.theta_deg, "Within tolerance: degrees");
+}
+
+void AddLogFormatOption(CLI::App& command, std::string& format) {
+  command.add_option("--format", format, "Log format")
+      ->check(CLI::IsMember({"auto", "carmen", "wean"}));
+}
+
+LogFormat LogFormatOf(const std::string& format) {
+  return format == "carmen" ? LogFormat::kCarmen
+         : format == "wean" ? LogFormat::kWean
+                            : LogFormat::kAuto;
 }
 
 Status Resolve(const CommonOptions& raw, WorldOptions& options) {

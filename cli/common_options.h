@@ -5,7 +5,11 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
+#include "engine/entropy/beam_selector.h"
+#include "engine/entropy/expected_entropy.h"
+#include "engine/eval/localization_metrics.h"
 #include "engine/world/world.h"
 
 namespace amloc::cli {
@@ -25,6 +29,30 @@ enum class SensorChoice { kSonarOrLaser, kSonarOnly };
 // With kSonarOnly (the simulated B21 ring) the laser options are left out.
 void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& raw,
                       SensorChoice sensors = SensorChoice::kSonarOrLaser);
+
+// Adds `flag`, one of the names in the engine's table `names`, converted straight
+// into `value` (whose value before parsing is the default shown).
+template <typename Enum, std::size_t N>
+CLI::Option* AddChoice(CLI::App& command, const std::string& flag, Enum& value,
+                       const EnumName<Enum> (&names)[N], const std::string& help) {
+  std::vector<std::string> choices;
+  for (const EnumName<Enum>& entry : names) choices.push_back(entry.name);
+  return command
+      .add_option_function<std::string>(
+          flag,
+          [&value, &names](const std::string& name) { value = ParseName(name, names, "").value(); },
+          help)
+      ->check(CLI::IsMember(choices))
+      ->default_str(NameOf(value, names));
+}
+
+// Adds --tolerance-xy and --tolerance-theta: what counts as localized.
+void AddToleranceOptions(CLI::App& command, Tolerance& tolerance);
+
+// Adds --format (auto, carmen or wean) bound to `format`.
+void AddLogFormatOption(CLI::App& command, std::string& format);
+// Returns the log format named by --format.
+LogFormat LogFormatOf(const std::string& format);
 
 // Copies the textual choices into `options`; returns an error for a bad choice.
 Status Resolve(const CommonOptions& raw, WorldOptions& options);

@@ -11,15 +11,11 @@ namespace {
 struct EntropyArgs {
   EntropyOptions options;
   CommonOptions raw;
-  std::string method = "exact";
 };
 
 int RunEntropyCommand(EntropyArgs& args) {
   Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return ReportError(resolved.error());
-  Result<EntropyMethod> method = ParseEntropyMethod(args.method);
-  if (!method.ok()) return ReportError(method.error());
-  args.options.request.method = method.value();
   Result<nlohmann::json> report = RunEntropy(args.options);
   if (!report.ok()) return ReportError(report.error());
   const nlohmann::json& r = report.value();
@@ -59,27 +55,19 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
   command->add_option("--belief", args->options.belief_path, "Belief .npy with its JSON sidecar")
       ->required()
       ->check(CLI::ExistingFile);
-  command->add_option("--method", args->method, "exhaustive, exact or gaussian")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"exhaustive", "exact", "gaussian"}));
+  AddChoice(*command, "--method", args->options.request.method, kEntropyMethodNames,
+            "Expected entropy: exhaustive, exact or gaussian");
   command->add_flag("--validate", args->options.request.validate,
                     "Also run exhaustive and report the deviation");
-  command
-      ->add_option("--gaussian-threshold", args->options.request.mixture.threshold,
-                   "gaussian: maxima above this fraction of the peak")
-      ->capture_default_str();
-  command
-      ->add_option("--gaussian-components", args->options.request.mixture.components,
-                   "gaussian: at most this many Gaussians")
-      ->capture_default_str();
+  command->add_option("--gaussian-threshold", args->options.request.mixture.threshold,
+                      "gaussian: maxima above this fraction of the peak");
+  command->add_option("--gaussian-components", args->options.request.mixture.components,
+                      "gaussian: at most this many Gaussians");
   command
       ->add_option("--log", args->options.log_path, "Laser beam angles from this log's first scan")
       ->check(CLI::ExistingFile);
   command->add_option("--json", args->options.json_path, "Write the report as JSON");
-  return [args, command]() -> int {
-    if (!*command) return -1;
-    return RunEntropyCommand(*args);
-  };
+  return RunWhenChosen(command, args, RunEntropyCommand);
 }
 
 }  // namespace amloc::cli

@@ -11,16 +11,12 @@ namespace {
 struct SensingExperimentArgs {
   SensingExperimentOptions options;
   CommonOptions raw;
-  std::string entropy_method = "exact";
 };
 
 int RunSensingExperimentCommand(SensingExperimentArgs& args) {
   args.raw.sensor = "sonar";
   Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return ReportError(resolved.error());
-  Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
-  if (!method.ok()) return ReportError(method.error());
-  args.options.method = method.value();
   int last_run = 0;
   Result<nlohmann::json> summary =
       RunSensingExperiment(args.options, [&](int run, const std::string& policy, int step) {
@@ -57,16 +53,12 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
       "Figs. 15-16: one sonar reading per step, by expected entropy or at random");
   AddCommonOptions(*command, sensing->options.world, sensing->raw);
   command->add_option("--runs", sensing->options.runs, "Runs, each from a random true pose")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--steps", sensing->options.steps, "Sonar readings per run")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--seed", sensing->options.seed, "Seed of the start poses, motion and noise")
-      ->capture_default_str();
-  command->add_option("--entropy-method", sensing->entropy_method, "exact, gaussian or exhaustive")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
+  command->add_option("--seed", sensing->options.seed, "Seed of the start poses, motion and noise");
+  AddChoice(*command, "--entropy-method", sensing->options.method, kEntropyMethodNames,
+            "Expected entropy: exact, gaussian or exhaustive");
   command->add_option("--out", sensing->options.out_dir, "Output directory")->required();
   CommandRunner navigation = AddNavigationExperimentCommand(*experiment);
   return [sensing, command, navigation]() -> int {

@@ -18,8 +18,6 @@ struct LocalizeArgs {
   LocalizeOptions options;
   CommonOptions raw;
   std::string format = "auto";
-  std::string sensing = "all";
-  std::string entropy_method = "exact";
   bool quiet = false;
 };
 
@@ -66,15 +64,7 @@ int RunLocalizeCommand(LocalizeArgs& args) {
   if (args.options.input.log_path.empty() == args.options.input.connect.empty()) {
     return ReportError(MakeError("", 0, "--log", "give either --log FILE or --connect HOST:PORT"));
   }
-  Result<SensingPolicy> sensing = ParseSensingPolicy(args.sensing);
-  if (!sensing.ok()) return ReportError(sensing.error());
-  args.options.sensing = sensing.value();
-  Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
-  if (!method.ok()) return ReportError(method.error());
-  args.options.sensing_method = method.value();
-  args.options.input.log_format = args.format == "carmen" ? LogFormat::kCarmen
-                            : args.format == "wean" ? LogFormat::kWean
-                                                    : LogFormat::kAuto;
+  args.options.input.log_format = LogFormatOf(args.format);
   if (!args.options.outputs.png_dir.empty()) {
     Status made = EnsureDirectory(args.options.outputs.png_dir, "png_dir");
     if (!made.ok()) return ReportError(made.error());
@@ -86,9 +76,8 @@ int RunLocalizeCommand(LocalizeArgs& args) {
   printer->EndLine();
   if (!summary.ok()) return ReportError(summary.error());
   const LocalizeSummary& s = summary.value();
-  std::printf("updates %d  final (%.3f, %.3f, %.1f deg)  entropy %.3f\n", s.steps,
-              s.final_pose.x, s.final_pose.y, s.final_pose.theta * 180.0 / 3.14159265358979,
-              s.final_entropy);
+  std::printf("updates %d  final (%.3f, %.3f, %.1f deg)  entropy %.3f\n", s.steps, s.final_pose.x,
+              s.final_pose.y, s.final_pose.theta * 180.0 / 3.14159265358979, s.final_entropy);
   if (s.metrics.first_within_step) {
     std::printf("first within tolerance at update %d, %.1f%% of updates within after it",
                 *s.metrics.first_within_step,
@@ -113,62 +102,45 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "localize", "Passive global localization over a recorded log, from a uniform prior");
   AddCommonOptions(*command, args->options.world, args->raw);
-  command->add_option("--log", args->options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
+  command
+      ->add_option("--log", args->options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
       ->check(CLI::ExistingFile);
   command->add_option("--connect", args->options.input.connect,
                       "Instead of --log: a live robot's HOST:PORT streaming CARMEN lines");
   command
       ->add_option("--stall-timeout", args->options.input.stall_timeout_s,
                    "Live robot: seconds of silence after which it counts as lost")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--format", args->format, "Log format")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "carmen", "wean"}));
-  command->add_option("--poses", args->options.outputs.poses_csv, "Write one CSV row per sensor update");
-  command->add_option("--summary", args->options.outputs.summary_json, "Write the run's summary JSON");
+  AddLogFormatOption(*command, args->format);
+  command->add_option("--poses", args->options.outputs.poses_csv,
+                      "Write one CSV row per sensor update");
+  command->add_option("--summary", args->options.outputs.summary_json,
+                      "Write the run's summary JSON");
   command->add_option("--belief-out", args->options.outputs.belief_out,
                       "Write the final belief (.npy + .json)");
   command
       ->add_option("--belief", args->options.prior_belief,
                    "Start from this belief (.npy) instead of uniform")
       ->check(CLI::ExistingFile);
-  command->add_option("--png", args->options.outputs.png_dir, "Write belief pictures into this directory");
-  command
-      ->add_option("--png-every", args->options.outputs.png_every,
-                   "Picture at updates 1-5, every N-th and the last")
-      ->capture_default_str();
-  command
-      ->add_option("--max-steps", args->options.input.max_steps, "Stop after N updates (0 = whole log)")
-      ->capture_default_str();
-  command->add_option("--tolerance-xy", args->options.tolerance.xy_m, "Within tolerance: metres")
-      ->capture_default_str();
-  command
-      ->add_option("--tolerance-theta", args->options.tolerance.theta_deg,
-                   "Within tolerance: degrees")
-      ->capture_default_str();
-  command
-      ->add_option("--active-sensing", args->sensing,
-                   "Read one beam per scan: entropy (min expected entropy) or random")
-      ->check(CLI::IsMember({"all", "entropy", "random"}));
-  command
-      ->add_option("--entropy-method", args->entropy_method,
-                   "Expected entropy for --active-sensing entropy: exact, gaussian or exhaustive")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
-  command->add_option("--seed", args->options.seed, "Seed of --active-sensing random")
-      ->capture_default_str();
+  command->add_option("--png", args->options.outputs.png_dir,
+                      "Write belief pictures into this directory");
+  command->add_option("--png-every", args->options.outputs.png_every,
+                      "Picture at updates 1-5, every N-th and the last");
+  command->add_option("--max-steps", args->options.input.max_steps,
+                      "Stop after N updates (0 = whole log)");
+  AddToleranceOptions(*command, args->options.tolerance);
+  AddChoice(*command, "--active-sensing", args->options.sensing, kSensingPolicyNames,
+            "Read one beam per scan: entropy (min expected entropy) or random");
+  AddChoice(*command, "--entropy-method", args->options.sensing_method, kEntropyMethodNames,
+            "Expected entropy for --active-sensing entropy: exact, gaussian or exhaustive");
+  command->add_option("--seed", args->options.seed, "Seed of --active-sensing random");
   command
       ->add_option("--recovery", args->options.recovery,
                    "Kidnapped robot: uniform share mixed into the belief each update (0 = off)")
-      ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--strict", args->options.input.strict, "Stop at the first malformed log line");
   command->add_flag("--quiet", args->quiet, "No progress lines");
-  return [args, command]() -> int {
-    if (!*command) return -1;
-    return RunLocalizeCommand(*args);
-  };
+  return RunWhenChosen(command, args, RunLocalizeCommand);
 }
 
 }  // namespace amloc::cli

@@ -7,6 +7,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"amloc: active Markov localization on a dense (x, y, theta) probability grid"};
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // every --help shows the defaults
   app.set_version_flag("--version", "amloc 0.1.0");
   std::vector<amloc::cli::CommandRunner> commands{
       amloc::cli::AddLocalizeCommand(app), amloc::cli::AddModelCommand(app),

@@ -57,10 +57,7 @@ CommandRunner AddModelCommand(CLI::App& app) {
   command->add_option("--log", args->log, "Take the laser's beam angles from this log's first scan")
       ->check(CLI::ExistingFile);
   command->add_option("--out", args->out, "Output directory")->required();
-  return [args, command]() -> int {
-    if (!*command) return -1;
-    return RunModelCommand(*args);
-  };
+  return RunWhenChosen(command, args, RunModelCommand);
 }
 
 }  // namespace amloc::cli

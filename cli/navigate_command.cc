@@ -23,9 +23,7 @@ constexpr int kNavAngles = 72;
 struct NavArgs {
   NavigateOptions options;
   CommonOptions raw;
-  std::string policy = "active";
   std::string start;
-  std::string occupancy_method = "mixture";
   std::string start_region;
   double scan_sigma_theta_deg = RadiansToDegrees(ScanEntropyParams{}.scan_sigma_theta);
 };
@@ -37,63 +35,41 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
   AddCommonOptions(command, args.options.world, args.raw, SensorChoice::kSonarOnly);
   NavigateOptions& o = args.options;
   NavParams& nav = o.nav;
-  command.add_option("--budget", o.budget_s, "Simulated seconds allowed to localize")
-      ->capture_default_str();
-  command.add_option("--alpha", nav.alpha, "Eq. 9: weight of the path cost v(a) against E_a[H]")
-      ->capture_default_str();
-  command.add_option("--target-spacing", nav.target_spacing, "Metres between target points")
-      ->capture_default_str();
-  command.add_option("--target-reach", nav.target_reach, "Targets out to +-reach metres")
-      ->capture_default_str();
-  command
-      .add_option("--entropy-stride", nav.entropy_stride,
-                  "E_a[H] on every n-th target point each way")
-      ->capture_default_str();
-  command.add_option("--components", nav.mixture.components, "Gaussians of the belief's mixture")
-      ->capture_default_str();
+  command.add_option("--budget", o.budget_s, "Simulated seconds allowed to localize");
+  command.add_option("--alpha", nav.alpha, "Eq. 9: weight of the path cost v(a) against E_a[H]");
+  command.add_option("--target-spacing", nav.target_spacing, "Metres between target points");
+  command.add_option("--target-reach", nav.target_reach, "Targets out to +-reach metres");
+  command.add_option("--entropy-stride", nav.entropy_stride,
+                     "E_a[H] on every n-th target point each way");
+  command.add_option("--components", nav.mixture.components, "Gaussians of the belief's mixture");
   command
       .add_option("--scan-sigma-xy", nav.entropy.scan_sigma_xy,
                   "E_a[H] (mixture): metres one full scan pins the position down to")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       .add_option("--scan-sigma-theta", args.scan_sigma_theta_deg,
                   "E_a[H] (mixture): degrees one full scan pins the heading down to")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command.add_option("--occupancy-method", args.occupancy_method, "P_occ(a): mixture or exact")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"mixture", "exact"}));
-  command
-      .add_option("--occupancy-cost", nav.cost.occupancy_cost_per_m,
-                  "Eq. 8: cost per metre of P_occ = 1")
-      ->capture_default_str();
-  command
-      .add_option("--travel-cost", nav.cost.travel_cost_per_m, "Eq. 8: cost per metre of travel")
-      ->capture_default_str();
-  command
-      .add_option("--success-mass", o.success_mass,
-                  "Success: this share of Bel within 0.5 m and 15 deg of the truth")
-      ->capture_default_str();
+  AddChoice(command, "--occupancy-method", nav.occupancy_method, kOccupancyMethodNames,
+            "P_occ(a): mixture or exact");
+  command.add_option("--occupancy-cost", nav.cost.occupancy_cost_per_m,
+                     "Eq. 8: cost per metre of P_occ = 1");
+  command.add_option("--travel-cost", nav.cost.travel_cost_per_m,
+                     "Eq. 8: cost per metre of travel");
+  command.add_option("--success-mass", o.success_mass,
+                     "Success: this share of Bel within 0.5 m and 15 deg of the truth");
 }
 
 Status ResolveNav(NavArgs& args) {
   args.options.nav.entropy.scan_sigma_theta = DegreesToRadians(args.scan_sigma_theta_deg);
   Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return resolved;
-  Result<OccupancyMethod> method =
-      ParseOccupancyMethod(args.occupancy_method, "--occupancy-method");
-  if (!method.ok()) return method.error();
-  args.options.nav.occupancy_method = method.value();
   return {};
 }
 
 int RunNavigateCommand(NavArgs& args) {
   Status resolved = ResolveNav(args);
   if (!resolved.ok()) return ReportError(resolved.error());
-  Result<NavPolicy> policy = ParseNavPolicy(args.policy, "--policy");
-  if (!policy.ok()) return ReportError(policy.error());
-  args.options.policy = policy.value();
   if (!args.start.empty()) {
     Result<Pose2> start = ParsePose(args.start, "--start");
     if (!start.ok()) return ReportError(start.error());
@@ -129,13 +105,14 @@ int RunNavigateCommand(NavArgs& args) {
   if (s.success) {
     std::printf(
         "%s: localized after %.1f s and %.1f m (%d scans, %d decisions, %.1f ms per decision)\n",
-        args.policy.c_str(), *s.time_s, s.distance_m, s.scans, s.decisions, s.decision_ms_mean);
+        NavPolicyName(args.options.policy).c_str(), *s.time_s, s.distance_m, s.scans, s.decisions,
+        s.decision_ms_mean);
   } else {
     std::printf(
         "%s: not localized within %.0f s (%.1f m driven; final entropy %.2f, mass near truth "
         "%.3f)\n",
-        args.policy.c_str(), args.options.budget_s, s.distance_m, s.final_state.entropy,
-        s.final_state.mass_near_truth);
+        NavPolicyName(args.options.policy).c_str(), args.options.budget_s, s.distance_m,
+        s.final_state.entropy, s.final_state.mass_near_truth);
   }
   return 0;
 }
@@ -180,13 +157,10 @@ CommandRunner AddNavigateCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "navigate", "One closed-loop active-navigation run against the in-process simulator");
   AddNavOptions(*command, *args);
-  command->add_option("--policy", args->policy, "active, wander or wall")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"active", "wander", "wall"}));
+  AddChoice(*command, "--policy", args->options.policy, kNavPolicyNames, "active, wander or wall");
   command->add_option("--start", args->start,
                       "True start pose x,y,theta (world, metres, degrees); default: random");
-  command->add_option("--seed", args->options.seed, "Seed of the simulator and the random start")
-      ->capture_default_str();
+  command->add_option("--seed", args->options.seed, "Seed of the simulator and the random start");
   command->add_option("--path", args->options.path_csv,
                       "CSV of the true, odometry and estimated path");
   command->add_option("--belief-series", args->options.belief_csv,
@@ -196,27 +170,21 @@ CommandRunner AddNavigateCommand(CLI::App& app) {
   command->add_option(
       "--figures", args->options.figures_dir,
       "Directory for Bel, P_occ, v, E[H], E[H]+alpha*v of the first decisions and the path");
-  command->add_option("--figure-decisions", args->options.figure_decisions, "Decisions pictured")
-      ->capture_default_str();
+  command->add_option("--figure-decisions", args->options.figure_decisions, "Decisions pictured");
   command->add_flag("--validate", args->options.validate,
                     "At each decision, the sampled full-grid E[H] beside the mixture's (summary: "
                     "validation)");
   command
       ->add_option("--validate-targets", args->options.validation.targets,
                    "Targets compared per decision: the chosen one and the best others")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       ->add_option("--validate-samples", args->options.validation.samples,
                    "Draws of the sampled reference per target")
-      ->capture_default_str()
       ->check(CLI::Range(2, 100000));
   command->add_flag("!--keep-going", args->options.stop_on_success,
                     "Run the whole budget after success");
-  return [args, command]() -> int {
-    if (!*command) return -1;
-    return RunNavigateCommand(*args);
-  };
+  return RunWhenChosen(command, args, RunNavigateCommand);
 }
 
 CommandRunner AddNavigationExperimentCommand(CLI::App& experiment) {
@@ -227,13 +195,11 @@ CommandRunner AddNavigationExperimentCommand(CLI::App& experiment) {
       "Sec. 4.1: active, wander and wall policies from the same random starts");
   AddNavOptions(*command, *args);
   command->add_option("--runs", options->runs, "Start poses (each policy runs from each)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option(
       "--start-region", args->start_region,
       "World box x0,y0,x1,y1 of start poses (default: the map's corridor, else the whole map)");
-  command->add_option("--seed", options->seed, "Seed of the start poses and simulators")
-      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the start poses and simulators");
   command->add_option("--out", options->out_dir, "Output directory")->required();
   command->add_flag("--figures", options->figures, "Decision pictures and the path of every run");
   return [args, options, command]() -> int {

@@ -117,29 +117,22 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
       ->add_option("--speedup", o.speedup,
                    "When serving: simulated seconds per wall-clock second (0 = as fast as the "
                    "client reads)")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--port-file", args->port_file, "When serving: write the bound port here");
   command
       ->add_option("--accept-timeout", o.accept_timeout_s,
                    "When serving: seconds to wait for a client")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command
       ->add_option("--stall-timeout", o.stall_timeout_s,
                    "When serving: a client not reading for this many seconds is dropped")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--start", args->start,
                       "True start pose x,y,theta (metres, world frame; theta in degrees); "
                       "default: random free pose from the seed");
-  command->add_option("--seed", c.seed, "Random seed (motion noise, sensor noise, wandering)")
-      ->capture_default_str();
-  command->add_option("--duration", o.duration_s, "Simulated seconds")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  command->add_option("--seed", c.seed, "Random seed (motion noise, sensor noise, wandering)");
+  command->add_option("--duration", o.duration_s, "Simulated seconds")->check(CLI::PositiveNumber);
   command->add_option("--controller", args->controller, "waypoints, wander, wall-follow or none")
-      ->capture_default_str()
       ->check(CLI::IsMember({"waypoints", "wander", "wall-follow", "none"}));
   command->add_option("--waypoints", args->waypoints,
                       "Points to visit, world metres: \"x,y x,y ...\" (or ';'-separated)");
@@ -148,100 +141,69 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
       "--no-stop", [&o](std::int64_t) { o.stop_when_done = false; },
       "Keep running (standing still) after the last waypoint until --duration");
   command->add_option("--wall-side", args->wall_side, "wall-follow: keep the wall on this side")
-      ->capture_default_str()
       ->check(CLI::IsMember({"right", "left"}));
   command
       ->add_option("--wall-distance", o.wall_follow.distance, "wall-follow: metres from the wall")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--sensor", args->sensor, "Range sensor: sonar (B21 ring) or laser (FLASER)")
-      ->capture_default_str()
       ->check(CLI::IsMember({"sonar", "laser"}));
-  command->add_option("--sonars", c.sonar.count, "Sonars in the ring")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 360));
-  command->add_option("--sonar-spacing", c.sonar.spacing, "Angle between sonars (rad)")
-      ->capture_default_str();
+  command->add_option("--sonars", c.sonar.count, "Sonars in the ring")->check(CLI::Range(1, 360));
+  command->add_option("--sonar-spacing", c.sonar.spacing, "Angle between sonars (rad)");
   command->add_option("--sonar-cone", c.sonar.cone_width, "Sonar cone, full opening angle (rad)")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--sonar-max-range", c.sonar.max_range, "Sonar maximum range (m)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--laser-beams", c.laser.beams, "Laser beams over 180 degrees")
-      ->capture_default_str()
       ->check(CLI::Range(2, 3600));
   command->add_option("--laser-max-range", c.laser.max_range, "Laser maximum range (m)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   RangeNoise& sn = c.sonar_noise;
   command
       ->add_option("--sonar-sigma", sn.range_sigma, "Sonar noise: std. dev. of a correct echo (m)")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--sonar-sigma-per-m", sn.range_sigma_per_m,
                    "Sonar noise: extra std. dev. per metre")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--sonar-specular", sn.miss_prob,
                    "Sonar noise: probability of a specular miss (reads max range)")
-      ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--sonar-short", sn.short_prob, "Sonar noise: probability of a short reading")
-      ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   command
       ->add_option("--sonar-random", sn.random_prob, "Sonar noise: probability of a random reading")
-      ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   RangeNoise& ln = c.laser_noise;
   command->add_option("--laser-sigma", ln.range_sigma, "Laser noise: std. dev. of a reading (m)")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   OdometryError& oe = c.odometry;
   command
       ->add_option("--odom-trans-sigma", oe.trans_sigma_per_sqrt_m,
                    "Odometry error: std. dev. of the distance after 1 m (grows with sqrt)")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--odom-rot-sigma", oe.rot_sigma_per_sqrt_rad,
                    "Odometry error: std. dev. (rad) of the heading after turning 1 rad")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--odom-drift-sigma", args->rot_sigma_deg_per_sqrt_m,
                    "Odometry error: std. dev. (deg) of the heading after driving 1 m")
-      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  command
-      ->add_option("--odom-scale-bias", oe.trans_scale_bias,
-                   "Odometry error: systematic fraction of the distance")
-      ->capture_default_str();
-  command
-      ->add_option("--odom-rot-bias", args->rot_bias_deg_per_m,
-                   "Odometry error: systematic heading drift (deg per metre)")
-      ->capture_default_str();
+  command->add_option("--odom-scale-bias", oe.trans_scale_bias,
+                      "Odometry error: systematic fraction of the distance");
+  command->add_option("--odom-rot-bias", args->rot_bias_deg_per_m,
+                      "Odometry error: systematic heading drift (deg per metre)");
   command->add_flag("--no-noise", args->no_noise, "Perfect sensors and odometry");
-  command->add_option("--radius", c.robot.radius, "Robot radius (m)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  command->add_option("--radius", c.robot.radius, "Robot radius (m)")->check(CLI::PositiveNumber);
   command->add_option("--max-speed", c.robot.max_speed, "Maximum speed (m/s)")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--scan-period", c.scan_period_s, "Seconds between range scans")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--odom-period", c.odom_period_s, "Seconds between ODOM lines")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_flag("--quiet", args->quiet, "No progress lines");
-  return [args, command]() -> int {
-    if (!*command) return -1;
-    return RunSimulateCommand(*args);
-  };
+  return RunWhenChosen(command, args, RunSimulateCommand);
 }
 
 }  // namespace amloc::cli

@@ -93,7 +93,6 @@ struct StudyArgs {
   int runs = 4;
   int readings = 60;
   std::string starts;
-  std::string entropy_method = "exact";
   // kidnap
   std::string first = "0:25", second = "35:60";
   std::string recoveries = "0,0.05";
@@ -102,12 +101,7 @@ struct StudyArgs {
 Status ResolveStudy(StudyArgs& args) {
   Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return resolved;
-  args.options.input.log_format = args.format == "carmen" ? LogFormat::kCarmen
-                            : args.format == "wean" ? LogFormat::kWean
-                                                    : LogFormat::kAuto;
-  Result<EntropyMethod> method = ParseEntropyMethod(args.entropy_method);
-  if (!method.ok()) return method.error();
-  args.options.sensing_method = method.value();
+  args.options.input.log_format = LogFormatOf(args.format);
   InstallInterruptHandler();
   return Status();
 }
@@ -301,21 +295,14 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   study->require_subcommand(1);
   const auto common = [](CLI::App* command, StudyArgs& args) {
     AddCommonOptions(*command, args.options.world, args.raw);
-    command->add_option("--log", args.options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
+    command
+        ->add_option("--log", args.options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
         ->required()
         ->check(CLI::ExistingFile);
-    command->add_option("--format", args.format, "Log format")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"auto", "carmen", "wean"}));
+    AddLogFormatOption(*command, args.format);
     command->add_option("--out", args.out_dir, "Output directory")->required();
-    command->add_option("--tolerance-xy", args.options.tolerance.xy_m, "Within tolerance: metres")
-        ->capture_default_str();
-    command
-        ->add_option("--tolerance-theta", args.options.tolerance.theta_deg,
-                     "Within tolerance: degrees")
-        ->capture_default_str();
-    command->add_option("--seed", args.options.seed, "Seed of random beam choices")
-        ->capture_default_str();
+    AddToleranceOptions(*command, args.options.tolerance);
+    command->add_option("--seed", args.options.seed, "Seed of random beam choices");
   };
 
   CLI::App* resolutions = study->add_subcommand(
@@ -325,44 +312,36 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   // --xy-res and --angles of the common options take one number; lists here.
   resolutions->remove_option(resolutions->get_option("--xy-res"));
   resolutions->remove_option(resolutions->get_option("--angles"));
-  resolutions->add_option("--xy-res", res->xy_res, "Comma-separated xy resolutions (m)")
-      ->capture_default_str();
-  resolutions->add_option("--angles", res->angles, "Comma-separated angle counts")
-      ->capture_default_str();
-  resolutions
-      ->add_option("--max-steps", res->options.input.max_steps, "Updates per grid (0 = the whole log)")
-      ->capture_default_str();
+  resolutions->add_option("--xy-res", res->xy_res, "Comma-separated xy resolutions (m)");
+  resolutions->add_option("--angles", res->angles, "Comma-separated angle counts");
+  resolutions->add_option("--max-steps", res->options.input.max_steps,
+                          "Updates per grid (0 = the whole log)");
 
   CLI::App* active = study->add_subcommand(
       "active-sensing",
       "Replay one beam per scan, by expected entropy and at random, from several starts");
-  sensing->options.world.xy_res = 0.2;  // each replay ranks every beam by expected entropy: a coarse grid
+  sensing->options.world.xy_res =
+      0.2;  // each replay ranks every beam by expected entropy: a coarse grid
   sensing->options.world.angles = 72;
   common(active, *sensing);
   active
       ->add_option("--runs", sensing->runs,
                    "Replays per policy, from start scans spread over the log")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   active->add_option("--readings", sensing->readings, "Readings (scans, one beam each) per replay")
-      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   active->add_option("--starts", sensing->starts,
                      "Comma-separated 0-based start scans (instead of --runs)");
-  active->add_option("--entropy-method", sensing->entropy_method, "exact, gaussian or exhaustive")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"exact", "gaussian", "exhaustive"}));
+  AddChoice(*active, "--entropy-method", sensing->options.sensing_method, kEntropyMethodNames,
+            "Expected entropy: exact, gaussian or exhaustive");
 
   CLI::App* kid = study->add_subcommand("kidnap",
                                         "Splice two pieces of a CARMEN log with continuous "
                                         "odometry; localize with --recovery values");
   common(kid, *kidnap);
-  kid->add_option("--first", kidnap->first, "First piece: scans BEGIN:END (0-based, END excluded)")
-      ->capture_default_str();
-  kid->add_option("--second", kidnap->second, "Second piece, where the robot is carried to")
-      ->capture_default_str();
-  kid->add_option("--recovery", kidnap->recoveries, "Comma-separated recovery shares to compare")
-      ->capture_default_str();
+  kid->add_option("--first", kidnap->first, "First piece: scans BEGIN:END (0-based, END excluded)");
+  kid->add_option("--second", kidnap->second, "Second piece, where the robot is carried to");
+  kid->add_option("--recovery", kidnap->recoveries, "Comma-separated recovery shares to compare");
 
   return [=]() -> int {
     if (!*study) return -1;

@@ -5,16 +5,19 @@
 
 #include <string>
 
+#include "engine/common/enum_names.h"
 #include "engine/common/status.h"
 
 namespace amloc {
 
 enum class NavPolicy { kActive, kWander, kWall };
 
+// The names of each NavPolicy, as options and outputs spell them.
+inline constexpr EnumName<NavPolicy> kNavPolicyNames[] = {
+    {NavPolicy::kActive, "active"}, {NavPolicy::kWander, "wander"}, {NavPolicy::kWall, "wall"}};
+
 // Returns "active", "wander" or "wall".
 std::string NavPolicyName(NavPolicy policy);
-// Returns the policy of that name, or an error naming `field`.
-Result<NavPolicy> ParseNavPolicy(const std::string& name, const std::string& field);
 
 }  // namespace amloc
 

@@ -1,19 +1,6 @@
 #include "engine/entropy/beam_selector.h"
 
-#include "engine/common/enum_names.h"
-
 namespace amloc {
-namespace {
-
-constexpr EnumName<SensingPolicy> kSensingPolicyNames[] = {{SensingPolicy::kAllBeams, "all"},
-                                                           {SensingPolicy::kEntropy, "entropy"},
-                                                           {SensingPolicy::kRandom, "random"}};
-
-}  // namespace
-
-Result<SensingPolicy> ParseSensingPolicy(const std::string& name) {
-  return ParseName(name, kSensingPolicyNames, "active_sensing");
-}
 
 std::string SensingPolicyName(SensingPolicy policy) {
   return NameOf(policy, kSensingPolicyNames);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/enum_names.h"
 #include "engine/common/status.h"
 #include "engine/entropy/entropy_scheduler.h"
 #include "engine/filter/markov_filter.h"
@@ -21,8 +22,12 @@ enum class SensingPolicy {
   kRandom,    // one beam per step, uniformly at random
 };
 
-// Returns the policy named "all", "entropy" or "random", or an error.
-Result<SensingPolicy> ParseSensingPolicy(const std::string& name);
+// The names of each SensingPolicy, as options and outputs spell them.
+inline constexpr EnumName<SensingPolicy> kSensingPolicyNames[] = {
+    {SensingPolicy::kAllBeams, "all"},
+    {SensingPolicy::kEntropy, "entropy"},
+    {SensingPolicy::kRandom, "random"}};
+
 // Returns the policy's name.
 std::string SensingPolicyName(SensingPolicy policy);
 

@@ -1,22 +1,8 @@
 #include "engine/entropy/expected_entropy.h"
 
-#include "engine/common/enum_names.h"
-
 #include <cmath>
 
 namespace amloc {
-namespace {
-
-constexpr EnumName<EntropyMethod> kEntropyMethodNames[] = {
-    {EntropyMethod::kExhaustive, "exhaustive"},
-    {EntropyMethod::kExact, "exact"},
-    {EntropyMethod::kGaussian, "gaussian"}};
-
-}  // namespace
-
-Result<EntropyMethod> ParseEntropyMethod(const std::string& name) {
-  return ParseName(name, kEntropyMethodNames, "method");
-}
 
 std::string EntropyMethodName(EntropyMethod method) { return NameOf(method, kEntropyMethodNames); }
 

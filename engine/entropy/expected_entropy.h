@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/enum_names.h"
 #include "engine/common/status.h"
 #include "engine/sensor/beam_model.h"
 
@@ -15,8 +16,12 @@ namespace amloc {
 
 enum class EntropyMethod { kExhaustive, kExact, kGaussian };
 
-// Returns the method named "exhaustive", "exact" or "gaussian", or an error.
-Result<EntropyMethod> ParseEntropyMethod(const std::string& name);
+// The names of each EntropyMethod, as options and outputs spell them.
+inline constexpr EnumName<EntropyMethod> kEntropyMethodNames[] = {
+    {EntropyMethod::kExhaustive, "exhaustive"},
+    {EntropyMethod::kExact, "exact"},
+    {EntropyMethod::kGaussian, "gaussian"}};
+
 // Returns the method's name.
 std::string EntropyMethodName(EntropyMethod method);
 

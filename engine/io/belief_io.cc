@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/npy.h"
@@ -32,6 +33,30 @@ Result<int> IntField(const Json& j, const std::string& key, const std::string& f
     return MakeError(file, 0, key, "must be a positive integer");
   }
   return static_cast<int>(j[key].get<long long>());
+}
+
+// The geometry fields of a sidecar, in the order they are checked.
+struct GeometryFields {
+  double origin_x = 0, origin_y = 0, xy_res = 0;
+  int nx = 0, ny = 0, ntheta = 0;
+};
+
+// Reads the geometry fields; the error names the first one missing or malformed.
+Result<GeometryFields> ReadGeometryFields(const Json& j, const std::string& file) {
+  GeometryFields g;
+  for (auto [key, value] : {std::pair{"origin_x", &g.origin_x}, std::pair{"origin_y", &g.origin_y},
+                            std::pair{"xy_res", &g.xy_res}}) {
+    Result<double> read = NumberField(j, key, file);
+    if (!read.ok()) return read.error();
+    *value = read.value();
+  }
+  for (auto [key, value] :
+       {std::pair{"nx", &g.nx}, std::pair{"ny", &g.ny}, std::pair{"ntheta", &g.ntheta}}) {
+    Result<int> read = IntField(j, key, file);
+    if (!read.ok()) return read.error();
+    *value = read.value();
+  }
+  return g;
 }
 
 }  // namespace
@@ -92,20 +117,11 @@ Result<LoadedBelief> LoadBelief(const std::string& npy_path) {
     return MakeError(sidecar, 0, "format", std::string("expected \"") + kFormat + "\"");
   }
 
-  Result<double> origin_x = NumberField(j, "origin_x", sidecar);
-  if (!origin_x.ok()) return origin_x.error();
-  Result<double> origin_y = NumberField(j, "origin_y", sidecar);
-  if (!origin_y.ok()) return origin_y.error();
-  Result<double> xy_res = NumberField(j, "xy_res", sidecar);
-  if (!xy_res.ok()) return xy_res.error();
-  Result<int> nx = IntField(j, "nx", sidecar);
-  if (!nx.ok()) return nx.error();
-  Result<int> ny = IntField(j, "ny", sidecar);
-  if (!ny.ok()) return ny.error();
-  Result<int> ntheta = IntField(j, "ntheta", sidecar);
-  if (!ntheta.ok()) return ntheta.error();
-  Result<GridGeometry> geometry = GridGeometry::Create(
-      origin_x.value(), origin_y.value(), xy_res.value(), nx.value(), ny.value(), ntheta.value());
+  Result<GeometryFields> fields = ReadGeometryFields(j, sidecar);
+  if (!fields.ok()) return fields.error();
+  const GeometryFields& f = fields.value();
+  Result<GridGeometry> geometry =
+      GridGeometry::Create(f.origin_x, f.origin_y, f.xy_res, f.nx, f.ny, f.ntheta);
   if (!geometry.ok()) {
     Error e = geometry.error();
     e.file = sidecar;

@@ -133,18 +133,13 @@ double FieldReader::Number(const FieldName& field) {
 }
 
 double FieldReader::FiniteNumber(const FieldName& field) {
-  const auto token = Take(field);
-  if (!token) return 0;
-  const auto value = ParseDouble(*token);
-  if (!value) {
-    Fail(field, "not a number: " + Quote(*token));
+  const double value = Number(field);
+  if (error_) return 0;
+  if (!std::isfinite(value)) {
+    Fail(field, "must be finite, got " + Quote(fields_[next_ - 1]));
     return 0;
   }
-  if (!std::isfinite(*value)) {
-    Fail(field, "must be finite, got " + Quote(*token));
-    return 0;
-  }
-  return *value;
+  return value;
 }
 
 Pose2 FieldReader::FinitePose(std::string_view prefix, std::int64_t index) {

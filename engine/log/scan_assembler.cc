@@ -3,6 +3,36 @@
 #include <cmath>
 
 namespace amloc {
+namespace {
+
+// Returns the scan of a laser message: it carries its own odometry.
+ScanEvent LaserScan(const LaserRecord& laser) {
+  ScanEvent event;
+  event.timestamp = laser.timestamp;
+  event.odom = laser.laser_odom;
+  event.sensor_mount = Relative(laser.robot_odom, laser.laser_odom);
+  event.ranges = laser.ranges;
+  event.source = laser;
+  return event;
+}
+
+// Returns the scan of a sonar message, taken at the last odometry pose `odom`.
+ScanEvent SonarScan(const SonarRecord& sonar, const Pose2& odom) {
+  ScanEvent event;
+  event.timestamp = sonar.timestamp;
+  event.odom = odom;
+  event.ranges = sonar.ranges;
+  event.source = sonar;
+  return event;
+}
+
+}  // namespace
+
+bool ScanAssembler::Reads(SensorKind kind) {
+  if (kind == kind_) return true;
+  ++ignored_other_kind_;
+  return false;
+}
 
 std::optional<ScanEvent> ScanAssembler::Start(ScanEvent next) {
   std::optional<ScanEvent> done = std::move(pending_);
@@ -20,29 +50,10 @@ std::optional<ScanEvent> ScanAssembler::Add(const LogRecord& record) {
     return std::nullopt;
   }
   if (const auto* laser = std::get_if<LaserRecord>(&record)) {
-    if (kind_ != SensorKind::kLaser) {
-      ++ignored_other_kind_;
-      return std::nullopt;
-    }
-    ScanEvent event;
-    event.timestamp = laser->timestamp;
-    event.odom = laser->laser_odom;
-    event.sensor_mount = Relative(laser->robot_odom, laser->laser_odom);
-    event.ranges = laser->ranges;
-    event.source = *laser;
-    return Start(std::move(event));
+    return Reads(SensorKind::kLaser) ? Start(LaserScan(*laser)) : std::nullopt;
   }
   if (const auto* sonar = std::get_if<SonarRecord>(&record)) {
-    if (kind_ != SensorKind::kSonar) {
-      ++ignored_other_kind_;
-      return std::nullopt;
-    }
-    ScanEvent event;
-    event.timestamp = sonar->timestamp;
-    event.odom = last_odom_;
-    event.ranges = sonar->ranges;
-    event.source = *sonar;
-    return Start(std::move(event));
+    return Reads(SensorKind::kSonar) ? Start(SonarScan(*sonar, last_odom_)) : std::nullopt;
   }
   return std::nullopt;
 }

@@ -41,6 +41,8 @@ class ScanAssembler {
 
  private:
   std::optional<ScanEvent> Start(ScanEvent next);
+  // Returns whether scans of `kind` are assembled; counts the other kind's as ignored.
+  bool Reads(SensorKind kind);
 
   SensorKind kind_;
   std::optional<ScanEvent> pending_;

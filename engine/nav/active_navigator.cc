@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "engine/common/enum_names.h"
 #include "engine/common/stopwatch.h"
 
 namespace amloc {
+
 namespace {
 
 // Returns whether (ahead, left) lies within stall_target_radius of a stalled target.
@@ -23,19 +23,8 @@ bool NearStalledTarget(const std::vector<NavStall>& stalls, double ahead, double
 
 }  // namespace
 
-namespace {
-
-constexpr EnumName<OccupancyMethod> kOccupancyMethodNames[] = {
-    {OccupancyMethod::kMixture, "mixture"}, {OccupancyMethod::kExact, "exact"}};
-
-}  // namespace
-
 std::string OccupancyMethodName(OccupancyMethod method) {
   return NameOf(method, kOccupancyMethodNames);
-}
-
-Result<OccupancyMethod> ParseOccupancyMethod(const std::string& name, const std::string& field) {
-  return ParseName(name, kOccupancyMethodNames, field);
 }
 
 NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const OccupancyField& field,

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/enum_names.h"
 #include "engine/common/status.h"
 #include "engine/entropy/gaussian_mixture.h"
 #include "engine/filter/markov_filter.h"
@@ -25,10 +26,12 @@ namespace amloc {
 
 enum class OccupancyMethod { kMixture, kExact };
 
+// The names of each OccupancyMethod, as options and outputs spell them.
+inline constexpr EnumName<OccupancyMethod> kOccupancyMethodNames[] = {
+    {OccupancyMethod::kMixture, "mixture"}, {OccupancyMethod::kExact, "exact"}};
+
 // Returns "mixture" or "exact".
 std::string OccupancyMethodName(OccupancyMethod method);
-// Returns the method named "mixture" or "exact", or an error naming `field`.
-Result<OccupancyMethod> ParseOccupancyMethod(const std::string& name, const std::string& field);
 
 struct NavParams {
   double target_spacing = 0.2;  // metres between target points

@@ -3,6 +3,7 @@
 #include "engine/common/enum_names.h"
 
 namespace amloc {
+
 namespace {
 
 constexpr EnumName<ReplanReason> kReplanReasonNames[] = {{ReplanReason::kFirst, "first"},

@@ -8,6 +8,7 @@
 
 #include "engine/common/status.h"
 #include "engine/vulkan/device.h"
+#include "engine/vulkan/device_object.h"
 
 namespace amloc::vulkan {
 
@@ -23,23 +24,15 @@ class VulkanBuffer {
   // an error (e.g. VK_ERROR_OUT_OF_DEVICE_MEMORY).
   static Result<VulkanBuffer> Create(const VulkanDevice& device, VkDeviceSize bytes,
                                      MemoryKind kind);
-  ~VulkanBuffer() { Release(); }
-  VulkanBuffer(VulkanBuffer&& other) noexcept { *this = static_cast<VulkanBuffer&&>(other); }
-  VulkanBuffer& operator=(VulkanBuffer&& other) noexcept;
-  VulkanBuffer(const VulkanBuffer&) = delete;
-  VulkanBuffer& operator=(const VulkanBuffer&) = delete;
 
-  VkBuffer handle() const { return buffer_; }
+  VkBuffer handle() const { return buffer_.get(); }
   VkDeviceSize size() const { return size_; }
   // Returns the host address of a kHostVisible buffer (nullptr otherwise).
   void* mapped() const { return mapped_; }
 
  private:
-  void Release();
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  DeviceObject<VkDeviceMemory, vkFreeMemory> memory_;  // freeing unmaps it too
+  DeviceObject<VkBuffer, vkDestroyBuffer> buffer_;     // destroyed before its memory
   VkDeviceSize size_ = 0;
   void* mapped_ = nullptr;
 };

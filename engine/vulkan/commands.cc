@@ -1,6 +1,5 @@
 #include "engine/vulkan/commands.h"
 
-#include <utility>
 
 #include "engine/vulkan/vk_status.h"
 
@@ -21,23 +20,26 @@ Result<CommandRecorder> CommandRecorder::Create(const VulkanDevice& device,
   VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool.queueFamilyIndex = device.queue_family();
-  AMLOC_VK_RETURN_IF_ERROR(vkCreateCommandPool(self.device_, &pool, nullptr, &self.pool_),
-                           "vkCreateCommandPool");
+  AMLOC_VK_RETURN_IF_ERROR(
+      vkCreateCommandPool(self.device_, &pool, nullptr, self.pool_.Receive(self.device_)),
+      "vkCreateCommandPool");
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = self.pool_;
+  alloc.commandPool = self.pool_.get();
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
   AMLOC_VK_RETURN_IF_ERROR(vkAllocateCommandBuffers(self.device_, &alloc, &self.commands_),
                            "vkAllocateCommandBuffers");
   VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  AMLOC_VK_RETURN_IF_ERROR(vkCreateFence(self.device_, &fence, nullptr, &self.fence_),
-                           "vkCreateFence");
+  AMLOC_VK_RETURN_IF_ERROR(
+      vkCreateFence(self.device_, &fence, nullptr, self.fence_.Receive(self.device_)),
+      "vkCreateFence");
   if (device.timestamps() && max_dispatches > 0) {
     VkQueryPoolCreateInfo query{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     query.queryType = VK_QUERY_TYPE_TIMESTAMP;
     query.queryCount = 2 * max_dispatches;
-    AMLOC_VK_RETURN_IF_ERROR(vkCreateQueryPool(self.device_, &query, nullptr, &self.query_pool_),
-                             "vkCreateQueryPool");
+    AMLOC_VK_RETURN_IF_ERROR(
+        vkCreateQueryPool(self.device_, &query, nullptr, self.query_pool_.Receive(self.device_)),
+        "vkCreateQueryPool");
     self.max_queries_ = query.queryCount;
   }
   return self;
@@ -51,7 +53,7 @@ Status CommandRecorder::Begin() {
   queries_used_ = 0;
   profiled_.clear();
   timings_.clear();
-  if (profiling_) vkCmdResetQueryPool(commands_, query_pool_, 0, max_queries_);
+  if (profiling_) vkCmdResetQueryPool(commands_, query_pool_.get(), 0, max_queries_);
   return Status();
 }
 
@@ -60,7 +62,8 @@ void CommandRecorder::Dispatch(const ComputePipeline& pipeline, VkDescriptorSet 
                                std::uint32_t groups_y) {
   const bool timed = profiling_ && queries_used_ + 2 <= max_queries_;
   if (timed) {
-    vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, query_pool_, queries_used_);
+    vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, query_pool_.get(),
+                        queries_used_);
   }
   vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
   vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set,
@@ -71,7 +74,7 @@ void CommandRecorder::Dispatch(const ComputePipeline& pipeline, VkDescriptorSet 
   }
   vkCmdDispatch(commands_, groups_x, groups_y, 1);
   if (timed) {
-    vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, query_pool_,
+    vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, query_pool_.get(),
                         queries_used_ + 1);
     queries_used_ += 2;
     profiled_.push_back(pipeline.name());
@@ -104,15 +107,16 @@ Status CommandRecorder::SubmitAndWait() {
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &commands_;
-  AMLOC_VK_RETURN_IF_ERROR(vkResetFences(device_, 1, &fence_), "vkResetFences");
-  AMLOC_VK_RETURN_IF_ERROR(vkQueueSubmit(queue_, 1, &submit, fence_), "vkQueueSubmit");
-  AMLOC_VK_RETURN_IF_ERROR(vkWaitForFences(device_, 1, &fence_, VK_TRUE, kFenceTimeoutNs),
+  const VkFence fence = fence_.get();
+  AMLOC_VK_RETURN_IF_ERROR(vkResetFences(device_, 1, &fence), "vkResetFences");
+  AMLOC_VK_RETURN_IF_ERROR(vkQueueSubmit(queue_, 1, &submit, fence), "vkQueueSubmit");
+  AMLOC_VK_RETURN_IF_ERROR(vkWaitForFences(device_, 1, &fence, VK_TRUE, kFenceTimeoutNs),
                            "vkWaitForFences");
   if (queries_used_ > 0) {
     std::vector<std::uint64_t> ticks(queries_used_);
     AMLOC_VK_RETURN_IF_ERROR(
         vkGetQueryPoolResults(
-            device_, query_pool_, 0, queries_used_, ticks.size() * sizeof(std::uint64_t),
+            device_, query_pool_.get(), 0, queries_used_, ticks.size() * sizeof(std::uint64_t),
             ticks.data(), sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
         "vkGetQueryPoolResults");
     for (std::size_t i = 0; i < profiled_.size(); ++i) {
@@ -121,33 +125,6 @@ Status CommandRecorder::SubmitAndWait() {
     }
   }
   return Status();
-}
-
-CommandRecorder& CommandRecorder::operator=(CommandRecorder&& other) noexcept {
-  if (this != &other) {
-    Release();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    queue_ = std::exchange(other.queue_, VK_NULL_HANDLE);
-    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-    commands_ = std::exchange(other.commands_, VK_NULL_HANDLE);
-    fence_ = std::exchange(other.fence_, VK_NULL_HANDLE);
-    query_pool_ = std::exchange(other.query_pool_, VK_NULL_HANDLE);
-    max_queries_ = other.max_queries_;
-    period_ns_ = other.period_ns_;
-    profiling_ = other.profiling_;
-    queries_used_ = other.queries_used_;
-    profiled_ = std::move(other.profiled_);
-    timings_ = std::move(other.timings_);
-  }
-  return *this;
-}
-
-void CommandRecorder::Release() {
-  if (device_ == VK_NULL_HANDLE) return;
-  if (query_pool_ != VK_NULL_HANDLE) vkDestroyQueryPool(device_, query_pool_, nullptr);
-  if (fence_ != VK_NULL_HANDLE) vkDestroyFence(device_, fence_, nullptr);
-  if (pool_ != VK_NULL_HANDLE) vkDestroyCommandPool(device_, pool_, nullptr);  // frees commands_
-  device_ = VK_NULL_HANDLE;
 }
 
 }  // namespace amloc::vulkan

@@ -12,6 +12,7 @@
 
 #include "engine/common/status.h"
 #include "engine/vulkan/device.h"
+#include "engine/vulkan/device_object.h"
 #include "engine/vulkan/pipelines.h"
 
 namespace amloc::vulkan {
@@ -28,16 +29,9 @@ class CommandRecorder {
   // Returns a recorder on `device`'s compute queue that can time up to
   // `max_dispatches` dispatches per submission.
   static Result<CommandRecorder> Create(const VulkanDevice& device, std::uint32_t max_dispatches);
-  ~CommandRecorder() { Release(); }
-  CommandRecorder(CommandRecorder&& other) noexcept {
-    *this = static_cast<CommandRecorder&&>(other);
-  }
-  CommandRecorder& operator=(CommandRecorder&& other) noexcept;
-  CommandRecorder(const CommandRecorder&) = delete;
-  CommandRecorder& operator=(const CommandRecorder&) = delete;
 
   // Turns timestamps around each dispatch on or off (off where unsupported).
-  void set_profiling(bool on) { profiling_ = on && query_pool_ != VK_NULL_HANDLE; }
+  void set_profiling(bool on) { profiling_ = on && query_pool_.get() != VK_NULL_HANDLE; }
   bool profiling() const { return profiling_; }
 
   // Starts recording a new submission.
@@ -58,14 +52,13 @@ class CommandRecorder {
   const std::vector<DispatchTiming>& timings() const { return timings_; }
 
  private:
-  void Release();
-
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
+  // Destroyed in reverse: the query pool, the fence, then the pool (which frees commands_).
+  DeviceObject<VkCommandPool, vkDestroyCommandPool> pool_;
   VkCommandBuffer commands_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
-  VkQueryPool query_pool_ = VK_NULL_HANDLE;
+  DeviceObject<VkFence, vkDestroyFence> fence_;
+  DeviceObject<VkQueryPool, vkDestroyQueryPool> query_pool_;
   std::uint32_t max_queries_ = 0;
   double period_ns_ = 1;
   bool profiling_ = false;

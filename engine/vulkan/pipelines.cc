@@ -1,7 +1,6 @@
 #include "engine/vulkan/pipelines.h"
 
 #include <cstddef>
-#include <utility>
 
 #include "engine/vulkan/push_constants.h"
 #include "engine/vulkan/vk_status.h"
@@ -23,31 +22,35 @@ Result<PipelineLayout> PipelineLayout::Create(VkDevice device, std::uint32_t max
   set_info.bindingCount = kBindingCount;
   set_info.pBindings = bindings.data();
   AMLOC_VK_RETURN_IF_ERROR(
-      vkCreateDescriptorSetLayout(device, &set_info, nullptr, &self.set_layout_),
+      vkCreateDescriptorSetLayout(device, &set_info, nullptr, self.set_layout_.Receive(device)),
       "vkCreateDescriptorSetLayout");
   VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, kMaxPushBytes};
   VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   info.setLayoutCount = 1;
-  info.pSetLayouts = &self.set_layout_;
+  const VkDescriptorSetLayout set_layout = self.set_layout_.get();
+  info.pSetLayouts = &set_layout;
   info.pushConstantRangeCount = 1;
   info.pPushConstantRanges = &push;
-  AMLOC_VK_RETURN_IF_ERROR(vkCreatePipelineLayout(device, &info, nullptr, &self.layout_),
-                           "vkCreatePipelineLayout");
+  AMLOC_VK_RETURN_IF_ERROR(
+      vkCreatePipelineLayout(device, &info, nullptr, self.layout_.Receive(device)),
+      "vkCreatePipelineLayout");
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, max_sets * kBindingCount};
   VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool.maxSets = max_sets;
   pool.poolSizeCount = 1;
   pool.pPoolSizes = &size;
-  AMLOC_VK_RETURN_IF_ERROR(vkCreateDescriptorPool(device, &pool, nullptr, &self.pool_),
-                           "vkCreateDescriptorPool");
+  AMLOC_VK_RETURN_IF_ERROR(
+      vkCreateDescriptorPool(device, &pool, nullptr, self.pool_.Receive(device)),
+      "vkCreateDescriptorPool");
   return self;
 }
 
 Result<VkDescriptorSet> PipelineLayout::AllocateSet(const BindingBuffers& buffers) {
   VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  info.descriptorPool = pool_;
+  info.descriptorPool = pool_.get();
   info.descriptorSetCount = 1;
-  info.pSetLayouts = &set_layout_;
+  const VkDescriptorSetLayout set_layout = set_layout_.get();
+  info.pSetLayouts = &set_layout;
   VkDescriptorSet set = VK_NULL_HANDLE;
   AMLOC_VK_RETURN_IF_ERROR(vkAllocateDescriptorSets(device_, &info, &set),
                            "vkAllocateDescriptorSets");
@@ -70,32 +73,12 @@ void PipelineLayout::WriteSet(VkDescriptorSet set, const BindingBuffers& buffers
   vkUpdateDescriptorSets(device_, kBindingCount, writes.data(), 0, nullptr);
 }
 
-PipelineLayout& PipelineLayout::operator=(PipelineLayout&& other) noexcept {
-  if (this != &other) {
-    Release();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    set_layout_ = std::exchange(other.set_layout_, VK_NULL_HANDLE);
-    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
-    pool_ = std::exchange(other.pool_, VK_NULL_HANDLE);
-  }
-  return *this;
-}
-
-void PipelineLayout::Release() {
-  if (device_ == VK_NULL_HANDLE) return;
-  if (pool_ != VK_NULL_HANDLE) vkDestroyDescriptorPool(device_, pool_, nullptr);
-  if (layout_ != VK_NULL_HANDLE) vkDestroyPipelineLayout(device_, layout_, nullptr);
-  if (set_layout_ != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
-  device_ = VK_NULL_HANDLE;
-}
-
 Result<ComputePipeline> ComputePipeline::Create(VkDevice device, const PipelineLayout& layout,
                                                 const std::string& name,
                                                 const SpecConstants& spec) {
   const shaders::SpirvBlob* blob = shaders::FindSpirv(name);
   if (blob == nullptr) return MakeError("vulkan: no embedded shader '" + name + "'");
   ComputePipeline self;
-  self.device_ = device;
   self.layout_ = layout.handle();
   self.name_ = name;
   VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -119,30 +102,11 @@ Result<ComputePipeline> ComputePipeline::Create(VkDevice device, const PipelineL
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = &spec_info;
   info.layout = layout.handle();
-  const VkResult created =
-      vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &self.pipeline_);
+  const VkResult created = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr,
+                                                    self.pipeline_.Receive(device));
   vkDestroyShaderModule(device, module, nullptr);
   AMLOC_VK_RETURN_IF_ERROR(created, "vkCreateComputePipelines(" + name + ")");
   return self;
-}
-
-ComputePipeline& ComputePipeline::operator=(ComputePipeline&& other) noexcept {
-  if (this != &other) {
-    Release();
-    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-    pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
-    layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
-    name_ = std::move(other.name_);
-  }
-  return *this;
-}
-
-void ComputePipeline::Release() {
-  if (device_ != VK_NULL_HANDLE && pipeline_ != VK_NULL_HANDLE) {
-    vkDestroyPipeline(device_, pipeline_, nullptr);
-  }
-  pipeline_ = VK_NULL_HANDLE;
-  device_ = VK_NULL_HANDLE;
 }
 
 }  // namespace amloc::vulkan

@@ -13,6 +13,7 @@
 
 #include "engine/common/status.h"
 #include "engine/vulkan/device.h"
+#include "engine/vulkan/device_object.h"
 
 namespace amloc::vulkan {
 
@@ -46,25 +47,19 @@ class PipelineLayout {
   PipelineLayout() = default;
   // Returns the layout with a pool for up to `max_sets` descriptor sets.
   static Result<PipelineLayout> Create(VkDevice device, std::uint32_t max_sets);
-  ~PipelineLayout() { Release(); }
-  PipelineLayout(PipelineLayout&& other) noexcept { *this = static_cast<PipelineLayout&&>(other); }
-  PipelineLayout& operator=(PipelineLayout&& other) noexcept;
-  PipelineLayout(const PipelineLayout&) = delete;
-  PipelineLayout& operator=(const PipelineLayout&) = delete;
 
-  VkPipelineLayout handle() const { return layout_; }
+  VkPipelineLayout handle() const { return layout_.get(); }
   // Returns a new descriptor set bound to `buffers` (whole buffers).
   Result<VkDescriptorSet> AllocateSet(const BindingBuffers& buffers);
   // Rebinds every binding of `set` to `buffers`.
   void WriteSet(VkDescriptorSet set, const BindingBuffers& buffers) const;
 
  private:
-  void Release();
-
   VkDevice device_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  // Destroyed in reverse: the pool, the pipeline layout, then the set layout.
+  DeviceObject<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout> set_layout_;
+  DeviceObject<VkPipelineLayout, vkDestroyPipelineLayout> layout_;
+  DeviceObject<VkDescriptorPool, vkDestroyDescriptorPool> pool_;
 };
 
 class ComputePipeline {
@@ -73,24 +68,14 @@ class ComputePipeline {
   // Returns the pipeline of the embedded shader variant `name` (e.g. "sum_f64").
   static Result<ComputePipeline> Create(VkDevice device, const PipelineLayout& layout,
                                         const std::string& name, const SpecConstants& spec);
-  ~ComputePipeline() { Release(); }
-  ComputePipeline(ComputePipeline&& other) noexcept {
-    *this = static_cast<ComputePipeline&&>(other);
-  }
-  ComputePipeline& operator=(ComputePipeline&& other) noexcept;
-  ComputePipeline(const ComputePipeline&) = delete;
-  ComputePipeline& operator=(const ComputePipeline&) = delete;
 
-  VkPipeline handle() const { return pipeline_; }
+  VkPipeline handle() const { return pipeline_.get(); }
   VkPipelineLayout layout() const { return layout_; }
   const std::string& name() const { return name_; }
 
  private:
-  void Release();
-
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  DeviceObject<VkPipeline, vkDestroyPipeline> pipeline_;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;  // the PipelineLayout's, not owned
   std::string name_;
 };
 

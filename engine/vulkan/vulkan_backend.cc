@@ -345,6 +345,12 @@ Status VulkanBackend::Submit() {
   return status;
 }
 
+bool VulkanBackend::SubmitTimed() {
+  if (!Note(Submit())) return false;
+  timings_ = recorder_.timings();
+  return true;
+}
+
 void VulkanBackend::AfterJournal() {
   if (journal_.size() < kMaxJournal) return;
   GetBelief();
@@ -418,8 +424,7 @@ UpdateResult VulkanBackend::ApplyMotion(const MotionPlan& plan) {
     DispatchReduce(kReduceSum, kReduceNormalize);
     DispatchScaleFromResult(set_scratch_to_belief_);
   }
-  if (!Note(Submit())) return UpdateResult{0.0};
-  timings_ = recorder_.timings();
+  if (!SubmitTimed()) return UpdateResult{0.0};
   double total = 0;
   if (use_float64_) {
     total = ReadResult().total;
@@ -478,8 +483,7 @@ UpdateResult VulkanBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams)
     DispatchReduce(kReduceSum, kReduceBeams);
     DispatchScaleFromResult(set_belief_in_place_);
   }
-  if (!Note(Submit())) return UpdateResult{0.0};
-  timings_ = recorder_.timings();
+  if (!SubmitTimed()) return UpdateResult{0.0};
   const ResultBlock result = ReadResult();
   double total = 0;  // stays 0 where no likelihood was finite: the belief is unchanged
   if (std::isfinite(result.max_value)) {
@@ -505,8 +509,7 @@ double VulkanBackend::Normalize() {
     DispatchReduce(kReduceSum, kReduceNormalize);
     DispatchScaleFromResult(set_belief_in_place_);
   }
-  if (!Note(Submit())) return 0.0;
-  timings_ = recorder_.timings();
+  if (!SubmitTimed()) return 0.0;
   double total = 0;
   if (use_float64_) {
     total = ReadResult().total;
@@ -525,8 +528,7 @@ double VulkanBackend::Entropy() {
   if (!Note(recorder_.Begin())) return 0.0;
   DispatchGrid(kEntropy, set_belief_in_place_, &grid_push_, sizeof(grid_push_));
   if (use_float64_) DispatchReduce(kReduceSum, kReduceEntropy);
-  if (!Note(Submit())) return 0.0;
-  timings_ = recorder_.timings();
+  if (!SubmitTimed()) return 0.0;
   return use_float64_ ? ReadResult().entropy : HostSumPartials();
 }
 

@@ -155,6 +155,8 @@ class VulkanBackend : public ComputeBackend {
   Status ScaleOnHostFactor(VkDescriptorSet set, double total);
   // Submits what was recorded and waits (with the fault-injection hook).
   Status Submit();
+  // Submits an operation's passes and keeps their timings; false (noted) on failure.
+  bool SubmitTimed();
   // Returns the index of `table` in this backend's set, or -1.
   int TableIndex(const RangeTable& table) const;
   // Returns Σ Bel from the device (sum pass, then the reduction or the host sum).

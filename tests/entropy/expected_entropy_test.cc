@@ -262,16 +262,18 @@ TEST_CASE("ComputeExpectedEntropies: asked sensors only, in the order asked, and
   CHECK(every.ran_on == backend->Describe());
 }
 
-TEST_CASE("ParseEntropyMethod: the three names and an error") {
+TEST_CASE("Entropy method names: each parses back, an unknown one is an error naming the field") {
   for (const EntropyMethod m :
        {EntropyMethod::kExhaustive, EntropyMethod::kExact, EntropyMethod::kGaussian}) {
-    Result<EntropyMethod> parsed = ParseEntropyMethod(EntropyMethodName(m));
+    Result<EntropyMethod> parsed = ParseName(EntropyMethodName(m), kEntropyMethodNames, "method");
     REQUIRE(parsed.ok());
     CHECK(parsed.value() == m);
   }
-  Result<EntropyMethod> bad = ParseEntropyMethod("sampled");
+  Result<EntropyMethod> bad = ParseName("sampled", kEntropyMethodNames, "method");
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().field == "method");
+  CHECK(bad.error().message == "expected exhaustive, exact or gaussian, got 'sampled'");
+  CHECK(std::string(NameOf(static_cast<EntropyMethod>(7), kEntropyMethodNames)) == "?");
 }
 
 double BinaryEntropy(double p) {

@@ -24,6 +24,13 @@ using test::WriteGzip;
 
 const std::string kDataDir = std::string(AMLOC_TEST_DATA_DIR) + "/logs";
 
+// Checks each component of `pose` against (x, y, theta), to float precision.
+void CheckPose(const Pose2& pose, double x, double y, double theta) {
+  CHECK(pose.x == Approx(x));
+  CHECK(pose.y == Approx(y));
+  CHECK(pose.theta == Approx(theta));
+}
+
 // Returns every line of `path` through OpenLineSource.
 std::vector<std::string> ReadLines(const std::string& path) {
   auto source = OpenLineSource(path);
@@ -323,9 +330,7 @@ TEST_CASE("The Intel CARMEN excerpt parses to its values", "[log][carmen]") {
   CHECK(scan.ranges[17] == Approx(1.0));
   CHECK(scan.ranges[178] == Approx(1.22));
   CHECK(scan.ranges[179] == Approx(1.23));
-  CHECK(scan.laser_odom.x == Approx(0.698035));
-  CHECK(scan.laser_odom.y == Approx(-0.013284));
-  CHECK(scan.laser_odom.theta == Approx(-0.460915));
+  CheckPose(scan.laser_odom, 0.698035, -0.013284, -0.460915);
   CHECK(scan.robot_odom.theta == Approx(-0.460915));
   CHECK(scan.timestamp == Approx(32.9068));
   CHECK(scan.max_range == 0);
@@ -358,12 +363,8 @@ TEST_CASE("FLASER beams are 180/n degrees apart from -90 degrees", "[log][carmen
   CHECK(RadiansToDegrees(beam(0)) == Approx(-90.0));
   CHECK(RadiansToDegrees(beam(90)) == Approx(0.0).margin(1e-9));
   CHECK(RadiansToDegrees(beam(179)) == Approx(89.0));
-  CHECK(scan.laser_odom.x == 1);
-  CHECK(scan.laser_odom.y == 2);
-  CHECK(scan.laser_odom.theta == 0.5);
-  CHECK(scan.robot_odom.x == 3);
-  CHECK(scan.robot_odom.y == 4);
-  CHECK(scan.robot_odom.theta == 0.25);
+  CheckPose(scan.laser_odom, 1, 2, 0.5);
+  CheckPose(scan.robot_odom, 3, 4, 0.25);
   CHECK(scan.timestamp == 12.5);
 
   const auto scan361 = ParseRecord<LaserRecord>(Flaser(361));
@@ -389,9 +390,7 @@ TEST_CASE("Range values are kept as read", "[log][carmen]") {
 TEST_CASE("Other CARMEN messages", "[log][carmen]") {
   SECTION("ODOM with velocities") {
     const auto odom = ParseRecord<OdometryRecord>("ODOM 1.5 -2.25 3.0 0.4 -0.1 0 100.5 host 100.6");
-    CHECK(odom.odom.x == 1.5);
-    CHECK(odom.odom.y == -2.25);
-    CHECK(odom.odom.theta == 3.0);
+    CheckPose(odom.odom, 1.5, -2.25, 3.0);
     CHECK(odom.translational_velocity == 0.4);
     CHECK(odom.rotational_velocity == -0.1);
     CHECK(odom.timestamp == 100.5);
@@ -415,9 +414,7 @@ TEST_CASE("Other CARMEN messages", "[log][carmen]") {
     CHECK(scan.angular_resolution == 0.75);
     CHECK(scan.max_range == 30.0);
     CHECK(scan.ranges == std::vector<double>{1, 2, 3, 4, 5});
-    CHECK(scan.laser_odom.x == 1.1);
-    CHECK(scan.laser_odom.y == 2.2);
-    CHECK(scan.laser_odom.theta == 0.3);
+    CheckPose(scan.laser_odom, 1.1, 2.2, 0.3);
     CHECK(scan.robot_odom.x == 0.9);
     CHECK(scan.robot_odom.y == 2.0);
     CHECK(scan.timestamp == 55.5);
@@ -482,12 +479,8 @@ TEST_CASE("The Wean excerpt parses in metres", "[log][wean]") {
   REQUIRE(odoms.size() == 9);
   // L -94.234001 -139.953995 -1.342158 -88.567719 -164.303391 -1.342158 66 66 ... 70 0.025466
   const LaserRecord& scan = scans[0];
-  CHECK(scan.robot_odom.x == Approx(-0.94234001));
-  CHECK(scan.robot_odom.y == Approx(-1.39953995));
-  CHECK(scan.robot_odom.theta == Approx(-1.342158));
-  CHECK(scan.laser_odom.x == Approx(-0.88567719));
-  CHECK(scan.laser_odom.y == Approx(-1.64303391));
-  CHECK(scan.laser_odom.theta == Approx(-1.342158));
+  CheckPose(scan.robot_odom, -0.94234001, -1.39953995, -1.342158);
+  CheckPose(scan.laser_odom, -0.88567719, -1.64303391, -1.342158);
   // The laser is about 25 cm ahead of the robot centre.
   CHECK(PositionDistance(scan.laser_odom, scan.robot_odom) == Approx(0.25).margin(0.01));
   REQUIRE(scan.ranges.size() == 180);

@@ -16,6 +16,7 @@ namespace amloc {
 namespace {
 
 using test::BigEndian16;
+using test::CheckMissingRefused;
 using test::CheckRefused;
 using test::kLineUnchecked;
 using test::MakePng;
@@ -94,9 +95,7 @@ TEST_CASE("PGM: malformed files are refused with the reason", "[map][pgm][errors
            "pixel (1, 0) is not a decimal"},
       },
       ReadImage);
-  const Result<Image> missing = ReadImage(dir.File("none.pgm"));
-  REQUIRE_FALSE(missing.ok());
-  CHECK(missing.error().message.find("cannot open") != std::string::npos);
+  CheckMissingRefused(dir.File("none.pgm"), ReadImage);
 }
 
 TEST_CASE("PGM: ASCII errors carry the line number", "[map][pgm][errors]") {

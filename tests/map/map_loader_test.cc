@@ -11,6 +11,7 @@
 #include "tests/map/test_files.h"
 #include "tests/support/refusals.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/value_of.h"
 
 namespace amloc {
 namespace {
@@ -26,6 +27,7 @@ using test::MapFixture;
 using test::PngSpec;
 using test::RosYaml;
 using test::TempDir;
+using test::ValueOf;
 using test::WritePng;
 
 // Writes a one-row 8-bit binary PGM with `values`.
@@ -45,15 +47,11 @@ std::vector<CellState> Row(const OccupancyMap& map, int r) {
 
 // Returns row 0 of the ROS map the YAML file at `yaml_path` describes (fails the test on error).
 std::vector<CellState> RosRow0(const std::string& yaml_path) {
-  const Result<OccupancyMap> r = LoadRosMap(yaml_path);
-  if (!r.ok()) FAIL(r.error().ToString());
-  return Row(r.value(), 0);
+  return Row(ValueOf(LoadRosMap(yaml_path)), 0);
 }
 
 TEST_CASE("ROS map: geometry and top image row is the highest y", "[map][ros]") {
-  const Result<OccupancyMap> r = LoadRosMap(MapFixture("small.yaml"));
-  REQUIRE(r.ok());
-  const OccupancyMap& m = r.value();
+  const OccupancyMap m = ValueOf(LoadRosMap(MapFixture("small.yaml")));
   CHECK(m.width == 4);
   CHECK(m.height == 3);
   CHECK(m.resolution == 0.5);
@@ -118,9 +116,7 @@ TEST_CASE("ROS map: trinary and scale agree, transparent pixels are unknown", "[
 }
 
 TEST_CASE("ROS map: RGBA PNG averages the colour channels", "[map][ros][png]") {
-  const Result<OccupancyMap> r = LoadRosMap(MapFixture("small_rgba.yaml"));
-  REQUIRE(r.ok());
-  const OccupancyMap& m = r.value();
+  const OccupancyMap m = ValueOf(LoadRosMap(MapFixture("small_rgba.yaml")));
   REQUIRE(m.width == 3);
   REQUIRE(m.height == 2);
   // Top image row → row 1: white, black, transparent.
@@ -133,10 +129,9 @@ TEST_CASE("ROS map: RGBA PNG averages the colour channels", "[map][ros][png]") {
 std::vector<CellState> LoadPngRow(const PngSpec& spec) {
   TempDir dir;
   REQUIRE(WritePng(dir.File("img.png"), spec));
-  const Result<OccupancyMap> r = LoadRosMap(dir.Write("img.yaml", RosYaml("img.png")));
-  if (!r.ok()) FAIL(r.error().ToString());
-  REQUIRE(r.value().height == 1);
-  return Row(r.value(), 0);
+  const OccupancyMap m = ValueOf(LoadRosMap(dir.Write("img.yaml", RosYaml("img.png"))));
+  REQUIRE(m.height == 1);
+  return Row(m, 0);
 }
 
 TEST_CASE("ROS map: PNG colour types and bit depths are normalised", "[map][ros][png]") {

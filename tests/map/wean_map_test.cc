@@ -7,16 +7,19 @@
 #include "tests/support/files.h"
 #include "tests/support/refusals.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/value_of.h"
 
 namespace amloc {
 namespace {
 
+using test::CheckMissingRefused;
 using test::CheckRefused;
 using test::kF;
 using test::kO;
 using test::kU;
 using test::MapFixture;
 using test::TempDir;
+using test::ValueOf;
 
 const std::string kHeader =
     "robot_specifications->global_mapsize_x                 30\n"
@@ -27,9 +30,7 @@ const std::string kHeader =
     "\n";
 
 TEST_CASE("Wean map: line i is x = i, value j on it is y = j", "[map][wean]") {
-  const Result<OccupancyMap> r = LoadWeanMap(MapFixture("wean_crop.dat"));
-  REQUIRE(r.ok());
-  const OccupancyMap& m = r.value();
+  const OccupancyMap m = ValueOf(LoadWeanMap(MapFixture("wean_crop.dat")));
   // "global_map[0]: 16 22": 22 lines (x) of 16 values (y).
   CHECK(m.width == 22);
   CHECK(m.height == 16);
@@ -104,9 +105,7 @@ TEST_CASE("Wean map: malformed files name the file, line and field", "[map][wean
           {"empty file", "", 0, "global_map[0]", "file ended"},
       },
       LoadWeanMap);
-  const Result<OccupancyMap> missing = LoadWeanMap(dir.File("none.dat"));
-  REQUIRE_FALSE(missing.ok());
-  CHECK(missing.error().message.find("cannot open") != std::string::npos);
+  CheckMissingRefused(dir.File("none.dat"), LoadWeanMap);
 }
 
 TEST_CASE("Wean map: blank lines between rows are skipped", "[map][wean]") {

@@ -48,6 +48,16 @@ void CheckRefused(const TempDir& dir, const std::string& file_name,
   }
 }
 
+// Checks that `read` refuses `missing_path`, a file that does not exist, with an
+// error that names it and says it cannot be opened.
+template <typename Read>
+void CheckMissingRefused(const std::string& missing_path, const Read& read) {
+  const auto result = read(missing_path);
+  REQUIRE_FALSE(result.ok());
+  CHECK(result.error().file == missing_path);
+  CHECK(result.error().message.find("cannot open") != std::string::npos);
+}
+
 }  // namespace amloc::test
 
 #endif  // AMLOC_TESTS_SUPPORT_REFUSALS_H_
