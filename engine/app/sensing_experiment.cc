@@ -14,7 +14,7 @@
 #include "engine/sim/controllers.h"
 #include "engine/sim/range_sim.h"
 #include "engine/sim/robot_simulator.h"
-#include "engine/sim/simulate_run.h"
+#include "engine/sim/random_pose.h"
 
 namespace amloc {
 namespace {
