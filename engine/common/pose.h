@@ -10,12 +10,15 @@ namespace amloc {
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kTwoPi = 2.0 * kPi;
 
-// Returns `angle` wrapped into [-π, π).
-inline double WrapAngle(double angle) {
-  double a = std::fmod(angle + kPi, kTwoPi);
+// Returns `angle` wrapped into [0, 2π).
+inline double WrapAngleTwoPi(double angle) {
+  double a = std::fmod(angle, kTwoPi);
   if (a < 0) a += kTwoPi;
-  return a - kPi;
+  return a;
 }
+
+// Returns `angle` wrapped into [-π, π).
+inline double WrapAngle(double angle) { return WrapAngleTwoPi(angle + kPi) - kPi; }
 
 inline double DegreesToRadians(double deg) { return deg * kPi / 180.0; }
 inline double RadiansToDegrees(double rad) { return rad * 180.0 / kPi; }

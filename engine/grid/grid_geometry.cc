@@ -58,9 +58,7 @@ int GridGeometry::RowOf(double y) const {
 }
 
 int GridGeometry::BinOf(double theta) const {
-  double a = std::fmod(theta, kTwoPi);
-  if (a < 0) a += kTwoPi;
-  int bin = static_cast<int>(std::lround(a / theta_res_));
+  int bin = static_cast<int>(std::lround(WrapAngleTwoPi(theta) / theta_res_));
   return bin % ntheta_;
 }
 

@@ -51,9 +51,7 @@ double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint
   const double phi_p = std::atan2(px, r - py);
   const double c0 = (r * r + dc * dc - radius * radius) / (2 * r * dc);
   const double half = std::acos(std::clamp(c0, -1.0, 1.0));
-  double phi = std::fmod(phi_p - half, kTwoPi);
-  if (phi < 0) phi += kTwoPi;
-  return r * phi;
+  return r * WrapAngleTwoPi(phi_p - half);
 }
 
 double ArcDistanceToObstacles(double v, double w, double radius,
