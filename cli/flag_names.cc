@@ -18,6 +18,7 @@ std::string FlagForField(const std::string& field) {
       {"png_dir", "--png"},
       {"readings", "--readings"},
       {"runs", "--runs"},
+      {"sensor", "--sensor"},
       {"serve", "--serve"},
       {"start", "--start"},
       {"start_region", "--start-region"},

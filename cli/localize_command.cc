@@ -89,6 +89,15 @@ int RunLocalizeCommand(LocalizeArgs& args) {
   } else if (s.error_final && s.error_final->xy_m) {
     std::printf("never within tolerance of the reference poses\n");
   }
+  if (s.log.stats.malformed > 0) {
+    std::printf("skipped %lld malformed log lines (first at line",
+                static_cast<long long>(s.log.stats.malformed));
+    for (std::size_t i = 0; i < s.log.first_malformed_lines.size(); ++i) {
+      std::printf("%s %lld", i == 0 ? "" : ",",
+                  static_cast<long long>(s.log.first_malformed_lines[i]));
+    }
+    std::printf(")\n");
+  }
   std::printf("%.1f ms per update on %s, grid %d x %d x %d, peak RSS %.0f MB\n",
               s.timing.per_update_ms, s.backend.c_str(), s.grid.nx, s.grid.ny, s.grid.ntheta,
               s.peak_rss_mb);

@@ -43,7 +43,9 @@ class LocalizeSession {
   // Runs one update (motion, recovery, sensor) and records it.
   Status Process(const ScanEvent& scan);
   // Writes the final outputs and returns the summary of the run.
-  Result<LocalizeSummary> Finish(const ScanReader& reader, const std::string& stopped_reason);
+  // `first_malformed` names the first malformed lines skipped (all are counted).
+  Result<LocalizeSummary> Finish(const ScanReader& reader, const std::string& stopped_reason,
+                                 const std::vector<std::int64_t>& first_malformed);
 
  private:
   void Warn(const std::string& message) {
@@ -76,8 +78,7 @@ class LocalizeSession {
 
 Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
                                 const ScanEvent& first_scan) {
-  Result<SensorRig> rig =
-      RigForScan(first_scan, options_.world.sonar, options_.world.laser);
+  Result<SensorRig> rig = RigForScan(first_scan, options_.world.sonar, options_.world.laser);
   if (!rig.ok()) return rig.error();
   Result<World> world =
       BuildWorld(std::move(grid_map), rig.value(), options_.world, [this](const std::string& m) {
@@ -162,8 +163,8 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   if (scan.truth) last_truth_grid_ = grid_map.WorldToGrid(Compose(*scan.truth, scan.sensor_mount));
   last_estimate_ = estimate;
   if (writer_.PictureDue(step_)) {
-    Status written = writer_.WritePicture(step_, filter_->belief(), grid_map, last_truth_grid_,
-                                          estimate.pose);
+    Status written =
+        writer_.WritePicture(step_, filter_->belief(), grid_map, last_truth_grid_, estimate.pose);
     if (!written.ok()) return written;
   }
   if (progress_) {
@@ -174,7 +175,8 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
 }
 
 Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
-                                                const std::string& stopped_reason) {
+                                                const std::string& stopped_reason,
+                                                const std::vector<std::int64_t>& first_malformed) {
   const GridMap& grid_map = *world_.grid_map;
   const GridGeometry& g = grid_map.geometry;
   const SensorModel& model = *world_.model;
@@ -197,7 +199,7 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
               model.rig.binning.max_range, model.rig.binning.num_bins()};
   s.readings = readings_;
   s.log = {options_.input.source(), reader.stats(), reader.ignored_other_kind(),
-           timestamps_backwards_};
+           timestamps_backwards_, first_malformed};
   s.resets = filter_->resets();
   s.recovery = options_.recovery;
   s.active_sensing = {SensingPolicyName(options_.sensing),
@@ -220,8 +222,7 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
 Result<ScanReader> OpenScans(const LocalizeOptions& options, bool& live) {
   live = !options.input.connect.empty();
   if (!live) {
-    return ScanReader::Open(options.input.log_path, options.input.log_format,
-                            options.world.sensor);
+    return ScanReader::Open(options.input.log_path, options.input.log_format, options.world.sensor);
   }
   Result<HostPort> address = ParseHostPort(options.input.connect, "connect");
   if (!address.ok()) return address.error();
@@ -255,7 +256,8 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
   LocalizeSession session(options, progress);
   bool prepared = false;
   int steps = 0;
-  int malformed_reported = 0;
+  std::vector<std::int64_t> first_malformed;  // the lines warned about
+  int malformed = 0;
   while (options.input.max_steps <= 0 || steps < options.input.max_steps) {
     if (InterruptRequested()) {
       stopped = "interrupted";
@@ -267,9 +269,16 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
         failure = scan.error();
         break;
       }
-      if (progress && malformed_reported++ < 5) {
-        progress(LocalizeProgress{LocalizeProgress::Stage::kWarning, steps, 0, 0, {},
-                                  "skipped: " + scan.error().ToString()});
+      if (++malformed <= LocalizeSummary::kMalformedListed) {
+        first_malformed.push_back(scan.error().line);
+        if (progress) {
+          progress(LocalizeProgress{LocalizeProgress::Stage::kWarning,
+                                    steps,
+                                    0,
+                                    0,
+                                    {},
+                                    "skipped: " + scan.error().ToString()});
+        }
       }
       continue;
     }
@@ -285,6 +294,17 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
       break;
     }
   }
+  if (progress && malformed > LocalizeSummary::kMalformedListed) {
+    progress(LocalizeProgress{LocalizeProgress::Stage::kWarning,
+                              steps,
+                              0,
+                              0,
+                              {},
+                              "skipped " +
+                                  std::to_string(malformed - LocalizeSummary::kMalformedListed) +
+                                  " more malformed lines (" + std::to_string(malformed) +
+                                  " in all, counted in the summary)"});
+  }
   if (failure) {
     if (!prepared) return *failure;
     stopped = "error: " + failure->ToString();
@@ -297,12 +317,17 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
   if (stopped.empty() && InterruptRequested()) stopped = "interrupted";
   const std::string& source = options.input.source();
   if (!prepared) {
-    return MakeError(source, 0, "",
-                     stopped.empty()
-                         ? "no " + SensorKindName(options.world.sensor) + " scans in the log"
-                         : stopped + " before the first scan");
+    if (!stopped.empty()) return MakeError(source, 0, "", stopped + " before the first scan");
+    std::string message = "no " + SensorKindName(options.world.sensor) + " scans in the log";
+    if (reader.ignored_other_kind() > 0) {
+      const std::string other = SensorKindName(
+          options.world.sensor == SensorKind::kSonar ? SensorKind::kLaser : SensorKind::kSonar);
+      message += "; it has " + std::to_string(reader.ignored_other_kind()) + " " + other +
+                 " scans: try {sensor} " + other;
+    }
+    return MakeError(source, 0, "sensor", message);
   }
-  Result<LocalizeSummary> summary = session.Finish(reader, stopped);
+  Result<LocalizeSummary> summary = session.Finish(reader, stopped, first_malformed);
   if (failure) return *failure;
   if (!summary.ok() || stopped.empty()) return summary;
   return WithCode(MakeError(source, 0, "",

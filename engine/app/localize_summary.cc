@@ -47,6 +47,7 @@ nlohmann::json LocalizeSummary::ToJson() const {
                  {"lines", log.stats.lines},
                  {"records", log.stats.records},
                  {"malformed_lines", log.stats.malformed},
+                 {"first_malformed_lines", log.first_malformed_lines},
                  {"skipped_by_type", log.stats.skipped_by_type},
                  {"other_sensor_scans", log.other_sensor_scans},
                  {"timestamps_backwards", log.timestamps_backwards}};

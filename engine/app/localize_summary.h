@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/common/pose.h"
 #include "engine/eval/localization_metrics.h"
@@ -16,12 +17,14 @@
 namespace amloc {
 
 struct LocalizeSummary {
+  static constexpr int kMalformedListed = 5;  // malformed lines named in warnings and here
+
   bool complete = true;
   std::string stopped;  // why the run ended early; empty when complete
   int steps = 0;        // sensor updates
   Pose2 final_pose;     // the last estimate of the robot (world)
   double final_entropy = 0;
-  LocalizationMetrics metrics;     // against the log's truth, where it has one
+  LocalizationMetrics metrics;           // against the log's truth, where it has one
   std::optional<StepError> error_final;  // the last update's error, where it had truth
   ModeCollapse mode;
   Tolerance tolerance;
@@ -51,6 +54,7 @@ struct LocalizeSummary {
     LogStats stats;
     int other_sensor_scans = 0;
     int timestamps_backwards = 0;
+    std::vector<std::int64_t> first_malformed_lines;  // line numbers, up to kMalformedListed
   } log;
   int resets = 0;  // times the belief died and restarted uniform
   double recovery = 0;

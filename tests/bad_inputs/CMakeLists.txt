@@ -43,6 +43,8 @@ amloc_bad_cli(xy_res_nan ARGS localize --map ${_map} --log ${_log} --xy-res nan 
   STDERR "--xy-res: must be a positive number")
 amloc_bad_cli(angles_zero ARGS localize --map ${_map} --log ${_log} --angles 0 --quiet
   STDERR "--angles")
+amloc_bad_cli(other_sensor_log ARGS localize --map ${_map} --log ${_log} --sensor sonar --quiet
+  STDERR "--sensor: no sonar scans in the log; it has 60 laser scans: try --sensor laser")
 amloc_bad_cli(empty_log ARGS localize --map ${_map} --log ${_bad}/empty.log --quiet
   STDERR "no laser scans in the log")
 

@@ -4,6 +4,7 @@
 // line under --strict late in the log, and an output folder that vanishes. Each
 // run keeps the poses so far and a summary that says what happened.
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -109,6 +110,42 @@ TEST_CASE("Timestamps that go back are kept, counted and warned about", "[bad_in
   }
 }
 
+TEST_CASE("Malformed lines are skipped: the first five named and the rest counted",
+          "[bad_inputs][localize]") {
+  TempDir dir("amloc_bad_inputs_malformed");
+  std::vector<std::string> lines = IntelLines(6);
+  // Eight malformed lines, one after each of the first eight lines (1-based lines
+  // 2, 4, …, 16 of the file written).
+  for (int k = 0; k < 8; ++k) lines.insert(lines.begin() + 2 * k + 1, "ODOM 1 2 three 0 0 0 1 h 1");
+  const std::string log = WriteLines(dir.File("malformed.log"), lines);
+  std::vector<std::string> warnings;
+  Result<LocalizeSummary> run =
+      RunLocalize(CoarseOptions(dir, log), [&](const LocalizeProgress& p) {
+        if (p.stage == LocalizeProgress::Stage::kWarning) warnings.push_back(p.message);
+      });
+  if (!run.ok()) FAIL(run.error().ToString());
+  CHECK(run.value().steps == 6);
+  CHECK(run.value().log.stats.malformed == 8);
+  CHECK(run.value().log.first_malformed_lines == std::vector<std::int64_t>{2, 4, 6, 8, 10});
+  REQUIRE(warnings.size() == 6);
+  CHECK_THAT(warnings[0], Catch::Contains("malformed.log:2"));
+  CHECK_THAT(warnings[5], Catch::Contains("3 more malformed lines") && Catch::Contains("8 in all"));
+  const nlohmann::json summary = ReadJson(dir.File("summary.json"));
+  CHECK(summary["log"]["first_malformed_lines"] == nlohmann::json({2, 4, 6, 8, 10}));
+}
+
+TEST_CASE("A log of the other sensor kind says which it has", "[bad_inputs][localize]") {
+  TempDir dir("amloc_bad_inputs_other_sensor");
+  LocalizeOptions options = CoarseOptions(dir, test::IntelLogPath());
+  options.world.sensor = SensorKind::kSonar;
+  Result<LocalizeSummary> run = RunLocalize(options, nullptr);
+  REQUIRE_FALSE(run.ok());
+  CHECK(run.error().field == "sensor");
+  CHECK_THAT(run.error().message, Catch::Contains("no sonar scans") &&
+                                      Catch::Contains("60 laser scans") &&
+                                      Catch::Contains("try {sensor} laser"));
+}
+
 TEST_CASE("NaN, infinite, negative, zero and huge ranges are counted no-readings",
           "[bad_inputs][localize]") {
   TempDir dir("amloc_bad_inputs_ranges");
@@ -199,7 +236,8 @@ TEST_CASE("An output folder that vanishes mid-run stops it with the other output
   options.outputs.png_dir = dir.File("png");
   fs::create_directories(options.outputs.png_dir);
   Result<LocalizeSummary> run = RunLocalize(options, [&](const LocalizeProgress& p) {
-    if (p.stage == LocalizeProgress::Stage::kStep && p.step == 3) fs::remove_all(options.outputs.png_dir);
+    if (p.stage == LocalizeProgress::Stage::kStep && p.step == 3)
+      fs::remove_all(options.outputs.png_dir);
   });
   REQUIRE_FALSE(run.ok());
   INFO(run.error().ToString());
