@@ -8,7 +8,6 @@
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "engine/app/localize_run.h"
-#include "engine/io/directory.h"
 #include "engine/net/interrupt.h"
 
 namespace amloc::cli {
@@ -65,10 +64,6 @@ int RunLocalizeCommand(LocalizeArgs& args) {
     return ReportError(MakeError("", 0, "--log", "give either --log FILE or --connect HOST:PORT"));
   }
   args.options.input.log_format = LogFormatOf(args.format);
-  if (!args.options.outputs.png_dir.empty()) {
-    Status made = EnsureDirectory(args.options.outputs.png_dir, "png_dir");
-    if (!made.ok()) return ReportError(made.error());
-  }
   InstallInterruptHandler();  // SIGINT/SIGTERM: write what we have, then exit non-zero
   auto printer = std::make_shared<ProgressPrinter>(args.quiet);
   Result<LocalizeSummary> summary =

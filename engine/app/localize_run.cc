@@ -10,6 +10,7 @@
 #include "engine/app/localize_outputs.h"
 #include "engine/common/stopwatch.h"
 #include "engine/io/belief_io.h"
+#include "engine/io/directory.h"
 #include "engine/log/scan_reader.h"
 #include "engine/net/interrupt.h"
 #include "engine/net/tcp_link.h"
@@ -235,10 +236,25 @@ Result<ScanReader> OpenScans(const LocalizeOptions& options, bool& live) {
                     options.world.sensor);
 }
 
+// Checks every output before any work: files that can be written, the pictures'
+// folder made (with its parents).
+Status PrepareOutputs(const LocalizeOutputs& outputs) {
+  for (const auto& [path, field] : {std::pair{&outputs.poses_csv, "poses_csv"},
+                                    std::pair{&outputs.summary_json, "summary_json"},
+                                    std::pair{&outputs.belief_out, "belief_out"}}) {
+    Status writable = CheckWritable(*path, field);
+    if (!writable.ok()) return writable;
+  }
+  if (outputs.png_dir.empty()) return Status();
+  return EnsureDirectory(outputs.png_dir, "png_dir");
+}
+
 }  // namespace
 
 Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
                                     const ProgressCallback& progress) {
+  Status outputs = PrepareOutputs(options.outputs);
+  if (!outputs.ok()) return outputs.error();
   Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(options.world);
   if (!map.ok()) return map.error();
   Result<std::shared_ptr<const GridMap>> grid_map = BuildWorldGrid(map.value(), options.world);

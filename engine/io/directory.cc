@@ -1,18 +1,44 @@
 #include "engine/io/directory.h"
 
-#include <sys/stat.h>
+#include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
+#include <filesystem>
+#include <system_error>
 
 namespace amloc {
+namespace fs = std::filesystem;
 
 Status EnsureDirectory(const std::string& dir, const std::string& field) {
   if (dir.empty()) return WithCode(MakeError("", 0, field, "no output directory"), ErrorCode::kIo);
-  if (::mkdir(dir.c_str(), 0755) == 0 || errno == EEXIST) return Status();
-  return WithCode(
-      MakeError(dir, 0, field, std::string("cannot create directory: ") + std::strerror(errno)),
-      ErrorCode::kIo);
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) {
+    return WithCode(MakeError(dir, 0, field, "cannot create directory: " + error.message()),
+                    ErrorCode::kIo);
+  }
+  if (!fs::is_directory(dir, error)) {
+    return WithCode(MakeError(dir, 0, field, "exists and is not a directory"), ErrorCode::kIo);
+  }
+  return Status();
+}
+
+Status CheckWritable(const std::string& path, const std::string& field) {
+  if (path.empty()) return Status();
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    return WithCode(MakeError(path, 0, field, "is a directory, not a file"), ErrorCode::kIo);
+  }
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string folder = parent.empty() ? "." : parent.string();
+  if (!fs::is_directory(folder, error)) {
+    return WithCode(MakeError(path, 0, field, "its folder " + folder + " does not exist"),
+                    ErrorCode::kIo);
+  }
+  if (::access(folder.c_str(), W_OK) != 0) {
+    return WithCode(MakeError(path, 0, field, "its folder " + folder + " is not writable"),
+                    ErrorCode::kIo);
+  }
+  return Status();
 }
 
 }  // namespace amloc

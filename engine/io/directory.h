@@ -1,4 +1,5 @@
-// Output folders: made on demand, with an error that names the folder.
+// Output folders and files: made on demand or checked before the work, with
+// errors that name the path and the option it came from.
 #ifndef AMLOC_ENGINE_IO_DIRECTORY_H_
 #define AMLOC_ENGINE_IO_DIRECTORY_H_
 
@@ -8,9 +9,15 @@
 
 namespace amloc {
 
-// Creates the folder `dir` unless it exists (its parent must); an error names
-// `dir` and the option `field` it came from (e.g. "out_dir"), also for an empty `dir`.
+// Creates the folder `dir` and any missing parents unless it exists; an error
+// names `dir` and the option `field` it came from (e.g. "out_dir"), also for an
+// empty `dir`.
 Status EnsureDirectory(const std::string& dir, const std::string& field);
+
+// Checks, before any work, that the file `path` can be written: its folder exists
+// and is writable and `path` is not a folder. An empty `path` (not asked for) is
+// fine; an error names `path` and the option `field`.
+Status CheckWritable(const std::string& path, const std::string& field);
 
 }  // namespace amloc
 

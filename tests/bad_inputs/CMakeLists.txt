@@ -45,6 +45,8 @@ amloc_bad_cli(angles_zero ARGS localize --map ${_map} --log ${_log} --angles 0 -
   STDERR "--angles")
 amloc_bad_cli(other_sensor_log ARGS localize --map ${_map} --log ${_log} --sensor sonar --quiet
   STDERR "--sensor: no sonar scans in the log; it has 60 laser scans: try --sensor laser")
+amloc_bad_cli(summary_folder_missing ARGS localize --map ${_map} --log ${_log} --summary ${CMAKE_CURRENT_BINARY_DIR}/no/such/s.json --quiet
+  STDERR "s\\.json: --summary: its folder [^\n]*no/such does not exist")
 amloc_bad_cli(empty_log ARGS localize --map ${_map} --log ${_bad}/empty.log --quiet
   STDERR "no laser scans in the log")
 
