@@ -4,6 +4,7 @@ add_executable(amloc
   entropy_command.cc
   experiment_command.cc
   flag_names.cc
+  validators.cc
   localize_command.cc
   model_command.cc
   navigate_command.cc

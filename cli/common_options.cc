@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/flag_names.h"
+#include "cli/validators.h"
 
 namespace amloc::cli {
 
@@ -12,9 +13,9 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
       ->required()
       ->check(CLI::ExistingFile);
   command.add_option("--xy-res", options.xy_res, "Grid cell size in metres")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command.add_option("--angles", options.angles, "Heading bins over 360 degrees")
-      ->check(CLI::Range(1, 36000));
+      ->check(InRange(1, 36000));
   if (sensors == SensorChoice::kSonarOnly) {
     raw.sensor = "sonar";
   } else {
@@ -23,62 +24,64 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
     command
         .add_option("--beams", options.laser.beams,
                     "Laser beams used per scan, evenly spaced (0 = all)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(NonNegative());
     command
         .add_option("--laser-max-range", options.laser.max_range,
                     "Laser readings beyond this (m) are no-readings")
-        ->check(CLI::PositiveNumber);
+        ->check(Positive());
   }
   command.add_option("--sonar-max-range", options.sonar.max_range, "Sonar maximum range (m)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command
       .add_option("--range-bin", options.laser.bin_width,
                   "Range bin width in metres (both sensors)")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->each([&options](const std::string&) { options.sonar.bin_width = options.laser.bin_width; });
   BeamModelParams& beam = options.beam_model;
   command.add_option("--hit-sigma", beam.hit_sigma, "Beam model: std. dev. of a hit (m)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command
       .add_option("--short-lambda", beam.short_lambda, "Beam model: rate of short readings (1/m)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command.add_option("--weight-hit", beam.weight_hit, "Beam model: weight of hits")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command.add_option("--weight-short", beam.weight_short, "Beam model: weight of short readings")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command.add_option("--weight-max", beam.weight_max, "Beam model: weight of max-range readings")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       .add_option("--weight-random", beam.weight_random, "Beam model: weight of random readings")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   OdometryNoise& noise = options.noise;
   command
       .add_option("--noise-rot-per-rot", noise.rot_per_rot, "Odometry: rad of noise per rad turned")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       .add_option("--noise-rot-per-trans", noise.rot_per_trans, "Odometry: rad of noise per metre")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       .add_option("--noise-trans-per-trans", noise.trans_per_trans,
                   "Odometry: m of noise per metre")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       .add_option("--noise-trans-per-rot", noise.trans_per_rot,
                   "Odometry: m of noise per rad turned")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command.add_option("--backend", raw.backend, "Compute backend: auto, cpu or vulkan")
       ->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
   command.add_option("--threads", options.backend.threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       .add_option("--memory-limit-gb", raw.memory_limit_gb,
                   "Refuse grids needing more (GiB; 0 = half of physical memory)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
 }
 
 void AddToleranceOptions(CLI::App& command, Tolerance& tolerance) {
-  command.add_option("--tolerance-xy", tolerance.xy_m, "Within tolerance: metres");
-  command.add_option("--tolerance-theta", tolerance.theta_deg, "Within tolerance: degrees");
+  command.add_option("--tolerance-xy", tolerance.xy_m, "Within tolerance: metres")
+      ->check(Positive());
+  command.add_option("--tolerance-theta", tolerance.theta_deg, "Within tolerance: degrees")
+      ->check(Positive());
 }
 
 void AddLogFormatOption(CLI::App& command, std::string& format) {

@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/validators.h"
 #include "engine/app/sensing_experiment.h"
 
 namespace amloc::cli {
@@ -53,9 +54,9 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
       "Figs. 15-16: one sonar reading per step, by expected entropy or at random");
   AddCommonOptions(*command, sensing->options.world, sensing->raw);
   command->add_option("--runs", sensing->options.runs, "Runs, each from a random true pose")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--steps", sensing->options.steps, "Sonar readings per run")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--seed", sensing->options.seed, "Seed of the start poses, motion and noise");
   AddChoice(*command, "--entropy-method", sensing->options.method, kEntropyMethodNames,
             "Expected entropy: exact, gaussian or exhaustive");

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/validators.h"
 #include "engine/app/localize_run.h"
 #include "engine/net/interrupt.h"
 
@@ -114,7 +115,7 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
   command
       ->add_option("--stall-timeout", args->options.input.stall_timeout_s,
                    "Live robot: seconds of silence after which it counts as lost")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   AddLogFormatOption(*command, args->format);
   command->add_option("--poses", args->options.outputs.poses_csv,
                       "Write one CSV row per sensor update");
@@ -128,10 +129,14 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("--png", args->options.outputs.png_dir,
                       "Write belief pictures into this directory");
-  command->add_option("--png-every", args->options.outputs.png_every,
-                      "Picture at updates 1-5, every N-th and the last");
-  command->add_option("--max-steps", args->options.input.max_steps,
-                      "Stop after N updates (0 = whole log)");
+  command
+      ->add_option("--png-every", args->options.outputs.png_every,
+                   "Picture at updates 1-5, every N-th and the last")
+      ->check(Positive());
+  command
+      ->add_option("--max-steps", args->options.input.max_steps,
+                   "Stop after N updates (0 = whole log)")
+      ->check(NonNegative());
   AddToleranceOptions(*command, args->options.tolerance);
   AddChoice(*command, "--active-sensing", args->options.sensing, kSensingPolicyNames,
             "Read one beam per scan: entropy (min expected entropy) or random");
@@ -141,7 +146,7 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
   command
       ->add_option("--recovery", args->options.recovery,
                    "Kidnapped robot: uniform share mixed into the belief each update (0 = off)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(InRange(0.0, 1.0));
   command->add_flag("--strict", args->options.input.strict, "Stop at the first malformed log line");
   command->add_flag("--quiet", args->quiet, "No progress lines");
   return RunWhenChosen(command, args, RunLocalizeCommand);

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/validators.h"
 #include "engine/app/navigate_run.h"
 #include "engine/app/navigation_experiment.h"
 #include "engine/app/simulate_run.h"
@@ -45,11 +46,11 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
   command
       .add_option("--scan-sigma-xy", nav.entropy.scan_sigma_xy,
                   "E_a[H] (mixture): metres one full scan pins the position down to")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command
       .add_option("--scan-sigma-theta", args.scan_sigma_theta_deg,
                   "E_a[H] (mixture): degrees one full scan pins the heading down to")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   AddChoice(command, "--occupancy-method", nav.occupancy_method, kOccupancyMethodNames,
             "P_occ(a): mixture or exact");
   command.add_option("--occupancy-cost", nav.cost.occupancy_cost_per_m,
@@ -177,11 +178,11 @@ CommandRunner AddNavigateCommand(CLI::App& app) {
   command
       ->add_option("--validate-targets", args->options.validation.targets,
                    "Targets compared per decision: the chosen one and the best others")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command
       ->add_option("--validate-samples", args->options.validation.samples,
                    "Draws of the sampled reference per target")
-      ->check(CLI::Range(2, 100000));
+      ->check(InRange(2, 100000));
   command->add_flag("!--keep-going", args->options.stop_on_success,
                     "Run the whole budget after success");
   return RunWhenChosen(command, args, RunNavigateCommand);
@@ -195,7 +196,7 @@ CommandRunner AddNavigationExperimentCommand(CLI::App& experiment) {
       "Sec. 4.1: active, wander and wall policies from the same random starts");
   AddNavOptions(*command, *args);
   command->add_option("--runs", options->runs, "Start poses (each policy runs from each)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option(
       "--start-region", args->start_region,
       "World box x0,y0,x1,y1 of start poses (default: the map's corridor, else the whole map)");

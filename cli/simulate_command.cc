@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/validators.h"
 #include "engine/app/simulate_run.h"
 
 namespace amloc::cli {
@@ -117,21 +118,21 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
       ->add_option("--speedup", o.speedup,
                    "When serving: simulated seconds per wall-clock second (0 = as fast as the "
                    "client reads)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command->add_option("--port-file", args->port_file, "When serving: write the bound port here");
   command
       ->add_option("--accept-timeout", o.accept_timeout_s,
                    "When serving: seconds to wait for a client")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command
       ->add_option("--stall-timeout", o.stall_timeout_s,
                    "When serving: a client not reading for this many seconds is dropped")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--start", args->start,
                       "True start pose x,y,theta (metres, world frame; theta in degrees); "
                       "default: random free pose from the seed");
   command->add_option("--seed", c.seed, "Random seed (motion noise, sensor noise, wandering)");
-  command->add_option("--duration", o.duration_s, "Simulated seconds")->check(CLI::PositiveNumber);
+  command->add_option("--duration", o.duration_s, "Simulated seconds")->check(Positive());
   command->add_option("--controller", args->controller, "waypoints, wander, wall-follow or none")
       ->check(CLI::IsMember({"waypoints", "wander", "wall-follow", "none"}));
   command->add_option("--waypoints", args->waypoints,
@@ -144,64 +145,64 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"right", "left"}));
   command
       ->add_option("--wall-distance", o.wall_follow.distance, "wall-follow: metres from the wall")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--sensor", args->sensor, "Range sensor: sonar (B21 ring) or laser (FLASER)")
       ->check(CLI::IsMember({"sonar", "laser"}));
-  command->add_option("--sonars", c.sonar.count, "Sonars in the ring")->check(CLI::Range(1, 360));
+  command->add_option("--sonars", c.sonar.count, "Sonars in the ring")->check(InRange(1, 360));
   command->add_option("--sonar-spacing", c.sonar.spacing, "Angle between sonars (rad)");
   command->add_option("--sonar-cone", c.sonar.cone_width, "Sonar cone, full opening angle (rad)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command->add_option("--sonar-max-range", c.sonar.max_range, "Sonar maximum range (m)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--laser-beams", c.laser.beams, "Laser beams over 180 degrees")
-      ->check(CLI::Range(2, 3600));
+      ->check(InRange(2, 3600));
   command->add_option("--laser-max-range", c.laser.max_range, "Laser maximum range (m)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   RangeNoise& sn = c.sonar_noise;
   command
       ->add_option("--sonar-sigma", sn.range_sigma, "Sonar noise: std. dev. of a correct echo (m)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       ->add_option("--sonar-sigma-per-m", sn.range_sigma_per_m,
                    "Sonar noise: extra std. dev. per metre")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       ->add_option("--sonar-specular", sn.miss_prob,
                    "Sonar noise: probability of a specular miss (reads max range)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(InRange(0.0, 1.0));
   command->add_option("--sonar-short", sn.short_prob, "Sonar noise: probability of a short reading")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(InRange(0.0, 1.0));
   command
       ->add_option("--sonar-random", sn.random_prob, "Sonar noise: probability of a random reading")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(InRange(0.0, 1.0));
   RangeNoise& ln = c.laser_noise;
   command->add_option("--laser-sigma", ln.range_sigma, "Laser noise: std. dev. of a reading (m)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   OdometryError& oe = c.odometry;
   command
       ->add_option("--odom-trans-sigma", oe.trans_sigma_per_sqrt_m,
                    "Odometry error: std. dev. of the distance after 1 m (grows with sqrt)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       ->add_option("--odom-rot-sigma", oe.rot_sigma_per_sqrt_rad,
                    "Odometry error: std. dev. (rad) of the heading after turning 1 rad")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command
       ->add_option("--odom-drift-sigma", args->rot_sigma_deg_per_sqrt_m,
                    "Odometry error: std. dev. (deg) of the heading after driving 1 m")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   command->add_option("--odom-scale-bias", oe.trans_scale_bias,
                       "Odometry error: systematic fraction of the distance");
   command->add_option("--odom-rot-bias", args->rot_bias_deg_per_m,
                       "Odometry error: systematic heading drift (deg per metre)");
   command->add_flag("--no-noise", args->no_noise, "Perfect sensors and odometry");
-  command->add_option("--radius", c.robot.radius, "Robot radius (m)")->check(CLI::PositiveNumber);
+  command->add_option("--radius", c.robot.radius, "Robot radius (m)")->check(Positive());
   command->add_option("--max-speed", c.robot.max_speed, "Maximum speed (m/s)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--scan-period", c.scan_period_s, "Seconds between range scans")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_option("--odom-period", c.odom_period_s, "Seconds between ODOM lines")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   command->add_flag("--quiet", args->quiet, "No progress lines");
   return RunWhenChosen(command, args, RunSimulateCommand);
 }

@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/validators.h"
 #include "engine/app/active_sensing_study.h"
 #include "engine/app/resolution_study.h"
 #include "engine/io/directory.h"
@@ -327,9 +328,9 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   active
       ->add_option("--runs", sensing->runs,
                    "Replays per policy, from start scans spread over the log")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   active->add_option("--readings", sensing->readings, "Readings (scans, one beam each) per replay")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   active->add_option("--starts", sensing->starts,
                      "Comma-separated 0-based start scans (instead of --runs)");
   AddChoice(*active, "--entropy-method", sensing->options.sensing_method, kEntropyMethodNames,

@@ -38,11 +38,17 @@ amloc_bad_cli(binary_log_strict ARGS localize --map ${_map} --log ${_bad}/garbag
 amloc_bad_cli(xy_res_zero ARGS localize --map ${_map} --log ${_log} --xy-res 0 --quiet
   STDERR "--xy-res")
 amloc_bad_cli(xy_res_negative ARGS localize --map ${_map} --log ${_log} --xy-res -0.1 --quiet
-  STDERR "--xy-res")
+  STDERR "--xy-res: must be > 0, got -0.1")
 amloc_bad_cli(xy_res_nan ARGS localize --map ${_map} --log ${_log} --xy-res nan --quiet
-  STDERR "--xy-res: must be a positive number")
+  STDERR "--xy-res: must be > 0, got nan")
 amloc_bad_cli(angles_zero ARGS localize --map ${_map} --log ${_log} --angles 0 --quiet
-  STDERR "--angles")
+  STDERR "--angles: must be in \\[1, 36000\\], got 0")
+amloc_bad_cli(png_every_negative ARGS localize --map ${_map} --log ${_log} --png-every -3 --quiet
+  STDERR "--png-every: must be > 0, got -3")
+amloc_bad_cli(max_steps_negative ARGS localize --map ${_map} --log ${_log} --max-steps -2 --quiet
+  STDERR "--max-steps: must be >= 0, got -2")
+amloc_bad_cli(tolerance_negative ARGS localize --map ${_map} --log ${_log} --tolerance-xy -1 --quiet
+  STDERR "--tolerance-xy: must be > 0, got -1")
 amloc_bad_cli(other_sensor_log ARGS localize --map ${_map} --log ${_log} --sensor sonar --quiet
   STDERR "--sensor: no sonar scans in the log; it has 60 laser scans: try --sensor laser")
 amloc_bad_cli(summary_folder_missing ARGS localize --map ${_map} --log ${_log} --summary ${CMAKE_CURRENT_BINARY_DIR}/no/such/s.json --quiet
