@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli/exit_codes.h"
 #include "cli/flag_names.h"
 #include "cli/validators.h"
 
@@ -106,7 +107,7 @@ Status Resolve(const CommonOptions& raw, WorldOptions& options) {
 
 int ReportError(const Error& error) {
   std::cerr << "amloc: error: " << WithFlagNames(error).ToString() << "\n";
-  return 1;
+  return ExitCodeOf(error);
 }
 
 }  // namespace amloc::cli

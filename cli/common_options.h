@@ -57,7 +57,7 @@ LogFormat LogFormatOf(const std::string& format);
 // Copies the textual choices into `options`; returns an error for a bad choice.
 Status Resolve(const CommonOptions& raw, WorldOptions& options);
 
-// Prints "amloc: error: …" on stderr and returns the exit code 1.
+// Prints "amloc: error: …" on stderr and returns its exit code (cli/exit_codes.h).
 int ReportError(const Error& error);
 
 }  // namespace amloc::cli

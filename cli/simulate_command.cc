@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/exit_codes.h"
 #include "cli/validators.h"
 #include "engine/app/simulate_run.h"
 
@@ -91,7 +92,7 @@ int RunSimulateCommand(SimulateArgs& args) {
   if (!o.out_log.empty()) std::printf("log written to %s\n", o.out_log.c_str());
   if (r.client_lost) {
     std::fprintf(stderr, "amloc: error: the live client was lost before the end of the run\n");
-    return 1;
+    return kExitIncomplete;
   }
   return 0;
 }

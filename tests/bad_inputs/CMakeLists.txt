@@ -19,39 +19,46 @@ set(_map ${AMLOC_INTEL_MAP})
 set(_log ${AMLOC_INTEL_LOG})
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
-# amloc_bad_cli(NAME ARGS … STDERR regex…): amloc must fail cleanly (a non-zero
-# exit, not a crash) with stderr matching each regex (amloc_command_test).
+# amloc_bad_cli(NAME [EXIT code] ARGS … STDERR regex…): amloc must fail cleanly (a
+# non-zero exit, not a crash; with EXIT that code, cli/exit_codes.h) with stderr
+# matching each regex (amloc_command_test).
 function(amloc_bad_cli name)
-  amloc_command_test("bad_inputs: ${name}" WORK_DIR ${_work}/${name} EXPECT nonzero ${ARGN})
+  cmake_parse_arguments(BAD "" "EXIT" "" ${ARGN})
+  set(expect nonzero)
+  if(DEFINED BAD_EXIT)
+    set(expect ${BAD_EXIT})
+  endif()
+  amloc_command_test("bad_inputs: ${name}" WORK_DIR ${_work}/${name} EXPECT ${expect}
+                     ${BAD_UNPARSED_ARGUMENTS})
 endfunction()
 
-amloc_bad_cli(binary_yaml_map ARGS localize --map ${_bad}/garbage.yaml --log ${_log} --quiet
+amloc_bad_cli(binary_yaml_map EXIT 3 ARGS localize --map ${_bad}/garbage.yaml --log ${_log} --quiet
   STDERR "amloc: error: [^\n]*garbage\\.yaml")
 amloc_bad_cli(binary_wean_map ARGS localize --map ${_bad}/garbage.dat --log ${_log} --quiet
   STDERR "amloc: error: [^\n]*garbage\\.dat:1: header: ")
 amloc_bad_cli(binary_log ARGS localize --map ${_map} --log ${_bad}/garbage.dat --xy-res 0.4
   --angles 36 --quiet
   STDERR "warning: skipped: [^\n]*garbage\\.dat:1: line: binary data" "no laser scans in the log")
-amloc_bad_cli(binary_log_strict ARGS localize --map ${_map} --log ${_bad}/garbage.dat --xy-res 0.4
+amloc_bad_cli(binary_log_strict EXIT 3 ARGS localize --map ${_map} --log ${_bad}/garbage.dat --xy-res 0.4
   --angles 36 --strict --quiet
   STDERR "amloc: error: [^\n]*garbage\\.dat:1: line: binary data")
 amloc_bad_cli(xy_res_zero ARGS localize --map ${_map} --log ${_log} --xy-res 0 --quiet
   STDERR "--xy-res")
-amloc_bad_cli(xy_res_negative ARGS localize --map ${_map} --log ${_log} --xy-res -0.1 --quiet
+amloc_bad_cli(xy_res_negative EXIT 2 ARGS localize --map ${_map} --log ${_log} --xy-res -0.1 --quiet
   STDERR "--xy-res: must be > 0, got -0.1")
-amloc_bad_cli(xy_res_nan ARGS localize --map ${_map} --log ${_log} --xy-res nan --quiet
+amloc_bad_cli(xy_res_nan EXIT 2 ARGS localize --map ${_map} --log ${_log} --xy-res nan --quiet
   STDERR "--xy-res: must be > 0, got nan")
-amloc_bad_cli(angles_zero ARGS localize --map ${_map} --log ${_log} --angles 0 --quiet
+amloc_bad_cli(angles_zero EXIT 2 ARGS localize --map ${_map} --log ${_log} --angles 0 --quiet
   STDERR "--angles: must be in \\[1, 36000\\], got 0")
-amloc_bad_cli(png_every_negative ARGS localize --map ${_map} --log ${_log} --png-every -3 --quiet
+amloc_bad_cli(png_every_negative EXIT 2 ARGS localize --map ${_map} --log ${_log} --png-every -3 --quiet
   STDERR "--png-every: must be > 0, got -3")
 amloc_bad_cli(max_steps_negative ARGS localize --map ${_map} --log ${_log} --max-steps -2 --quiet
   STDERR "--max-steps: must be >= 0, got -2")
 amloc_bad_cli(tolerance_negative ARGS localize --map ${_map} --log ${_log} --tolerance-xy -1 --quiet
   STDERR "--tolerance-xy: must be > 0, got -1")
-amloc_bad_cli(other_sensor_log ARGS localize --map ${_map} --log ${_log} --sensor sonar --quiet
+amloc_bad_cli(other_sensor_log EXIT 3 ARGS localize --map ${_map} --log ${_log} --sensor sonar --quiet
   STDERR "--sensor: no sonar scans in the log; it has 60 laser scans: try --sensor laser")
-amloc_bad_cli(summary_folder_missing ARGS localize --map ${_map} --log ${_log} --summary ${CMAKE_CURRENT_BINARY_DIR}/no/such/s.json --quiet
+amloc_bad_cli(summary_folder_missing EXIT 1 ARGS localize --map ${_map} --log ${_log} --summary ${CMAKE_CURRENT_BINARY_DIR}/no/such/s.json --quiet
   STDERR "s\\.json: --summary: its folder [^\n]*no/such does not exist")
 amloc_bad_cli(empty_log ARGS localize --map ${_map} --log ${_bad}/empty.log --quiet
   STDERR "no laser scans in the log")

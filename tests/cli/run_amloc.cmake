@@ -2,7 +2,7 @@
 #
 #   -DAMLOC=<program>       the amloc binary
 #   -DARGS=a|b|c            its arguments, separated by '|'
-#   -DEXPECT=zero|nonzero   the exit status wanted
+#   -DEXPECT=zero|nonzero|N the exit status wanted (N: exactly that code)
 #   -DSTDOUT_1=<regex> … -DSTDOUT_3   regexes stdout must match
 #   -DSTDERR_1=<regex> … -DSTDERR_3   regexes stderr must match
 #   -DSTDERR_NOT=<regex>    a regex stderr must not match
@@ -27,6 +27,9 @@ set(report "amloc ${arg_list}\nexit: ${rc}\n--- stdout:\n${out}\n--- stderr:\n${
 
 if(EXPECT STREQUAL "zero" AND NOT rc EQUAL 0)
   message(FATAL_ERROR "expected exit status 0\n${report}")
+endif()
+if(EXPECT MATCHES "^[0-9]+$" AND NOT rc STREQUAL "${EXPECT}")
+  message(FATAL_ERROR "expected exit status ${EXPECT}\n${report}")
 endif()
 if(EXPECT STREQUAL "nonzero")
   if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
