@@ -20,6 +20,16 @@
 namespace amloc {
 namespace {
 
+// Returns a failure of the link named `name` (a runtime failure, not bad input).
+Error LinkError(const std::string& name, const std::string& message) {
+  return WithCode(MakeError(name, 0, "", message), ErrorCode::kIo);
+}
+
+// Returns the error of a wait on the link `name` cut short by SIGINT/SIGTERM.
+Error Interrupted(const std::string& name, const std::string& message) {
+  return WithCode(MakeError(name, 0, "", message), ErrorCode::kInterrupted);
+}
+
 using Clock = std::chrono::steady_clock;
 
 std::string ErrnoText(int error) { return std::strerror(error); }
@@ -82,13 +92,13 @@ Status SendAll(int fd, const std::string& data, double stall_s, const std::strin
       continue;
     }
     if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
-      return MakeError(name, 0, "", "send failed: " + ErrnoText(errno));
+      return LinkError(name, "send failed: " + ErrnoText(errno));
     }
-    if (InterruptRequested()) return MakeError(name, 0, "", "interrupted");
+    if (InterruptRequested()) return Interrupted(name, "interrupted");
     const int ready = WaitFor(fd, POLLOUT, deadline);
-    if (ready == 0) return MakeError(name, 0, "", "peer not reading for " + Seconds(stall_s));
+    if (ready == 0) return LinkError(name, "peer not reading for " + Seconds(stall_s));
     if (ready < 0 && errno != EINTR)
-      return MakeError(name, 0, "", "poll failed: " + ErrnoText(errno));
+      return LinkError(name, "poll failed: " + ErrnoText(errno));
   }
   return Status();
 }
@@ -131,7 +141,7 @@ Result<std::unique_ptr<TcpLineSource>> TcpLineSource::Connect(const HostPort& ad
   std::string last_error = "timed out";
   while (true) {
     const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    if (fd < 0) return MakeError(name, 0, "", "socket: " + ErrnoText(errno));
+    if (fd < 0) return LinkError(name, "socket: " + ErrnoText(errno));
     SetNonBlocking(fd);
     const sockaddr_in& sa = resolved.value();
     int rc = connect(fd, reinterpret_cast<const sockaddr*>(&sa), sizeof(sa));
@@ -154,18 +164,18 @@ Result<std::unique_ptr<TcpLineSource>> TcpLineSource::Connect(const HostPort& ad
     }
     last_error = ErrnoText(errno);
     close(fd);
-    if (InterruptRequested()) return MakeError(name, 0, "", "interrupted while connecting");
+    if (InterruptRequested()) return Interrupted(name, "interrupted while connecting");
     if (Clock::now() >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (Clock::now() >= deadline) break;
   }
-  return MakeError(name, 0, "",
+  return LinkError(name,
                    "cannot connect within " + Seconds(timeouts.connect_s) + ": " + last_error);
 }
 
 std::optional<std::string> TcpLineSource::Fail(const std::string& message) {
   ended_ = true;
-  status_ = MakeError(name_, 0, "", message);
+  status_ = LinkError(name_, message);
   return std::nullopt;
 }
 
@@ -212,7 +222,7 @@ std::optional<std::string> TcpLineSource::NextLine() {
 
 Status TcpLineSource::SendLine(const std::string& line) {
   if (line.find('\n') != std::string::npos)
-    return MakeError(name_, 0, "", "command contains a newline");
+    return LinkError(name_, "command contains a newline");
   return SendAll(fd_, line + "\n", timeouts_.stall_s, name_);
 }
 
@@ -234,14 +244,14 @@ Result<std::unique_ptr<TcpLineServer>> TcpLineServer::Listen(const HostPort& add
   Result<sockaddr_in> resolved = Resolve(address);
   if (!resolved.ok()) return resolved.error();
   const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return MakeError(address.ToString(), 0, "", "socket: " + ErrnoText(errno));
+  if (fd < 0) return LinkError(address.ToString(), "socket: " + ErrnoText(errno));
   const int one = 1;
   setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
   sockaddr_in sa = resolved.value();
   if (bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof(sa)) != 0 || listen(fd, 1) != 0) {
     const int error = errno;
     close(fd);
-    return MakeError(address.ToString(), 0, "", "cannot listen: " + ErrnoText(error));
+    return LinkError(address.ToString(), "cannot listen: " + ErrnoText(error));
   }
   socklen_t len = sizeof(sa);
   getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len);
@@ -266,12 +276,12 @@ Status TcpLineServer::Accept(double timeout_s) {
       return Status();
     }
     if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
-      return MakeError(name(), 0, "", "accept failed: " + ErrnoText(errno));
+      return LinkError(name(), "accept failed: " + ErrnoText(errno));
     }
     if (InterruptRequested())
-      return MakeError(name(), 0, "", "interrupted while waiting for a client");
+      return Interrupted(name(), "interrupted while waiting for a client");
     if (Clock::now() >= deadline) {
-      return MakeError(name(), 0, "", "no client connected within " + Seconds(timeout_s));
+      return LinkError(name(), "no client connected within " + Seconds(timeout_s));
     }
     WaitFor(listen_fd_, POLLIN, std::min(deadline, DeadlineIn(0.2)));
   }
@@ -288,7 +298,7 @@ Status TcpLineServer::WriteSome() {
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) break;
     const std::string why = n < 0 ? ErrnoText(errno) : "closed";
     CloseClient();
-    return MakeError(name(), 0, "", "client lost: " + why);
+    return LinkError(name(), "client lost: " + why);
   }
   if (out_begin_ == out_.size()) {
     out_.clear();
@@ -301,7 +311,7 @@ Status TcpLineServer::WriteSome() {
 }
 
 Status TcpLineServer::Send(const std::string& line) {
-  if (client_fd_ < 0) return MakeError(name(), 0, "", "no client connected");
+  if (client_fd_ < 0) return LinkError(name(), "no client connected");
   out_ += line;
   out_ += '\n';
   Status written = WriteSome();
@@ -310,11 +320,11 @@ Status TcpLineServer::Send(const std::string& line) {
   // Over the bound: wait for the client to catch up (back-pressure), not forever.
   const Clock::time_point deadline = DeadlineIn(timeouts_.stall_s);
   while (out_.size() - out_begin_ > timeouts_.max_queued_bytes) {
-    if (InterruptRequested()) return MakeError(name(), 0, "", "interrupted");
+    if (InterruptRequested()) return Interrupted(name(), "interrupted");
     const int ready = WaitFor(client_fd_, POLLOUT, deadline);
     if (ready == 0) {
       CloseClient();
-      return MakeError(name(), 0, "",
+      return LinkError(name(),
                        "client stalled: not reading for " + Seconds(timeouts_.stall_s));
     }
     written = WriteSome();
@@ -324,16 +334,16 @@ Status TcpLineServer::Send(const std::string& line) {
 }
 
 Status TcpLineServer::Flush() {
-  if (client_fd_ < 0) return MakeError(name(), 0, "", "no client connected");
+  if (client_fd_ < 0) return LinkError(name(), "no client connected");
   const Clock::time_point deadline = DeadlineIn(timeouts_.stall_s);
   while (out_begin_ < out_.size()) {
     Status written = WriteSome();
     if (!written.ok()) return written;
     if (out_begin_ == out_.size()) break;
-    if (InterruptRequested()) return MakeError(name(), 0, "", "interrupted");
+    if (InterruptRequested()) return Interrupted(name(), "interrupted");
     if (WaitFor(client_fd_, POLLOUT, deadline) == 0) {
       CloseClient();
-      return MakeError(name(), 0, "",
+      return LinkError(name(),
                        "client stalled: not reading for " + Seconds(timeouts_.stall_s));
     }
   }
@@ -341,7 +351,7 @@ Status TcpLineServer::Flush() {
 }
 
 Status TcpLineServer::Receive(std::vector<std::string>& lines) {
-  if (client_fd_ < 0) return MakeError(name(), 0, "", "no client connected");
+  if (client_fd_ < 0) return LinkError(name(), "no client connected");
   char chunk[4096];
   while (true) {
     const ssize_t n = recv(client_fd_, chunk, sizeof(chunk), 0);
@@ -349,7 +359,7 @@ Status TcpLineServer::Receive(std::vector<std::string>& lines) {
       in_.append(chunk, static_cast<std::size_t>(n));
       if (in_.size() > timeouts_.max_line_bytes) {
         CloseClient();
-        return MakeError(name(), 0, "",
+        return LinkError(name(),
                          "client sent a command line longer than " +
                              std::to_string(timeouts_.max_line_bytes) + " bytes");
       }
@@ -365,7 +375,7 @@ Status TcpLineServer::Receive(std::vector<std::string>& lines) {
       start = newline + 1;
     }
     CloseClient();
-    return MakeError(name(), 0, "", why);
+    return LinkError(name(), why);
   }
   std::size_t start = 0, newline;
   while ((newline = in_.find('\n', start)) != std::string::npos) {
