@@ -5,6 +5,7 @@
 #include "cli/exit_codes.h"
 #include "cli/flag_names.h"
 #include "cli/validators.h"
+#include "engine/log/scan_reader.h"
 
 namespace amloc::cli {
 
@@ -19,9 +20,18 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
       ->check(InRange(1, 36000));
   if (sensors == SensorChoice::kSonarOnly) {
     raw.sensor = "sonar";
+  } else if (sensors == SensorChoice::kFromLog) {
+    raw.sensor = "auto";
+    command
+        .add_option("--sensor", raw.sensor,
+                    "Range sensor: sonar, laser, or auto (the log's first scan; laser on a "
+                    "live link)")
+        ->check(CLI::IsMember({"auto", "sonar", "laser"}));
   } else {
     command.add_option("--sensor", raw.sensor, "Range sensor: sonar or laser")
         ->check(CLI::IsMember({"sonar", "laser"}));
+  }
+  if (sensors != SensorChoice::kSonarOnly) {
     command
         .add_option("--beams", options.laser.beams,
                     "Laser beams used per scan, evenly spaced (0 = all)")
@@ -94,6 +104,19 @@ LogFormat LogFormatOf(const std::string& format) {
   return format == "carmen" ? LogFormat::kCarmen
          : format == "wean" ? LogFormat::kWean
                             : LogFormat::kAuto;
+}
+
+Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path,
+                            LogFormat format, bool quiet, WorldOptions& options) {
+  if (raw.sensor != "auto" || log_path.empty()) return Status();
+  Result<SensorKind> kind = FirstScanKind(log_path, format);
+  if (!kind.ok()) return Status();  // the run itself reports an unreadable log or no scans
+  options.sensor = kind.value();
+  if (!quiet) {
+    std::cerr << "amloc: sensor: " << SensorKindName(kind.value())
+              << " (the log's first scan; --sensor to choose)\n";
+  }
+  return Status();
 }
 
 Status Resolve(const CommonOptions& raw, WorldOptions& options) {

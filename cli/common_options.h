@@ -22,7 +22,11 @@ struct CommonOptions {
 };
 
 // Which range sensors a command can use.
-enum class SensorChoice { kSonarOrLaser, kSonarOnly };
+enum class SensorChoice {
+  kSonarOrLaser,  // --sensor sonar|laser, laser by default
+  kFromLog,       // --sensor auto|sonar|laser, auto (the log's first scan) by default
+  kSonarOnly,     // no --sensor: the simulated B21 ring
+};
 
 // Adds --map, --xy-res, --angles, --sensor, --beams, model and noise parameters,
 // --backend, --threads and --memory-limit-gb to `command`, bound to `options`.
@@ -53,6 +57,12 @@ void AddToleranceOptions(CLI::App& command, Tolerance& tolerance);
 void AddLogFormatOption(CLI::App& command, std::string& format);
 // Returns the log format named by --format.
 LogFormat LogFormatOf(const std::string& format);
+
+// With --sensor auto, sets options.sensor to the kind of the first scan of the log
+// at `log_path` and, unless `quiet`, says so on stderr. A log without scans keeps
+// the default (laser): the run reports it.
+Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path,
+                            LogFormat format, bool quiet, WorldOptions& options);
 
 // Copies the textual choices into `options`; returns an error for a bad choice.
 Status Resolve(const CommonOptions& raw, WorldOptions& options);

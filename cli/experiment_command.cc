@@ -15,7 +15,6 @@ struct SensingExperimentArgs {
 };
 
 int RunSensingExperimentCommand(SensingExperimentArgs& args) {
-  args.raw.sensor = "sonar";
   Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return ReportError(resolved.error());
   int last_run = 0;
@@ -52,7 +51,7 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
   CLI::App* command = experiment->add_subcommand(
       "active-sensing",
       "Figs. 15-16: one sonar reading per step, by expected entropy or at random");
-  AddCommonOptions(*command, sensing->options.world, sensing->raw);
+  AddCommonOptions(*command, sensing->options.world, sensing->raw, SensorChoice::kSonarOnly);
   command->add_option("--runs", sensing->options.runs, "Runs, each from a random true pose")
       ->check(Positive());
   command->add_option("--steps", sensing->options.steps, "Sonar readings per run")

@@ -65,6 +65,10 @@ int RunLocalizeCommand(LocalizeArgs& args) {
     return ReportError(MakeError("", 0, "--log", "give either --log FILE or --connect HOST:PORT"));
   }
   args.options.input.log_format = LogFormatOf(args.format);
+  Status sensor = ResolveSensorFromLog(args.raw, args.options.input.log_path,
+                                       args.options.input.log_format, args.quiet,
+                                       args.options.world);
+  if (!sensor.ok()) return ReportError(sensor.error());
   InstallInterruptHandler();  // SIGINT/SIGTERM: write what we have, then exit non-zero
   auto printer = std::make_shared<ProgressPrinter>(args.quiet);
   Result<LocalizeSummary> summary =
@@ -106,7 +110,7 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
   auto args = std::make_shared<LocalizeArgs>();
   CLI::App* command = app.add_subcommand(
       "localize", "Passive global localization over a recorded log, from a uniform prior");
-  AddCommonOptions(*command, args->options.world, args->raw);
+  AddCommonOptions(*command, args->options.world, args->raw, SensorChoice::kFromLog);
   command
       ->add_option("--log", args->options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
       ->check(CLI::ExistingFile);

@@ -103,6 +103,9 @@ Status ResolveStudy(StudyArgs& args) {
   Status resolved = Resolve(args.raw, args.options.world);
   if (!resolved.ok()) return resolved;
   args.options.input.log_format = LogFormatOf(args.format);
+  Status sensor = ResolveSensorFromLog(args.raw, args.options.input.log_path,
+                                       args.options.input.log_format, false, args.options.world);
+  if (!sensor.ok()) return sensor;
   InstallInterruptHandler();
   return Status();
 }
@@ -295,7 +298,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
       "study", "Studies over recorded logs: resolutions, active sensing, kidnapping");
   study->require_subcommand(1);
   const auto common = [](CLI::App* command, StudyArgs& args) {
-    AddCommonOptions(*command, args.options.world, args.raw);
+    AddCommonOptions(*command, args.options.world, args.raw, SensorChoice::kFromLog);
     command
         ->add_option("--log", args.options.input.log_path, "Log: CARMEN text (.gz ok) or CMU Wean")
         ->required()

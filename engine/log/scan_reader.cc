@@ -39,6 +39,20 @@ Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKin
   return MakeError(path, 0, "", "no " + SensorKindName(kind) + " scans in the log");
 }
 
+Result<SensorKind> FirstScanKind(const std::string& path, LogFormat format) {
+  Result<std::unique_ptr<LogReader>> log = LogReader::Open(path, format);
+  if (!log.ok()) return log.error();
+  while (true) {
+    Result<std::optional<LogRecord>> record = log.value()->Next();
+    if (!record.ok()) continue;
+    if (!record.value()) break;
+    if (std::holds_alternative<LaserRecord>(*record.value())) return SensorKind::kLaser;
+    if (std::holds_alternative<SonarRecord>(*record.value())) return SensorKind::kSonar;
+  }
+  if (!log.value()->source_status().ok()) return log.value()->source_status().error();
+  return MakeError(path, 0, "", "no laser or sonar scans in the log");
+}
+
 Result<int> CountLogScans(const std::string& path, LogFormat format, SensorKind kind) {
   Result<ScanReader> reader = ScanReader::Open(path, format, kind);
   if (!reader.ok()) return reader.error();

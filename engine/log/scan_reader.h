@@ -41,6 +41,10 @@ class ScanReader {
 // an error when the log cannot be read or has no such scan.
 Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKind kind);
 
+// Returns the kind of the first range scan (laser or sonar) of the log at `path`,
+// skipping malformed lines; an error when it has none.
+Result<SensorKind> FirstScanKind(const std::string& path, LogFormat format);
+
 // Returns the number of `kind` scans in the log at `path`, skipping malformed lines.
 Result<int> CountLogScans(const std::string& path, LogFormat format, SensorKind kind);
 

@@ -14,6 +14,12 @@ if(NOT stdout MATCHES "updates 60 " OR NOT stdout MATCHES "first within toleranc
   message(FATAL_ERROR "unexpected stdout:\n${stdout}")
 endif()
 
+# Without --sensor the sensor comes from the log's first scan, and the run says so.
+run_amloc(localize --map "${MAP}" --log "${LOG}" --xy-res 0.4 --angles 36 --max-steps 2)
+if(NOT stderr MATCHES "amloc: sensor: laser \\(the log's first scan; --sensor to choose\\)")
+  message(FATAL_ERROR "no word of the sensor taken from the log:\n${stderr}")
+endif()
+
 file(STRINGS "${WORK_DIR}/poses.csv" rows)
 list(LENGTH rows n)
 list(GET rows 0 header)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/log/log_reader.h"
+#include "engine/log/scan_reader.h"
 #include "tests/log/log_test_helpers.h"
 #include "tests/support/files.h"
 #include "tests/support/intel.h"
@@ -259,6 +260,23 @@ TEST_CASE("Auto-detection looks at the first message line", "[log][auto]") {
     CHECK(ReadAll(path, LogFormat::kCarmen, &stats).empty());
     CHECK(stats.skipped_by_type["O"] == 1);
   }
+}
+
+TEST_CASE("FirstScanKind names the kind of the first range scan", "[log][auto]") {
+  TempDir dir;
+  const std::string sonar = dir.Write(
+      "sonar.log", "PARAM robot b21\nODOM 0 0 0 0 0 0 1 h 1\nnot a line\n"
+                   "SONAR 0.26 3 1.5 2.5 3.5 0.1 0 0 0 0.1 1.57 -0.1 0 -1.57 9.5 host 9.6\n");
+  Result<SensorKind> kind = FirstScanKind(sonar, LogFormat::kAuto);
+  REQUIRE(kind.ok());
+  CHECK(kind.value() == SensorKind::kSonar);
+  kind = FirstScanKind(test::IntelLogPath(), LogFormat::kAuto);
+  REQUIRE(kind.ok());
+  CHECK(kind.value() == SensorKind::kLaser);
+  const Result<SensorKind> none =
+      FirstScanKind(dir.Write("odom.log", "ODOM 0 0 0 0 0 0 1 h 1\n"), LogFormat::kAuto);
+  REQUIRE_FALSE(none.ok());
+  CHECK_THAT(none.error().message, Catch::Contains("no laser or sonar scans"));
 }
 
 TEST_CASE("The end-to-end Intel head log holds 60 scans", "[log][gzip]") {
