@@ -8,14 +8,26 @@
 #include "engine/log/scan_reader.h"
 
 namespace amloc::cli {
+namespace {
+
+// Copies the textual choices into `options`; returns an error for a bad choice.
+Status Resolve(const CommonOptions& raw, WorldOptions& options) {
+  options.sensor = raw.sensor == "sonar" ? SensorKind::kSonar : SensorKind::kLaser;
+  Result<BackendKind> backend = ParseBackendKind(raw.backend);
+  if (!backend.ok()) return backend.error();
+  options.backend.kind = backend.value();
+  options.memory_limit_bytes = static_cast<std::uint64_t>(raw.memory_limit_gb * 1073741824.0);
+  return Status();
+}
+
+}  // namespace
 
 void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& raw,
                       SensorChoice sensors) {
   command.add_option("--map", options.map_path, "Map: ROS map_server YAML, or a CMU .dat[.gz] map")
       ->required()
       ->check(CLI::ExistingFile);
-  command.add_option("--xy-res", options.xy_res, "Grid cell size in metres")
-      ->check(Positive());
+  command.add_option("--xy-res", options.xy_res, "Grid cell size in metres")->check(Positive());
   command.add_option("--angles", options.angles, "Heading bins over 360 degrees")
       ->check(InRange(1, 36000));
   if (sensors == SensorChoice::kSonarOnly) {
@@ -86,6 +98,11 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
       .add_option("--memory-limit-gb", raw.memory_limit_gb,
                   "Refuse grids needing more (GiB; 0 = half of physical memory)")
       ->check(NonNegative());
+  // The textual choices become WorldOptions once the command line is parsed.
+  command.parse_complete_callback([&raw, &options] {
+    const Status resolved = Resolve(raw, options);
+    if (!resolved.ok()) throw CLI::ValidationError(WithFlagNames(resolved.error()).ToString());
+  });
 }
 
 void AddToleranceOptions(CLI::App& command, Tolerance& tolerance) {
@@ -106,8 +123,8 @@ LogFormat LogFormatOf(const std::string& format) {
                             : LogFormat::kAuto;
 }
 
-Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path,
-                            LogFormat format, bool quiet, WorldOptions& options) {
+Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path, LogFormat format,
+                            bool quiet, WorldOptions& options) {
   if (raw.sensor != "auto" || log_path.empty()) return Status();
   Result<SensorKind> kind = FirstScanKind(log_path, format);
   if (!kind.ok()) return Status();  // the run itself reports an unreadable log or no scans
@@ -116,15 +133,6 @@ Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_pat
     std::cerr << "amloc: sensor: " << SensorKindName(kind.value())
               << " (the log's first scan; --sensor to choose)\n";
   }
-  return Status();
-}
-
-Status Resolve(const CommonOptions& raw, WorldOptions& options) {
-  options.sensor = raw.sensor == "sonar" ? SensorKind::kSonar : SensorKind::kLaser;
-  Result<BackendKind> backend = ParseBackendKind(raw.backend);
-  if (!backend.ok()) return backend.error();
-  options.backend.kind = backend.value();
-  options.memory_limit_bytes = static_cast<std::uint64_t>(raw.memory_limit_gb * 1073741824.0);
   return Status();
 }
 

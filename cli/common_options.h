@@ -29,7 +29,8 @@ enum class SensorChoice {
 };
 
 // Adds --map, --xy-res, --angles, --sensor, --beams, model and noise parameters,
-// --backend, --threads and --memory-limit-gb to `command`, bound to `options`.
+// --backend, --threads and --memory-limit-gb to `command`, bound to `options`
+// (the textual ones through `raw`, resolved once the command line is parsed).
 // With kSonarOnly (the simulated B21 ring) the laser options are left out.
 void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& raw,
                       SensorChoice sensors = SensorChoice::kSonarOrLaser);
@@ -61,11 +62,8 @@ LogFormat LogFormatOf(const std::string& format);
 // With --sensor auto, sets options.sensor to the kind of the first scan of the log
 // at `log_path` and, unless `quiet`, says so on stderr. A log without scans keeps
 // the default (laser): the run reports it.
-Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path,
-                            LogFormat format, bool quiet, WorldOptions& options);
-
-// Copies the textual choices into `options`; returns an error for a bad choice.
-Status Resolve(const CommonOptions& raw, WorldOptions& options);
+Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path, LogFormat format,
+                            bool quiet, WorldOptions& options);
 
 // Prints "amloc: error: …" on stderr and returns its exit code (cli/exit_codes.h).
 int ReportError(const Error& error);

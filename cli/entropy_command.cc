@@ -14,8 +14,6 @@ struct EntropyArgs {
 };
 
 int RunEntropyCommand(EntropyArgs& args) {
-  Status resolved = Resolve(args.raw, args.options.world);
-  if (!resolved.ok()) return ReportError(resolved.error());
   Result<nlohmann::json> report = RunEntropy(args.options);
   if (!report.ok()) return ReportError(report.error());
   const nlohmann::json& r = report.value();

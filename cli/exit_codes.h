@@ -8,10 +8,11 @@ namespace amloc::cli {
 
 enum ExitCode : int {
   kExitDone = 0,
-  kExitFailure = 1,     // a runtime failure: an output that cannot be written, a device
-  kExitUsage = 2,       // the command line: an unknown option, a value out of range
-  kExitBadInput = 3,    // a map, log or belief that cannot be used; a grid refused for memory
-  kExitIncomplete = 4,  // stopped early (a signal, a lost robot, a truncated log); partial outputs written
+  kExitFailure = 1,   // a runtime failure: an output that cannot be written, a device
+  kExitUsage = 2,     // the command line: an unknown option, a value out of range
+  kExitBadInput = 3,  // a map, log or belief that cannot be used; a grid refused for memory
+  kExitIncomplete =
+      4,  // stopped early (a signal, a lost robot, a truncated log); partial outputs written
 };
 
 // The exit codes as the --help footer lists them.

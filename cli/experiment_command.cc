@@ -15,8 +15,6 @@ struct SensingExperimentArgs {
 };
 
 int RunSensingExperimentCommand(SensingExperimentArgs& args) {
-  Status resolved = Resolve(args.raw, args.options.world);
-  if (!resolved.ok()) return ReportError(resolved.error());
   int last_run = 0;
   Result<nlohmann::json> summary =
       RunSensingExperiment(args.options, [&](int run, const std::string& policy, int step) {

@@ -59,15 +59,13 @@ class ProgressPrinter {
 };
 
 int RunLocalizeCommand(LocalizeArgs& args) {
-  Status resolved = Resolve(args.raw, args.options.world);
-  if (!resolved.ok()) return ReportError(resolved.error());
   if (args.options.input.log_path.empty() == args.options.input.connect.empty()) {
     return ReportError(MakeError("", 0, "--log", "give either --log FILE or --connect HOST:PORT"));
   }
   args.options.input.log_format = LogFormatOf(args.format);
-  Status sensor = ResolveSensorFromLog(args.raw, args.options.input.log_path,
-                                       args.options.input.log_format, args.quiet,
-                                       args.options.world);
+  Status sensor =
+      ResolveSensorFromLog(args.raw, args.options.input.log_path, args.options.input.log_format,
+                           args.quiet, args.options.world);
   if (!sensor.ok()) return ReportError(sensor.error());
   InstallInterruptHandler();  // SIGINT/SIGTERM: write what we have, then exit non-zero
   auto printer = std::make_shared<ProgressPrinter>(args.quiet);

@@ -29,8 +29,6 @@ Result<SensorRig> ModelRig(const WorldOptions& world, const std::string& log) {
 }
 
 int RunModelCommand(ModelArgs& args) {
-  Status resolved = Resolve(args.raw, args.world);
-  if (!resolved.ok()) return ReportError(resolved.error());
   Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(args.world);
   if (!map.ok()) return ReportError(map.error());
   Result<std::shared_ptr<const GridMap>> grid = BuildWorldGrid(map.value(), args.world);

@@ -63,8 +63,6 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
 
 Status ResolveNav(NavArgs& args) {
   args.options.nav.entropy.scan_sigma_theta = DegreesToRadians(args.scan_sigma_theta_deg);
-  Status resolved = Resolve(args.raw, args.options.world);
-  if (!resolved.ok()) return resolved;
   return {};
 }
 

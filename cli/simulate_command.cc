@@ -198,8 +198,7 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
                       "Odometry error: systematic heading drift (deg per metre)");
   command->add_flag("--no-noise", args->no_noise, "Perfect sensors and odometry");
   command->add_option("--radius", c.robot.radius, "Robot radius (m)")->check(Positive());
-  command->add_option("--max-speed", c.robot.max_speed, "Maximum speed (m/s)")
-      ->check(Positive());
+  command->add_option("--max-speed", c.robot.max_speed, "Maximum speed (m/s)")->check(Positive());
   command->add_option("--scan-period", c.scan_period_s, "Seconds between range scans")
       ->check(Positive());
   command->add_option("--odom-period", c.odom_period_s, "Seconds between ODOM lines")

@@ -100,8 +100,6 @@ struct StudyArgs {
 };
 
 Status ResolveStudy(StudyArgs& args) {
-  Status resolved = Resolve(args.raw, args.options.world);
-  if (!resolved.ok()) return resolved;
   args.options.input.log_format = LogFormatOf(args.format);
   Status sensor = ResolveSensorFromLog(args.raw, args.options.input.log_path,
                                        args.options.input.log_format, false, args.options.world);

@@ -5,6 +5,7 @@ add_library(amloc_app
   localize_outputs.cc
   localize_run.cc
   localize_summary.cc
+  log_input.cc
   model_export.cc
   nav_policy.cc
   navigate_figures.cc

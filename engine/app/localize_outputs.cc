@@ -1,13 +1,26 @@
 #include "engine/app/localize_outputs.h"
 
 #include <cstdio>
+#include <utility>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/belief_io.h"
 #include "engine/io/belief_picture.h"
+#include "engine/io/directory.h"
 #include "engine/io/png_image.h"
 
 namespace amloc {
+
+Status PrepareLocalizeOutputs(const LocalizeOutputs& outputs) {
+  for (const auto& [path, field] : {std::pair{&outputs.poses_csv, "poses_csv"},
+                                    std::pair{&outputs.summary_json, "summary_json"},
+                                    std::pair{&outputs.belief_out, "belief_out"}}) {
+    Status writable = CheckWritable(*path, field);
+    if (!writable.ok()) return writable;
+  }
+  if (outputs.png_dir.empty()) return Status();
+  return EnsureDirectory(outputs.png_dir, "png_dir");
+}
 
 Status LocalizeWriter::Open() {
   if (outputs_.poses_csv.empty()) return Status();
@@ -35,7 +48,8 @@ Status LocalizeWriter::AddUpdate(const UpdateRow& r) {
   }
   std::snprintf(row, sizeof(row), ",%.6f,%d,%d\n", r.mode_mass, r.readings_used, r.sensor);
   poses_ << row << std::flush;
-  if (!poses_) return WithCode(MakeError(outputs_.poses_csv, 0, "", "write failed"), ErrorCode::kIo);
+  if (!poses_)
+    return WithCode(MakeError(outputs_.poses_csv, 0, "", "write failed"), ErrorCode::kIo);
   return Status();
 }
 

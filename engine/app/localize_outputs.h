@@ -29,6 +29,10 @@ struct UpdateRow {
   int sensor = -1;  // the one beam read, or −1 for every beam
 };
 
+// Checks every output before any work: the files can be written, the pictures'
+// folder is made (with its parents); errors name the option (e.g. "summary_json").
+Status PrepareLocalizeOutputs(const LocalizeOutputs& outputs);
+
 class LocalizeWriter {
  public:
   // Writes what `outputs` asks for; `map_path` and `log_path` go into the belief's sidecar.

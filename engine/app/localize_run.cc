@@ -1,6 +1,5 @@
 #include "engine/app/localize_run.h"
 
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -10,25 +9,13 @@
 #include "engine/app/localize_outputs.h"
 #include "engine/common/stopwatch.h"
 #include "engine/io/belief_io.h"
-#include "engine/io/directory.h"
 #include "engine/log/scan_reader.h"
 #include "engine/net/interrupt.h"
-#include "engine/net/tcp_link.h"
 #include "engine/world/memory_budget.h"
 #include "kernels/belief_kernels.h"
 
 namespace amloc {
 namespace {
-
-// Returns the readings of `scan` in the rig's sensor order (NaN where missing).
-std::vector<double> RigReadings(const SensorRig& rig, const ScanEvent& scan) {
-  std::vector<double> readings(rig.beams.size(), std::nan(""));
-  for (std::size_t k = 0; k < rig.beams.size(); ++k) {
-    const std::size_t index = rig.scan_indices.empty() ? k : rig.scan_indices[k];
-    if (index < scan.ranges.size()) readings[k] = scan.ranges[index];
-  }
-  return readings;
-}
 
 // The run in progress: its world and filter, and what it has seen so far.
 class LocalizeSession {
@@ -136,7 +123,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   if (step_ > 1 && options_.recovery > 0) filter_->MixUniform(options_.recovery);
   previous_odom_ = scan.odom;
   int sensor = -1;
-  const ReadingCounts counts = Correct(RigReadings(world_.model->rig, scan), sensor);
+  const ReadingCounts counts = Correct(ReadingsInRigOrder(world_.model->rig, scan), sensor);
   const double entropy = filter_->Entropy();
   const PoseEstimate estimate = filter_->Estimate();
   filter_seconds_ += update_time.Seconds();
@@ -219,48 +206,18 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
   return s;
 }
 
-// Returns the scans of the live robot at options.connect, or of the log file.
-Result<ScanReader> OpenScans(const LocalizeOptions& options, bool& live) {
-  live = !options.input.connect.empty();
-  if (!live) {
-    return ScanReader::Open(options.input.log_path, options.input.log_format, options.world.sensor);
-  }
-  Result<HostPort> address = ParseHostPort(options.input.connect, "connect");
-  if (!address.ok()) return address.error();
-  LinkTimeouts timeouts;
-  timeouts.stall_s = options.input.stall_timeout_s;
-  Result<std::unique_ptr<TcpLineSource>> connected =
-      TcpLineSource::Connect(address.value(), timeouts);
-  if (!connected.ok()) return connected.error();
-  return ScanReader(std::make_unique<LogReader>(std::move(connected).value(), LogFormat::kCarmen),
-                    options.world.sensor);
-}
-
-// Checks every output before any work: files that can be written, the pictures'
-// folder made (with its parents).
-Status PrepareOutputs(const LocalizeOutputs& outputs) {
-  for (const auto& [path, field] : {std::pair{&outputs.poses_csv, "poses_csv"},
-                                    std::pair{&outputs.summary_json, "summary_json"},
-                                    std::pair{&outputs.belief_out, "belief_out"}}) {
-    Status writable = CheckWritable(*path, field);
-    if (!writable.ok()) return writable;
-  }
-  if (outputs.png_dir.empty()) return Status();
-  return EnsureDirectory(outputs.png_dir, "png_dir");
-}
-
 }  // namespace
 
 Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
                                     const ProgressCallback& progress) {
-  Status outputs = PrepareOutputs(options.outputs);
+  Status outputs = PrepareLocalizeOutputs(options.outputs);
   if (!outputs.ok()) return outputs.error();
   Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(options.world);
   if (!map.ok()) return map.error();
   Result<std::shared_ptr<const GridMap>> grid_map = BuildWorldGrid(map.value(), options.world);
   if (!grid_map.ok()) return grid_map.error();
-  bool live = false;
-  Result<ScanReader> opened = OpenScans(options, live);
+  const bool live = !options.input.connect.empty();
+  Result<ScanReader> opened = OpenLogInput(options.input, options.world.sensor);
   if (!opened.ok()) return opened.error();
   ScanReader& reader = opened.value();
 
@@ -334,14 +291,7 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
   const std::string& source = options.input.source();
   if (!prepared) {
     if (!stopped.empty()) return MakeError(source, 0, "", stopped + " before the first scan");
-    std::string message = "no " + SensorKindName(options.world.sensor) + " scans in the log";
-    if (reader.ignored_other_kind() > 0) {
-      const std::string other = SensorKindName(
-          options.world.sensor == SensorKind::kSonar ? SensorKind::kLaser : SensorKind::kSonar);
-      message += "; it has " + std::to_string(reader.ignored_other_kind()) + " " + other +
-                 " scans: try {sensor} " + other;
-    }
-    return MakeError(source, 0, "sensor", message);
+    return NoScansError(source, options.world.sensor, reader.ignored_other_kind());
   }
   Result<LocalizeSummary> summary = session.Finish(reader, stopped, first_malformed);
   if (failure) return *failure;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/app/localize_summary.h"
+#include "engine/app/log_input.h"
 #include "engine/common/status.h"
 #include "engine/entropy/beam_selector.h"
 #include "engine/eval/localization_metrics.h"
@@ -17,20 +18,6 @@
 #include "engine/world/world.h"
 
 namespace amloc {
-
-// Where the scans come from: a log file, or a live robot.
-struct LogInput {
-  std::string log_path;
-  // A live robot's HOST:PORT (docs/protocol.md); when set it replaces log_path.
-  std::string connect;
-  double stall_timeout_s = 10;  // live robot: silent this long counts as lost
-  LogFormat log_format = LogFormat::kAuto;
-  bool strict = false;  // stop at the first malformed line
-  int max_steps = 0;    // 0 = the whole log
-
-  // Returns what the run reads: the live robot's address or the log file.
-  const std::string& source() const { return connect.empty() ? log_path : connect; }
-};
 
 // What a run writes; empty = not written.
 struct LocalizeOutputs {

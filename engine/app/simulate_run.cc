@@ -112,12 +112,8 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
 
   std::unique_ptr<TcpLineServer> server;
   if (!options.serve.empty()) {
-    Result<HostPort> address = ParseHostPort(options.serve, "serve");
-    if (!address.ok()) return address.error();
-    LinkTimeouts timeouts;
-    timeouts.stall_s = options.stall_timeout_s;
     Result<std::unique_ptr<TcpLineServer>> listening =
-        TcpLineServer::Listen(address.value(), timeouts);
+        ServeRobot(options.serve, "serve", options.stall_timeout_s);
     if (!listening.ok()) return listening.error();
     server = std::move(listening).value();
     say(SimulateEvent::Kind::kListening, server->name(), server->port());

@@ -26,6 +26,17 @@ Result<std::optional<ScanEvent>> ScanReader::Next() {
   return std::optional<ScanEvent>();
 }
 
+Error NoScansError(const std::string& source, SensorKind kind, int other_kind_scans) {
+  std::string message = "no " + SensorKindName(kind) + " scans in the log";
+  if (other_kind_scans > 0) {
+    const std::string other =
+        SensorKindName(kind == SensorKind::kSonar ? SensorKind::kLaser : SensorKind::kSonar);
+    message += "; it has " + std::to_string(other_kind_scans) + " " + other +
+               " scans: try {sensor} " + other;
+  }
+  return MakeError(source, 0, "sensor", message);
+}
+
 Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKind kind) {
   Result<ScanReader> reader = ScanReader::Open(path, format, kind);
   if (!reader.ok()) return reader.error();
@@ -36,7 +47,7 @@ Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKin
     break;
   }
   if (!reader.value().source_status().ok()) return reader.value().source_status().error();
-  return MakeError(path, 0, "", "no " + SensorKindName(kind) + " scans in the log");
+  return NoScansError(path, kind, reader.value().ignored_other_kind());
 }
 
 Result<SensorKind> FirstScanKind(const std::string& path, LogFormat format) {

@@ -37,6 +37,10 @@ class ScanReader {
   bool ended_ = false;
 };
 
+// Returns the error of a log at `source` without `kind` scans; when it holds
+// `other_kind_scans` of the other kind, the message says so and which {sensor} to use.
+Error NoScansError(const std::string& source, SensorKind kind, int other_kind_scans);
+
 // Returns the first `kind` scan of the log at `path`, skipping malformed lines;
 // an error when the log cannot be read or has no such scan.
 Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKind kind);

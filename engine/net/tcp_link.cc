@@ -97,8 +97,7 @@ Status SendAll(int fd, const std::string& data, double stall_s, const std::strin
     if (InterruptRequested()) return Interrupted(name, "interrupted");
     const int ready = WaitFor(fd, POLLOUT, deadline);
     if (ready == 0) return LinkError(name, "peer not reading for " + Seconds(stall_s));
-    if (ready < 0 && errno != EINTR)
-      return LinkError(name, "poll failed: " + ErrnoText(errno));
+    if (ready < 0 && errno != EINTR) return LinkError(name, "poll failed: " + ErrnoText(errno));
   }
   return Status();
 }
@@ -221,8 +220,7 @@ std::optional<std::string> TcpLineSource::NextLine() {
 }
 
 Status TcpLineSource::SendLine(const std::string& line) {
-  if (line.find('\n') != std::string::npos)
-    return LinkError(name_, "command contains a newline");
+  if (line.find('\n') != std::string::npos) return LinkError(name_, "command contains a newline");
   return SendAll(fd_, line + "\n", timeouts_.stall_s, name_);
 }
 
@@ -278,8 +276,7 @@ Status TcpLineServer::Accept(double timeout_s) {
     if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
       return LinkError(name(), "accept failed: " + ErrnoText(errno));
     }
-    if (InterruptRequested())
-      return Interrupted(name(), "interrupted while waiting for a client");
+    if (InterruptRequested()) return Interrupted(name(), "interrupted while waiting for a client");
     if (Clock::now() >= deadline) {
       return LinkError(name(), "no client connected within " + Seconds(timeout_s));
     }
@@ -324,8 +321,7 @@ Status TcpLineServer::Send(const std::string& line) {
     const int ready = WaitFor(client_fd_, POLLOUT, deadline);
     if (ready == 0) {
       CloseClient();
-      return LinkError(name(),
-                       "client stalled: not reading for " + Seconds(timeouts_.stall_s));
+      return LinkError(name(), "client stalled: not reading for " + Seconds(timeouts_.stall_s));
     }
     written = WriteSome();
     if (!written.ok()) return written;
@@ -343,8 +339,7 @@ Status TcpLineServer::Flush() {
     if (InterruptRequested()) return Interrupted(name(), "interrupted");
     if (WaitFor(client_fd_, POLLOUT, deadline) == 0) {
       CloseClient();
-      return LinkError(name(),
-                       "client stalled: not reading for " + Seconds(timeouts_.stall_s));
+      return LinkError(name(), "client stalled: not reading for " + Seconds(timeouts_.stall_s));
     }
   }
   return Status();
@@ -359,9 +354,8 @@ Status TcpLineServer::Receive(std::vector<std::string>& lines) {
       in_.append(chunk, static_cast<std::size_t>(n));
       if (in_.size() > timeouts_.max_line_bytes) {
         CloseClient();
-        return LinkError(name(),
-                         "client sent a command line longer than " +
-                             std::to_string(timeouts_.max_line_bytes) + " bytes");
+        return LinkError(name(), "client sent a command line longer than " +
+                                     std::to_string(timeouts_.max_line_bytes) + " bytes");
       }
       continue;
     }
@@ -391,6 +385,34 @@ Status TcpLineServer::Receive(std::vector<std::string>& lines) {
 void TcpLineServer::CloseClient() {
   if (client_fd_ >= 0) close(client_fd_);
   client_fd_ = -1;
+}
+
+namespace {
+
+// Returns `open` of the address `text` (an error naming `field` when malformed)
+// with a peer lost after `stall_s` seconds.
+template <typename Link>
+Result<std::unique_ptr<Link>> OpenLink(const std::string& text, const std::string& field,
+                                       double stall_s,
+                                       Result<std::unique_ptr<Link>> (*open)(const HostPort&,
+                                                                             const LinkTimeouts&)) {
+  Result<HostPort> address = ParseHostPort(text, field);
+  if (!address.ok()) return address.error();
+  LinkTimeouts timeouts;
+  timeouts.stall_s = stall_s;
+  return open(address.value(), timeouts);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<TcpLineSource>> ConnectToRobot(const std::string& address,
+                                                      const std::string& field, double stall_s) {
+  return OpenLink(address, field, stall_s, &TcpLineSource::Connect);
+}
+
+Result<std::unique_ptr<TcpLineServer>> ServeRobot(const std::string& address,
+                                                  const std::string& field, double stall_s) {
+  return OpenLink(address, field, stall_s, &TcpLineServer::Listen);
 }
 
 }  // namespace amloc

@@ -115,6 +115,16 @@ class TcpLineServer {
   std::string in_;
 };
 
+// Returns a connection to the robot at `address` ("HOST:PORT"; a bad one is an
+// error naming `field`), where a robot silent for `stall_s` seconds is lost.
+Result<std::unique_ptr<TcpLineSource>> ConnectToRobot(const std::string& address,
+                                                      const std::string& field, double stall_s);
+
+// Returns a server listening on `address` ("HOST:PORT"; a bad one is an error
+// naming `field`), where a client not reading for `stall_s` seconds is dropped.
+Result<std::unique_ptr<TcpLineServer>> ServeRobot(const std::string& address,
+                                                  const std::string& field, double stall_s);
+
 }  // namespace amloc
 
 #endif  // AMLOC_ENGINE_NET_TCP_LINK_H_

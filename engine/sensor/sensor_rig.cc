@@ -53,6 +53,15 @@ Result<SensorRig> LaserRigFromRecord(const LaserRecord& record, const LaserSpec&
   return rig;
 }
 
+std::vector<double> ReadingsInRigOrder(const SensorRig& rig, const ScanEvent& scan) {
+  std::vector<double> readings(rig.beams.size(), std::nan(""));
+  for (std::size_t k = 0; k < rig.beams.size(); ++k) {
+    const std::size_t index = rig.scan_indices.empty() ? k : rig.scan_indices[k];
+    if (index < scan.ranges.size()) readings[k] = scan.ranges[index];
+  }
+  return readings;
+}
+
 Result<SensorRig> RigForScan(const ScanEvent& scan, const SonarRingSpec& sonar,
                              const LaserSpec& laser) {
   if (const auto* record = std::get_if<LaserRecord>(&scan.source)) {

@@ -66,6 +66,9 @@ Result<SensorRig> LaserRigFromRecord(const LaserRecord& record, const LaserSpec&
 Result<SensorRig> RigForScan(const ScanEvent& scan, const SonarRingSpec& sonar,
                              const LaserSpec& laser);
 
+// Returns the readings of `scan` in the rig's sensor order (NaN where missing).
+std::vector<double> ReadingsInRigOrder(const SensorRig& rig, const ScanEvent& scan);
+
 }  // namespace amloc
 
 #endif  // AMLOC_ENGINE_SENSOR_SENSOR_RIG_H_
