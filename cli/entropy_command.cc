@@ -14,31 +14,26 @@ struct EntropyArgs {
 };
 
 int RunEntropyCommand(EntropyArgs& args) {
-  Result<nlohmann::json> report = RunEntropy(args.options);
-  if (!report.ok()) return ReportError(report.error());
-  const nlohmann::json& r = report.value();
-  if (r.contains("warning")) {
-    std::fprintf(stderr, "amloc: warning: %s\n", r["warning"].get<std::string>().c_str());
+  Result<EntropyRunResult> result = RunEntropy(args.options);
+  if (!result.ok()) return ReportError(result.error());
+  for (const std::string& warning : result.value().warnings) {
+    std::fprintf(stderr, "amloc: warning: %s\n", warning.c_str());
   }
+  const EntropyReport& r = result.value().report;
   std::printf("%s expected entropy, prior entropy %.6f nats, %.2f ms on %s\n",
-              r["method"].get<std::string>().c_str(), r["prior_entropy"].get<double>(),
-              r["time_ms"].get<double>(), r["backend"].get<std::string>().c_str());
-  std::printf("sensor  E[H] (nats)%s\n", r.contains("validation") ? "   exhaustive" : "");
-  for (std::size_t i = 0; i < r["sensors"].size(); ++i) {
-    std::printf("%6d  %11.6f", r["sensors"][i]["index"].get<int>(),
-                r["sensors"][i]["expected_entropy"].get<double>());
-    if (r.contains("validation")) {
-      std::printf("  %11.6f", r["validation"]["exhaustive"][i].get<double>());
-    }
+              EntropyMethodName(r.method).c_str(), r.prior_entropy, r.time_ms, r.ran_on.c_str());
+  std::printf("sensor  E[H] (nats)%s\n", r.validation ? "   exhaustive" : "");
+  for (std::size_t i = 0; i < r.sensors.size(); ++i) {
+    std::printf("%6d  %11.6f", r.sensors[i], r.expected_entropy[i]);
+    if (r.validation) std::printf("  %11.6f", r.validation->exhaustive[i]);
     std::printf("\n");
   }
-  std::printf("best sensor %d\n", r["best"].get<int>());
-  if (r.contains("validation")) {
-    const nlohmann::json& v = r["validation"];
+  std::printf("best sensor %d\n", r.best);
+  if (r.validation) {
+    const EntropyValidation& v = *r.validation;
     std::printf("against exhaustive (%.1f ms): max deviation %.3g nats (%.3g relative), best %s\n",
-                v["exhaustive_ms"].get<double>(), v["max_abs_deviation"].get<double>(),
-                v["max_rel_deviation"].get<double>(),
-                v["best_agrees"].get<bool>() ? "agrees" : "differs");
+                v.exhaustive_ms, v.max_abs_deviation, v.max_rel_deviation,
+                v.best_agrees ? "agrees" : "differs");
   }
   return 0;
 }

@@ -16,7 +16,7 @@ struct SensingExperimentArgs {
 
 int RunSensingExperimentCommand(SensingExperimentArgs& args) {
   int last_run = 0;
-  Result<nlohmann::json> summary =
+  Result<SensingExperimentResult> result =
       RunSensingExperiment(args.options, [&](int run, const std::string& policy, int step) {
         if (run != last_run || step == args.options.steps) {
           std::fprintf(stderr, "amloc: run %d/%d %s, %d readings\n", run, args.options.runs,
@@ -24,15 +24,12 @@ int RunSensingExperimentCommand(SensingExperimentArgs& args) {
           last_run = run;
         }
       });
-  if (!summary.ok()) return ReportError(summary.error());
-  const nlohmann::json& s = summary.value();
+  if (!result.ok()) return ReportError(result.error());
   const int last = args.options.steps;
   std::printf("after %d readings, mean over %d runs:\n", last, args.options.runs);
-  for (const char* policy : {"entropy", "random"}) {
-    std::printf("  %-8s entropy %.3f nats  L1 error %.2f m, %.1f deg\n", policy,
-                s[policy]["entropy_mean"][last].get<double>(),
-                s[policy]["l1_xy_mean"][last].get<double>(),
-                s[policy]["l1_theta_mean"][last].get<double>());
+  for (const SensingPolicyCurves& p : result.value().policies) {
+    std::printf("  %-8s entropy %.3f nats  L1 error %.2f m, %.1f deg\n", p.policy.c_str(),
+                p.entropy.mean[last], p.l1_xy_m.mean[last], p.l1_theta_deg.mean[last]);
   }
   std::printf(
       "wrote %s/{entropy,random}.csv, entropy.png, error_xy.png, error_theta.png, summary.json\n",

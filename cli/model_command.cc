@@ -16,24 +16,12 @@ struct ModelArgs {
   std::string out;
 };
 
-// Returns the rig the model is cast for: the sonar ring; the laser of the log's
-// first laser scan; or, without a log, a 180-beam laser 1° apart from −90°.
-Result<SensorRig> ModelRig(const WorldOptions& world, const std::string& log) {
-  if (world.sensor == SensorKind::kSonar) return MakeSonarRing(world.sonar);
-  if (!log.empty()) return RigOfLog(world, log, LogFormat::kAuto);
-  LaserRecord record;
-  record.start_angle = -3.14159265358979323846 / 2;
-  record.angular_resolution = 3.14159265358979323846 / 180;
-  record.ranges.assign(180, 0.0);
-  return LaserRigFromRecord(record, world.laser);
-}
-
 int RunModelCommand(ModelArgs& args) {
   Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(args.world);
   if (!map.ok()) return ReportError(map.error());
   Result<std::shared_ptr<const GridMap>> grid = BuildWorldGrid(map.value(), args.world);
   if (!grid.ok()) return ReportError(grid.error());
-  Result<SensorRig> rig = ModelRig(args.world, args.log);
+  Result<SensorRig> rig = RigOfOptions(args.world, args.log);
   if (!rig.ok()) return ReportError(rig.error());
   const SensorModel model = BuildSensorModel(*grid.value(), rig.value(), args.world.beam_model);
   Result<nlohmann::json> json =

@@ -7,28 +7,8 @@
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/belief_io.h"
-#include "engine/log/log_reader.h"
-#include "engine/map/map_loader.h"
 
 namespace amloc {
-namespace {
-
-// Returns the rig of `options`: sonar as configured, laser from the log's first
-// scan or a 180-beam, 1°-spaced scan starting at −90°.
-Result<SensorRig> EntropyRig(const EntropyOptions& options) {
-  if (options.world.sensor == SensorKind::kSonar) return MakeSonarRing(options.world.sonar);
-  if (!options.log_path.empty()) {
-    return RigOfLog(options.world, options.log_path, LogFormat::kAuto);
-  }
-  LaserRecord laser;
-  laser.start_angle = -kPi / 2;
-  laser.angular_resolution = kPi / 180;
-  laser.ranges.assign(180, 0.0);
-  return LaserRigFromRecord(laser, options.world.laser);
-}
-
-}  // namespace
-
 nlohmann::json EntropyReportJson(const EntropyReport& report) {
   nlohmann::json sensors = nlohmann::json::array();
   for (std::size_t i = 0; i < report.sensors.size(); ++i) {
@@ -54,7 +34,7 @@ nlohmann::json EntropyReportJson(const EntropyReport& report) {
   return json;
 }
 
-Result<nlohmann::json> RunEntropy(const EntropyOptions& options) {
+Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
   Result<LoadedBelief> loaded = LoadBelief(options.belief_path);
   if (!loaded.ok()) return loaded.error();
   const Belief& belief = loaded.value().belief;
@@ -74,34 +54,39 @@ Result<nlohmann::json> RunEntropy(const EntropyOptions& options) {
                          " does not match the map's grid " + std::to_string(g.nx()) + " x " +
                          std::to_string(g.ny()) + " at " + std::to_string(bg.xy_res()) + " m");
   }
-  Result<SensorRig> rig = EntropyRig(options);
+  Result<SensorRig> rig = RigOfOptions(options.world, options.log_path);
   if (!rig.ok()) return rig.error();
   Result<World> world = BuildWorld(grid.value(), rig.value(), world_options);
   if (!world.ok()) return world.error();
   const SensorModel& model = *world.value().model;
-  std::vector<std::string> warnings;  // a Vulkan failure mid-computation
+  EntropyRunResult result;
   std::unique_ptr<MarkovFilter> filter =
       MakeFilter(world.value(), world_options,
-                 [&warnings](const std::string& message) { warnings.push_back(message); });
+                 [&result](const std::string& message) { result.warnings.push_back(message); });
   ComputeBackend& backend = filter->backend();
   backend.SetBelief(belief);
   if (backend.Normalize() <= 0) {
     return MakeError(options.belief_path, 0, "data", "belief holds no mass");
   }
-  const EntropyReport report =
-      ComputeExpectedEntropies(backend, *grid.value(), model, options.request);
+  result.report = ComputeExpectedEntropies(backend, *grid.value(), model, options.request);
+  result.sensor = SensorKindName(model.rig.kind);
+  if (!options.json_path.empty()) {
+    Status written =
+        WriteTextFileAtomically(options.json_path, result.ToJson(options).dump(2) + "\n");
+    if (!written.ok()) return written.error();
+  }
+  return result;
+}
+
+nlohmann::json EntropyRunResult::ToJson(const EntropyOptions& options) const {
   nlohmann::json json = EntropyReportJson(report);
-  json["sensor"] = SensorKindName(model.rig.kind);
+  json["sensor"] = sensor;
   json["belief"] = options.belief_path;
   json["map"] = options.world.map_path;
   if (!warnings.empty()) {
     std::string joined;
     for (const std::string& w : warnings) joined += (joined.empty() ? "" : "; ") + w;
     json["warning"] = joined;
-  }
-  if (!options.json_path.empty()) {
-    Status written = WriteTextFileAtomically(options.json_path, json.dump(2) + "\n");
-    if (!written.ok()) return written.error();
   }
   return json;
 }

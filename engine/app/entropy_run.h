@@ -6,9 +6,10 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
-#include "engine/world/world.h"
 #include "engine/entropy/entropy_scheduler.h"
+#include "engine/world/world.h"
 
 namespace amloc {
 
@@ -20,13 +21,25 @@ struct EntropyOptions {
   std::string json_path;
 };
 
-// Returns the report as JSON (`method`, `prior_entropy`, `sensors` [{`index`,
-// `expected_entropy`}], `best`, `time_ms`, `backend`, and `validation` when asked)
-// and writes it to options.json_path when set. Errors: unreadable map, belief or
-// log; a belief whose grid differs from the map's at the belief's resolution.
-Result<nlohmann::json> RunEntropy(const EntropyOptions& options);
+// What `amloc entropy` found: the report, the sensor it was computed for, and
+// the backend's warnings (a Vulkan failure mid-computation).
+struct EntropyRunResult {
+  EntropyReport report;
+  std::string sensor;
+  std::vector<std::string> warnings;
 
-// Returns the report as the JSON object described above.
+  // Returns the report as JSON: `method`, `prior_entropy`, `sensors` [{`index`,
+  // `expected_entropy`}], `best`, `time_ms`, `backend`, `validation` when asked,
+  // `sensor`, `belief`, `map` and `warning` when there were any.
+  nlohmann::json ToJson(const EntropyOptions& options) const;
+};
+
+// Returns the report and writes its JSON to options.json_path when set. Errors:
+// unreadable map, belief or log; a belief whose grid differs from the map's at
+// the belief's resolution.
+Result<EntropyRunResult> RunEntropy(const EntropyOptions& options);
+
+// Returns the report as the JSON object described above (without the run's fields).
 nlohmann::json EntropyReportJson(const EntropyReport& report);
 
 }  // namespace amloc

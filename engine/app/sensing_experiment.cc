@@ -10,11 +10,10 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/directory.h"
 #include "engine/io/plot.h"
-#include "engine/map/map_loader.h"
 #include "engine/sim/controllers.h"
+#include "engine/sim/random_pose.h"
 #include "engine/sim/range_sim.h"
 #include "engine/sim/robot_simulator.h"
-#include "engine/sim/random_pose.h"
 
 namespace amloc {
 namespace {
@@ -105,14 +104,10 @@ Status WritePolicyCsv(const std::string& path, const std::vector<std::vector<Ste
   return WriteTextFileAtomically(path, text);
 }
 
-struct Series {
-  std::vector<double> mean, stddev;
-};
-
 // Returns the mean and standard deviation over runs of `field` at each step.
 template <typename Field>
-Series Aggregate(const std::vector<std::vector<StepRecord>>& runs, Field field) {
-  Series series;
+StepSeries Aggregate(const std::vector<std::vector<StepRecord>>& runs, Field field) {
+  StepSeries series;
   const std::size_t steps = runs.front().size();
   for (std::size_t i = 0; i < steps; ++i) {
     double sum = 0, sum2 = 0;
@@ -129,7 +124,7 @@ Series Aggregate(const std::vector<std::vector<StepRecord>>& runs, Field field) 
 }
 
 Status PlotBoth(const std::string& path, const std::string& title, const std::string& y_label,
-                const Series& active, const Series& random) {
+                const StepSeries& active, const StepSeries& random) {
   std::vector<double> x(active.mean.size());
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i);
   PlotOptions options;
@@ -145,22 +140,19 @@ Status PlotBoth(const std::string& path, const std::string& title, const std::st
 
 }  // namespace
 
-Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& options,
-                                            const ExperimentProgress& progress) {
+Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOptions& options,
+                                                     const ExperimentProgress& progress) {
   if (options.runs <= 0 || options.steps <= 0) {
     return MakeError("", 0, options.runs <= 0 ? "runs" : "steps", "must be positive");
   }
   Status made = EnsureDirectory(options.out_dir, "out_dir");
   if (!made.ok()) return made.error();
-  Result<OccupancyMap> loaded = LoadMap(options.world.map_path);
-  if (!loaded.ok()) return loaded.error();
-  auto map = std::make_shared<const OccupancyMap>(std::move(loaded).value());
-  Result<GridMap> grid = BuildGridMap(map, options.world.xy_res, options.world.angles);
-  if (!grid.ok()) return grid.error();
-  auto grid_map = std::make_shared<const GridMap>(std::move(grid).value());
   const SensorRig rig = MakeSonarRing(options.world.sonar);
-  auto model = std::make_shared<const SensorModel>(
-      BuildSensorModel(*grid_map, rig, options.world.beam_model));
+  Result<World> world = BuildWorld(options.world, rig);
+  if (!world.ok()) return world.error();
+  const std::shared_ptr<const OccupancyMap>& map = world.value().map;
+  const std::shared_ptr<const GridMap>& grid_map = world.value().grid_map;
+  const std::shared_ptr<const SensorModel>& model = world.value().model;
   const RangeNoise noise = RangeNoise::Sonar();
 
   const SensingPolicy policies[] = {SensingPolicy::kEntropy, SensingPolicy::kRandom};
@@ -189,8 +181,7 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
         const BeamMount& beam = rig.beams[k];
         const double truth_range = TrueSonarRange(*map, Compose(point.truth, beam.mount),
                                                   beam.cone_width, rig.binning.max_range);
-        filter.CorrectBeam(k,
-                           NoisyRange(truth_range, rig.binning.max_range, noise, reading_rng));
+        filter.CorrectBeam(k, NoisyRange(truth_range, rig.binning.max_range, noise, reading_rng));
         const auto [xy, theta] = L1Errors(filter.belief(), grid_map->WorldToGrid(point.truth));
         steps.push_back(StepRecord{k, filter.Entropy(), xy, theta});
         if (progress) progress(run, SensingPolicyName(policies[p]), i + 1);
@@ -199,19 +190,21 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
     }
   }
 
-  nlohmann::json summary = {{"runs", options.runs},
-                            {"steps", options.steps},
-                            {"map", options.world.map_path},
-                            {"seed", options.seed},
-                            {"method", EntropyMethodName(options.method)},
-                            {"backend", backend_name},
-                            {"index", "number of readings; 0 is the uniform prior"},
-                            {"grid",
-                             {{"nx", grid_map->geometry.nx()},
-                              {"ny", grid_map->geometry.ny()},
-                              {"ntheta", grid_map->geometry.ntheta()},
-                              {"xy_res", grid_map->geometry.xy_res()}}}};
-  Series entropy[2], xy[2], theta[2];
+  SensingExperimentResult result;
+  nlohmann::json& summary = result.summary;
+  summary = {{"runs", options.runs},
+             {"steps", options.steps},
+             {"map", options.world.map_path},
+             {"seed", options.seed},
+             {"method", EntropyMethodName(options.method)},
+             {"backend", backend_name},
+             {"index", "number of readings; 0 is the uniform prior"},
+             {"grid",
+              {{"nx", grid_map->geometry.nx()},
+               {"ny", grid_map->geometry.ny()},
+               {"ntheta", grid_map->geometry.ntheta()},
+               {"xy_res", grid_map->geometry.xy_res()}}}};
+  StepSeries entropy[2], xy[2], theta[2];
   for (int p = 0; p < 2; ++p) {
     const std::string name = SensingPolicyName(policies[p]);
     Status written = WritePolicyCsv(options.out_dir + "/" + name + ".csv", records[p]);
@@ -222,6 +215,7 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
     summary[name] = {{"entropy_mean", entropy[p].mean}, {"entropy_std", entropy[p].stddev},
                      {"l1_xy_mean", xy[p].mean},        {"l1_xy_std", xy[p].stddev},
                      {"l1_theta_mean", theta[p].mean},  {"l1_theta_std", theta[p].stddev}};
+    result.policies.push_back(SensingPolicyCurves{name, entropy[p], xy[p], theta[p]});
   }
   const std::string& dir = options.out_dir;
   for (const Status& s : {PlotBoth(dir + "/entropy.png", "Entropy of the belief", "entropy (nats)",
@@ -234,7 +228,7 @@ Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& opti
   }
   Status written = WriteTextFileAtomically(dir + "/summary.json", summary.dump(2) + "\n");
   if (!written.ok()) return written.error();
-  return summary;
+  return result;
 }
 
 }  // namespace amloc

@@ -10,6 +10,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/app/localize_run.h"
 
@@ -28,13 +29,30 @@ struct SensingExperimentOptions {
 // Progress: run (1-based), policy name, step.
 using ExperimentProgress = std::function<void(int run, const std::string& policy, int step)>;
 
+// Mean and (population) standard deviation over the runs at each number of readings.
+struct StepSeries {
+  std::vector<double> mean, stddev;
+};
+
+// One policy's curves, indexed by the number of readings (0: the uniform prior).
+struct SensingPolicyCurves {
+  std::string policy;  // "entropy" or "random"
+  StepSeries entropy, l1_xy_m, l1_theta_deg;
+};
+
+// What the experiment found, and the summary.json it wrote.
+struct SensingExperimentResult {
+  std::vector<SensingPolicyCurves> policies;
+  nlohmann::json summary;  // as written to summary.json
+};
+
 // Runs the experiment and writes into out_dir: entropy.csv and random.csv (run,
 // step, sensor, entropy, l1_xy_m, l1_theta_deg), PNG plots of the mean ± std
 // against the number of readings, and summary.json (`runs`, `steps`, per policy
 // `entropy_mean`, `entropy_std`, `l1_xy_mean`, `l1_theta_mean`, … indexed by the
-// number of readings, index 0 the uniform prior). Returns the summary.
-Result<nlohmann::json> RunSensingExperiment(const SensingExperimentOptions& options,
-                                            const ExperimentProgress& progress);
+// number of readings, index 0 the uniform prior). Returns the curves.
+Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOptions& options,
+                                                     const ExperimentProgress& progress);
 
 }  // namespace amloc
 

@@ -73,6 +73,16 @@ Result<SensorRig> RigOfLog(const WorldOptions& options, const std::string& log_p
   return RigForScan(scan.value(), options.sonar, options.laser);
 }
 
+Result<SensorRig> RigOfOptions(const WorldOptions& options, const std::string& log_path) {
+  if (options.sensor == SensorKind::kSonar) return MakeSonarRing(options.sonar);
+  if (!log_path.empty()) return RigOfLog(options, log_path, LogFormat::kAuto);
+  LaserRecord laser;
+  laser.start_angle = -kPi / 2;
+  laser.angular_resolution = kPi / 180;
+  laser.ranges.assign(180, 0.0);
+  return LaserRigFromRecord(laser, options.laser);
+}
+
 std::unique_ptr<MarkovFilter> MakeFilter(const World& world, const WorldOptions& options,
                                          const BackendWarning& warn) {
   BackendRequest request = options.backend;

@@ -72,6 +72,11 @@ Result<World> BuildWorld(const WorldOptions& options, const SensorRig& rig,
 Result<SensorRig> RigOfLog(const WorldOptions& options, const std::string& log_path,
                            LogFormat format);
 
+// Returns the rig `options` asks for without a log to read it from: the sonar ring;
+// the laser of the first laser scan of `log_path` when given, else a 180-beam
+// laser 1° apart from −90°.
+Result<SensorRig> RigOfOptions(const WorldOptions& options, const std::string& log_path);
+
 // Returns a filter in `world`, uniform over its free cells, computing on the
 // backend options.backend asks for; `warn` (may be empty) hears its warnings.
 std::unique_ptr<MarkovFilter> MakeFilter(const World& world, const WorldOptions& options,
