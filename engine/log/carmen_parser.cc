@@ -22,6 +22,14 @@ ParseResult Finish(const FieldReader& reader, Record record) {
   return std::optional<LogRecord>(LogRecord(std::move(record)));
 }
 
+// Reads the line's closing `ipc_timestamp host logger_timestamp` into `record`,
+// then returns it or the line's error.
+template <typename Record>
+ParseResult FinishWithTimestamp(FieldReader& reader, Record record) {
+  record.timestamp = reader.CarmenTimestamp();
+  return Finish(reader, std::move(record));
+}
+
 // Reads `n` range values named r1..rn.
 std::vector<double> ReadRanges(FieldReader& reader, std::int64_t n) {
   std::vector<double> ranges;
@@ -39,8 +47,7 @@ ParseResult ParseOdom(FieldReader& reader) {
   record.translational_velocity = reader.Number("tv");
   record.rotational_velocity = reader.Number("rv");
   reader.Number("accel");
-  record.timestamp = reader.CarmenTimestamp();
-  return Finish(reader, std::move(record));
+  return FinishWithTimestamp(reader, std::move(record));
 }
 
 // FLASER n r1..rn x y theta odom_x odom_y odom_theta: 180° starting at −90°.
@@ -52,8 +59,7 @@ ParseResult ParseFlaser(FieldReader& reader) {
   record.angular_resolution = n > 0 ? kPi / static_cast<double>(n) : 0.0;
   record.laser_odom = reader.FinitePose("");
   record.robot_odom = reader.FinitePose("odom_");
-  record.timestamp = reader.CarmenTimestamp();
-  return Finish(reader, std::move(record));
+  return FinishWithTimestamp(reader, std::move(record));
 }
 
 // ROBOTLASER1 type start_angle fov angular_res max_range accuracy remission_mode
@@ -81,8 +87,7 @@ ParseResult ParseRobotLaser(FieldReader& reader) {
   reader.Number("forward_safety");
   reader.Number("side_safety");
   reader.Number("turn_axis");
-  record.timestamp = reader.CarmenTimestamp();
-  return Finish(reader, std::move(record));
+  return FinishWithTimestamp(reader, std::move(record));
 }
 
 // SONAR cone_angle n r1..rn (x y theta)×n, poses in the robot frame.
@@ -95,8 +100,7 @@ ParseResult ParseSonar(FieldReader& reader) {
   for (std::int64_t k = 0; k < n && !reader.failed(); ++k) {
     record.sensor_poses.push_back(reader.FinitePose("", k + 1));
   }
-  record.timestamp = reader.CarmenTimestamp();
-  return Finish(reader, std::move(record));
+  return FinishWithTimestamp(reader, std::move(record));
 }
 
 // TRUEPOS true_x true_y true_theta odom_x odom_y odom_theta
@@ -104,8 +108,7 @@ ParseResult ParseTruePos(FieldReader& reader) {
   TruePoseRecord record;
   record.truth = reader.FinitePose("true_");
   record.odom = reader.FinitePose("odom_");
-  record.timestamp = reader.CarmenTimestamp();
-  return Finish(reader, std::move(record));
+  return FinishWithTimestamp(reader, std::move(record));
 }
 
 // PARAM name value [host timestamp]
