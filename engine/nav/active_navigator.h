@@ -33,6 +33,15 @@ inline constexpr EnumName<OccupancyMethod> kOccupancyMethodNames[] = {
 // Returns "mixture" or "exact".
 std::string OccupancyMethodName(OccupancyMethod method);
 
+// Returns the belief's mixture for navigation decisions: up to 12 components,
+// from maxima down to 5 % of the peak (the other fields at their defaults).
+inline MixtureParams NavigationMixture() {
+  MixtureParams mixture;
+  mixture.threshold = 0.05;
+  mixture.components = 12;
+  return mixture;
+}
+
 struct NavParams {
   double target_spacing = 0.2;  // metres between target points
   double target_reach = 12.0;   // targets out to ±reach metres ahead and to the left
@@ -46,7 +55,7 @@ struct NavParams {
   OccupancyMethod occupancy_method = OccupancyMethod::kMixture;
   OccupancyFieldParams field;
   PathCostParams cost;
-  MixtureParams mixture{0.05, 12, 0.5, DegreesToRadians(15.0), 3.0, 10};
+  MixtureParams mixture = NavigationMixture();
   ScanEntropyParams entropy;
   SignificantMassParams significant;  // for OccupancyMethod::kExact
 };
