@@ -67,6 +67,10 @@ Result<RobotCommand> ParseRobotCommand(const std::string& line) {
     if (!a.ok()) return a.error();
     Result<double> b = ParseNumber(words[2], name == "GOTO" ? "left" : "w");
     if (!b.ok()) return b.error();
+    // The protocol drives forward only (docs/protocol.md): v < 0 is refused.
+    if (name == "VEL" && a.value() < 0) {
+      return MakeError("", 0, "v", "must be >= 0 m/s, got " + words[1]);
+    }
     command.kind = name == "GOTO" ? RobotCommand::Kind::kGoTo : RobotCommand::Kind::kVelocity;
     command.a = a.value();
     command.b = b.value();

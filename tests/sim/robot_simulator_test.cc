@@ -244,6 +244,10 @@ TEST_CASE("Remote commands: parse, read one sonar, go to a relative point, stop"
   CHECK_FALSE(ParseRobotCommand("SONAR 1.5").ok());
   CHECK_FALSE(ParseRobotCommand("GOTO 1").ok());
   CHECK_FALSE(ParseRobotCommand("VEL a b").ok());
+  const Result<RobotCommand> backwards = ParseRobotCommand("VEL -1 0");
+  REQUIRE_FALSE(backwards.ok());
+  CHECK(backwards.error().field == "v");
+  CHECK(backwards.error().message == "must be >= 0 m/s, got -1");
   CHECK_FALSE(ParseRobotCommand("FLY 1 2").ok());
 
   auto sim = RobotSimulator::Create(test::RepoMap("corridor"), Quiet(Pose2{5, 2.25, 0}));
