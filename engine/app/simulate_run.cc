@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -11,12 +12,32 @@
 #include "engine/map/map_loader.h"
 #include "engine/net/interrupt.h"
 #include "engine/net/tcp_link.h"
+#include "engine/sim/carmen_lines.h"
 #include "engine/sim/random_pose.h"
 #include "engine/sim/robot_commands.h"
 #include "engine/sim/sim_log.h"
 
 namespace amloc {
 namespace {
+
+// Checks that the robot (of `radius`) fits at every waypoint; the error names the
+// first that does not and the nearest point where it would.
+Status CheckWaypoints(const SimulateOptions& options, const ClearanceMap& clearance,
+                      double radius) {
+  for (std::size_t i = 0; i < options.waypoints.size(); ++i) {
+    const Pose2& w = options.waypoints[i];
+    if (clearance.Fits(w.x, w.y, radius)) continue;
+    std::string message = "waypoint " + std::to_string(i + 1) + " (" + FormatParamNumber(w.x) +
+                          ", " + FormatParamNumber(w.y) + ") has no room for the robot (radius " +
+                          FormatParamNumber(radius) + " m)";
+    if (const std::optional<Pose2> room = clearance.NearestRoom(w.x, w.y, radius)) {
+      message += "; the nearest point with room is " + FormatParamNumber(room->x) + ", " +
+                 FormatParamNumber(room->y);
+    }
+    return MakeError(options.map_path, 0, "waypoints", message);
+  }
+  return Status();
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -108,6 +129,10 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
     return e;
   }
   RobotSimulator& sim = *created.value();
+  if (options.controller == ControllerKind::kWaypoints) {
+    Status reachable = CheckWaypoints(options, sim.clearance(), config.robot.radius);
+    if (!reachable.ok()) return reachable.error();
+  }
   sim.SetController(MakeController(options));
 
   std::unique_ptr<TcpLineServer> server;

@@ -140,4 +140,28 @@ std::optional<Pose2> ClearanceMap::NearestObstacle(double x, double y, double re
   return nearest;
 }
 
+std::optional<Pose2> ClearanceMap::NearestRoom(double x, double y, double radius) const {
+  const Pose2 p = WorldToMap(Pose2{x, y, 0});
+  const double res = map_->resolution;
+  std::optional<Pose2> nearest;
+  double best = std::numeric_limits<double>::infinity();
+  for (int row = 0; row < map_->height; ++row) {
+    const double cy = (row + 0.5) * res;
+    for (int col = 0; col < map_->width; ++col) {
+      if (map_->At(col, row) != CellState::kFree) continue;
+      // At() of a pixel centre: the centre distance less half a pixel diagonal.
+      const double room =
+          distance_[static_cast<std::size_t>(row) * map_->width + col] - res * 0.7071067811865476;
+      if (room < radius) continue;
+      const double cx = (col + 0.5) * res;
+      const double d2 = (cx - p.x) * (cx - p.x) + (cy - p.y) * (cy - p.y);
+      if (d2 < best) {
+        best = d2;
+        nearest = MapToWorld(Pose2{cx, cy, 0});
+      }
+    }
+  }
+  return nearest;
+}
+
 }  // namespace amloc

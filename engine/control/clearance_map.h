@@ -31,6 +31,9 @@ class ClearanceMap {
   // Returns the world point of a non-free pixel nearest to the world point (x, y)
   // when one lies nearer than `reach` metres (exact, pixel by pixel).
   std::optional<Pose2> NearestObstacle(double x, double y, double reach) const;
+  // Returns the pixel centre nearest to the world point (x, y) where a robot of
+  // `radius` fits (its clearance bound At ≥ radius), or nullopt when none does.
+  std::optional<Pose2> NearestRoom(double x, double y, double radius) const;
   // Returns the world point (x, y) in the map's frame (metres from pixel (0, 0)'s corner).
   Pose2 WorldToMap(const Pose2& world) const;
   // Returns a map-frame pose in the world.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "engine/sim/carmen_lines.h"
@@ -12,6 +14,15 @@
 
 namespace amloc {
 namespace {
+
+// Returns "; the nearest point with room is X, Y" for a robot of `radius` near
+// `p`, or nothing when the map has no such point.
+std::string NearestRoomText(const ClearanceMap& clearance, const Pose2& p, double radius) {
+  const std::optional<Pose2> room = clearance.NearestRoom(p.x, p.y, radius);
+  if (!room) return "";
+  return "; the nearest point with room is " + FormatParamNumber(room->x) + ", " +
+         FormatParamNumber(room->y);
+}
 
 // Returns the bearing (robot frame) of the nearest obstacle point to the robot
 // at `pose`, searched within `reach` metres (0 when none is that near).
@@ -53,17 +64,19 @@ Result<std::unique_ptr<RobotSimulator>> RobotSimulator::Create(
         {"scan_period_s", config.scan_period_s}}) {
     const double ratio = period / config.step_s;
     if (!(ratio >= 1) || std::fabs(ratio - std::round(ratio)) > 1e-6) {
-      return MakeError("", 0, name,
-                       "must be a positive multiple of the step (" + FormatParamNumber(config.step_s) + " s)");
+      return MakeError(
+          "", 0, name,
+          "must be a positive multiple of the step (" + FormatParamNumber(config.step_s) + " s)");
     }
   }
   auto sim = std::unique_ptr<RobotSimulator>(new RobotSimulator(std::move(map), config));
   const Pose2& s = config.start;
   if (!sim->clearance_.Fits(s.x, s.y, config.robot.radius)) {
     return MakeError("", 0, "start",
-                     "no room for the robot (radius " + FormatParamNumber(config.robot.radius) + " m) at " +
-                         FormatParamNumber(s.x) + ", " + FormatParamNumber(s.y) + " (clearance " +
-                         FormatParamNumber(sim->clearance_.At(s.x, s.y)) + " m)");
+                     "no room for the robot (radius " + FormatParamNumber(config.robot.radius) +
+                         " m) at " + FormatParamNumber(s.x) + ", " + FormatParamNumber(s.y) +
+                         " (clearance " + FormatParamNumber(sim->clearance_.At(s.x, s.y)) + " m)" +
+                         NearestRoomText(sim->clearance_, s, config.robot.radius));
   }
   return sim;
 }
@@ -166,8 +179,8 @@ SimScan RobotSimulator::Scan() {
       Pose2 ray = laser_world;
       ray.theta = laser_world.theta - kPi / 2 + i * kPi / laser.beams;
       const double truth_range = TrueSonarRange(map, ray, 0.0, laser.max_range);
-      scan.ranges[static_cast<std::size_t>(i)] = Reported(
-          NoisyRange(truth_range, laser.max_range, config_.laser_noise, rng_), "%.3f");
+      scan.ranges[static_cast<std::size_t>(i)] =
+          Reported(NoisyRange(truth_range, laser.max_range, config_.laser_noise, rng_), "%.3f");
     }
   }
   ++stats_.scans;

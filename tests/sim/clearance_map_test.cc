@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "sim_test_util.h"
 
@@ -48,6 +49,24 @@ TEST_CASE("ClearanceMap is a safe lower bound of the distance to blocked pixels"
       if (room > 0.02) CHECK(test::DiscIsFree(*map, x, y, room - 1e-9));
     }
   }
+}
+
+TEST_CASE("NearestRoom finds the nearest pixel centre where the robot fits") {
+  auto map = BoxMap();
+  ClearanceMap clearance(map);
+  // Far outside the map (east of it): the nearest point with room 0.3 m lies 0.3 m
+  // plus half a pixel diagonal inside the east wall, on the point's row clamped in.
+  const std::optional<Pose2> room = clearance.NearestRoom(10.0, 3.05, 0.3);
+  REQUIRE(room.has_value());
+  CHECK(clearance.Fits(room->x, room->y, 0.3));
+  CHECK(clearance.At(room->x, room->y) >= 0.3);
+  CHECK(room->y == Approx(3.05).margin(0.051));
+  // No pixel centre of the box has the room of a 1 m robot.
+  CHECK_FALSE(clearance.NearestRoom(0.0, 3.0, 1.0).has_value());
+  // A point that has room already is (within a pixel) its own answer.
+  const std::optional<Pose2> here = clearance.NearestRoom(0.05, 3.05, 0.3);
+  REQUIRE(here.has_value());
+  CHECK(std::hypot(here->x - 0.05, here->y - 3.05) < 0.1);
 }
 
 TEST_CASE("Fits is exact where the lower bound is not") {
