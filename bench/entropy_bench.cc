@@ -16,9 +16,9 @@
 #include <tuple>
 
 #include "bench/bench_world.h"
-#include "engine/entropy/entropy_scheduler.h"
 #include "engine/backend/cpu_backend.h"
 #include "engine/backend/reference_backend.h"
+#include "engine/entropy/entropy_scheduler.h"
 
 namespace amloc::bench {
 namespace {

@@ -64,7 +64,8 @@ void ActiveDriver::Follow(const NavDecision& d) {
     // Nowhere worth going: wander until the next re-plan.
     rule_.Follow(std::nullopt);
     sim_.SetVelocityFilter(true);
-    sim_.SetController(MakeWanderController(options_.seed + static_cast<std::uint64_t>(decisions_)));
+    sim_.SetController(
+        MakeWanderController(options_.seed + static_cast<std::uint64_t>(decisions_)));
     return;
   }
   std::vector<Pose2> waypoints;

@@ -28,7 +28,8 @@ std::string CsvCell(double v, const char* format) {
 // Returns the curve as a JSON array with null where it is not finite.
 nlohmann::json CurveJson(const std::vector<double>& values) {
   nlohmann::json out = nlohmann::json::array();
-  for (double v : values) out.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
+  for (double v : values)
+    out.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
   return out;
 }
 

@@ -30,8 +30,9 @@ nlohmann::json LocalizeSummary::ToJson() const {
   json["timing"] = {{"total_s", timing.total_s},
                     {"model_s", timing.model_s},
                     {"per_update_ms", timing.per_update_ms}};
-  json["grid"] = {{"nx", grid.nx},         {"ny", grid.ny},       {"ntheta", grid.ntheta},
-                  {"xy_res", grid.xy_res}, {"cells", grid.cells}, {"free_xy_cells", grid.free_xy_cells}};
+  json["grid"] = {{"nx", grid.nx},         {"ny", grid.ny},
+                  {"ntheta", grid.ntheta}, {"xy_res", grid.xy_res},
+                  {"cells", grid.cells},   {"free_xy_cells", grid.free_xy_cells}};
   json["backend"] = backend;
   json["simd_target"] = simd_target;
   json["sensor"] = {{"kind", sensor.kind},

@@ -32,9 +32,9 @@ Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision
 
 Status WritePathFigure(const std::string& dir, const GridMap& grid_map,
                        const NavigateRecords& records) {
-  return WritePng(dir + "/path.png", RenderPathOnMap(grid_map, records.truth_path(),
-                                                     records.estimate_path(),
-                                                     records.decision_marks()));
+  return WritePng(dir + "/path.png",
+                  RenderPathOnMap(grid_map, records.truth_path(), records.estimate_path(),
+                                  records.decision_marks()));
 }
 
 }  // namespace amloc

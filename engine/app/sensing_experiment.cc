@@ -106,8 +106,8 @@ Status WritePolicyCsv(const std::string& path, const std::vector<std::vector<Ste
 
 // Returns the mean and standard deviation over runs of `field` at each step.
 template <typename Field>
-StepSeries Aggregate(const std::vector<std::vector<StepRecord>>& runs, Field field) {
-  StepSeries series;
+MeanCurve Aggregate(const std::vector<std::vector<StepRecord>>& runs, Field field) {
+  MeanCurve series;
   const std::size_t steps = runs.front().size();
   for (std::size_t i = 0; i < steps; ++i) {
     double sum = 0, sum2 = 0;
@@ -119,12 +119,13 @@ StepSeries Aggregate(const std::vector<std::vector<StepRecord>>& runs, Field fie
     const double mean = sum / n;
     series.mean.push_back(mean);
     series.stddev.push_back(std::sqrt(std::max(0.0, sum2 / n - mean * mean)));
+    series.count.push_back(static_cast<int>(runs.size()));
   }
   return series;
 }
 
 Status PlotBoth(const std::string& path, const std::string& title, const std::string& y_label,
-                const StepSeries& active, const StepSeries& random) {
+                const MeanCurve& active, const MeanCurve& random) {
   std::vector<double> x(active.mean.size());
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i);
   PlotOptions options;
@@ -204,7 +205,7 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
                {"ny", grid_map->geometry.ny()},
                {"ntheta", grid_map->geometry.ntheta()},
                {"xy_res", grid_map->geometry.xy_res()}}}};
-  StepSeries entropy[2], xy[2], theta[2];
+  MeanCurve entropy[2], xy[2], theta[2];
   for (int p = 0; p < 2; ++p) {
     const std::string name = SensingPolicyName(policies[p]);
     Status written = WritePolicyCsv(options.out_dir + "/" + name + ".csv", records[p]);

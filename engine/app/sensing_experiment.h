@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/app/localize_run.h"
+#include "engine/eval/statistics.h"
 
 namespace amloc {
 
@@ -29,15 +30,10 @@ struct SensingExperimentOptions {
 // Progress: run (1-based), policy name, step.
 using ExperimentProgress = std::function<void(int run, const std::string& policy, int step)>;
 
-// Mean and (population) standard deviation over the runs at each number of readings.
-struct StepSeries {
-  std::vector<double> mean, stddev;
-};
-
 // One policy's curves, indexed by the number of readings (0: the uniform prior).
 struct SensingPolicyCurves {
-  std::string policy;  // "entropy" or "random"
-  StepSeries entropy, l1_xy_m, l1_theta_deg;
+  std::string policy;                        // "entropy" or "random"
+  MeanCurve entropy, l1_xy_m, l1_theta_deg;  // over the runs
 };
 
 // What the experiment found, and the summary.json it wrote.
