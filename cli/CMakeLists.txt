@@ -8,6 +8,7 @@ add_executable(amloc
   localize_command.cc
   model_command.cc
   navigate_command.cc
+  representations_study_command.cc
   simulate_command.cc
   study_command.cc
 )

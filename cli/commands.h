@@ -35,6 +35,8 @@ CommandRunner AddNavigateCommand(CLI::App& app);
 CommandRunner AddNavigationExperimentCommand(CLI::App& experiment);
 // `amloc study …`: resolution, active-sensing and kidnapped-robot studies over logs.
 CommandRunner AddStudyCommand(CLI::App& app);
+// `amloc study representations` under the `study` command.
+CommandRunner AddRepresentationsStudy(CLI::App& study);
 
 }  // namespace amloc::cli
 

@@ -96,9 +96,9 @@ int RunLocalizeCommand(LocalizeArgs& args) {
     }
     std::printf(")\n");
   }
-  std::printf("%.1f ms per update on %s, grid %d x %d x %d, peak RSS %.0f MB\n",
-              s.timing.per_update_ms, s.backend.c_str(), s.grid.nx, s.grid.ny, s.grid.ntheta,
-              s.peak_rss_mb);
+  std::printf("%.1f ms per update on %s (%s belief), grid %d x %d x %d, peak RSS %.0f MB\n",
+              s.timing.per_update_ms, s.backend.c_str(), s.representation.name.c_str(), s.grid.nx,
+              s.grid.ny, s.grid.ntheta, s.peak_rss_mb);
   return 0;
 }
 
@@ -140,6 +140,10 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
                    "Stop after N updates (0 = whole log)")
       ->check(NonNegative());
   AddToleranceOptions(*command, args->options.tolerance);
+  args->options.world.representation = Representation::kAuto;
+  AddChoice(*command, "--representation", args->options.world.representation, kRepresentationNames,
+            "Belief: dense grid, adaptive (coarse level + fine tiles where the mass is, on the "
+            "CPU), or auto (dense when it fits --memory-limit-gb)");
   AddChoice(*command, "--active-sensing", args->options.sensing, kSensingPolicyNames,
             "Read one beam per scan: entropy (min expected entropy) or random");
   AddChoice(*command, "--entropy-method", args->options.sensing_method, kEntropyMethodNames,

@@ -281,7 +281,9 @@ int RunKidnap(StudyArgs& args) {
     } else {
       std::printf("not back within %.1f m by the end", args.options.tolerance.xy_m);
     }
-    std::printf(", final error %.2f m\n", errors.empty() ? std::nan("") : errors.back());
+    std::printf(", final error %.2f m, %.1f s (%.1f ms per update, %s belief)\n",
+                errors.empty() ? std::nan("") : errors.back(), summary.value().timing.total_s,
+                summary.value().timing.per_update_ms, summary.value().representation.name.c_str());
   }
   return 0;
 }
@@ -344,10 +346,17 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   kid->add_option("--first", kidnap->first, "First piece: scans BEGIN:END (0-based, END excluded)");
   kid->add_option("--second", kidnap->second, "Second piece, where the robot is carried to");
   kid->add_option("--recovery", kidnap->recoveries, "Comma-separated recovery shares to compare");
+  kidnap->options.world.representation = Representation::kAuto;
+  AddChoice(*kid, "--representation", kidnap->options.world.representation, kRepresentationNames,
+            "Belief: dense, adaptive or auto (dense when it fits --memory-limit-gb)");
+
+  CommandRunner representations = AddRepresentationsStudy(*study);
 
   return [=]() -> int {
     if (!*study) return -1;
     if (*resolutions) return RunResolutions(*res);
+    const int compared = representations();
+    if (compared >= 0) return compared;
     if (*active) return RunActiveSensing(*sensing);
     return RunKidnap(*kidnap);
   };

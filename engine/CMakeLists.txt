@@ -10,6 +10,6 @@ target_include_directories(amloc_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(amloc_common PUBLIC Eigen3::Eigen TBB::tbb)
 
 # Lower layers first (docs/architecture.md); a missing folder is an error.
-foreach(part map log io sensor backend vulkan registry filter world eval entropy control nav net sim app)
+foreach(part map log io sensor backend vulkan registry filter world adaptive eval entropy control nav net sim app)
   add_subdirectory(${part})
 endforeach()

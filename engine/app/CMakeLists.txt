@@ -2,6 +2,7 @@ add_library(amloc_app
   active_driver.cc
   active_sensing_study.cc
   entropy_run.cc
+  localize_filter.cc
   localize_outputs.cc
   localize_run.cc
   localize_summary.cc
@@ -13,10 +14,11 @@ add_library(amloc_app
   navigate_run.cc
   navigate_summary.cc
   navigation_experiment.cc
+  representation_comparison.cc
   resolution_report.cc
   resolution_study.cc
   sensing_experiment.cc
   simulate_run.cc
   validation_tally.cc
 )
-target_link_libraries(amloc_app PUBLIC amloc_world amloc_eval amloc_registry amloc_filter amloc_entropy amloc_nav amloc_sim amloc_logs amloc_net amloc_io amloc_maps nlohmann_json::nlohmann_json)
+target_link_libraries(amloc_app PUBLIC amloc_world amloc_adaptive amloc_eval amloc_registry amloc_filter amloc_entropy amloc_nav amloc_sim amloc_logs amloc_net amloc_io amloc_maps nlohmann_json::nlohmann_json)

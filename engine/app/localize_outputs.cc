@@ -70,19 +70,19 @@ Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMa
   return WritePng(outputs_.png_dir + name, image.value());
 }
 
-Status LocalizeWriter::Finish(const LocalizeSummary& summary, const Belief& belief,
+Status LocalizeWriter::Finish(const LocalizeSummary& summary, const Belief* belief,
                               const GridMap& grid_map) {
   // A vanished picture folder must not cost the summary: every output is attempted.
   Status first_failure;
   const auto note = [&first_failure](Status status) {
     if (first_failure.ok() && !status.ok()) first_failure = std::move(status);
   };
-  if (!outputs_.belief_out.empty()) {
+  if (!outputs_.belief_out.empty() && belief != nullptr) {
     BeliefMetadata metadata;
     metadata.map_to_world = grid_map.map_to_world;
     metadata.map_file = map_path_;
     metadata.extra = {{"step", summary.steps}, {"log", log_path_}};
-    note(SaveBelief(outputs_.belief_out, belief, metadata));
+    note(SaveBelief(outputs_.belief_out, *belief, metadata));
   }
   if (!outputs_.summary_json.empty()) {
     note(WriteTextFileAtomically(outputs_.summary_json, summary.ToJson().dump(2) + "\n"));

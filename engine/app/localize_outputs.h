@@ -48,9 +48,9 @@ class LocalizeWriter {
   // Writes the belief picture of update `step` with the truth and estimate (grid frame).
   Status WritePicture(int step, const Belief& belief, const GridMap& grid_map,
                       const std::optional<Pose2>& truth, const Pose2& estimate);
-  // Writes the final belief (after `steps` updates) and the summary; every
+  // Writes the final belief (after `steps` updates; null when not asked for) and the summary; every
   // output is attempted even when one fails, and the first failure is returned.
-  Status Finish(const LocalizeSummary& summary, const Belief& belief, const GridMap& grid_map);
+  Status Finish(const LocalizeSummary& summary, const Belief* belief, const GridMap& grid_map);
 
  private:
   const LocalizeOutputs& outputs_;

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/app/localize_filter.h"
 #include "engine/app/localize_outputs.h"
 #include "engine/common/stopwatch.h"
 #include "engine/io/belief_io.h"
@@ -45,8 +46,8 @@ class LocalizeSession {
 
   const LocalizeOptions& options_;
   const ProgressCallback& progress_;
-  World world_;
-  std::unique_ptr<MarkovFilter> filter_;
+  LocalizeFilter run_;
+  BeliefFilter* filter_ = nullptr;
   BeamSelector selector_;
   LocalizeWriter writer_;
   Pose2 previous_odom_;
@@ -68,23 +69,40 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
                                 const ScanEvent& first_scan) {
   Result<SensorRig> rig = RigForScan(first_scan, options_.world.sonar, options_.world.laser);
   if (!rig.ok()) return rig.error();
-  Result<World> world =
-      BuildWorld(std::move(grid_map), rig.value(), options_.world, [this](const std::string& m) {
+  Result<LocalizeFilter> run = BuildLocalizeFilter(
+      std::move(grid_map), rig.value(), options_.world,
+      [this](const std::string& m) {
         if (progress_) progress_(LocalizeProgress{LocalizeProgress::Stage::kModel, 0, 0, 0, {}, m});
-      });
-  if (!world.ok()) return world.error();
-  world_ = std::move(world).value();
-  filter_ = MakeFilter(world_, options_.world, [this](const std::string& m) { Warn(m); });
+      },
+      [this](const std::string& m) { Warn(m); });
+  if (!run.ok()) return run.error();
+  run_ = std::move(run).value();
+  filter_ = run_.filter;
+  if (!run_.dense) {
+    // What only the dense belief offers yet.
+    const char* needs_dense = selector_.policy() != SensingPolicy::kAllBeams ? "active_sensing"
+                              : !options_.prior_belief.empty()               ? "prior_belief"
+                                                                             : nullptr;
+    if (needs_dense != nullptr) {
+      return MakeError(
+          "", 0, needs_dense,
+          std::string("{") + needs_dense + "} needs the dense belief ({representation} dense)");
+    }
+    if (!options_.outputs.png_dir.empty() || !options_.outputs.belief_out.empty()) {
+      Result<const Belief*> dense = filter_->DenseBelief();
+      if (!dense.ok()) return dense.error();
+    }
+  }
   if (!options_.prior_belief.empty()) {
     Result<LoadedBelief> prior = LoadBelief(options_.prior_belief);
     if (!prior.ok()) return prior.error();
     const GridGeometry& pg = prior.value().belief.geometry();
-    const GridGeometry& g = world_.grid_map->geometry;
+    const GridGeometry& g = run_.world.grid_map->geometry;
     if (pg.nx() != g.nx() || pg.ny() != g.ny() || pg.ntheta() != g.ntheta()) {
       return MakeError(options_.prior_belief, 0, "shape",
                        "prior belief grid differs from the map's grid at this resolution");
     }
-    filter_->SetBelief(prior.value().belief);
+    run_.dense->SetBelief(prior.value().belief);
   }
   previous_odom_ = first_scan.odom;
   return writer_.Open();
@@ -96,13 +114,13 @@ ReadingCounts LocalizeSession::Correct(const std::vector<double>& readings, int&
   // Only beams that returned a reading can be chosen: a no-reading teaches nothing.
   std::vector<int> candidates;
   for (std::size_t k = 0; k < readings.size(); ++k) {
-    if (ClassifyReading(readings[k], world_.model->rig.binning) == ReadingClass::kValid) {
+    if (ClassifyReading(readings[k], run_.world.model->rig.binning) == ReadingClass::kValid) {
       candidates.push_back(static_cast<int>(k));
     }
   }
   if (candidates.empty()) return ReadingCounts();
-  sensor = selector_.Choose(*filter_, candidates);
-  return filter_->CorrectBeam(sensor, readings[sensor]);
+  sensor = selector_.Choose(*run_.dense, candidates);
+  return run_.dense->CorrectBeam(sensor, readings[sensor]);
 }
 
 Status LocalizeSession::Process(const ScanEvent& scan) {
@@ -123,7 +141,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   if (step_ > 1 && options_.recovery > 0) filter_->MixUniform(options_.recovery);
   previous_odom_ = scan.odom;
   int sensor = -1;
-  const ReadingCounts counts = Correct(ReadingsInRigOrder(world_.model->rig, scan), sensor);
+  const ReadingCounts counts = Correct(ReadingsInRigOrder(run_.world.model->rig, scan), sensor);
   const double entropy = filter_->Entropy();
   const PoseEstimate estimate = filter_->Estimate();
   filter_seconds_ += update_time.Seconds();
@@ -133,7 +151,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   readings_.non_positive += counts.non_positive;
   readings_.beyond_max += counts.beyond_max;
   // The filter tracks the sensor's frame; report the robot's pose.
-  const GridMap& grid_map = *world_.grid_map;
+  const GridMap& grid_map = *run_.world.grid_map;
   const Pose2 world = Compose(grid_map.GridToWorld(estimate.pose), Inverse(scan.sensor_mount));
   StepError error;
   if (scan.truth) {
@@ -151,8 +169,10 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   if (scan.truth) last_truth_grid_ = grid_map.WorldToGrid(Compose(*scan.truth, scan.sensor_mount));
   last_estimate_ = estimate;
   if (writer_.PictureDue(step_)) {
+    Result<const Belief*> belief = filter_->DenseBelief();
+    if (!belief.ok()) return belief.error();
     Status written =
-        writer_.WritePicture(step_, filter_->belief(), grid_map, last_truth_grid_, estimate.pose);
+        writer_.WritePicture(step_, *belief.value(), grid_map, last_truth_grid_, estimate.pose);
     if (!written.ok()) return written;
   }
   if (progress_) {
@@ -165,9 +185,9 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
 Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
                                                 const std::string& stopped_reason,
                                                 const std::vector<std::int64_t>& first_malformed) {
-  const GridMap& grid_map = *world_.grid_map;
+  const GridMap& grid_map = *run_.world.grid_map;
   const GridGeometry& g = grid_map.geometry;
-  const SensorModel& model = *world_.model;
+  const SensorModel& model = *run_.world.model;
   LocalizeSummary s;
   s.complete = stopped_reason.empty();
   s.stopped = stopped_reason;
@@ -178,10 +198,11 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
   if (!errors_.empty() && errors_.back().xy_m) s.error_final = errors_.back();
   s.mode = ComputeModeCollapse(mode_masses_, 0.9);
   s.tolerance = options_.tolerance;
-  s.timing = {run_time_.Seconds(), world_.model_seconds,
+  s.timing = {run_time_.Seconds(), run_.world.model_seconds,
               step_ > 0 ? 1000.0 * filter_seconds_ / step_ : 0.0};
   s.grid = {g.nx(), g.ny(), g.ntheta(), g.xy_res(), g.cells(), grid_map.free_cells};
-  s.backend = filter_->backend().Describe();
+  s.representation = run_.Info();
+  s.backend = filter_->Describe();
   s.simd_target = kernels::ActiveTargetName();
   s.sensor = {SensorKindName(model.rig.kind), model.rig.beams.size(), model.tables->tables.size(),
               model.rig.binning.max_range, model.rig.binning.num_bins()};
@@ -195,12 +216,16 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
   s.peak_rss_mb = PeakResidentBytes() / 1048576.0;
   s.map = options_.world.map_path;
 
+  // The belief is assembled on the fine grid only when it is to be written (Prepare
+  // checked it can be).
+  const LocalizeOutputs& out = options_.outputs;
+  const Belief* belief = nullptr;
+  if (!out.png_dir.empty() || !out.belief_out.empty()) belief = filter_->DenseBelief().value();
   Status picture;
-  if (step_ > 0 && !options_.outputs.png_dir.empty() && !writer_.PictureDue(step_)) {
-    picture = writer_.WritePicture(step_, filter_->belief(), grid_map, last_truth_grid_,
-                                   last_estimate_.pose);
+  if (step_ > 0 && !out.png_dir.empty() && !writer_.PictureDue(step_)) {
+    picture = writer_.WritePicture(step_, *belief, grid_map, last_truth_grid_, last_estimate_.pose);
   }
-  Status written = writer_.Finish(s, filter_->belief(), grid_map);
+  Status written = writer_.Finish(s, belief, grid_map);
   if (!picture.ok()) return picture.error();
   if (!written.ok()) return written.error();
   return s;

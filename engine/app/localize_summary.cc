@@ -33,6 +33,15 @@ nlohmann::json LocalizeSummary::ToJson() const {
   json["grid"] = {{"nx", grid.nx},         {"ny", grid.ny},
                   {"ntheta", grid.ntheta}, {"xy_res", grid.xy_res},
                   {"cells", grid.cells},   {"free_xy_cells", grid.free_xy_cells}};
+  json["representation"] = {{"name", representation.name}};
+  if (representation.name == "adaptive") {
+    json["representation"].update({{"coarse_xy_res_m", representation.coarse_xy_res_m},
+                                   {"coarse_angles", representation.coarse_angles},
+                                   {"handoffs", representation.handoffs},
+                                   {"respreads", representation.respreads},
+                                   {"peak_tiles", representation.peak_tiles},
+                                   {"tiles_cast", representation.tiles_cast}});
+  }
   json["backend"] = backend;
   json["simd_target"] = simd_target;
   json["sensor"] = {{"kind", sensor.kind},

@@ -39,6 +39,16 @@ struct LocalizeSummary {
     std::size_t cells = 0;
     std::size_t free_xy_cells = 0;
   } grid;
+  // How the belief was held, and for the adaptive one what it did.
+  struct RepresentationInfo {
+    std::string name;  // "dense" or "adaptive"
+    double coarse_xy_res_m = 0;
+    int coarse_angles = 0;
+    int handoffs = 0;   // times the belief moved from the coarse level to the tiles
+    int respreads = 0;  // … and back
+    std::size_t peak_tiles = 0;
+    std::int64_t tiles_cast = 0;
+  } representation;
   std::string backend;      // what ran (after a mid-run Vulkan failure, the CPU)
   std::string simd_target;  // the Highway target the CPU kernels dispatched to
   struct Sensor {

@@ -46,14 +46,15 @@ ReadingCounts MarkovFilter::Correct(const std::vector<double>& ranges) {
 
 ReadingCounts MarkovFilter::CorrectBeam(int k, double range) { return CorrectBeams({k}, {range}); }
 
-ReadingCounts MarkovFilter::CorrectBeams(const std::vector<int>& sensors,
-                                         const std::vector<double>& ranges) {
-  ReadingCounts counts;
+std::vector<BeamLikelihood> ReadingLikelihoods(const SensorModel& model,
+                                               const std::vector<int>& sensors,
+                                               const std::vector<double>& ranges,
+                                               ReadingCounts& counts) {
   std::vector<BeamLikelihood> beams;
-  const RangeBinning& binning = model_->rig.binning;
+  const RangeBinning& binning = model.rig.binning;
   for (std::size_t i = 0; i < sensors.size() && i < ranges.size(); ++i) {
     const int k = sensors[i];
-    if (k < 0 || k >= static_cast<int>(model_->tables->beam_table.size())) {
+    if (k < 0 || k >= static_cast<int>(model.tables->beam_table.size())) {
       throw std::out_of_range("MarkovFilter: no sensor " + std::to_string(k));
     }
     switch (ClassifyReading(ranges[i], binning)) {
@@ -70,9 +71,16 @@ ReadingCounts MarkovFilter::CorrectBeams(const std::vector<int>& sensors,
         break;
     }
     ++counts.used;
-    beams.push_back(BeamLikelihood{model_->tables->beam_table[k], model_->tables->beam_offset[k],
-                                   model_->likelihood.LogRow(binning.BinOf(ranges[i]))});
+    beams.push_back(BeamLikelihood{model.tables->beam_table[k], model.tables->beam_offset[k],
+                                   model.likelihood.LogRow(binning.BinOf(ranges[i]))});
   }
+  return beams;
+}
+
+ReadingCounts MarkovFilter::CorrectBeams(const std::vector<int>& sensors,
+                                         const std::vector<double>& ranges) {
+  ReadingCounts counts;
+  const std::vector<BeamLikelihood> beams = ReadingLikelihoods(*model_, sensors, ranges, counts);
   if (beams.empty()) return counts;
   if (backend_->ApplyBeams(beams).mass_kept <= 0) {
     ++resets_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/backend/filter_backend.h"
+#include "engine/filter/belief_filter.h"
 #include "engine/filter/motion_model.h"
 #include "engine/filter/pose_estimate.h"
 #include "engine/map/grid_map.h"
@@ -29,16 +30,15 @@ struct SensorModel {
 SensorModel BuildSensorModel(const GridMap& grid_map, const SensorRig& rig,
                              const BeamModelParams& params);
 
-// Counts of the readings offered to one sensor update.
-struct ReadingCounts {
-  int used = 0;
-  int not_finite = 0;
-  int non_positive = 0;
-  int beyond_max = 0;
-  int skipped() const { return not_finite + non_positive + beyond_max; }
-};
+// Returns the likelihood rows of `sensors` reading `ranges` under `model` (one per
+// usable reading), counting the readings skipped into `counts`. Throws
+// std::out_of_range for a sensor the rig does not have.
+std::vector<BeamLikelihood> ReadingLikelihoods(const SensorModel& model,
+                                               const std::vector<int>& sensors,
+                                               const std::vector<double>& ranges,
+                                               ReadingCounts& counts);
 
-class MarkovFilter {
+class MarkovFilter : public BeliefFilter {
  public:
   // A filter over `grid_map` with `model`, computing in `backend`; starts uniform.
   MarkovFilter(std::shared_ptr<const GridMap> grid_map, std::shared_ptr<const SensorModel> model,
@@ -48,26 +48,22 @@ class MarkovFilter {
   void ResetUniform();
   // Replaces the belief (same geometry as the grid).
   void SetBelief(const Belief& belief);
-  // Motion update by an odometry increment (eq. 1). Returns the mass kept on free cells.
-  double Predict(const OdometryIncrement& increment);
-  // Sensor update by one reading per sensor of the rig (eq. 2), all beams at once;
-  // readings that are not (0, max_range] are skipped and counted.
-  ReadingCounts Correct(const std::vector<double>& ranges);
+  double Predict(const OdometryIncrement& increment) override;
+  // All beams at once.
+  ReadingCounts Correct(const std::vector<double>& ranges) override;
   // Sensor update by a single beam: sensor `k` read `range`.
   ReadingCounts CorrectBeam(int k, double range);
-  // Recovery from a kidnapping: Bel ← (1 − ε)·Bel + ε·uniform over the free
-  // cells, normalised. Returns the mass before normalising (ε ≤ 0: no change).
-  double MixUniform(double epsilon) {
-    return backend_->MixUniform(epsilon);
+  double MixUniform(double epsilon) override { return backend_->MixUniform(epsilon); }
+  double Entropy() override { return backend_->Entropy(); }
+  PoseEstimate Estimate() override {
+    return EstimatePoseAt(backend_->GetBelief(), backend_->ArgMax());
   }
-  // Returns the entropy of the belief (eq. 3).
-  double Entropy() { return backend_->Entropy(); }
-  // Returns the point estimate of the belief.
-  PoseEstimate Estimate() { return EstimatePoseAt(backend_->GetBelief(), backend_->ArgMax()); }
+  Result<const Belief*> DenseBelief() override { return &belief(); }
+  std::string Representation() const override { return "dense"; }
+  std::string Describe() const override { return backend_->Describe(); }
+  int resets() const override { return resets_; }
   // Returns the belief (downloaded from the backend when needed).
   const Belief& belief() { return backend_->GetBelief(); }
-  // Number of times the belief died (no mass left) and was reset to uniform.
-  int resets() const { return resets_; }
 
   // Returns the backend holding the belief, for further operations on it.
   ComputeBackend& backend() { return *backend_; }

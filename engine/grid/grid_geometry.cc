@@ -9,7 +9,7 @@
 namespace amloc {
 
 Result<GridGeometry> GridGeometry::Create(double origin_x, double origin_y, double xy_res, int nx,
-                                          int ny, int ntheta) {
+                                          int ny, int ntheta, double max_cells) {
   if (!std::isfinite(xy_res) || xy_res <= 0) {
     return MakeError("", 0, "xy_res", "must be a positive number, got " + std::to_string(xy_res));
   }
@@ -25,15 +25,16 @@ Result<GridGeometry> GridGeometry::Create(double origin_x, double origin_y, doub
     return MakeError("", 0, "angles", "must be between 1 and 36000, got " + std::to_string(ntheta));
   }
   const double cells = static_cast<double>(nx) * ny * ntheta;
-  if (cells > 2147483648.0) {
+  if (cells > max_cells) {
     // The belief and its scratch copy alone take 8 bytes a cell.
     char detail[160];
     std::snprintf(detail, sizeof(detail),
                   " (its belief alone would need %.1f GiB); --xy-res %.3g would stay under it",
-                  cells * 8 / 1073741824.0, xy_res * std::sqrt(cells / 2147483648.0) * 1.05);
+                  cells * 8 / 1073741824.0, xy_res * std::sqrt(cells / max_cells) * 1.05);
     return MakeError("", 0, "size",
                      "grid of " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
-                         std::to_string(ntheta) + " cells exceeds the 2^31-cell limit" + detail);
+                         std::to_string(ntheta) + " cells exceeds the limit of " +
+                         std::to_string(static_cast<long long>(max_cells)) + " cells" + detail);
   }
   GridGeometry g;
   g.origin_x_ = origin_x;

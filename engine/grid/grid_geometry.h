@@ -19,14 +19,20 @@ namespace amloc {
 // Floats per padded row for `nx` cells: the next multiple of 16 (64 bytes).
 inline std::size_t PaddedRowStride(int nx) { return (static_cast<std::size_t>(nx) + 15) / 16 * 16; }
 
+// The most cells a dense belief may have; a grid held sparsely (engine/adaptive)
+// may have up to kMaxSparseCells.
+inline constexpr double kMaxDenseCells = 2147483648.0;
+inline constexpr double kMaxSparseCells = 1099511627776.0;
+
 class GridGeometry {
  public:
   GridGeometry() = default;
 
   // Returns the geometry, or an error when a size is non-positive or absurd
-  // (more than 2^31 cells) or the resolution is not a positive finite number.
+  // (more than `max_cells`: 2^31 for a grid held densely) or the resolution is not
+  // a positive finite number.
   static Result<GridGeometry> Create(double origin_x, double origin_y, double xy_res, int nx,
-                                     int ny, int ntheta);
+                                     int ny, int ntheta, double max_cells = kMaxDenseCells);
 
   double origin_x() const { return origin_x_; }
   double origin_y() const { return origin_y_; }

@@ -35,7 +35,8 @@ Pose2 GridMap::WorldToGrid(const Pose2& world) const {
 
 Pose2 GridMap::GridToWorld(const Pose2& grid) const { return Compose(map_to_world, grid); }
 
-Result<GridMap> BuildGridMap(std::shared_ptr<const OccupancyMap> map, double xy_res, int ntheta) {
+Result<GridMap> BuildGridMap(std::shared_ptr<const OccupancyMap> map, double xy_res, int ntheta,
+                             double max_cells) {
   if (map == nullptr) return MakeError("", 0, "map", "no map given");
   const OccupancyMap& m = *map;
   if (!std::isfinite(xy_res) || xy_res <= 0) {
@@ -74,7 +75,7 @@ Result<GridMap> BuildGridMap(std::shared_ptr<const OccupancyMap> map, double xy_
   }
   const int nx = static_cast<int>(nx_d), ny = static_cast<int>(ny_d);
   Result<GridGeometry> geometry =
-      GridGeometry::Create(ix_lo * xy_res, iy_lo * xy_res, xy_res, nx, ny, ntheta);
+      GridGeometry::Create(ix_lo * xy_res, iy_lo * xy_res, xy_res, nx, ny, ntheta, max_cells);
   if (!geometry.ok()) return geometry.error();
   const GridGeometry& g = geometry.value();
 

@@ -41,8 +41,10 @@ struct GridMap {
 // Returns `map` resampled to cells of `xy_res` metres and `ntheta` angle bins. The
 // grid covers the bounding box of the map's free pixels plus one cell on each
 // side; a cell is free only when every map pixel it overlaps is free. Errors: a
-// map with no free pixel, a non-positive resolution, a grid too large.
-Result<GridMap> BuildGridMap(std::shared_ptr<const OccupancyMap> map, double xy_res, int ntheta);
+// map with no free pixel, a non-positive resolution, a grid of more than
+// `max_cells` cells (x, y and θ).
+Result<GridMap> BuildGridMap(std::shared_ptr<const OccupancyMap> map, double xy_res, int ntheta,
+                             double max_cells = kMaxDenseCells);
 
 }  // namespace amloc
 

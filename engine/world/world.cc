@@ -19,7 +19,9 @@ Result<std::shared_ptr<const OccupancyMap>> LoadWorldMap(const WorldOptions& opt
 
 Result<std::shared_ptr<const GridMap>> BuildWorldGrid(std::shared_ptr<const OccupancyMap> map,
                                                       const WorldOptions& options) {
-  Result<GridMap> grid = BuildGridMap(std::move(map), options.xy_res, options.angles);
+  const double max_cells =
+      options.representation == Representation::kDense ? kMaxDenseCells : kMaxSparseCells;
+  Result<GridMap> grid = BuildGridMap(std::move(map), options.xy_res, options.angles, max_cells);
   if (!grid.ok()) {
     Error error = grid.error();
     if (error.file.empty()) error.file = options.map_path;
@@ -41,6 +43,14 @@ std::uint64_t WorldMemoryLimit(const WorldOptions& options) {
 Result<World> BuildWorld(std::shared_ptr<const GridMap> grid_map, const SensorRig& rig,
                          const WorldOptions& options, const WorldProgress& progress) {
   const GridGeometry& g = grid_map->geometry;
+  if (static_cast<double>(g.cells()) > kMaxDenseCells) {
+    // Re-checked for the dense limit (a sparse grid may be larger).
+    Result<GridGeometry> dense =
+        GridGeometry::Create(g.origin_x(), g.origin_y(), g.xy_res(), g.nx(), g.ny(), g.ntheta());
+    Error error = dense.error();
+    error.file = options.map_path;
+    return WithCode(error, ErrorCode::kRefusedMemory);
+  }
   Status fits = CheckMemory(g, WorldMemoryBytes(g, rig), WorldMemoryLimit(options));
   if (!fits.ok()) return fits.error();
   if (progress) {

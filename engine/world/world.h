@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/common/enum_names.h"
 #include "engine/common/status.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/filter/motion_model.h"
@@ -18,6 +19,14 @@
 #include "engine/sensor/sensor_rig.h"
 
 namespace amloc {
+
+// How the belief is held: the dense grid, the adaptive tiles (engine/adaptive), or
+// dense when it fits the memory limit and adaptive otherwise.
+enum class Representation { kDense, kAdaptive, kAuto };
+inline constexpr EnumName<Representation> kRepresentationNames[] = {
+    {Representation::kDense, "dense"},
+    {Representation::kAdaptive, "adaptive"},
+    {Representation::kAuto, "auto"}};
 
 // What the world is made of: the map, the grid over it, the range sensor and its
 // model, the motion noise, and where the filter computes.
@@ -32,6 +41,7 @@ struct WorldOptions {
   OdometryNoise noise;
   BackendRequest backend;
   std::uint64_t memory_limit_bytes = 0;  // 0 = half of physical memory
+  Representation representation = Representation::kDense;
 };
 
 struct World {
@@ -49,7 +59,8 @@ using BackendWarning = std::function<void(const std::string& message)>;
 // Returns the map at options.map_path.
 Result<std::shared_ptr<const OccupancyMap>> LoadWorldMap(const WorldOptions& options);
 
-// Returns the grid of options.xy_res × options.angles over `map`; errors name the map file.
+// Returns the grid of options.xy_res × options.angles over `map` (up to
+// kMaxSparseCells cells unless the representation is dense); errors name the map file.
 Result<std::shared_ptr<const GridMap>> BuildWorldGrid(std::shared_ptr<const OccupancyMap> map,
                                                       const WorldOptions& options);
 

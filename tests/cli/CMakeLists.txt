@@ -49,8 +49,20 @@ amloc_cli_test(log_lenient EXPECT zero
 # memory they need and a coarser grid that would fit …
 amloc_cli_test(grid_over_memory EXPECT nonzero
   ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_CLI_LOG} --xy-res 0.02
-       --memory-limit-gb 0.1 --quiet
+       --memory-limit-gb 0.1 --representation dense --quiet
   STDERR "needs [0-9.]+ GiB, over the limit of 0\\.10 GiB" "--xy-res [0-9.]+")
+# … unless the representation is auto (localize's default): then the adaptive
+# belief runs, on a coarse level within the limit, and says so.
+amloc_cli_test(grid_over_memory_auto EXPECT zero
+  ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_CLI_LOG} --xy-res 0.05 --angles 72
+       --memory-limit-gb 0.2 --max-steps 10
+  STDERR "the dense grid does not fit [^\n]*; adaptive"
+  STDOUT "first within tolerance at update [1-3]," "coarse level 0\.1 m x 36 angles[^\n]*\(adaptive belief\)")
+# The adaptive belief refuses cells finer than the map's pixels, naming both.
+amloc_cli_test(adaptive_finer_than_pixels EXPECT nonzero
+  ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_CLI_LOG} --xy-res 0.02
+       --representation adaptive --quiet
+  STDERR "--xy-res: 0.02 m is finer than the map's pixels .0.05 m.")
 # … and an absurd one by the grid's size (more than 2^31 cells).
 amloc_cli_test(grid_absurd EXPECT nonzero
   ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_CLI_LOG} --xy-res 0.0001

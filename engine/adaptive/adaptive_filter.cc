@@ -1,0 +1,294 @@
+#include "engine/adaptive/adaptive_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace amloc {
+namespace {
+
+constexpr double kTileCellsXY = kTileSize * kTileSize;
+
+}  // namespace
+
+AdaptiveFilter::AdaptiveFilter(std::shared_ptr<const GridMap> fine,
+                               std::shared_ptr<const SensorModel> model,
+                               std::unique_ptr<MarkovFilter> coarse,
+                               std::shared_ptr<TileModelCache> cache, const OdometryNoise& noise,
+                               const AdaptiveParams& params)
+    : fine_(std::move(fine)),
+      model_(std::move(model)),
+      coarse_(std::move(coarse)),
+      cache_(std::move(cache)),
+      cover_(*fine_, coarse_->grid_map()),
+      sparse_(cache_),
+      noise_(noise),
+      params_(params) {
+  // The aggregate's view of each sensor: how often each expected bin occurs over
+  // every free cell and heading of the coarse level (all headings, so the sensor's
+  // slice offset does not matter).
+  const RangeTableSet& tables = *coarse_->model().tables;
+  const GridMap& coarse_map = coarse_->grid_map();
+  const GridGeometry& g = coarse_map.geometry;
+  const int bins = model_->likelihood.num_bins();
+  std::vector<std::vector<double>> per_table(tables.tables.size(), std::vector<double>(bins, 0));
+  for (std::size_t t = 0; t < tables.tables.size(); ++t) {
+    for (int it = 0; it < g.ntheta(); ++it) {
+      for (int iy = 0; iy < g.ny(); ++iy) {
+        for (int ix = 0; ix < g.nx(); ++ix) {
+          if (coarse_map.IsFree(ix, iy))
+            per_table[t][tables.tables[t].BinAt(g.Index(it, iy, ix))]++;
+        }
+      }
+    }
+    const double total = std::accumulate(per_table[t].begin(), per_table[t].end(), 0.0);
+    for (double& share : per_table[t]) share = total > 0 ? share / total : 0.0;
+  }
+  for (int table : tables.beam_table) bin_share_.push_back(per_table[table]);
+}
+
+std::string AdaptiveFilter::Describe() const {
+  const GridGeometry& g = coarse_->grid_map().geometry;
+  char level[96];
+  std::snprintf(level, sizeof(level), "coarse level %.3g m x %d angles", g.xy_res(), g.ntheta());
+  return std::string(level) + " on " + coarse_->Describe() + " + " + std::to_string(kTileSize) +
+         "x" + std::to_string(kTileSize) + "-cell tiles on the cpu";
+}
+
+double AdaptiveFilter::Predict(const OdometryIncrement& increment) {
+  if (!tiled_) {
+    const int before = coarse_->resets();
+    const double kept = coarse_->Predict(increment);
+    resets_ += coarse_->resets() - before;
+    return kept;
+  }
+  const double kept = sparse_.ApplyMotion(PlanMotion(increment, noise_, fine_->geometry)).mass_kept;
+  peak_tiles_ = std::max(peak_tiles_, sparse_.tiles().size());
+  if (kept <= 0) {
+    ++resets_;
+    sparse_.Reset();
+    coarse_->ResetUniform();
+    tiled_ = false;
+  }
+  return kept;
+}
+
+double AdaptiveFilter::AggregateLogLikelihood(const std::vector<int>& sensors,
+                                              const std::vector<double>& ranges) const {
+  const RangeBinning& binning = model_->rig.binning;
+  double total = 0;
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    if (ClassifyReading(ranges[i], binning) != ReadingClass::kValid) continue;
+    const int s = binning.BinOf(ranges[i]);
+    const std::vector<double>& share = bin_share_[sensors[i]];
+    double p = 0;
+    for (std::size_t d = 0; d < share.size(); ++d)
+      p += share[d] * model_->likelihood.Probability(s, static_cast<int>(d));
+    total += std::log(std::max(p, 1e-300));
+  }
+  return total;
+}
+
+ReadingCounts AdaptiveFilter::Correct(const std::vector<double>& ranges) {
+  if (!tiled_) {
+    const int before = coarse_->resets();
+    const ReadingCounts counts = coarse_->Correct(ranges);
+    resets_ += coarse_->resets() - before;
+    TryHandoff();
+    return counts;
+  }
+  std::vector<int> sensors(ranges.size());
+  std::iota(sensors.begin(), sensors.end(), 0);
+  ReadingCounts counts;
+  const std::vector<BeamLikelihood> beams = ReadingLikelihoods(*model_, sensors, ranges, counts);
+  if (beams.empty()) return counts;
+  const double kept = sparse_.ApplyBeams(beams, AggregateLogLikelihood(sensors, ranges)).mass_kept;
+  if (kept <= 0) {
+    ++resets_;
+    sparse_.Reset();
+    coarse_->ResetUniform();
+    tiled_ = false;
+    return counts;
+  }
+  sparse_.ReleaseBelow(params_.release_mass);
+  if (sparse_.remainder() >= params_.respread_share || sparse_.tiles().empty()) Respread();
+  return counts;
+}
+
+double AdaptiveFilter::MixUniform(double epsilon) {
+  if (epsilon <= 0) return 1;
+  last_epsilon_ = epsilon;
+  if (!tiled_) return coarse_->MixUniform(epsilon);
+  sparse_.MixUniform(epsilon);
+  return 1;
+}
+
+double AdaptiveFilter::Entropy() {
+  if (tiled_) return sparse_.Entropy();
+  // Spread evenly over its fine cells, a coarse cell adds ln(fine cells per coarse cell).
+  const GridMap& coarse_map = coarse_->grid_map();
+  const double fine_cells = static_cast<double>(fine_->free_cells) * fine_->geometry.ntheta();
+  const double coarse_cells =
+      static_cast<double>(coarse_map.free_cells) * coarse_map.geometry.ntheta();
+  return coarse_->Entropy() + (cover_.identity() ? 0.0 : std::log(fine_cells / coarse_cells));
+}
+
+PoseEstimate AdaptiveFilter::Estimate() {
+  return tiled_ ? sparse_.Estimate() : coarse_->Estimate();
+}
+
+Result<const Belief*> AdaptiveFilter::DenseBelief() {
+  const GridGeometry& g = fine_->geometry;
+  if (!tiled_ && cover_.identity()) return &coarse_->belief();
+  if (static_cast<double>(g.cells()) > 2147483648.0) {
+    return MakeError("", 0, "representation",
+                     "the fine grid of " + std::to_string(g.nx()) + " x " + std::to_string(g.ny()) +
+                         " x " + std::to_string(g.ntheta()) +
+                         " cells is too large to hold as a dense belief");
+  }
+  if (tiled_) {
+    dense_ = sparse_.ToDense();
+    return &dense_;
+  }
+  const Belief& coarse = coarse_->belief();
+  dense_ = Belief(g);
+  for (int it = 0; it < g.ntheta(); ++it) {
+    const int ct = cover_.Bin(it);
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      const int cy = cover_.Row(iy);
+      if (cy < 0) continue;
+      float* row = dense_.Row(it, iy);
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        const int cx = cover_.Column(ix);
+        if (cx < 0 || !fine_->IsFree(ix, iy)) continue;
+        const double cells = cover_.FineCells(ct, cy, cx);
+        if (cells > 0) row[ix] = static_cast<float>(coarse.At(ct, cy, cx) / cells);
+      }
+    }
+  }
+  return &dense_;
+}
+
+void AdaptiveFilter::TryHandoff() {
+  const TileLayout& layout = sparse_.layout();
+  const int n = fine_->geometry.ntheta();
+  const double tile_cells = kTileCellsXY * n;
+  // The entropy bounds how many cells the mass covers: exp(H) ≥ cells holding it.
+  const double max_cells = static_cast<double>(params_.max_tiles) * tile_cells;
+  if (Entropy() > std::log(max_cells)) return;
+  const Belief& coarse = coarse_->belief();
+  const GridGeometry& cg = coarse.geometry();
+  // Mass per (x, y) coarse cell, then per fine tile by the share of overlap.
+  std::vector<double> mass_xy(static_cast<std::size_t>(cg.nx()) * cg.ny(), 0.0);
+  for (int ct = 0; ct < cg.ntheta(); ++ct) {
+    for (int cy = 0; cy < cg.ny(); ++cy) {
+      const float* row = coarse.Row(ct, cy);
+      for (int cx = 0; cx < cg.nx(); ++cx) {
+        if (row[cx] > 0) mass_xy[static_cast<std::size_t>(cy) * cg.nx() + cx] += row[cx];
+      }
+    }
+  }
+  std::vector<double> tile_mass(static_cast<std::size_t>(layout.tiles_x) * layout.tiles_y, 0.0);
+  for (int cy = 0; cy < cg.ny(); ++cy) {
+    const auto [y0, y1] = cover_.FineRows(cy);
+    if (y0 > y1) continue;
+    for (int cx = 0; cx < cg.nx(); ++cx) {
+      const double m = mass_xy[static_cast<std::size_t>(cy) * cg.nx() + cx];
+      const auto [x0, x1] = cover_.FineColumns(cx);
+      if (m == 0 || x0 > x1) continue;
+      const double per_cell = m / ((x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1));
+      for (int ty = y0 / kTileSize; ty <= y1 / kTileSize; ++ty) {
+        const int rows =
+            std::min(y1, ty * kTileSize + kTileSize - 1) - std::max(y0, ty * kTileSize) + 1;
+        for (int tx = x0 / kTileSize; tx <= x1 / kTileSize; ++tx) {
+          const int cols =
+              std::min(x1, tx * kTileSize + kTileSize - 1) - std::max(x0, tx * kTileSize) + 1;
+          tile_mass[layout.Id(tx, ty)] += per_cell * rows * cols;
+        }
+      }
+    }
+  }
+  std::vector<std::int64_t> order;
+  for (std::size_t id = 0; id < tile_mass.size(); ++id) {
+    if (tile_mass[id] > 0) order.push_back(static_cast<std::int64_t>(id));
+  }
+  std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
+    return tile_mass[a] != tile_mass[b] ? tile_mass[a] > tile_mass[b] : a < b;
+  });
+  const double target = 1 - params_.handoff_leftover - 2 * last_epsilon_;
+  double held = 0;
+  std::vector<std::int64_t> chosen;
+  for (std::int64_t id : order) {
+    if (held >= target) break;
+    if (static_cast<std::int64_t>(chosen.size()) >= params_.max_tiles) return;
+    chosen.push_back(id);
+    held += tile_mass[id];
+  }
+  // The tiles must also be cheaper than the coarse grid they replace.
+  if (chosen.size() * tile_cells * 2 > static_cast<double>(cg.cells())) return;
+  std::sort(chosen.begin(), chosen.end());
+  const GridMap& fine = *fine_;
+  sparse_.Reset();
+  sparse_.Load(chosen, [&](std::int64_t id, Belief& belief) {
+    const int x0 = layout.TileX(id) * kTileSize, y0 = layout.TileY(id) * kTileSize;
+    for (int y = 0; y < kTileSize; ++y) {
+      const int iy = y0 + y;
+      if (iy >= fine.geometry.ny() || cover_.Row(iy) < 0) continue;
+      for (int x = 0; x < kTileSize; ++x) {
+        const int ix = x0 + x;
+        if (!fine.IsFree(ix, iy) || cover_.Column(ix) < 0) continue;
+        const int cx = cover_.Column(ix), cy = cover_.Row(iy);
+        for (int it = 0; it < n; ++it) {
+          const int ct = cover_.Bin(it);
+          const double cells = cover_.FineCells(ct, cy, cx);
+          if (cells > 0) belief.At(it, y, x) = static_cast<float>(coarse.At(ct, cy, cx) / cells);
+        }
+      }
+    }
+  });
+  sparse_.set_remainder(std::max(0.0, 1 - sparse_.sparse_mass()));
+  peak_tiles_ = std::max(peak_tiles_, sparse_.tiles().size());
+  tiled_ = true;
+  ++handoffs_;
+}
+
+void AdaptiveFilter::Respread() {
+  const GridMap& coarse_map = coarse_->grid_map();
+  const GridGeometry& cg = coarse_map.geometry;
+  const TileLayout& layout = sparse_.layout();
+  const int n = fine_->geometry.ntheta();
+  Belief belief(cg);
+  for (const auto& tile : sparse_.tiles()) {
+    const int x0 = layout.TileX(tile->id) * kTileSize, y0 = layout.TileY(tile->id) * kTileSize;
+    for (int it = 0; it < n; ++it) {
+      if (tile->slice_mass[it] == 0) continue;
+      const int ct = cover_.Bin(it);
+      for (int y = 0; y < kTileSize && y0 + y < fine_->geometry.ny(); ++y) {
+        const int cy = cover_.Row(y0 + y);
+        for (int x = 0; x < kTileSize && x0 + x < fine_->geometry.nx(); ++x) {
+          const int cx = cover_.Column(x0 + x);
+          const float v = tile->belief.At(it, y, x);
+          if (v > 0 && cx >= 0 && cy >= 0 && coarse_map.IsFree(cx, cy)) belief.At(ct, cy, cx) += v;
+        }
+      }
+    }
+  }
+  const float share = static_cast<float>(
+      sparse_.remainder() / (static_cast<double>(coarse_map.free_cells) * cg.ntheta()));
+  for (int ct = 0; ct < cg.ntheta(); ++ct) {
+    for (int cy = 0; cy < cg.ny(); ++cy) {
+      float* row = belief.Row(ct, cy);
+      for (int cx = 0; cx < cg.nx(); ++cx) {
+        if (coarse_map.IsFree(cx, cy)) row[cx] += share;
+      }
+    }
+  }
+  const float scale = static_cast<float>(1.0 / TotalMass(belief));
+  for (std::size_t i = 0; i < cg.padded_size(); ++i) belief.data()[i] *= scale;
+  coarse_->SetBelief(belief);
+  sparse_.Reset();
+  tiled_ = false;
+  ++respreads_;
+}
+
+}  // namespace amloc

@@ -1,0 +1,75 @@
+// The adaptive belief against the dense one on the real Intel log: the same
+// estimates within a cell, a first fix no later, a bounded total-variation
+// distance; a coarse level coarser than the grid still localizes; a kidnapped
+// robot comes back through the aggregate.
+#include <catch2/catch.hpp>
+
+#include "engine/app/localize_run.h"
+#include "engine/app/representation_comparison.h"
+#include "engine/log/log_surgery.h"
+#include "tests/support/intel.h"
+#include "tests/support/temp_dir.h"
+
+namespace amloc {
+namespace {
+
+TEST_CASE("Adaptive and dense agree on the Intel log") {
+  LocalizeOptions options = test::IntelLaserOptions(test::IntelLogPath(), 0.2, 72);
+  const RepresentationComparison c = CompareRepresentations(options, {1, 2, 5, 10}).value();
+  REQUIRE(c.steps.size() == 60);
+  CHECK(c.level.xy_factor == 1);  // the grid fits: the coarse level is the grid itself
+  CHECK(c.handoffs >= 1);
+  CHECK(c.steps.back().tiled);
+  for (const RepresentationStep& s : c.steps) {
+    INFO("update " << s.step);
+    CHECK(s.estimate_distance_m <= 0.2 * 1.5);
+    if (s.total_variation) CHECK(*s.total_variation < 0.05);
+  }
+  REQUIRE(c.dense.first_within_step);
+  REQUIRE(c.adaptive.first_within_step);
+  CHECK(*c.adaptive.first_within_step <= *c.dense.first_within_step);
+}
+
+TEST_CASE("A coarse level coarser than the grid localizes on the Intel log") {
+  LocalizeOptions options = test::IntelLaserOptions(test::IntelLogPath(), 0.1, 72);
+  options.world.representation = Representation::kAdaptive;
+  // Half of 40 MB for the coarse level: the 0.1 m grid (13 M cells) does not fit it.
+  options.world.memory_limit_bytes = 40ull << 20;
+  const LocalizeSummary s = RunLocalize(options, {}).value();
+  CHECK(s.representation.name == "adaptive");
+  CHECK(s.representation.coarse_xy_res_m > 0.1);
+  CHECK(s.representation.handoffs >= 1);
+  REQUIRE(s.metrics.first_within_step);
+  CHECK(*s.metrics.first_within_step <= 10);
+  CHECK(s.metrics.fraction_within_after_first.value_or(0) > 0.9);
+}
+
+TEST_CASE("The adaptive belief recovers a kidnapped robot through its aggregate") {
+  test::TempDir dir;
+  const std::string log = dir.File("kidnapped.log");
+  SpliceSpec splice;
+  splice.first_begin = 0;
+  splice.first_end = 25;
+  splice.second_begin = 35;
+  splice.second_end = 60;
+  REQUIRE(WriteSplicedLog(test::IntelLogPath(), splice, log).ok());
+  LocalizeOptions options = test::IntelLaserOptions(log, 0.25, 36);
+  options.world.representation = Representation::kAdaptive;
+  options.recovery = 0.05;
+  std::vector<double> errors;
+  const LocalizeSummary s = RunLocalize(options, [&](const LocalizeProgress& p) {
+                              if (p.stage == LocalizeProgress::Stage::kStep)
+                                errors.push_back(p.error_xy_m.value_or(1e9));
+                            }).value();
+  REQUIRE(errors.size() == 50);
+  CHECK(errors[24] < 0.5);  // tracked before the kidnap (update 25)
+  CHECK(errors[25] > 2.0);  // update 26: carried ~10 m away
+  CHECK(s.representation.respreads >= 1);
+  int back = -1;
+  for (int i = 49; i >= 25 && errors[i] < 0.5; --i) back = i + 1;
+  CHECK(back > 0);
+  CHECK(back <= 36);  // back within ten updates of the splice, and stays
+}
+
+}  // namespace
+}  // namespace amloc
