@@ -55,34 +55,39 @@ void DistanceTransform1d(const std::vector<double>& f, int n, std::vector<double
 }  // namespace
 
 ClearanceMap::ClearanceMap(std::shared_ptr<const OccupancyMap> map) : map_(std::move(map)) {
-  // Pad by one pixel of blocked border so "outside the map" is blocked too.
-  const int w = map_->width + 2, h = map_->height + 2;
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> grid(static_cast<std::size_t>(w) * h, inf);
+  // The transform runs in distance_ itself, row by row, so it needs no copy of the
+  // map and never walks a column through memory (both matter for 10^8 pixels).
+  const int w = map_->width, h = map_->height;
+  distance_.assign(static_cast<std::size_t>(w) * h, 0.0f);
+  const auto blocked = [&](int col, int row) {
+    return map_->cells[static_cast<std::size_t>(row) * w + col] != CellState::kFree;
+  };
+  // Pass 1, down then up the columns: the distance in pixels to the nearest blocked
+  // pixel of the same column, the rows just outside the map counting as blocked
+  // (whole numbers up to h, exact in a float).
   for (int row = 0; row < h; ++row) {
+    float* out = distance_.data() + static_cast<std::size_t>(row) * w;
     for (int col = 0; col < w; ++col) {
-      if (map_->At(col - 1, row - 1) != CellState::kFree)
-        grid[static_cast<std::size_t>(row) * w + col] = 0;
+      out[col] = blocked(col, row) ? 0.0f : (row > 0 ? out[col - w] + 1.0f : 1.0f);
     }
   }
-  const int n = std::max(w, h);
-  std::vector<double> f(n), d(n), z(n + 1);
-  std::vector<int> v(n);
-  for (int col = 0; col < w; ++col) {
-    for (int row = 0; row < h; ++row) f[row] = grid[static_cast<std::size_t>(row) * w + col];
-    DistanceTransform1d(f, h, d, v, z);
-    for (int row = 0; row < h; ++row) grid[static_cast<std::size_t>(row) * w + col] = d[row];
+  for (int row = h - 1; row >= 0; --row) {
+    float* out = distance_.data() + static_cast<std::size_t>(row) * w;
+    for (int col = 0; col < w; ++col) {
+      out[col] = std::min(out[col], row + 1 < h ? out[col + w] + 1.0f : 1.0f);
+    }
   }
+  // Pass 2, along each row: the 1-D transform of the squared column distances, with
+  // a blocked column just outside the map on either side.
+  std::vector<double> f(w + 2), d(w + 2), z(w + 3);
+  std::vector<int> v(w + 2);
   for (int row = 0; row < h; ++row) {
-    for (int col = 0; col < w; ++col) f[col] = grid[static_cast<std::size_t>(row) * w + col];
-    DistanceTransform1d(f, w, d, v, z);
-    for (int col = 0; col < w; ++col) grid[static_cast<std::size_t>(row) * w + col] = d[col];
-  }
-  distance_.resize(static_cast<std::size_t>(map_->width) * map_->height);
-  for (int row = 0; row < map_->height; ++row) {
-    for (int col = 0; col < map_->width; ++col) {
-      distance_[static_cast<std::size_t>(row) * map_->width + col] = static_cast<float>(
-          std::sqrt(grid[static_cast<std::size_t>(row + 1) * w + col + 1]) * map_->resolution);
+    float* out = distance_.data() + static_cast<std::size_t>(row) * w;
+    f[0] = f[w + 1] = 0;
+    for (int col = 0; col < w; ++col) f[col + 1] = static_cast<double>(out[col]) * out[col];
+    DistanceTransform1d(f, w + 2, d, v, z);
+    for (int col = 0; col < w; ++col) {
+      out[col] = static_cast<float>(std::sqrt(d[col + 1]) * map_->resolution);
     }
   }
 }

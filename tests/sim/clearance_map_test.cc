@@ -1,9 +1,13 @@
 #include "engine/control/clearance_map.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <random>
 
 #include "sim_test_util.h"
 
@@ -82,6 +86,56 @@ TEST_CASE("Fits is exact where the lower bound is not") {
     for (double x = -0.9; x < 2.9; x += 0.037) {
       for (double y = 2.1; y < 3.9; y += 0.041) {
         CHECK(clearance.Fits(x, y, radius) == test::DiscIsFree(*map, x, y, radius));
+      }
+    }
+  }
+}
+
+// Returns the distance in metres from the centre of pixel (col, row) to the nearest
+// centre of a pixel that is not free, the pixels around the map counting as not
+// free: the transform ClearanceMap computes, by brute force.
+double BruteForceCentreDistance(const OccupancyMap& map, int col, int row) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int r = -1; r <= map.height; ++r) {
+    for (int c = -1; c <= map.width; ++c) {
+      if (map.At(c, r) != CellState::kFree) best = std::min(best, std::hypot(c - col, r - row));
+    }
+  }
+  return best * map.resolution;
+}
+
+TEST_CASE("ClearanceMap's distance transform matches brute force on random maps") {
+  std::mt19937 rng(7);
+  struct Case {
+    int width, height, blocked_percent;
+  };
+  // Wide, tall, one pixel thin, and free everywhere (only the border blocks).
+  for (const Case& c : {Case{37, 23, 4}, Case{11, 45, 12}, Case{1, 9, 0}, Case{40, 3, 0},
+                        Case{29, 31, 0}, Case{64, 64, 1}}) {
+    auto map = std::make_shared<OccupancyMap>();
+    map->width = c.width;
+    map->height = c.height;
+    map->resolution = 0.05;
+    map->origin_x = 1.5;
+    map->origin_y = -2.0;
+    map->cells.resize(static_cast<std::size_t>(c.width) * c.height);
+    for (CellState& cell : map->cells) {
+      const std::uint32_t draw = rng() % 100;
+      cell = draw < static_cast<std::uint32_t>(c.blocked_percent)
+                 ? (draw % 2 == 0 ? CellState::kOccupied : CellState::kUnknown)
+                 : CellState::kFree;
+    }
+    ClearanceMap clearance(map);
+    for (int row = 0; row < c.height; ++row) {
+      for (int col = 0; col < c.width; ++col) {
+        const double x = map->origin_x + (col + 0.5) * map->resolution;
+        const double y = map->origin_y + (row + 0.5) * map->resolution;
+        const double expected = map->At(col, row) != CellState::kFree
+                                    ? 0.0
+                                    : std::max(0.0, BruteForceCentreDistance(*map, col, row) -
+                                                        map->resolution * std::sqrt(0.5));
+        INFO("map " << c.width << " x " << c.height << ", pixel " << col << ", " << row);
+        CHECK(clearance.At(x, y) == Approx(expected).margin(1e-5));
       }
     }
   }
