@@ -8,6 +8,7 @@ doors). World coordinates are metres; the YAML origin places the map so that
 
 Run from anywhere: `python3 maps/make_maps.py [OUT_DIR]` (default: this folder).
 The output is deterministic, so regenerating gives byte-identical files.
+The 1 km campus (0.1 m per pixel, 10^8 pixels) has its own generator, make_campus.py.
 """
 import os
 import struct
