@@ -226,11 +226,11 @@ def room_row(raster, rng, frame, layout, key, band, segment, hall_side):
             raster.free(frame.box(*gap))
             if open_door:
                 opened.append((du0, du1))
-        for du0, du1 in doors:
-            centre = frame.box(du0, v0 if hall_side == "lo" else v1, du1,
-                               v0 if hall_side == "lo" else v1)
+        for du0, du1 in doors:  # noted at the middle of the doorway
+            centre = frame.box(du0, v0 - WALL if hall_side == "lo" else v1, du1,
+                               v0 if hall_side == "lo" else v1 + WALL)
             state = "open" if (du0, du1) in opened else "closed"
-            layout.note(key, "room %s door %s at (%.1f, %.1f)" % (
+            layout.note(key, "room %s door %s at (%.2f, %.2f)" % (
                 metres(frame.box(*room)), state, (centre[0] + centre[2]) * RES / 2,
                 (centre[1] + centre[3]) * RES / 2))
         if big:
@@ -313,7 +313,7 @@ def building(raster, rng, layout, key, foot):
             gap = (u0, v0, u1, v0 + 1) if v0 < 0 else (u0, v1 - 1, u1, v1)
         raster.free(frame.box(*gap))
         b = frame.box(u0, v0, u1, v1)
-        layout.note(key, "entrance %s at (%.1f, %.1f)" % (
+        layout.note(key, "entrance %s at (%.2f, %.2f)" % (
             "open" if is_open else "closed", (b[0] + b[2]) * RES / 2, (b[1] + b[3]) * RES / 2))
 
     for segment in segments:
