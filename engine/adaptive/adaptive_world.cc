@@ -24,6 +24,20 @@ GridGeometry CoarseGeometry(const GridGeometry& fine, const CoarseLevel& level) 
       .value();
 }
 
+// Returns `rig` with every mount turned about the robot's centre onto the nearest
+// multiple of `bin` radians, so that beams differing by whole coarse bins share one
+// range table. The turn (at most half a bin) is within the coarse cell's own
+// heading spread.
+SensorRig SnapMounts(SensorRig rig, double bin) {
+  for (BeamMount& beam : rig.beams) {
+    const double turn = std::round(beam.mount.theta / bin) * bin - beam.mount.theta;
+    const double c = std::cos(turn), s = std::sin(turn);
+    beam.mount = Pose2{c * beam.mount.x - s * beam.mount.y, s * beam.mount.x + c * beam.mount.y,
+                       beam.mount.theta + turn};
+  }
+  return rig;
+}
+
 }  // namespace
 
 AdaptiveBudget SplitBudget(std::uint64_t limit) { return {limit / 2, limit / 4, limit / 4}; }
@@ -38,7 +52,8 @@ Result<CoarseLevel> ChooseCoarseLevel(const GridGeometry& fine, const SensorRig&
       if (n % a != 0) continue;
       const CoarseLevel level{c, a};
       const GridGeometry g = CoarseGeometry(fine, level);
-      const std::uint64_t need = WorldMemoryBytes(g, rig);
+      const std::uint64_t need =
+          WorldMemoryBytes(g, c > 1 || a > 1 ? SnapMounts(rig, g.theta_res()) : rig);
       if (need <= budget_bytes && static_cast<double>(g.cells()) <= kMaxDenseCells) return level;
       coarsest_need = need;
       coarsest = level;
@@ -84,6 +99,7 @@ Result<AdaptiveWorld> BuildAdaptiveWorld(std::shared_ptr<const GridMap> fine_gri
   coarse_options.representation = Representation::kDense;
   coarse_options.memory_limit_bytes = budget.coarse_bytes;
   std::shared_ptr<const GridMap> coarse_grid = fine_grid;
+  SensorRig coarse_rig = rig;
   if (world.level.xy_factor > 1 || world.level.angle_factor > 1) {
     const double cell = fine.xy_res() * world.level.xy_factor;
     coarse_options.xy_res = cell;
@@ -93,8 +109,9 @@ Result<AdaptiveWorld> BuildAdaptiveWorld(std::shared_ptr<const GridMap> fine_gri
     Result<std::shared_ptr<const GridMap>> grid = BuildWorldGrid(fine_grid->map, coarse_options);
     if (!grid.ok()) return grid.error();
     coarse_grid = grid.value();
+    coarse_rig = SnapMounts(rig, coarse_grid->geometry.theta_res());
   }
-  Result<World> coarse = BuildWorld(coarse_grid, rig, coarse_options, progress);
+  Result<World> coarse = BuildWorld(coarse_grid, coarse_rig, coarse_options, progress);
   if (!coarse.ok()) return coarse.error();
   std::unique_ptr<MarkovFilter> coarse_filter = MakeFilter(coarse.value(), coarse_options, warn);
 

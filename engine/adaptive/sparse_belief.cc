@@ -237,6 +237,10 @@ UpdateResult SparseBelief::ApplyMotion(const MotionPlan& plan) {
         weights.push_back(plan.theta.weights[j]);
       }
       float* dst = out.scratch.Row(it, 0);
+      if (rows.empty()) {  // nothing reaches this slice
+        std::memset(dst, 0, kSliceCells * sizeof(float));
+        continue;
+      }
       kernels::WeightedSum(rows.data(), weights.data(), rows.size(), kSliceCells, dst);
       kernels::ApplyMask(dst, out.model->grid_map.free.data(), kSliceCells);
       output_mass[i][it] = kernels::Sum(dst, kSliceCells);
