@@ -37,35 +37,6 @@ Belief MakeBelief(const BenchWorld& world, Spread spread) {
   return b;
 }
 
-// Loads `dense` into `sparse`, one tile for every tile holding mass.
-void LoadTiles(const Belief& dense, SparseBelief& sparse) {
-  const TileLayout& layout = sparse.layout();
-  const GridGeometry& g = dense.geometry();
-  std::vector<std::int64_t> ids;
-  std::vector<char> used(static_cast<std::size_t>(layout.tiles_x) * layout.tiles_y, 0);
-  for (int it = 0; it < g.ntheta(); ++it) {
-    for (int iy = 0; iy < g.ny(); ++iy) {
-      for (int ix = 0; ix < g.nx(); ++ix) {
-        if (dense.At(it, iy, ix) > 0) used[layout.Id(ix / kTileSize, iy / kTileSize)] = 1;
-      }
-    }
-  }
-  for (std::size_t id = 0; id < used.size(); ++id) {
-    if (used[id]) ids.push_back(static_cast<std::int64_t>(id));
-  }
-  sparse.Reset();
-  sparse.Load(ids, [&](std::int64_t id, Belief& tile) {
-    const int x0 = layout.TileX(id) * kTileSize, y0 = layout.TileY(id) * kTileSize;
-    for (int it = 0; it < g.ntheta(); ++it) {
-      for (int y = 0; y < kTileSize && y0 + y < g.ny(); ++y) {
-        for (int x = 0; x < kTileSize && x0 + x < g.nx(); ++x)
-          tile.At(it, y, x) = dense.At(it, y0 + y, x0 + x);
-      }
-    }
-  });
-  sparse.set_remainder(0);
-}
-
 const BenchWorld& WorldOf(const benchmark::State& state) {
   return GetBenchWorld(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                        static_cast<int>(state.range(2)));
@@ -83,10 +54,10 @@ void TimeTiles(benchmark::State& state, Spread spread, const Update& update) {
   auto cache = std::make_shared<TileModelCache>(world.grid_map, world.model->rig, 1ull << 30);
   SparseBelief sparse(cache);
   const Belief start = MakeBelief(world, spread);
-  LoadTiles(start, sparse);  // casts the tiles' tables once, outside the timing
+  sparse.LoadDense(start);  // casts the tiles' tables once, outside the timing
   for (auto _ : state) {
     state.PauseTiming();
-    LoadTiles(start, sparse);
+    sparse.LoadDense(start);
     state.ResumeTiming();
     benchmark::DoNotOptimize(update(world, sparse));
   }

@@ -88,6 +88,34 @@ void SparseBelief::Reset() {
   remainder_ = 1;
 }
 
+void SparseBelief::LoadDense(const Belief& dense) {
+  const TileLayout& layout = cache_->layout();
+  const GridGeometry& g = dense.geometry();
+  std::vector<char> used(static_cast<std::size_t>(layout.tiles_x) * layout.tiles_y, 0);
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        if (dense.At(it, iy, ix) > 0) used[layout.Id(ix / kTileSize, iy / kTileSize)] = 1;
+      }
+    }
+  }
+  std::vector<std::int64_t> ids;
+  for (std::size_t id = 0; id < used.size(); ++id) {
+    if (used[id]) ids.push_back(static_cast<std::int64_t>(id));
+  }
+  Reset();
+  Load(ids, [&](std::int64_t id, Belief& tile) {
+    const int x0 = layout.TileX(id) * kTileSize, y0 = layout.TileY(id) * kTileSize;
+    for (int it = 0; it < g.ntheta(); ++it) {
+      for (int y = 0; y < kTileSize && y0 + y < g.ny(); ++y) {
+        for (int x = 0; x < kTileSize && x0 + x < g.nx(); ++x)
+          tile.At(it, y, x) = dense.At(it, y0 + y, x0 + x);
+      }
+    }
+  });
+  remainder_ = 0;
+}
+
 const Tile* SparseBelief::Find(std::int64_t id) const {
   const auto found = index_.find(id);
   return found == index_.end() ? nullptr : found->second;

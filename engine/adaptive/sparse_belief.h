@@ -46,6 +46,8 @@ class SparseBelief {
   // remainder. Tiles already active are overwritten.
   template <typename Fill>
   void Load(const std::vector<std::int64_t>& ids, const Fill& fill);
+  // Replaces the belief by `dense` (on the fine grid): every tile holding mass, r = 0.
+  void LoadDense(const Belief& dense);
   // Sets the remainder share r.
   void set_remainder(double r) { remainder_ = r; }
 

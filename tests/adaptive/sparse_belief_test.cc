@@ -72,36 +72,6 @@ Belief Blobs(const GridMap& grid_map, std::uint32_t seed) {
   return b;
 }
 
-// Loads `dense` into `sparse`: every tile holding mass, nothing in the remainder.
-void LoadDense(const Belief& dense, SparseBelief& sparse) {
-  const TileLayout& layout = sparse.layout();
-  const GridGeometry& g = dense.geometry();
-  std::vector<std::int64_t> ids;
-  for (int ty = 0; ty < layout.tiles_y; ++ty) {
-    for (int tx = 0; tx < layout.tiles_x; ++tx) {
-      bool any = false;
-      for (int it = 0; it < g.ntheta() && !any; ++it) {
-        for (int y = ty * kTileSize; y < std::min(g.ny(), ty * kTileSize + kTileSize); ++y) {
-          for (int x = tx * kTileSize; x < std::min(g.nx(), tx * kTileSize + kTileSize); ++x)
-            any = any || dense.At(it, y, x) > 0;
-        }
-      }
-      if (any) ids.push_back(layout.Id(tx, ty));
-    }
-  }
-  sparse.Reset();
-  sparse.Load(ids, [&](std::int64_t id, Belief& tile) {
-    const int x0 = layout.TileX(id) * kTileSize, y0 = layout.TileY(id) * kTileSize;
-    for (int it = 0; it < g.ntheta(); ++it) {
-      for (int y = 0; y < kTileSize && y0 + y < g.ny(); ++y) {
-        for (int x = 0; x < kTileSize && x0 + x < g.nx(); ++x)
-          tile.At(it, y, x) = dense.At(it, y0 + y, x0 + x);
-      }
-    }
-  });
-  sparse.set_remainder(0);
-}
-
 // Returns −Σ p ln p of a dense belief, in double.
 double DenseEntropy(const Belief& b) {
   double h = 0;
@@ -116,7 +86,7 @@ TEST_CASE("Tiles update as the dense grid does, cell by cell") {
   Fixture f;
   const Belief start = Blobs(*f.grid_map, 7);
   SparseBelief sparse(f.cache);
-  LoadDense(start, sparse);
+  sparse.LoadDense(start);
   f.dense->SetBelief(start);
   CHECK(test::MaxRelativeDifference(sparse.ToDense(), f.dense->belief()) == 0);
 
@@ -165,8 +135,7 @@ TEST_CASE("Tiles update as the dense grid does, cell by cell") {
 TEST_CASE("The aggregate's share follows its likelihood") {
   Fixture f;
   SparseBelief sparse(f.cache);
-  LoadDense(Blobs(*f.grid_map, 3), sparse);
-  sparse.set_remainder(0);
+  sparse.LoadDense(Blobs(*f.grid_map, 3));
   sparse.MixUniform(0.5);  // half the mass in the aggregate
   std::vector<int> sensors{0};
   std::vector<double> ranges{1.0};
@@ -185,8 +154,7 @@ TEST_CASE("Tile updates are bit-identical on one thread and on all") {
     tbb::task_arena arena(threads);
     Belief out;
     arena.execute([&] {
-      LoadDense(Blobs(*f.grid_map, 11), sparse);
-      sparse.set_remainder(0);
+      sparse.LoadDense(Blobs(*f.grid_map, 11));
       sparse.MixUniform(0.05);
       const OdometryIncrement step{0.2, 1.3, 0.1};
       sparse.ApplyMotion(PlanMotion(step, OdometryNoise(), f.grid_map->geometry));
