@@ -320,6 +320,10 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   resolutions->add_option("--angles", res->angles, "Comma-separated angle counts");
   resolutions->add_option("--max-steps", res->options.input.max_steps,
                           "Updates per grid (0 = the whole log)");
+  AddChoice(*resolutions, "--representation", res->options.world.representation,
+            kRepresentationNames,
+            "Belief: dense (grids over --memory-limit-gb refused), adaptive, or auto (dense "
+            "where it fits)");
 
   CLI::App* active = study->add_subcommand(
       "active-sensing",

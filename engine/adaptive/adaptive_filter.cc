@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace amloc {
@@ -140,11 +141,16 @@ PoseEstimate AdaptiveFilter::Estimate() {
 Result<const Belief*> AdaptiveFilter::DenseBelief() {
   const GridGeometry& g = fine_->geometry;
   if (!tiled_ && cover_.identity()) return &coarse_->belief();
-  if (static_cast<double>(g.cells()) > 2147483648.0) {
+  const double bytes = static_cast<double>(g.padded_size()) * sizeof(float);
+  if (static_cast<double>(g.cells()) > kMaxDenseCells ||
+      bytes > static_cast<double>(params_.max_dense_bytes)) {
+    char need[64];
+    std::snprintf(need, sizeof(need), "%.2f GiB", bytes / 1073741824.0);
     return MakeError("", 0, "representation",
                      "the fine grid of " + std::to_string(g.nx()) + " x " + std::to_string(g.ny()) +
-                         " x " + std::to_string(g.ntheta()) +
-                         " cells is too large to hold as a dense belief");
+                         " x " + std::to_string(g.ntheta()) + " cells (" + need +
+                         ") is too large to assemble as a dense belief for pictures or "
+                         "{belief_out}");
   }
   if (tiled_) {
     dense_ = sparse_.ToDense();
@@ -225,7 +231,7 @@ void AdaptiveFilter::TryHandoff() {
     held += tile_mass[id];
   }
   // The tiles must also be cheaper than the coarse grid they replace.
-  if (chosen.size() * tile_cells * 2 > static_cast<double>(cg.cells())) return;
+  if (chosen.empty() || chosen.size() * tile_cells * 2 > static_cast<double>(cg.cells())) return;
   std::sort(chosen.begin(), chosen.end());
   const GridMap& fine = *fine_;
   sparse_.Reset();

@@ -29,6 +29,8 @@ struct AdaptiveParams {
   double release_mass = 1e-7;
   // The belief goes back to the coarse level when the aggregate holds this share.
   double respread_share = 0.5;
+  // The largest fine grid DenseBelief assembles (pictures, --belief-out).
+  std::uint64_t max_dense_bytes = 1ull << 30;
 };
 
 class AdaptiveFilter : public BeliefFilter {

@@ -125,6 +125,7 @@ Result<AdaptiveWorld> BuildAdaptiveWorld(std::shared_ptr<const GridMap> fine_gri
   const std::uint64_t per_tile =
       static_cast<std::uint64_t>(kTileSize) * kTileSize * fine.ntheta() * 2 * sizeof(float) +
       TileTableBytes(rig, fine.ntheta());
+  params.max_dense_bytes = budget.tile_bytes;
   params.max_tiles =
       static_cast<std::int64_t>(std::max<std::uint64_t>(1, budget.tile_bytes / per_tile));
   auto cache = std::make_shared<TileModelCache>(fine_grid, rig, budget.cache_bytes);

@@ -53,7 +53,8 @@ RunColumns ColumnsOf(const std::vector<ResolutionRow>& rows) {
 
 Status WriteResolutionCsv(const std::string& path, const std::vector<ResolutionRow>& rows) {
   std::string csv =
-      "xy_res,angles,nx,ny,cells,status,memory_mb,peak_rss_mb,per_update_ms,first_updates_ms,model_"
+      "xy_res,angles,nx,ny,cells,status,representation,memory_mb,peak_rss_mb,per_update_ms,first_"
+      "updates_ms,model_"
       "s,"
       "total_s,steps,first_within_step,converged_step,fraction_within_after_first,median_error_xy_"
       "m,"
@@ -65,17 +66,18 @@ Status WriteResolutionCsv(const std::string& path, const std::vector<ResolutionR
     std::replace(note.begin(), note.end(), '"', '\'');
     csv += Csv(std::optional<double>(r.xy_res)) + "," + std::to_string(r.angles) + "," +
            std::to_string(r.nx) + "," + std::to_string(r.ny) + "," +
-           Csv(std::optional<double>(r.cells), "%.0f") + "," + r.status() + "," +
-           Csv(std::optional<double>(r.memory_mb), "%.1f") + "," + Csv(r.peak_rss_mb, "%.1f") +
-           "," + Csv(r.per_update_ms(), "%.3f") + "," + Csv(r.first_updates_ms, "%.3f") + "," +
+           Csv(std::optional<double>(r.cells), "%.0f") + "," + r.status() + "," + r.representation +
+           "," + Csv(std::optional<double>(r.memory_mb), "%.1f") + "," +
+           Csv(r.peak_rss_mb, "%.1f") + "," + Csv(r.per_update_ms(), "%.3f") + "," +
+           Csv(r.first_updates_ms, "%.3f") + "," +
            Csv(TimingOf(r, &LocalizeSummary::Timing::model_s), "%.3f") + "," +
-           Csv(TimingOf(r, &LocalizeSummary::Timing::total_s), "%.3f") + "," + std::to_string(r.steps) +
-           "," + Csv(m.first_within_step) + "," + Csv(m.converged_step) + "," +
-           Csv(m.fraction_within_after_first, "%.4f") + "," + Csv(m.median_error_xy_m, "%.4f") +
-           "," + Csv(r.mode.first_collapsed_step) + "," +
-           Csv(r.mode.fraction_collapsed_after_first, "%.4f") + "," + Csv(FinalOf(r, &Pose2::x), "%.3f") +
-           "," + Csv(FinalOf(r, &Pose2::y), "%.3f") + "," + Csv(FinalOf(r, &Pose2::theta), "%.4f") +
-           ",\"" + note + "\"\n";
+           Csv(TimingOf(r, &LocalizeSummary::Timing::total_s), "%.3f") + "," +
+           std::to_string(r.steps) + "," + Csv(m.first_within_step) + "," + Csv(m.converged_step) +
+           "," + Csv(m.fraction_within_after_first, "%.4f") + "," +
+           Csv(m.median_error_xy_m, "%.4f") + "," + Csv(r.mode.first_collapsed_step) + "," +
+           Csv(r.mode.fraction_collapsed_after_first, "%.4f") + "," +
+           Csv(FinalOf(r, &Pose2::x), "%.3f") + "," + Csv(FinalOf(r, &Pose2::y), "%.3f") + "," +
+           Csv(FinalOf(r, &Pose2::theta), "%.4f") + ",\"" + note + "\"\n";
   }
   return WriteTextFileAtomically(path, csv);
 }
@@ -90,6 +92,7 @@ nlohmann::json ResolutionRowsJson(const std::vector<ResolutionRow>& rows) {
          {"ny", r.ny},
          {"cells", r.cells},
          {"status", r.status()},
+         {"representation", r.representation},
          {"note", r.note},
          {"memory_mb", r.memory_mb},
          {"peak_rss_mb", OrNull(r.peak_rss_mb)},

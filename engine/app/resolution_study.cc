@@ -46,7 +46,10 @@ std::vector<ResolutionRow> PlanGrids(const ResolutionStudyOptions& options,
         row.cells = static_cast<double>(g.cells());
         const std::uint64_t needed = WorldMemoryBytes(g, rig);
         row.memory_mb = needed / 1048576.0;
-        Status fits = CheckMemory(g, needed, WorldMemoryLimit(world));
+        // A grid the dense filter cannot hold may still run adaptive (the run decides).
+        Status fits = world.representation == Representation::kDense
+                          ? CheckMemory(g, needed, WorldMemoryLimit(world))
+                          : Status();
         if (!fits.ok()) {
           row.refused = true;
           row.note = fits.error().Message();
@@ -64,6 +67,7 @@ std::vector<ResolutionRow> PlanGrids(const ResolutionStudyOptions& options,
 // Fills `row` from the summary of its grid's run.
 void RecordRun(const LocalizeSummary& s, ResolutionRow& row) {
   row.steps = s.steps;
+  row.representation = s.representation.name;
   row.timing = s.timing;
   row.metrics = s.metrics;
   row.mode = s.mode;
@@ -86,8 +90,7 @@ Result<ResolutionStudyResult> RunResolutionStudy(const ResolutionStudyOptions& o
   if (!rig.ok()) return rig.error();
   Result<int> scans = CountLogScans(input.log_path, input.log_format, options.base.world.sensor);
   if (!scans.ok()) return scans.error();
-  const int steps =
-      input.max_steps > 0 ? std::min(input.max_steps, scans.value()) : scans.value();
+  const int steps = input.max_steps > 0 ? std::min(input.max_steps, scans.value()) : scans.value();
   const std::uint64_t limit = WorldMemoryLimit(options.base.world);
 
   std::vector<ResolutionRow> rows = PlanGrids(options, map.value(), rig.value());

@@ -93,6 +93,29 @@ TEST_CASE("A refused grid names the memory it needs and a coarser grid that fits
             .ok());
 }
 
+TEST_CASE("With --representation auto the study runs adaptive where dense would be refused") {
+  const TempDir scratch("amloc_study_resolutions_auto");
+  ResolutionStudyOptions study;
+  study.base = CoarseIntel(kIntelLog, 0.4, 36);
+  study.base.input.max_steps = 8;
+  study.base.world.memory_limit_bytes = 4ull << 20;  // dense refuses 0.25 m x 36 (7.4 MiB)
+  study.base.world.representation = Representation::kAuto;
+  study.xy_res = {0.25, 0.5};
+  study.angles = {36};
+  study.out_dir = scratch.path();
+  auto result = RunResolutionStudy(study, {});
+  REQUIRE(result.ok());
+  const std::vector<ResolutionRow>& rows = result.value().rows;
+  REQUIRE(rows.size() == 2);
+  CHECK_FALSE(rows[0].refused);
+  CHECK(rows[0].representation == "dense");
+  CHECK_FALSE(rows[1].refused);
+  CHECK(rows[1].representation == "adaptive");
+  CHECK(rows[1].steps == 8);
+  CHECK(test::ReadBytes(scratch.path() + "/resolutions.csv").find(",ok,adaptive,") !=
+        std::string::npos);
+}
+
 TEST_CASE("The resolution study writes a row per grid, refusals included, and its plots") {
   const TempDir scratch("amloc_study_resolutions");
   const std::string dir = scratch.path();
@@ -139,7 +162,7 @@ TEST_CASE("The resolution study writes a row per grid, refusals included, and it
   const std::string csv = test::ReadBytes(dir + "/resolutions.csv");
   for (const char* column : {"xy_res", "angles", "cells", "memory_mb", "per_update_ms",
                              "converged_step", "fraction_within_after_first", "median_error_xy_m",
-                             "first_within_step", "peak_rss_mb", "status"}) {
+                             "first_within_step", "peak_rss_mb", "status", "representation"}) {
     CHECK(csv.substr(0, csv.find('\n')).find(column) != std::string::npos);
   }
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);
