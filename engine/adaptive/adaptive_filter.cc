@@ -103,7 +103,12 @@ ReadingCounts AdaptiveFilter::Correct(const std::vector<double>& ranges) {
   ReadingCounts counts;
   const std::vector<BeamLikelihood> beams = ReadingLikelihoods(*model_, sensors, ranges, counts);
   if (beams.empty()) return counts;
-  const double kept = sparse_.ApplyBeams(beams, AggregateLogLikelihood(sensors, ranges)).mass_kept;
+  // Without recovery mixing the aggregate only holds what was truncated, which the
+  // dense grid would have kept below its best cells; with it, it stands for every
+  // place the robot may have been carried to.
+  const double kept =
+      sparse_.ApplyBeams(beams, AggregateLogLikelihood(sensors, ranges), last_epsilon_ > 0)
+          .mass_kept;
   if (kept <= 0) {
     ++resets_;
     sparse_.Reset();
@@ -112,7 +117,10 @@ ReadingCounts AdaptiveFilter::Correct(const std::vector<double>& ranges) {
     return counts;
   }
   sparse_.ReleaseBelow(params_.release_mass);
-  if (sparse_.remainder() >= params_.respread_share || sparse_.tiles().empty()) Respread();
+  // Only a run that expects kidnappings (--recovery) gives up its tiles for the
+  // aggregate; otherwise, like the dense grid, it keeps what it tracks.
+  const bool lost = last_epsilon_ > 0 && sparse_.remainder() >= params_.respread_share;
+  if (lost || sparse_.tiles().empty()) Respread();
   return counts;
 }
 

@@ -25,9 +25,11 @@ struct AdaptiveParams {
   // recovery share) number at most max_tiles.
   double handoff_leftover = 1e-4;
   std::int64_t max_tiles = 4096;
-  // A tile whose mass falls below this returns it to the uniform aggregate.
-  double release_mass = 1e-7;
-  // The belief goes back to the coarse level when the aggregate holds this share.
+  // A tile whose mass falls below this returns it to the uniform aggregate (the
+  // dense grid keeps cells down to 1e-30, about this over a tile).
+  double release_mass = 1e-25;
+  // Under recovery mixing, the belief goes back to the coarse level when the
+  // aggregate holds this share.
   double respread_share = 0.5;
   // The largest fine grid DenseBelief assembles (pictures, --belief-out).
   std::uint64_t max_dense_bytes = 1ull << 30;

@@ -289,9 +289,10 @@ UpdateResult SparseBelief::ApplyMotion(const MotionPlan& plan) {
 }
 
 UpdateResult SparseBelief::ApplyBeams(const std::vector<BeamLikelihood>& beams,
-                                      double remainder_log_likelihood) {
+                                      double remainder_log_likelihood, bool aggregate_may_lead) {
   if (beams.empty()) return UpdateResult{1.0};
   const int n = cache_->layout().fine.ntheta();
+  const double mass_before = sparse_mass();
   std::vector<float> tile_max(tiles_.size(), -std::numeric_limits<float>::infinity());
   // Phase A: the scan's log-likelihood per cell, and its maximum where S > 0.
   ForEachTile(tiles_.size(), [&](std::size_t i) {
@@ -330,7 +331,11 @@ UpdateResult SparseBelief::ApplyBeams(const std::vector<BeamLikelihood>& beams,
       tile.mass += tile.slice_mass[it];
     }
   });
-  remainder_ *= std::exp(remainder_log_likelihood - static_cast<double>(offset));
+  double factor = std::exp(remainder_log_likelihood - static_cast<double>(offset));
+  // Capped, the aggregate gains no share on S: its factor is at most S's mean.
+  if (!aggregate_may_lead && mass_before > 0)
+    factor = std::min(factor, sparse_mass() / mass_before);
+  remainder_ *= factor;
   const double kept = sparse_mass() + remainder_;
   if (kept > 0) Renormalize(kept);
   return UpdateResult{kept};

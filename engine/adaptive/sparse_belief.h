@@ -57,10 +57,11 @@ class SparseBelief {
   UpdateResult ApplyMotion(const MotionPlan& plan);
   // Multiplies S by the beams' likelihoods cell by cell and r by
   // exp(remainder_log_likelihood), the aggregate's likelihood of the same
-  // readings, then renormalises. Returns the mass kept (likelihoods scaled by
-  // exp(−max)).
-  UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams,
-                          double remainder_log_likelihood);
+  // readings, then renormalises. Unless `aggregate_may_lead`, the aggregate's
+  // likelihood is capped at S's mean, so its share never grows on what is
+  // tracked. Returns the mass kept (likelihoods scaled by exp(−max)).
+  UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams, double remainder_log_likelihood,
+                          bool aggregate_may_lead = true);
   // Bel ← (1 − ε)·Bel + ε·U.
   void MixUniform(double epsilon);
   // Returns every tile with less than `mass` to the remainder; returns how many.
