@@ -12,6 +12,7 @@ std::string FlagForField(const std::string& field) {
       {"backend", "--backend"},
       {"belief_out", "--belief-out"},
       {"connect", "--connect"},
+      {"entropy_method", "--entropy-method"},
       {"figures_dir", "--figures"},
       {"memory_limit_gb", "--memory-limit-gb"},
       {"method", "--method"},

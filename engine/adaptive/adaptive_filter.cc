@@ -1,9 +1,13 @@
 #include "engine/adaptive/adaptive_filter.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+
+#include "kernels/histogram_kernels.h"
 
 namespace amloc {
 namespace {
@@ -91,15 +95,25 @@ double AdaptiveFilter::AggregateLogLikelihood(const std::vector<int>& sensors,
 }
 
 ReadingCounts AdaptiveFilter::Correct(const std::vector<double>& ranges) {
+  std::vector<int> sensors(ranges.size());
+  std::iota(sensors.begin(), sensors.end(), 0);
+  return CorrectBeams(sensors, ranges);
+}
+
+ReadingCounts AdaptiveFilter::CorrectBeam(int k, double range) {
+  return CorrectBeams({k}, {range});
+}
+
+ReadingCounts AdaptiveFilter::CorrectBeams(const std::vector<int>& sensors,
+                                           const std::vector<double>& ranges) {
   if (!tiled_) {
     const int before = coarse_->resets();
-    const ReadingCounts counts = coarse_->Correct(ranges);
+    const ReadingCounts counts = sensors.size() == 1 ? coarse_->CorrectBeam(sensors[0], ranges[0])
+                                                     : coarse_->Correct(ranges);
     resets_ += coarse_->resets() - before;
     TryHandoff();
     return counts;
   }
-  std::vector<int> sensors(ranges.size());
-  std::iota(sensors.begin(), sensors.end(), 0);
   ReadingCounts counts;
   const std::vector<BeamLikelihood> beams = ReadingLikelihoods(*model_, sensors, ranges, counts);
   if (beams.empty()) return counts;
@@ -122,6 +136,39 @@ ReadingCounts AdaptiveFilter::Correct(const std::vector<double>& ranges) {
   const bool lost = last_epsilon_ > 0 && sparse_.remainder() >= params_.respread_share;
   if (lost || sparse_.tiles().empty()) Respread();
   return counts;
+}
+
+std::vector<double> AdaptiveFilter::RangeHistogram(int k) {
+  if (!tiled_) return coarse_->RangeHistogram(k);
+  const RangeTableSet& plan = *model_->tables;
+  const int table = plan.beam_table[k], offset = plan.beam_offset[k];
+  const int n = fine_->geometry.ntheta();
+  const auto& tiles = sparse_.tiles();
+  std::vector<std::vector<double>> per_tile(tiles.size());
+  tbb::parallel_for(std::size_t{0}, tiles.size(), [&](std::size_t i) {
+    const Tile& tile = *tiles[i];
+    const RangeTable& bins = tile.model->tables.tables[table];
+    const GridGeometry& g = tile.belief.geometry();
+    per_tile[i].assign(bin_share_[k].size(), 0.0);
+    for (int it = 0; it < n; ++it) {
+      if (tile.slice_mass[it] == 0) continue;
+      const std::size_t at = g.Index((it + offset) % n, 0, 0);
+      const std::size_t cells = static_cast<std::size_t>(kTileSize) * kTileSize;
+      if (bins.wide()) {
+        kernels::AccumulateHistogram(bins.bins16.data() + at, tile.belief.Row(it, 0), cells,
+                                     per_tile[i].data());
+      } else {
+        kernels::AccumulateHistogram(bins.bins8.data() + at, tile.belief.Row(it, 0), cells,
+                                     per_tile[i].data());
+      }
+    }
+  });
+  std::vector<double> histogram(bin_share_[k].size(), 0.0);
+  for (std::size_t d = 0; d < histogram.size(); ++d) {
+    histogram[d] = sparse_.remainder() * bin_share_[k][d];
+    for (const std::vector<double>& h : per_tile) histogram[d] += h[d];
+  }
+  return histogram;
 }
 
 double AdaptiveFilter::MixUniform(double epsilon) {

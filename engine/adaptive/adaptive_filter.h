@@ -47,6 +47,9 @@ class AdaptiveFilter : public BeliefFilter {
 
   double Predict(const OdometryIncrement& increment) override;
   ReadingCounts Correct(const std::vector<double>& ranges) override;
+  ReadingCounts CorrectBeam(int k, double range) override;
+  // The tiles' histograms plus the aggregate's share of every bin.
+  std::vector<double> RangeHistogram(int k) override;
   double MixUniform(double epsilon) override;
   double Entropy() override;
   PoseEstimate Estimate() override;
@@ -68,6 +71,8 @@ class AdaptiveFilter : public BeliefFilter {
   std::int64_t sparse_casts() const { return cache_->casts(); }
 
  private:
+  // Sensor update by `sensors` reading `ranges`, on the level the belief is on.
+  ReadingCounts CorrectBeams(const std::vector<int>& sensors, const std::vector<double>& ranges);
   // Moves the coarse belief to the tiles when it is concentrated enough.
   void TryHandoff();
   // Moves the tiles and the aggregate back to the coarse grid.

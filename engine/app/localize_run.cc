@@ -80,9 +80,11 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
   filter_ = run_.filter;
   if (!run_.dense) {
     // What only the dense belief offers yet.
-    const char* needs_dense = selector_.policy() != SensingPolicy::kAllBeams ? "active_sensing"
-                              : !options_.prior_belief.empty()               ? "prior_belief"
-                                                                             : nullptr;
+    const bool ranked = selector_.policy() == SensingPolicy::kEntropy;
+    const char* needs_dense = ranked && selector_.method() != EntropyMethod::kExact
+                                  ? "entropy_method"
+                              : !options_.prior_belief.empty() ? "prior_belief"
+                                                               : nullptr;
     if (needs_dense != nullptr) {
       return MakeError(
           "", 0, needs_dense,
@@ -119,8 +121,10 @@ ReadingCounts LocalizeSession::Correct(const std::vector<double>& readings, int&
     }
   }
   if (candidates.empty()) return ReadingCounts();
-  sensor = selector_.Choose(*run_.dense, candidates);
-  return run_.dense->CorrectBeam(sensor, readings[sensor]);
+  sensor = run_.dense
+               ? selector_.Choose(*run_.dense, candidates)
+               : selector_.ChooseByHistograms(*filter_, run_.world.model->likelihood, candidates);
+  return filter_->CorrectBeam(sensor, readings[sensor]);
 }
 
 Status LocalizeSession::Process(const ScanEvent& scan) {

@@ -2,9 +2,7 @@
 
 namespace amloc {
 
-std::string SensingPolicyName(SensingPolicy policy) {
-  return NameOf(policy, kSensingPolicyNames);
-}
+std::string SensingPolicyName(SensingPolicy policy) { return NameOf(policy, kSensingPolicyNames); }
 
 int BeamSelector::Choose(MarkovFilter& filter, const std::vector<int>& candidates) {
   if (policy_ == SensingPolicy::kRandom || candidates.size() == 1) {
@@ -16,6 +14,30 @@ int BeamSelector::Choose(MarkovFilter& filter, const std::vector<int>& candidate
   request.sensors = candidates;
   return ComputeExpectedEntropies(filter.backend(), filter.grid_map(), filter.model(), request)
       .best;
+}
+
+int BeamSelector::ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,
+                                     const std::vector<int>& candidates) {
+  if (policy_ == SensingPolicy::kRandom || candidates.size() == 1) {
+    return candidates[random_() % candidates.size()];
+  }
+  // E_k[H] = H(Bel) − I_k: the lowest expected entropy is the highest information.
+  int best = candidates[0];
+  double most = -1;
+  for (int k : candidates) {
+    std::vector<double> mass = filter.RangeHistogram(k);
+    double total = 0;
+    for (double m : mass) total += m;
+    if (total > 0) {
+      for (double& m : mass) m /= total;
+    }
+    const double information = MutualInformation(mass, likelihood);
+    if (information > most) {
+      most = information;
+      best = k;
+    }
+  }
+  return best;
 }
 
 }  // namespace amloc

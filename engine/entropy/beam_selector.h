@@ -40,6 +40,10 @@ class BeamSelector {
   // Returns the sensor to read among `candidates` (non-empty), given the filter's
   // current belief.
   int Choose(MarkovFilter& filter, const std::vector<int>& candidates);
+  // The same with the exact method on any belief, from its range histograms
+  // (BeliefFilter::RangeHistogram) and the likelihood table M.
+  int ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,
+                         const std::vector<int>& candidates);
   SensingPolicy policy() const { return policy_; }
   EntropyMethod method() const { return method_; }
 

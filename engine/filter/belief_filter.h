@@ -32,6 +32,8 @@ class BeliefFilter {
   // Sensor update by one reading per sensor of the rig (eq. 2); readings that are
   // not (0, max_range] are skipped and counted.
   virtual ReadingCounts Correct(const std::vector<double>& ranges) = 0;
+  // Sensor update by a single beam: sensor `k` read `range`.
+  virtual ReadingCounts CorrectBeam(int k, double range) = 0;
   // Recovery from a kidnapping: Bel ← (1 − ε)·Bel + ε·uniform over the free
   // cells, normalised. Returns the mass before normalising (ε ≤ 0: no change).
   virtual double MixUniform(double epsilon) = 0;
@@ -39,6 +41,9 @@ class BeliefFilter {
   virtual double Entropy() = 0;
   // Returns the point estimate of the belief (grid frame).
   virtual PoseEstimate Estimate() = 0;
+  // Returns A_d = Σ Bel over the cells whose expected bin for sensor `k` is d, for
+  // every bin d: the input of the exact expected entropy (paper §3.2).
+  virtual std::vector<double> RangeHistogram(int k) = 0;
   // Returns the belief on the fine grid, or an error when it cannot be held densely.
   virtual Result<const Belief*> DenseBelief() = 0;
   // Returns "dense" or "adaptive".

@@ -46,6 +46,12 @@ ReadingCounts MarkovFilter::Correct(const std::vector<double>& ranges) {
 
 ReadingCounts MarkovFilter::CorrectBeam(int k, double range) { return CorrectBeams({k}, {range}); }
 
+std::vector<double> MarkovFilter::RangeHistogram(int k) {
+  const RangeTableSet& tables = *model_->tables;
+  return backend_->RangeHistograms(tables.tables[tables.beam_table[k]], {tables.beam_offset[k]},
+                                   model_->likelihood.num_bins())[0];
+}
+
 std::vector<BeamLikelihood> ReadingLikelihoods(const SensorModel& model,
                                                const std::vector<int>& sensors,
                                                const std::vector<double>& ranges,

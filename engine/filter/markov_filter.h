@@ -51,8 +51,8 @@ class MarkovFilter : public BeliefFilter {
   double Predict(const OdometryIncrement& increment) override;
   // All beams at once.
   ReadingCounts Correct(const std::vector<double>& ranges) override;
-  // Sensor update by a single beam: sensor `k` read `range`.
-  ReadingCounts CorrectBeam(int k, double range);
+  ReadingCounts CorrectBeam(int k, double range) override;
+  std::vector<double> RangeHistogram(int k) override;
   double MixUniform(double epsilon) override { return backend_->MixUniform(epsilon); }
   double Entropy() override { return backend_->Entropy(); }
   PoseEstimate Estimate() override {

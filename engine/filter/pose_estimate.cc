@@ -20,9 +20,9 @@ PoseEstimate EstimatePoseAt(const Belief& belief, std::size_t peak_index,
   est.cell_ix = static_cast<int>(peak_index % g.row_stride());
   const double peak_theta = g.BinTheta(est.cell_it);
   // Moments relative to the peak cell, θ as the signed bin difference (on the circle).
-  const WindowMoments m = MomentsAroundCell(belief, est.cell_it, est.cell_iy, est.cell_ix,
-                                            window.radius_xy, window.radius_theta,
-                                            WindowShape::kDisc);
+  const WindowMoments m =
+      MomentsAroundCell(belief, est.cell_it, est.cell_iy, est.cell_ix, window.radius_xy,
+                        window.radius_theta, WindowShape::kDisc);
   const Eigen::Vector3d mean = m.Mean();
   est.mode_mass = m.mass;
   est.covariance = m.Covariance();

@@ -2,11 +2,15 @@
 // estimates within a cell, a first fix no later, a bounded total-variation
 // distance; a coarse level coarser than the grid still localizes; a kidnapped
 // robot comes back through the aggregate.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <string>
+#include <vector>
 
 #include "engine/app/localize_run.h"
 #include "engine/app/representation_comparison.h"
 #include "engine/log/log_surgery.h"
+#include "tests/support/files.h"
 #include "tests/support/intel.h"
 #include "tests/support/temp_dir.h"
 
@@ -69,6 +73,55 @@ TEST_CASE("The adaptive belief recovers a kidnapped robot through its aggregate"
   for (int i = 49; i >= 25 && errors[i] < 0.5; --i) back = i + 1;
   CHECK(back > 0);
   CHECK(back <= 36);  // back within ten updates of the splice, and stays
+}
+
+}  // namespace
+}  // namespace amloc
+
+namespace amloc {
+namespace {
+
+// Returns the `sensor` column of a poses CSV.
+std::vector<std::string> SensorColumn(const std::string& path) {
+  const std::vector<std::string> lines = test::ReadLines(path);
+  const std::vector<std::string> header = test::Split(lines.at(0));
+  const auto column = std::find(header.begin(), header.end(), "sensor") - header.begin();
+  std::vector<std::string> values;
+  for (std::size_t i = 1; i < lines.size(); ++i) values.push_back(test::Split(lines[i]).at(column));
+  return values;
+}
+
+TEST_CASE("Active sensing on the adaptive belief reads the beams the dense one reads") {
+  test::TempDir dir;
+  std::vector<std::vector<std::string>> chosen;
+  for (Representation representation : {Representation::kDense, Representation::kAdaptive}) {
+    LocalizeOptions options = test::IntelLaserOptions(test::IntelLogPath(), 0.2, 72);
+    options.world.representation = representation;
+    options.sensing = SensingPolicy::kEntropy;
+    options.sensing_method = EntropyMethod::kExact;
+    options.input.max_steps = 30;
+    options.outputs.poses_csv =
+        dir.File(std::string(NameOf(representation, kRepresentationNames)) + ".csv");
+    const LocalizeSummary s = RunLocalize(options, {}).value();
+    CHECK(s.representation.name == NameOf(representation, kRepresentationNames));
+    chosen.push_back(SensorColumn(options.outputs.poses_csv));
+  }
+  REQUIRE(chosen[0].size() == 30);
+  REQUIRE(chosen[1].size() == 30);
+  int same = 0;
+  for (std::size_t i = 0; i < 30; ++i) same += chosen[0][i] == chosen[1][i] ? 1 : 0;
+  CHECK(same >= 27);  // the histograms differ only by what the tiles truncated
+}
+
+TEST_CASE("The adaptive belief refuses what only the dense one offers, naming the option") {
+  LocalizeOptions options = test::IntelLaserOptions(test::IntelLogPath(), 0.2, 72);
+  options.world.representation = Representation::kAdaptive;
+  options.sensing = SensingPolicy::kEntropy;
+  options.sensing_method = EntropyMethod::kGaussian;
+  const auto refused = RunLocalize(options, {});
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().field == "entropy_method");
+  CHECK(refused.error().message.find("{representation} dense") != std::string::npos);
 }
 
 }  // namespace
