@@ -319,6 +319,7 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
   if (stopped.empty() && InterruptRequested()) stopped = "interrupted";
   const std::string& source = options.input.source();
   if (!prepared) {
+    if (!reader.format_verdict().ok()) return reader.format_verdict().error();
     if (!stopped.empty()) return MakeError(source, 0, "", stopped + " before the first scan");
     return NoScansError(source, options.world.sensor, reader.ignored_other_kind());
   }

@@ -16,9 +16,31 @@ ScanReader::ScanReader(std::unique_ptr<LogReader> log, SensorKind kind)
 Result<std::optional<ScanEvent>> ScanReader::Next() {
   while (!ended_) {
     Result<std::optional<LogRecord>> record = log_->Next();
-    if (!record.ok()) return record.error();
+    if (!record.ok()) {
+      const LogStats& counts = log_->stats();
+      if (first_problem_.empty()) {
+        first_problem_ =
+            "line " + std::to_string(record.error().line) + ", " + record.error().Message();
+      }
+      if (counts.records == 0 && counts.malformed >= kNotALogLines) {
+        verdict_ =
+            MakeError(record.error().file, 0, "log",
+                      "neither a CARMEN nor a CMU Wean log: no record in its first " +
+                          std::to_string(kNotALogLines) +
+                          " malformed lines, reading stopped (first: " + first_problem_ + ")");
+        ended_ = true;
+      }
+      return record.error();
+    }
     if (!record.value()) {
       ended_ = true;
+      const LogStats& counts = log_->stats();
+      if (counts.records == 0 && counts.malformed > 0) {
+        verdict_ = MakeError(log_->name(), 0, "log",
+                             "neither a CARMEN nor a CMU Wean log: it has no record, only " +
+                                 std::to_string(counts.malformed) +
+                                 " malformed lines (first: " + first_problem_ + ")");
+      }
       return assembler_.Finish();
     }
     if (std::optional<ScanEvent> scan = assembler_.Add(*record.value())) return scan;
@@ -46,6 +68,7 @@ Result<ScanEvent> FirstScan(const std::string& path, LogFormat format, SensorKin
     if (scan.value()) return std::move(*scan.value());
     break;
   }
+  if (!reader.value().format_verdict().ok()) return reader.value().format_verdict().error();
   if (!reader.value().source_status().ok()) return reader.value().source_status().error();
   return NoScansError(path, kind, reader.value().ignored_other_kind());
 }

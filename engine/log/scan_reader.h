@@ -30,11 +30,19 @@ class ScanReader {
   const Status& source_status() const { return log_->source_status(); }
   // Returns the number of range messages of the other sensor kind that were ignored.
   int ignored_other_kind() const { return assembler_.ignored_other_kind(); }
+  // Returns an error once the first kNotALogLines lines were all malformed: the
+  // file is neither a CARMEN nor a Wean log, and reading stopped there.
+  const Status& format_verdict() const { return verdict_; }
+
+  // Malformed lines without a single record after which a file is no log.
+  static constexpr int kNotALogLines = 20;
 
  private:
   std::unique_ptr<LogReader> log_;
   ScanAssembler assembler_;
   bool ended_ = false;
+  Status verdict_;
+  std::string first_problem_;  // the first malformed line's error
 };
 
 // Returns the error of a log at `source` without `kind` scans; when it holds

@@ -38,7 +38,7 @@ amloc_bad_cli(binary_wean_map ARGS localize --map ${_bad}/garbage.dat --log ${_l
   STDERR "amloc: error: [^\n]*garbage\\.dat:1: header: ")
 amloc_bad_cli(binary_log ARGS localize --map ${_map} --log ${_bad}/garbage.dat --xy-res 0.4
   --angles 36 --quiet
-  STDERR "warning: skipped: [^\n]*garbage\\.dat:1: line: binary data" "no laser scans in the log")
+  STDERR "warning: skipped: [^\n]*garbage\\.dat:1: line: binary data" "garbage[.]dat: log: neither a CARMEN nor a CMU Wean log")
 amloc_bad_cli(binary_log_strict EXIT 3 ARGS localize --map ${_map} --log ${_bad}/garbage.dat --xy-res 0.4
   --angles 36 --strict --quiet
   STDERR "amloc: error: [^\n]*garbage\\.dat:1: line: binary data")

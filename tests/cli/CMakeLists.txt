@@ -37,6 +37,10 @@ amloc_cli_test(log_strict EXPECT nonzero
   ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_TEST_DATA_DIR}/engine/malformed.log
        --xy-res 0.4 --angles 36 --strict --quiet
   STDERR "amloc: error: [^\n]*malformed\\.log:23: FLASER r4: ")
+# A file that is no log at all (here a map image) is named as such.
+amloc_cli_test(log_not_a_log EXPECT nonzero
+  ARGS localize --map ${AMLOC_CLI_MAP} --log ${PROJECT_SOURCE_DIR}/maps/corridor.pgm --quiet
+  STDERR "corridor\\.pgm: log: neither a CARMEN nor a CMU Wean log")
 # … without it the line is skipped with a warning and the run completes.
 amloc_cli_test(log_lenient EXPECT zero
   ARGS localize --map ${AMLOC_CLI_MAP} --log ${AMLOC_TEST_DATA_DIR}/engine/malformed.log

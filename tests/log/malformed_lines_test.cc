@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/log/log_reader.h"
+#include "engine/log/scan_reader.h"
 #include "tests/log/log_test_helpers.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
@@ -213,6 +214,53 @@ TEST_CASE("Mangled real lines never crash the parser", "[log][malformed]") {
     }
   }
   CHECK(errors > 100);
+}
+
+}  // namespace
+}  // namespace amloc
+
+namespace amloc {
+namespace {
+
+TEST_CASE("A file that is neither a CARMEN nor a Wean log is named as such", "[log][malformed]") {
+  TempDir dir;
+  SECTION("after the first lines, without reading on") {
+    std::string csv = "step,time,x,y\n";
+    for (int i = 0; i < 40; ++i) csv += std::to_string(i) + ",0.5,1,2\n";
+    const std::string path = dir.File("poses.csv");
+    WriteBytes(path, csv);
+    ScanReader reader = ScanReader::Open(path, LogFormat::kAuto, SensorKind::kLaser).value();
+    int errors = 0;
+    while (true) {
+      auto scan = reader.Next();
+      if (!scan.ok()) {
+        ++errors;
+        continue;
+      }
+      if (!scan.value()) break;
+    }
+    CHECK(errors == ScanReader::kNotALogLines);
+    REQUIRE_FALSE(reader.format_verdict().ok());
+    const Error& verdict = reader.format_verdict().error();
+    CHECK(verdict.file == path);
+    CHECK(verdict.message.find("neither a CARMEN nor a CMU Wean log") != std::string::npos);
+    CHECK(verdict.message.find("line 1, ") != std::string::npos);
+  }
+  SECTION("a short one at its end; a log with one record is a log") {
+    const std::string path = dir.File("short.csv");
+    WriteBytes(path, "a,b\nc,d\n");
+    auto first = FirstScan(path, LogFormat::kAuto, SensorKind::kLaser);
+    REQUIRE_FALSE(first.ok());
+    CHECK(first.error().message.find("only 2 malformed lines") != std::string::npos);
+    const std::string log = dir.File("one.log");
+    WriteBytes(log, "a,b\nODOM 1 2 3 0 0 0 1 h 1\n");
+    ScanReader reader = ScanReader::Open(log, LogFormat::kAuto, SensorKind::kLaser).value();
+    while (true) {
+      auto scan = reader.Next();
+      if (scan.ok() && !scan.value()) break;
+    }
+    CHECK(reader.format_verdict().ok());
+  }
 }
 
 }  // namespace
