@@ -32,6 +32,13 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
       ->check(InRange(1, 36000));
   if (sensors == SensorChoice::kSonarOnly) {
     raw.sensor = "sonar";
+  } else if (sensors == SensorChoice::kFromBelief) {
+    raw.sensor = "auto";
+    command
+        .add_option("--sensor", raw.sensor,
+                    "Range sensor: sonar, laser, or auto (as the belief's sidecar records; "
+                    "laser without a record)")
+        ->check(CLI::IsMember({"auto", "sonar", "laser"}));
   } else if (sensors == SensorChoice::kFromLog) {
     raw.sensor = "auto";
     command

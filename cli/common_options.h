@@ -26,6 +26,7 @@ enum class SensorChoice {
   kSonarOrLaser,  // --sensor sonar|laser, laser by default
   kFromLog,       // --sensor auto|sonar|laser, auto (the log's first scan) by default
   kSonarOnly,     // no --sensor: the simulated B21 ring
+  kFromBelief,    // --sensor auto|sonar|laser, auto (as the belief's sidecar records) by default
 };
 
 // Adds --map, --xy-res, --angles, --sensor, --beams, model and noise parameters,

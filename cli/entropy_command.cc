@@ -44,7 +44,7 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
   auto args = std::make_shared<EntropyArgs>();
   CLI::App* command = app.add_subcommand(
       "entropy", "Expected entropy of reading each sensor once, from a saved belief");
-  AddCommonOptions(*command, args->options.world, args->raw);
+  AddCommonOptions(*command, args->options.world, args->raw, SensorChoice::kFromBelief);
   command->add_option("--belief", args->options.belief_path, "Belief .npy with its JSON sidecar")
       ->required()
       ->check(CLI::ExistingFile);
@@ -60,7 +60,24 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
       ->add_option("--log", args->options.log_path, "Laser beam angles from this log's first scan")
       ->check(CLI::ExistingFile);
   command->add_option("--json", args->options.json_path, "Write the report as JSON");
-  return RunWhenChosen(command, args, RunEntropyCommand);
+  return [command, args]() -> int {
+    if (!*command) return -1;
+    // What was not given comes from the belief's sidecar, where it records it.
+    const auto given = [command](std::initializer_list<const char*> flags) {
+      for (const char* flag : flags) {
+        if (command->count(flag) > 0) return true;
+      }
+      return false;
+    };
+    EntropyOptions::FromBelief& from = args->options.from_belief;
+    from.sensor = args->raw.sensor == "auto";
+    from.beams = !given({"--beams"});
+    from.ranges = !given({"--laser-max-range", "--sonar-max-range", "--range-bin"});
+    from.beam_model = !given({"--hit-sigma", "--short-lambda", "--weight-hit", "--weight-short",
+                              "--weight-max", "--weight-random"});
+    args->options.grid_given = given({"--xy-res", "--angles"});
+    return RunEntropyCommand(*args);
+  };
 }
 
 }  // namespace amloc::cli

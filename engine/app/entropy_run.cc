@@ -1,10 +1,12 @@
 #include "engine/app/entropy_run.h"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "engine/app/belief_model.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/belief_io.h"
 
@@ -39,7 +41,30 @@ Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
   if (!loaded.ok()) return loaded.error();
   const Belief& belief = loaded.value().belief;
   const GridGeometry& bg = belief.geometry();
+  const std::string sidecar = BeliefSidecarPath(options.belief_path);
+  if (options.grid_given && (!(std::fabs(options.world.xy_res - bg.xy_res()) <= 1e-9) ||
+                             options.world.angles != bg.ntheta())) {
+    char grid[96];
+    std::snprintf(grid, sizeof(grid), "%.4g m x %d angles", bg.xy_res(), bg.ntheta());
+    return MakeError(sidecar, 0, options.world.angles != bg.ntheta() ? "angles" : "xy_res",
+                     std::string("the belief's grid is ") + grid +
+                         "; leave {xy_res} and {angles} out to use it");
+  }
+  Result<std::optional<RecordedModel>> recorded =
+      ReadRecordedModel(loaded.value().metadata.extra, sidecar);
+  if (!recorded.ok()) return recorded.error();
   WorldOptions world_options = options.world;
+  if (recorded.value()) {
+    // What the user left open comes from the record; the rest is checked below.
+    const RecordedModel& r = *recorded.value();
+    if (options.from_belief.sensor) world_options.sensor = r.sensor;
+    if (options.from_belief.beams) world_options.laser.beams = r.beams;
+    if (options.from_belief.ranges) {
+      world_options.laser.max_range = world_options.sonar.max_range = r.max_range_m;
+      world_options.laser.bin_width = world_options.sonar.bin_width = r.bin_width_m;
+    }
+    if (options.from_belief.beam_model) world_options.beam_model = r.beam_model;
+  }
   world_options.xy_res = bg.xy_res();
   world_options.angles = bg.ntheta();
   Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(world_options);
@@ -54,11 +79,15 @@ Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
                          " does not match the map's grid " + std::to_string(g.nx()) + " x " +
                          std::to_string(g.ny()) + " at " + std::to_string(bg.xy_res()) + " m");
   }
-  Result<SensorRig> rig = RigOfOptions(options.world, options.log_path);
+  Result<SensorRig> rig = RigOfOptions(world_options, options.log_path);
   if (!rig.ok()) return rig.error();
   Result<World> world = BuildWorld(grid.value(), rig.value(), world_options);
   if (!world.ok()) return world.error();
   const SensorModel& model = *world.value().model;
+  if (recorded.value()) {
+    Status same = CheckSameModel(*recorded.value(), model, sidecar);
+    if (!same.ok()) return same.error();
+  }
   EntropyRunResult result;
   std::unique_ptr<MarkovFilter> filter =
       MakeFilter(world.value(), world_options,

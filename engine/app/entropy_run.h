@@ -19,6 +19,13 @@ struct EntropyOptions {
   std::string log_path;  // laser beam angles from this log's first scan (else 180 beams)
   EntropyRequest request;
   std::string json_path;
+  // Which of `world`'s settings the user left to the belief's sidecar: those it
+  // records (belief_model.h) are taken from it; the others must agree with it.
+  struct FromBelief {
+    bool sensor = true, beams = true, ranges = true, beam_model = true;
+  } from_belief;
+  // Whether {xy_res} or {angles} were given: they must then be the belief's grid.
+  bool grid_given = false;
 };
 
 // What `amloc entropy` found: the report, the sensor it was computed for, and
@@ -36,7 +43,8 @@ struct EntropyRunResult {
 
 // Returns the report and writes its JSON to options.json_path when set. Errors:
 // unreadable map, belief or log; a belief whose grid differs from the map's at
-// the belief's resolution.
+// the belief's resolution, or from a given {xy_res} / {angles}; a sensor, beam
+// count, range or beam model that differs from what the belief's sidecar records.
 Result<EntropyRunResult> RunEntropy(const EntropyOptions& options);
 
 // Returns the report as the JSON object described above (without the run's fields).

@@ -71,7 +71,7 @@ Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMa
 }
 
 Status LocalizeWriter::Finish(const LocalizeSummary& summary, const Belief* belief,
-                              const GridMap& grid_map) {
+                              const GridMap& grid_map, const nlohmann::json& model) {
   // A vanished picture folder must not cost the summary: every output is attempted.
   Status first_failure;
   const auto note = [&first_failure](Status status) {
@@ -81,7 +81,7 @@ Status LocalizeWriter::Finish(const LocalizeSummary& summary, const Belief* beli
     BeliefMetadata metadata;
     metadata.map_to_world = grid_map.map_to_world;
     metadata.map_file = map_path_;
-    metadata.extra = {{"step", summary.steps}, {"log", log_path_}};
+    metadata.extra = {{"step", summary.steps}, {"log", log_path_}, {"model", model}};
     note(SaveBelief(outputs_.belief_out, *belief, metadata));
   }
   if (!outputs_.summary_json.empty()) {

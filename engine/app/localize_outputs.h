@@ -50,7 +50,9 @@ class LocalizeWriter {
                       const std::optional<Pose2>& truth, const Pose2& estimate);
   // Writes the final belief (after `steps` updates; null when not asked for) and the summary; every
   // output is attempted even when one fails, and the first failure is returned.
-  Status Finish(const LocalizeSummary& summary, const Belief* belief, const GridMap& grid_map);
+  // `model` is the record of the sensor model (belief_model.h) the sidecar keeps.
+  Status Finish(const LocalizeSummary& summary, const Belief* belief, const GridMap& grid_map,
+                const nlohmann::json& model);
 
  private:
   const LocalizeOutputs& outputs_;

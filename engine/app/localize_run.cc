@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/app/belief_model.h"
 #include "engine/app/localize_filter.h"
 #include "engine/app/localize_outputs.h"
 #include "engine/common/stopwatch.h"
@@ -229,7 +230,7 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
   if (step_ > 0 && !out.png_dir.empty() && !writer_.PictureDue(step_)) {
     picture = writer_.WritePicture(step_, *belief, grid_map, last_truth_grid_, last_estimate_.pose);
   }
-  Status written = writer_.Finish(s, belief, grid_map);
+  Status written = writer_.Finish(s, belief, grid_map, RecordModel(model));
   if (!picture.ok()) return picture.error();
   if (!written.ok()) return written.error();
   return s;

@@ -58,12 +58,12 @@ function(check_report file method sensor count prefix)
 endfunction()
 
 # exact, validated against exhaustive: agreement to 1e-9 relative, same best sensor.
-run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --sensor sonar --method exact
+run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --method exact
           --validate --threads 2 --json "${WORK_DIR}/exact.json")
 if(NOT stdout MATCHES "best sensor [0-9]+" OR NOT stdout MATCHES "against exhaustive")
   message(FATAL_ERROR "unexpected stdout:\n${stdout}")
 endif()
-check_report("${WORK_DIR}/exact.json" exact sonar 24 exact)
+check_report("${WORK_DIR}/exact.json" exact laser 24 exact)
 json_require("${exact_json}" exact.json validation.reference validation.exhaustive
              validation.max_abs_deviation validation.max_rel_deviation validation.exhaustive_best
              validation.best_agrees validation.exhaustive_ms)
@@ -78,9 +78,9 @@ endif()
 
 # exhaustive on its own gives the validation's values to the last digit (one
 # fixed-order sum), and no validation block unless asked.
-run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --sensor sonar --method exhaustive
+run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --method exhaustive
           --threads 2 --json "${WORK_DIR}/exhaustive.json")
-check_report("${WORK_DIR}/exhaustive.json" exhaustive sonar 24 exhaustive)
+check_report("${WORK_DIR}/exhaustive.json" exhaustive laser 24 exhaustive)
 string(JSON has_validation ERROR_VARIABLE none GET "${exhaustive_json}" validation)
 if(NOT none)
   message(FATAL_ERROR "exhaustive.json has a validation block without --validate")
@@ -97,10 +97,10 @@ if(NOT exhaustive_best EQUAL exact_best)
 endif()
 
 # gaussian: the same report, computed on the host; validation is reported.
-run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --sensor sonar --method gaussian
+run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --method gaussian
           --gaussian-threshold 0.05 --gaussian-components 4 --validate --threads 2
           --json "${WORK_DIR}/gaussian.json")
-check_report("${WORK_DIR}/gaussian.json" gaussian sonar 24 gaussian)
+check_report("${WORK_DIR}/gaussian.json" gaussian laser 24 gaussian)
 string(JSON backend GET "${gaussian_json}" backend)
 string(JSON abs GET "${gaussian_json}" validation max_abs_deviation)
 if(NOT backend STREQUAL "host" OR abs LESS 0)
@@ -111,6 +111,14 @@ endif()
 run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --sensor laser --log "${LOG}"
           --beams 24 --method exact --threads 2 --json "${WORK_DIR}/laser.json")
 check_report("${WORK_DIR}/laser.json" exact laser 24 laser)
+
+# A sensor other than the one the belief was computed with is refused, both named.
+execute_process(COMMAND "${AMLOC}" entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy"
+                        --sensor sonar --method exact
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(rc EQUAL 0 OR NOT err MATCHES "b\\.json: --sensor: this run computes with sonar, the belief was computed with laser")
+  message(FATAL_ERROR "expected a sensor refusal (${rc})\n${out}\n${err}")
+endif()
 
 # A belief over another map's grid is refused, naming the belief and the field.
 execute_process(COMMAND "${AMLOC}" entropy --map "${OTHER_MAP}" --belief "${WORK_DIR}/b.npy"

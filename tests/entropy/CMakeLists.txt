@@ -7,4 +7,5 @@ amloc_add_test(entropy_test
     expected_entropy_test.cc
     gaussian_test.cc
     active_choice_test.cc
+    recorded_model_test.cc
   LIBS amloc_test_support)
