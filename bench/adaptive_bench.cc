@@ -54,7 +54,9 @@ void TimeTiles(benchmark::State& state, Spread spread, const Update& update) {
   auto cache = std::make_shared<TileModelCache>(world.grid_map, world.model->rig, 1ull << 30);
   SparseBelief sparse(cache);
   const Belief start = MakeBelief(world, spread);
-  sparse.LoadDense(start);  // casts the tiles' tables once, outside the timing
+  // One untimed update casts the tables of the core tiles and of the ring a motion adds.
+  sparse.LoadDense(start);
+  update(world, sparse);
   for (auto _ : state) {
     state.PauseTiming();
     sparse.LoadDense(start);
