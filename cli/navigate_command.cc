@@ -76,6 +76,8 @@ int RunNavigateCommand(NavArgs& args) {
     p.theta = DegreesToRadians(p.theta);  // --start takes degrees
     args.options.start = p;
   }
+  Status outputs = PrepareNavigateOutputs(args.options);  // before the range tables are cast
+  if (!outputs.ok()) return ReportError(outputs.error());
   Result<NavWorld> world = BuildNavWorld(args.options.world, args.options.nav);
   if (!world.ok()) return ReportError(world.error());
   double last_report = -10;

@@ -49,8 +49,7 @@ Result<std::unique_ptr<RobotSimulator>> CreateSimulator(const NavigateOptions& o
 // Writes the run's CSVs, path picture and summary JSON, those asked for.
 Status WriteOutputs(const NavigateOptions& options, const GridMap& grid_map,
                     const NavigateRecords& records, const NavigateSummary& summary) {
-  Status written =
-      records.WriteCsvs(options.path_csv, options.belief_csv, options.decisions_csv);
+  Status written = records.WriteCsvs(options.path_csv, options.belief_csv, options.decisions_csv);
   if (written.ok() && !options.figures_dir.empty()) {
     written = WritePathFigure(options.figures_dir, grid_map, records);
   }
@@ -73,12 +72,22 @@ Result<NavWorld> BuildNavWorld(const WorldOptions& options, const NavParams& nav
   return world;
 }
 
+Status PrepareNavigateOutputs(const NavigateOptions& options) {
+  for (const auto& [path, field] :
+       {std::pair{&options.path_csv, "path_csv"}, std::pair{&options.belief_csv, "belief_csv"},
+        std::pair{&options.decisions_csv, "decisions_csv"},
+        std::pair{&options.summary_json, "summary_json"}}) {
+    Status writable = CheckWritable(*path, field);
+    if (!writable.ok()) return writable;
+  }
+  if (options.figures_dir.empty()) return Status();
+  return EnsureDirectory(options.figures_dir, "figures_dir");
+}
+
 Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWorld& world,
                                     const NavigateProgress& progress) {
-  if (!options.figures_dir.empty()) {
-    Status made = EnsureDirectory(options.figures_dir, "figures_dir");
-    if (!made.ok()) return made.error();
-  }
+  Status outputs = PrepareNavigateOutputs(options);
+  if (!outputs.ok()) return outputs.error();
   const GridMap& grid_map = *world.grid_map;
   Result<std::unique_ptr<RobotSimulator>> created = CreateSimulator(options, world);
   if (!created.ok()) return created.error();
@@ -117,8 +126,8 @@ Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWor
     scan.odom = sim.odom();
     scan.truth_grid = grid_map.WorldToGrid(sim.truth());
     scan.estimate_world = grid_map.GridToWorld(scan.estimate.pose);
-    scan.mass_near_truth = MassNearPose(filter.belief(), scan.truth_grid,
-                                        options.tolerance.xy_m, tolerance_theta);
+    scan.mass_near_truth =
+        MassNearPose(filter.belief(), scan.truth_grid, options.tolerance.xy_m, tolerance_theta);
     records.AddScan(scan);
     if (progress) progress(scan.time_s, scan.entropy, scan.mass_near_truth);
     if (!summary.success && scan.mass_near_truth >= options.success_mass) {

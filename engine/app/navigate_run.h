@@ -20,12 +20,12 @@
 #include "engine/app/nav_policy.h"
 #include "engine/app/navigate_summary.h"
 #include "engine/eval/localization_metrics.h"
-#include "engine/world/world.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/nav/active_navigator.h"
 #include "engine/nav/decision_validation.h"
 #include "engine/nav/replan_rule.h"
 #include "engine/nav/window_controller.h"
+#include "engine/world/world.h"
 
 namespace amloc {
 
@@ -76,6 +76,10 @@ Result<NavWorld> BuildNavWorld(const WorldOptions& options, const NavParams& nav
 
 // Progress: simulated time, entropy, mass near the truth.
 using NavigateProgress = std::function<void(double time_s, double entropy, double mass_near)>;
+
+// Checks that every output of `options` can be written and makes the figures
+// folder (with its parents), before any work; errors name the option field.
+Status PrepareNavigateOutputs(const NavigateOptions& options);
 
 // Runs one closed loop in `world` and returns its summary (its JSON also written
 // to options.summary_json); with options.validate the summary's `validation`

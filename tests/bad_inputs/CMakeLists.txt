@@ -60,6 +60,9 @@ amloc_bad_cli(other_sensor_log EXIT 3 ARGS localize --map ${_map} --log ${_log} 
   STDERR "--sensor: no sonar scans in the log; it has 60 laser scans: try --sensor laser")
 amloc_bad_cli(summary_folder_missing EXIT 1 ARGS localize --map ${_map} --log ${_log} --summary ${CMAKE_CURRENT_BINARY_DIR}/no/such/s.json --quiet
   STDERR "s\\.json: --summary: its folder [^\n]*no/such does not exist")
+amloc_bad_cli(navigate_output_folder_missing EXIT 1 ARGS navigate --map ${PROJECT_SOURCE_DIR}/maps/corridor.yaml
+  --decisions ${CMAKE_CURRENT_BINARY_DIR}/no/such/d.csv
+  STDERR "d\\.csv: --decisions: its folder [^\n]*no/such does not exist")
 amloc_bad_cli(waypoint_off_the_map EXIT 3 ARGS simulate --map ${PROJECT_SOURCE_DIR}/maps/corridor.yaml
   --start 9,2.8,180 --controller waypoints --waypoints "6,2.8 100,100" --out ${_work}/w.log
   STDERR "--waypoints: waypoint 2 \\(100, 100\\) has no room for the robot [^\n]*; the nearest point with room is [0-9.]+, [0-9.]+")
