@@ -84,56 +84,39 @@ void TimeDense(benchmark::State& state, Spread spread, const Update& update) {
       static_cast<std::int64_t>(state.iterations() * world.grid_map->geometry.cells()));
 }
 
-auto TilesMotion = [](const BenchWorld& world, SparseBelief& sparse) {
-  return sparse.ApplyMotion(StepPlan(world));
-};
-auto TilesSensor = [](const BenchWorld& world, SparseBelief& sparse) {
-  return sparse.ApplyBeams(world.ScanLikelihoods(), 0.0);
-};
-auto DenseMotion = [](const BenchWorld& world, ComputeBackend& backend) {
-  return backend.ApplyMotion(StepPlan(world));
-};
-auto DenseSensor = [](const BenchWorld& world, ComputeBackend& backend) {
-  return backend.ApplyBeams(world.ScanLikelihoods());
-};
-
-void BM_AdaptiveMotionUpdate_Spread(benchmark::State& s) {
-  TimeTiles(s, Spread::kUniform, TilesMotion);
+void BM_AdaptiveMotionUpdate(benchmark::State& state, Spread spread) {
+  TimeTiles(state, spread, [](const BenchWorld& world, SparseBelief& b) {
+    return b.ApplyMotion(StepPlan(world));
+  });
 }
-void BM_AdaptiveMotionUpdate_Concentrated(benchmark::State& s) {
-  TimeTiles(s, Spread::kConcentrated, TilesMotion);
+void BM_DenseMotionUpdate(benchmark::State& state, Spread spread) {
+  TimeDense(state, spread, [](const BenchWorld& world, ComputeBackend& b) {
+    return b.ApplyMotion(StepPlan(world));
+  });
 }
-void BM_AdaptiveSensorUpdate_Spread(benchmark::State& s) {
-  TimeTiles(s, Spread::kUniform, TilesSensor);
+void BM_AdaptiveSensorUpdate(benchmark::State& state, Spread spread) {
+  TimeTiles(state, spread, [](const BenchWorld& world, SparseBelief& b) {
+    return b.ApplyBeams(world.ScanLikelihoods(), 0.0);
+  });
 }
-void BM_AdaptiveSensorUpdate_Concentrated(benchmark::State& s) {
-  TimeTiles(s, Spread::kConcentrated, TilesSensor);
-}
-void BM_DenseMotionUpdate_Spread(benchmark::State& s) {
-  TimeDense(s, Spread::kUniform, DenseMotion);
-}
-void BM_DenseMotionUpdate_Concentrated(benchmark::State& s) {
-  TimeDense(s, Spread::kConcentrated, DenseMotion);
-}
-void BM_DenseSensorUpdate_Spread(benchmark::State& s) {
-  TimeDense(s, Spread::kUniform, DenseSensor);
-}
-void BM_DenseSensorUpdate_Concentrated(benchmark::State& s) {
-  TimeDense(s, Spread::kConcentrated, DenseSensor);
+void BM_DenseSensorUpdate(benchmark::State& state, Spread spread) {
+  TimeDense(state, spread, [](const BenchWorld& world, ComputeBackend& b) {
+    return b.ApplyBeams(world.ScanLikelihoods());
+  });
 }
 
 void PaperSize(benchmark::internal::Benchmark* b) {
   b->Args({100, 100, 360})->Args({200, 200, 360})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
-BENCHMARK(BM_AdaptiveMotionUpdate_Spread)->Apply(PaperSize);
-BENCHMARK(BM_DenseMotionUpdate_Spread)->Apply(PaperSize);
-BENCHMARK(BM_AdaptiveMotionUpdate_Concentrated)->Apply(PaperSize);
-BENCHMARK(BM_DenseMotionUpdate_Concentrated)->Apply(PaperSize);
-BENCHMARK(BM_AdaptiveSensorUpdate_Spread)->Apply(PaperSize);
-BENCHMARK(BM_DenseSensorUpdate_Spread)->Apply(PaperSize);
-BENCHMARK(BM_AdaptiveSensorUpdate_Concentrated)->Apply(PaperSize);
-BENCHMARK(BM_DenseSensorUpdate_Concentrated)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_AdaptiveMotionUpdate, spread, Spread::kUniform)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_DenseMotionUpdate, spread, Spread::kUniform)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_AdaptiveMotionUpdate, concentrated, Spread::kConcentrated)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_DenseMotionUpdate, concentrated, Spread::kConcentrated)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_AdaptiveSensorUpdate, spread, Spread::kUniform)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_DenseSensorUpdate, spread, Spread::kUniform)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_AdaptiveSensorUpdate, concentrated, Spread::kConcentrated)->Apply(PaperSize);
+BENCHMARK_CAPTURE(BM_DenseSensorUpdate, concentrated, Spread::kConcentrated)->Apply(PaperSize);
 
 }  // namespace
 }  // namespace amloc::bench

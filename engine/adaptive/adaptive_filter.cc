@@ -69,12 +69,7 @@ double AdaptiveFilter::Predict(const OdometryIncrement& increment) {
   }
   const double kept = sparse_.ApplyMotion(PlanMotion(increment, noise_, fine_->geometry)).mass_kept;
   peak_tiles_ = std::max(peak_tiles_, sparse_.tiles().size());
-  if (kept <= 0) {
-    ++resets_;
-    sparse_.Reset();
-    coarse_->ResetUniform();
-    tiled_ = false;
-  }
+  if (kept <= 0) RestartUniform();
   return kept;
 }
 
@@ -124,10 +119,7 @@ ReadingCounts AdaptiveFilter::CorrectBeams(const std::vector<int>& sensors,
       sparse_.ApplyBeams(beams, AggregateLogLikelihood(sensors, ranges), last_epsilon_ > 0)
           .mass_kept;
   if (kept <= 0) {
-    ++resets_;
-    sparse_.Reset();
-    coarse_->ResetUniform();
-    tiled_ = false;
+    RestartUniform();
     return counts;
   }
   sparse_.ReleaseBelow(params_.release_mass);
@@ -228,6 +220,13 @@ Result<const Belief*> AdaptiveFilter::DenseBelief() {
     }
   }
   return &dense_;
+}
+
+void AdaptiveFilter::RestartUniform() {
+  ++resets_;
+  sparse_.Reset();
+  coarse_->ResetUniform();
+  tiled_ = false;
 }
 
 void AdaptiveFilter::TryHandoff() {

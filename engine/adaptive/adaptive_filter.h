@@ -73,6 +73,8 @@ class AdaptiveFilter : public BeliefFilter {
  private:
   // Sensor update by `sensors` reading `ranges`, on the level the belief is on.
   ReadingCounts CorrectBeams(const std::vector<int>& sensors, const std::vector<double>& ranges);
+  // The belief died (no mass left): counts it and starts uniform on the coarse level.
+  void RestartUniform();
   // Moves the coarse belief to the tiles when it is concentrated enough.
   void TryHandoff();
   // Moves the tiles and the aggregate back to the coarse grid.

@@ -9,12 +9,6 @@
 namespace amloc {
 namespace {
 
-std::string Gib(std::uint64_t bytes) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.2f GiB", bytes / 1073741824.0);
-  return text;
-}
-
 // Returns the geometry of `level` over `fine` (the same extent, one cell more each way).
 GridGeometry CoarseGeometry(const GridGeometry& fine, const CoarseLevel& level) {
   const int c = level.xy_factor;

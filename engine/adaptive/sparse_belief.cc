@@ -158,8 +158,7 @@ void SparseBelief::Activate(const std::vector<std::int64_t>& ids) {
   Reindex();
 }
 
-void SparseBelief::Renormalize(double total) {
-  const float factor = static_cast<float>(1.0 / total);
+void SparseBelief::ScaleTiles(float factor) {
   const int n = cache_->layout().fine.ntheta();
   ForEachTile(tiles_.size(), [&](std::size_t i) {
     Tile& tile = *tiles_[i];
@@ -171,6 +170,10 @@ void SparseBelief::Renormalize(double total) {
       tile.mass += tile.slice_mass[it];
     }
   });
+}
+
+void SparseBelief::Renormalize(double total) {
+  ScaleTiles(static_cast<float>(1.0 / total));
   remainder_ /= total;
 }
 
@@ -343,18 +346,7 @@ UpdateResult SparseBelief::ApplyBeams(const std::vector<BeamLikelihood>& beams,
 
 void SparseBelief::MixUniform(double epsilon) {
   if (epsilon <= 0) return;
-  const float keep = static_cast<float>(1 - epsilon);
-  const int n = cache_->layout().fine.ntheta();
-  ForEachTile(tiles_.size(), [&](std::size_t i) {
-    Tile& tile = *tiles_[i];
-    tile.mass = 0;
-    for (int it = 0; it < n; ++it) {
-      if (tile.slice_mass[it] == 0) continue;
-      kernels::Scale(tile.belief.Row(it, 0), kSliceCells, keep);
-      tile.slice_mass[it] *= keep;
-      tile.mass += tile.slice_mass[it];
-    }
-  });
+  ScaleTiles(static_cast<float>(1 - epsilon));
   remainder_ = (1 - epsilon) * remainder_ + epsilon;
 }
 

@@ -88,6 +88,8 @@ class SparseBelief {
  private:
   // Adds empty tiles for `ids` not yet active (those without a free cell are skipped).
   void Activate(const std::vector<std::int64_t>& ids);
+  // Multiplies every non-empty slice of S by `factor`, keeping the slice masses.
+  void ScaleTiles(float factor);
   // Scales S by 1/total and r likewise; total > 0.
   void Renormalize(double total);
   // Keeps tiles_ sorted by id (the reduction order) and index_ in step.

@@ -12,12 +12,10 @@
 namespace amloc {
 
 Status PrepareLocalizeOutputs(const LocalizeOutputs& outputs) {
-  for (const auto& [path, field] : {std::pair{&outputs.poses_csv, "poses_csv"},
-                                    std::pair{&outputs.summary_json, "summary_json"},
-                                    std::pair{&outputs.belief_out, "belief_out"}}) {
-    Status writable = CheckWritable(*path, field);
-    if (!writable.ok()) return writable;
-  }
+  Status writable = CheckAllWritable({{outputs.poses_csv, "poses_csv"},
+                                      {outputs.summary_json, "summary_json"},
+                                      {outputs.belief_out, "belief_out"}});
+  if (!writable.ok()) return writable;
   if (outputs.png_dir.empty()) return Status();
   return EnsureDirectory(outputs.png_dir, "png_dir");
 }

@@ -73,14 +73,11 @@ Result<NavWorld> BuildNavWorld(const WorldOptions& options, const NavParams& nav
 }
 
 Status PrepareNavigateOutputs(const NavigateOptions& options) {
-  for (const auto& [path, field] :
-       {std::pair{&options.path_csv, "path_csv"}, std::pair{&options.belief_csv, "belief_csv"},
-        std::pair{&options.decisions_csv, "decisions_csv"},
-        std::pair{&options.summary_json, "summary_json"}}) {
-    Status writable = CheckWritable(*path, field);
-    if (!writable.ok()) return writable;
-  }
-  if (options.figures_dir.empty()) return Status();
+  Status writable = CheckAllWritable({{options.path_csv, "path_csv"},
+                                      {options.belief_csv, "belief_csv"},
+                                      {options.decisions_csv, "decisions_csv"},
+                                      {options.summary_json, "summary_json"}});
+  if (!writable.ok() || options.figures_dir.empty()) return writable;
   return EnsureDirectory(options.figures_dir, "figures_dir");
 }
 

@@ -41,4 +41,12 @@ Status CheckWritable(const std::string& path, const std::string& field) {
   return Status();
 }
 
+Status CheckAllWritable(std::initializer_list<OutputPath> outputs) {
+  for (const OutputPath& output : outputs) {
+    Status writable = CheckWritable(output.path, output.field);
+    if (!writable.ok()) return writable;
+  }
+  return Status();
+}
+
 }  // namespace amloc

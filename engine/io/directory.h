@@ -3,6 +3,7 @@
 #ifndef AMLOC_ENGINE_IO_DIRECTORY_H_
 #define AMLOC_ENGINE_IO_DIRECTORY_H_
 
+#include <initializer_list>
 #include <string>
 
 #include "engine/common/status.h"
@@ -18,6 +19,15 @@ Status EnsureDirectory(const std::string& dir, const std::string& field);
 // and is writable and `path` is not a folder. An empty `path` (not asked for) is
 // fine; an error names `path` and the option `field`.
 Status CheckWritable(const std::string& path, const std::string& field);
+
+// An output file and the option field it came from.
+struct OutputPath {
+  const std::string& path;
+  const char* field;
+};
+
+// Returns the first CheckWritable error among `outputs`, ok when all can be written.
+Status CheckAllWritable(std::initializer_list<OutputPath> outputs);
 
 }  // namespace amloc
 

@@ -9,15 +9,11 @@
 #include <string>
 
 namespace amloc {
-namespace {
-
 std::string Gib(std::uint64_t bytes) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.2f GiB", bytes / 1073741824.0);
   return text;
 }
-
-}  // namespace
 
 std::uint64_t FilterMemoryBytes(const GridGeometry& geometry, int tables, int bytes_per_bin) {
   const std::uint64_t cells = geometry.padded_size();

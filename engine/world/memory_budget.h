@@ -4,11 +4,15 @@
 #define AMLOC_ENGINE_WORLD_MEMORY_BUDGET_H_
 
 #include <cstdint>
+#include <string>
 
 #include "engine/common/status.h"
 #include "engine/grid/grid_geometry.h"
 
 namespace amloc {
+
+// Returns `bytes` as "1.23 GiB", as memory refusals print it.
+std::string Gib(std::uint64_t bytes);
 
 // Returns the bytes the filter needs on `geometry` with `tables` range tables of
 // `bytes_per_bin` bytes: the belief, its scratch twin and the tables.
