@@ -32,19 +32,13 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
       ->check(InRange(1, 36000));
   if (sensors == SensorChoice::kSonarOnly) {
     raw.sensor = "sonar";
-  } else if (sensors == SensorChoice::kFromBelief) {
+  } else if (sensors == SensorChoice::kFromLog || sensors == SensorChoice::kFromBelief) {
     raw.sensor = "auto";
+    const std::string source = sensors == SensorChoice::kFromLog
+                                   ? "the log's first scan; laser on a live link"
+                                   : "as the belief's sidecar records; laser without a record";
     command
-        .add_option("--sensor", raw.sensor,
-                    "Range sensor: sonar, laser, or auto (as the belief's sidecar records; "
-                    "laser without a record)")
-        ->check(CLI::IsMember({"auto", "sonar", "laser"}));
-  } else if (sensors == SensorChoice::kFromLog) {
-    raw.sensor = "auto";
-    command
-        .add_option("--sensor", raw.sensor,
-                    "Range sensor: sonar, laser, or auto (the log's first scan; laser on a "
-                    "live link)")
+        .add_option("--sensor", raw.sensor, "Range sensor: sonar, laser, or auto (" + source + ")")
         ->check(CLI::IsMember({"auto", "sonar", "laser"}));
   } else {
     command.add_option("--sensor", raw.sensor, "Range sensor: sonar or laser")

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <numeric>
 
+#include "engine/world/memory_budget.h"
+#include "kernels/belief_kernels.h"
 #include "kernels/histogram_kernels.h"
 
 namespace amloc {
@@ -185,38 +187,42 @@ PoseEstimate AdaptiveFilter::Estimate() {
   return tiled_ ? sparse_.Estimate() : coarse_->Estimate();
 }
 
-Result<const Belief*> AdaptiveFilter::DenseBelief() {
+Status AdaptiveFilter::CheckDenseFits() const {
   const GridGeometry& g = fine_->geometry;
+  const auto bytes = static_cast<std::uint64_t>(g.padded_size() * sizeof(float));
+  if (static_cast<double>(g.cells()) <= kMaxDenseCells && bytes <= params_.max_dense_bytes)
+    return Status();
+  return MakeError("", 0, "representation",
+                   "the fine grid of " + std::to_string(g.nx()) + " x " + std::to_string(g.ny()) +
+                       " x " + std::to_string(g.ntheta()) + " cells (" + Gib(bytes) +
+                       ") is too large to assemble as a dense belief for pictures or "
+                       "{belief_out}");
+}
+
+float AdaptiveFilter::FineValue(const Belief& coarse, int it, int iy, int ix) const {
+  if (!fine_->IsFree(ix, iy)) return 0;  // also outside the grid
+  const int cx = cover_.Column(ix), cy = cover_.Row(iy);
+  if (cx < 0 || cy < 0) return 0;
+  const int ct = cover_.Bin(it);
+  const double cells = cover_.FineCells(ct, cy, cx);
+  return cells > 0 ? static_cast<float>(coarse.At(ct, cy, cx) / cells) : 0.0f;
+}
+
+Result<const Belief*> AdaptiveFilter::DenseBelief() {
   if (!tiled_ && cover_.identity()) return &coarse_->belief();
-  const double bytes = static_cast<double>(g.padded_size()) * sizeof(float);
-  if (static_cast<double>(g.cells()) > kMaxDenseCells ||
-      bytes > static_cast<double>(params_.max_dense_bytes)) {
-    char need[64];
-    std::snprintf(need, sizeof(need), "%.2f GiB", bytes / 1073741824.0);
-    return MakeError("", 0, "representation",
-                     "the fine grid of " + std::to_string(g.nx()) + " x " + std::to_string(g.ny()) +
-                         " x " + std::to_string(g.ntheta()) + " cells (" + need +
-                         ") is too large to assemble as a dense belief for pictures or "
-                         "{belief_out}");
-  }
+  Status fits = CheckDenseFits();
+  if (!fits.ok()) return fits.error();
   if (tiled_) {
     dense_ = sparse_.ToDense();
     return &dense_;
   }
   const Belief& coarse = coarse_->belief();
+  const GridGeometry& g = fine_->geometry;
   dense_ = Belief(g);
   for (int it = 0; it < g.ntheta(); ++it) {
-    const int ct = cover_.Bin(it);
     for (int iy = 0; iy < g.ny(); ++iy) {
-      const int cy = cover_.Row(iy);
-      if (cy < 0) continue;
       float* row = dense_.Row(it, iy);
-      for (int ix = 0; ix < g.nx(); ++ix) {
-        const int cx = cover_.Column(ix);
-        if (cx < 0 || !fine_->IsFree(ix, iy)) continue;
-        const double cells = cover_.FineCells(ct, cy, cx);
-        if (cells > 0) row[ix] = static_cast<float>(coarse.At(ct, cy, cx) / cells);
-      }
+      for (int ix = 0; ix < g.nx(); ++ix) row[ix] = FineValue(coarse, it, iy, ix);
     }
   }
   return &dense_;
@@ -287,22 +293,13 @@ void AdaptiveFilter::TryHandoff() {
   // The tiles must also be cheaper than the coarse grid they replace.
   if (chosen.empty() || chosen.size() * tile_cells * 2 > static_cast<double>(cg.cells())) return;
   std::sort(chosen.begin(), chosen.end());
-  const GridMap& fine = *fine_;
   sparse_.Reset();
   sparse_.Load(chosen, [&](std::int64_t id, Belief& belief) {
     const int x0 = layout.TileX(id) * kTileSize, y0 = layout.TileY(id) * kTileSize;
-    for (int y = 0; y < kTileSize; ++y) {
-      const int iy = y0 + y;
-      if (iy >= fine.geometry.ny() || cover_.Row(iy) < 0) continue;
-      for (int x = 0; x < kTileSize; ++x) {
-        const int ix = x0 + x;
-        if (!fine.IsFree(ix, iy) || cover_.Column(ix) < 0) continue;
-        const int cx = cover_.Column(ix), cy = cover_.Row(iy);
-        for (int it = 0; it < n; ++it) {
-          const int ct = cover_.Bin(it);
-          const double cells = cover_.FineCells(ct, cy, cx);
-          if (cells > 0) belief.At(it, y, x) = static_cast<float>(coarse.At(ct, cy, cx) / cells);
-        }
+    for (int it = 0; it < n; ++it) {
+      for (int y = 0; y < kTileSize; ++y) {
+        for (int x = 0; x < kTileSize; ++x)
+          belief.At(it, y, x) = FineValue(coarse, it, y0 + y, x0 + x);
       }
     }
   });
@@ -343,8 +340,7 @@ void AdaptiveFilter::Respread() {
       }
     }
   }
-  const float scale = static_cast<float>(1.0 / TotalMass(belief));
-  for (std::size_t i = 0; i < cg.padded_size(); ++i) belief.data()[i] *= scale;
+  kernels::Scale(belief.data(), cg.padded_size(), static_cast<float>(1.0 / TotalMass(belief)));
   coarse_->SetBelief(belief);
   sparse_.Reset();
   tiled_ = false;

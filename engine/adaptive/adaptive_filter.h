@@ -54,6 +54,8 @@ class AdaptiveFilter : public BeliefFilter {
   double Entropy() override;
   PoseEstimate Estimate() override;
   Result<const Belief*> DenseBelief() override;
+  // Returns whether DenseBelief can assemble the fine grid (an error saying why not).
+  Status CheckDenseFits() const;
   std::string Representation() const override { return "adaptive"; }
   std::string Describe() const override;
   int resets() const override { return resets_; }
@@ -73,6 +75,9 @@ class AdaptiveFilter : public BeliefFilter {
  private:
   // Sensor update by `sensors` reading `ranges`, on the level the belief is on.
   ReadingCounts CorrectBeams(const std::vector<int>& sensors, const std::vector<double>& ranges);
+  // Returns what fine cell (it, iy, ix) holds when each cell of `coarse` spreads
+  // evenly over the free fine cells it covers.
+  float FineValue(const Belief& coarse, int it, int iy, int ix) const;
   // The belief died (no mass left): counts it and starts uniform on the coarse level.
   void RestartUniform();
   // Moves the coarse belief to the tiles when it is concentrated enough.

@@ -158,6 +158,14 @@ void SparseBelief::Activate(const std::vector<std::int64_t>& ids) {
   Reindex();
 }
 
+void SparseBelief::Recount(Tile& tile) {
+  tile.mass = 0;
+  for (std::size_t it = 0; it < tile.slice_mass.size(); ++it) {
+    tile.slice_mass[it] = kernels::Sum(tile.belief.Row(static_cast<int>(it), 0), kSliceCells);
+    tile.mass += tile.slice_mass[it];
+  }
+}
+
 void SparseBelief::ScaleTiles(float factor) {
   const int n = cache_->layout().fine.ntheta();
   ForEachTile(tiles_.size(), [&](std::size_t i) {

@@ -88,6 +88,8 @@ class SparseBelief {
  private:
   // Adds empty tiles for `ids` not yet active (those without a free cell are skipped).
   void Activate(const std::vector<std::int64_t>& ids);
+  // Sets the slice masses and the mass of `tile` from its belief.
+  static void Recount(Tile& tile);
   // Multiplies every non-empty slice of S by `factor`, keeping the slice masses.
   void ScaleTiles(float factor);
   // Scales S by 1/total and r likewise; total > 0.
@@ -110,14 +112,7 @@ void SparseBelief::Load(const std::vector<std::int64_t>& ids, const Fill& fill) 
     if (found == index_.end()) continue;
     Tile& tile = *found->second;
     fill(tile.id, tile.belief);
-    const GridGeometry& g = tile.belief.geometry();
-    tile.mass = 0;
-    for (int it = 0; it < g.ntheta(); ++it) {
-      double sum = 0;
-      for (int i = 0; i < kTileSize * kTileSize; ++i) sum += tile.belief.Row(it, 0)[i];
-      tile.slice_mass[it] = sum;
-      tile.mass += sum;
-    }
+    Recount(tile);
   }
 }
 

@@ -92,8 +92,8 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
           std::string("{") + needs_dense + "} needs the dense belief ({representation} dense)");
     }
     if (!options_.outputs.png_dir.empty() || !options_.outputs.belief_out.empty()) {
-      Result<const Belief*> dense = filter_->DenseBelief();
-      if (!dense.ok()) return dense.error();
+      Status fits = run_.adaptive->CheckDenseFits();
+      if (!fits.ok()) return fits;
     }
   }
   if (!options_.prior_belief.empty()) {
@@ -158,11 +158,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   // The filter tracks the sensor's frame; report the robot's pose.
   const GridMap& grid_map = *run_.world.grid_map;
   const Pose2 world = Compose(grid_map.GridToWorld(estimate.pose), Inverse(scan.sensor_mount));
-  StepError error;
-  if (scan.truth) {
-    error.xy_m = PositionDistance(world, *scan.truth);
-    error.theta_deg = RadiansToDegrees(HeadingDistance(world, *scan.truth));
-  }
+  const StepError error = ErrorAgainst(world, scan.truth);
   errors_.push_back(error);
   mode_masses_.push_back(estimate.mode_mass);
   last_world_ = world;

@@ -35,14 +35,10 @@ struct Side {
     filter.Correct(ReadingsInRigOrder(run.world.model->rig, scan));
     estimate = filter.Estimate();
     seconds += time.Seconds();
-    StepError error;
-    if (scan.truth) {
-      const Pose2 world =
-          Compose(run.world.grid_map->GridToWorld(estimate.pose), Inverse(scan.sensor_mount));
-      error.xy_m = PositionDistance(world, *scan.truth);
-      error.theta_deg = RadiansToDegrees(HeadingDistance(world, *scan.truth));
-    }
-    errors.push_back(error);
+    // The filter tracks the sensor's frame; the truth is the robot's.
+    const Pose2 robot =
+        Compose(run.world.grid_map->GridToWorld(estimate.pose), Inverse(scan.sensor_mount));
+    errors.push_back(ErrorAgainst(robot, scan.truth));
   }
 };
 

@@ -27,11 +27,11 @@ struct ResolutionRow {
   int angles = 0;
   int nx = 0, ny = 0;
   double cells = 0;
-  bool refused = false;                 // the grid was too large to run
-  std::string representation;           // what held the belief: "dense" or "adaptive"
-  std::string note;                     // the refusal's message
-  double memory_mb = 0;                 // the filter's estimate: belief, scratch and range tables
-  std::optional<double> peak_rss_mb;    // measured over this grid's run
+  bool refused = false;               // the grid was too large to run
+  std::string representation;         // what held the belief: "dense" or "adaptive"
+  std::string note;                   // the refusal's message
+  double memory_mb = 0;               // the filter's estimate: belief, scratch and range tables
+  std::optional<double> peak_rss_mb;  // measured over this grid's run
   std::optional<double> first_updates_ms;  // mean of updates 2–6 (the belief still spread)
   // What the grid's run found (empty where it was refused).
   int steps = 0;

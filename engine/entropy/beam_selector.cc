@@ -4,11 +4,16 @@ namespace amloc {
 
 std::string SensingPolicyName(SensingPolicy policy) { return NameOf(policy, kSensingPolicyNames); }
 
+bool BeamSelector::Drawn(const std::vector<int>& candidates, int& chosen) {
+  if (policy_ != SensingPolicy::kRandom && candidates.size() != 1) return false;
+  // Modulo of a 64-bit draw: the bias is below 2^-58 for any rig size.
+  chosen = candidates[random_() % candidates.size()];
+  return true;
+}
+
 int BeamSelector::Choose(MarkovFilter& filter, const std::vector<int>& candidates) {
-  if (policy_ == SensingPolicy::kRandom || candidates.size() == 1) {
-    // Modulo of a 64-bit draw: the bias is below 2^-58 for any rig size.
-    return candidates[random_() % candidates.size()];
-  }
+  int chosen = -1;
+  if (Drawn(candidates, chosen)) return chosen;
   EntropyRequest request;
   request.method = method_;
   request.sensors = candidates;
@@ -18,9 +23,8 @@ int BeamSelector::Choose(MarkovFilter& filter, const std::vector<int>& candidate
 
 int BeamSelector::ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,
                                      const std::vector<int>& candidates) {
-  if (policy_ == SensingPolicy::kRandom || candidates.size() == 1) {
-    return candidates[random_() % candidates.size()];
-  }
+  int chosen = -1;
+  if (Drawn(candidates, chosen)) return chosen;
   // E_k[H] = H(Bel) − I_k: the lowest expected entropy is the highest information.
   int best = candidates[0];
   double most = -1;

@@ -48,6 +48,10 @@ class BeamSelector {
   EntropyMethod method() const { return method_; }
 
  private:
+  // Sets `chosen` and returns true when no ranking is needed: a random policy
+  // draws, a single candidate is taken.
+  bool Drawn(const std::vector<int>& candidates, int& chosen);
+
   SensingPolicy policy_;
   EntropyMethod method_;
   std::mt19937_64 random_;

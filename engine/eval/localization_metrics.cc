@@ -58,4 +58,13 @@ ModeCollapse ComputeModeCollapse(const std::vector<double>& mode_masses, double 
   return collapse;
 }
 
+StepError ErrorAgainst(const Pose2& robot, const std::optional<Pose2>& truth) {
+  StepError error;
+  if (truth) {
+    error.xy_m = PositionDistance(robot, *truth);
+    error.theta_deg = RadiansToDegrees(HeadingDistance(robot, *truth));
+  }
+  return error;
+}
+
 }  // namespace amloc

@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "engine/common/pose.h"
+
 namespace amloc {
 
 // One sensor update's error against the truth (absent when the log has none).
@@ -26,6 +28,9 @@ struct LocalizationMetrics {
   std::optional<double> median_error_xy_m;            // over updates from the first fix on
   int steps_with_truth = 0;
 };
+
+// Returns the error of the estimate `robot` (world) against `truth`; empty without truth.
+StepError ErrorAgainst(const Pose2& robot, const std::optional<Pose2>& truth);
 
 // Returns the metrics of a run's per-update errors (index 0 is update 1).
 LocalizationMetrics ComputeMetrics(const std::vector<StepError>& errors,

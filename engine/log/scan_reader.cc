@@ -13,6 +13,12 @@ Result<ScanReader> ScanReader::Open(const std::string& path, LogFormat format, S
 ScanReader::ScanReader(std::unique_ptr<LogReader> log, SensorKind kind)
     : log_(std::move(log)), assembler_(kind) {}
 
+Error ScanReader::NotALog(const std::string& what) const {
+  return MakeError(
+      log_->name(), 0, "log",
+      "neither a CARMEN nor a CMU Wean log: " + what + " (first: " + first_problem_ + ")");
+}
+
 Result<std::optional<ScanEvent>> ScanReader::Next() {
   while (!ended_) {
     Result<std::optional<LogRecord>> record = log_->Next();
@@ -23,11 +29,8 @@ Result<std::optional<ScanEvent>> ScanReader::Next() {
             "line " + std::to_string(record.error().line) + ", " + record.error().Message();
       }
       if (counts.records == 0 && counts.malformed >= kNotALogLines) {
-        verdict_ =
-            MakeError(record.error().file, 0, "log",
-                      "neither a CARMEN nor a CMU Wean log: no record in its first " +
-                          std::to_string(kNotALogLines) +
-                          " malformed lines, reading stopped (first: " + first_problem_ + ")");
+        verdict_ = NotALog("no record in its first " + std::to_string(kNotALogLines) +
+                           " malformed lines, reading stopped");
         ended_ = true;
       }
       return record.error();
@@ -36,10 +39,8 @@ Result<std::optional<ScanEvent>> ScanReader::Next() {
       ended_ = true;
       const LogStats& counts = log_->stats();
       if (counts.records == 0 && counts.malformed > 0) {
-        verdict_ = MakeError(log_->name(), 0, "log",
-                             "neither a CARMEN nor a CMU Wean log: it has no record, only " +
-                                 std::to_string(counts.malformed) +
-                                 " malformed lines (first: " + first_problem_ + ")");
+        verdict_ = NotALog("it has no record, only " + std::to_string(counts.malformed) +
+                           " malformed lines");
       }
       return assembler_.Finish();
     }

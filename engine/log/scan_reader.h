@@ -38,6 +38,9 @@ class ScanReader {
   static constexpr int kNotALogLines = 20;
 
  private:
+  // Returns the verdict that the file is no log, saying `what` showed it.
+  Error NotALog(const std::string& what) const;
+
   std::unique_ptr<LogReader> log_;
   ScanAssembler assembler_;
   bool ended_ = false;
