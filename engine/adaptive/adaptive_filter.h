@@ -22,12 +22,14 @@ namespace amloc {
 // When the belief moves between the levels, and what the tiles may hold.
 struct AdaptiveParams {
   // The tiles take over when the tiles holding all but this mass (plus twice the
-  // recovery share) number at most max_tiles.
-  double handoff_leftover = 1e-4;
+  // recovery share) number at most max_tiles. Small, so that a mode the scans
+  // later favour is not left behind in the aggregate.
+  double handoff_leftover = 1e-12;
   std::int64_t max_tiles = 4096;
-  // A tile whose mass falls below this returns it to the uniform aggregate (the
-  // dense grid keeps cells down to 1e-30, about this over a tile).
-  double release_mass = 1e-25;
+  // A tile whose mass falls below this returns it to the uniform aggregate: the
+  // smallest normal float, as low as the dense grid keeps a cell, since one scan
+  // can raise a pose by 10^25 and more.
+  double release_mass = 1e-38;
   // Under recovery mixing, the belief goes back to the coarse level when the
   // aggregate holds this share.
   double respread_share = 0.5;

@@ -55,7 +55,8 @@ std::shared_ptr<const TileModel> TileModelCache::Build(std::int64_t id) const {
     }
   }
   model->free_xy = static_cast<int>(tile.free_cells);
-  model->tables = BuildRangeTables(tile, rig_);
+  model->tables =
+      BuildWindowRangeTables(*grid_map_, rig_, tile.geometry, tx * kTileSize, ty * kTileSize);
   return model;
 }
 

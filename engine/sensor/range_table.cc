@@ -21,8 +21,11 @@ bool SameMount(const BeamMount& a, const BeamMount& b) {
          std::fabs(a.cone_width - b.cone_width) < kTolerance;
 }
 
-// Fills `table` by casting, for every free cell, the canonical beam at every heading.
-void CastTable(const GridMap& grid_map, const RangeBinning& binning, RangeTable& table) {
+// Fills `table` (laid out over `window`) by casting, for every free cell of the
+// window, the canonical beam at every heading; window cell (ix, iy) is grid cell
+// (x0 + ix, y0 + iy).
+void CastTable(const GridMap& grid_map, const GridGeometry& window, int x0, int y0,
+               const RangeBinning& binning, RangeTable& table) {
   const GridGeometry& g = grid_map.geometry;
   const OccupancyMap& map = *grid_map.map;
   const BeamMount& beam = table.canonical_mount;
@@ -40,13 +43,13 @@ void CastTable(const GridMap& grid_map, const RangeBinning& binning, RangeTable&
   const double max_range = binning.max_range;
 
   tbb::parallel_for(
-      tbb::blocked_range<int>(0, g.ny(), 1), [&](const tbb::blocked_range<int>& rows) {
+      tbb::blocked_range<int>(0, window.ny(), 1), [&](const tbb::blocked_range<int>& rows) {
         std::vector<double> profile(profile_size);
         for (int iy = rows.begin(); iy != rows.end(); ++iy) {
-          const double cy = g.CellCenterY(iy);
-          for (int ix = 0; ix < g.nx(); ++ix) {
-            if (!grid_map.IsFree(ix, iy)) continue;
-            const double cx = g.CellCenterX(ix);
+          const double cy = g.CellCenterY(y0 + iy);
+          for (int ix = 0; ix < window.nx(); ++ix) {
+            if (!grid_map.IsFree(x0 + ix, y0 + iy)) continue;
+            const double cx = g.CellCenterX(x0 + ix);
             for (int j = 0; j < profile_size; ++j) {
               const double heading = j * ray_step;
               const double c = std::cos(heading), s = std::sin(heading);
@@ -62,7 +65,7 @@ void CastTable(const GridMap& grid_map, const RangeBinning& binning, RangeTable&
                 range = std::min(range, profile[j]);
               }
               const int bin = binning.BinOf(range);
-              const std::size_t index = g.Index(it, iy, ix);
+              const std::size_t index = window.Index(it, iy, ix);
               if (table.wide()) {
                 table.bins16[index] = static_cast<std::uint16_t>(bin);
               } else {
@@ -107,16 +110,20 @@ RangeTableSet PlanRangeTables(const GridGeometry& g, const SensorRig& rig) {
 }
 
 RangeTableSet BuildRangeTables(const GridMap& grid_map, const SensorRig& rig) {
-  RangeTableSet set = PlanRangeTables(grid_map.geometry, rig);
-  const GridGeometry& g = grid_map.geometry;
+  return BuildWindowRangeTables(grid_map, rig, grid_map.geometry, 0, 0);
+}
+
+RangeTableSet BuildWindowRangeTables(const GridMap& grid_map, const SensorRig& rig,
+                                     const GridGeometry& window, int x0, int y0) {
+  RangeTableSet set = PlanRangeTables(window, rig);
   const bool wide = rig.binning.num_bins() > 256;
   for (RangeTable& table : set.tables) {
     if (wide) {
-      table.bins16 = AlignedBuffer<std::uint16_t>(g.padded_size());
+      table.bins16 = AlignedBuffer<std::uint16_t>(window.padded_size());
     } else {
-      table.bins8 = AlignedBuffer<std::uint8_t>(g.padded_size());
+      table.bins8 = AlignedBuffer<std::uint8_t>(window.padded_size());
     }
-    CastTable(grid_map, rig.binning, table);
+    CastTable(grid_map, window, x0, y0, rig.binning, table);
   }
   return set;
 }

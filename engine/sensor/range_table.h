@@ -59,6 +59,13 @@ inline int BytesPerBin(const RangeBinning& binning) { return binning.num_bins() 
 // |mount|·sin(cone/2) (3.3 cm for the B21 ring).
 RangeTableSet BuildRangeTables(const GridMap& grid_map, const SensorRig& rig);
 
+// Returns the tables of `rig` for the cells of `grid_map` from (x0, y0) on, laid
+// out over `window` (its cell (ix, iy) is the grid's (x0 + ix, y0 + iy)). Cast from
+// the grid's own cell centres, so a window's bins equal the whole grid's bit for
+// bit (a ray through a pixel corner would otherwise go either way).
+RangeTableSet BuildWindowRangeTables(const GridMap& grid_map, const SensorRig& rig,
+                                     const GridGeometry& window, int x0, int y0);
+
 }  // namespace amloc
 
 #endif  // AMLOC_ENGINE_SENSOR_RANGE_TABLE_H_

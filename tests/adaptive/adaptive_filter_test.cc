@@ -26,8 +26,10 @@ TEST_CASE("Adaptive and dense agree on the Intel log") {
   CHECK(c.steps.back().tiled);
   for (const RepresentationStep& s : c.steps) {
     INFO("update " << s.step);
-    CHECK(s.estimate_distance_m <= 0.2 * 1.5);
-    if (s.total_variation) CHECK(*s.total_variation < 0.05);
+    CHECK(s.estimate_distance_m <= 0.2);  // within one cell
+    // The handoff leaves 1e-12 of the mass to the aggregate; the tiles then do what
+    // the dense grid does, from the same tables bit for bit.
+    if (s.total_variation) CHECK(*s.total_variation < 1e-6);
   }
   REQUIRE(c.dense.first_within_step);
   REQUIRE(c.adaptive.first_within_step);
@@ -110,7 +112,7 @@ TEST_CASE("Active sensing on the adaptive belief reads the beams the dense one r
   REQUIRE(chosen[1].size() == 30);
   int same = 0;
   for (std::size_t i = 0; i < 30; ++i) same += chosen[0][i] == chosen[1][i] ? 1 : 0;
-  CHECK(same >= 27);  // the histograms differ only by what the tiles truncated
+  CHECK(same >= 29);  // the histograms differ only by what the tiles truncated
 }
 
 TEST_CASE("The adaptive belief refuses what only the dense one offers, naming the option") {

@@ -2,6 +2,7 @@
 // expected-range tables against independent ray casts, and single-beam updates
 // on a hand-made corridor.
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
@@ -259,6 +260,43 @@ TEST_CASE("RangeTable: a sonar's cone minimum is at most its centre ray") {
   });
   CHECK(compared > 1000);
   CHECK(shorter > compared / 20);  // the cone does see more than the axis
+}
+
+// 10 cm cells on 5 cm pixels put every cell centre on a pixel corner, where a ray
+// at 45° goes either way on the last bit of its origin: a window's table must be
+// cast from the whole grid's cell centres to read the same bins.
+TEST_CASE("RangeTable: a window's bins are the whole grid's, bit for bit") {
+  auto grid_map = test::MakeGridMap(RoomMap(), 0.1, 72);
+  const GridGeometry& g = grid_map.geometry;
+  SensorRig rig;
+  rig.kind = SensorKind::kLaser;
+  rig.binning = RangeBinning{0.1, 5.0};
+  rig.beams = {BeamMount{Pose2{0, 0, 0}, 0}, BeamMount{Pose2{0.1, 0.02, 0.5}, 0}};
+  const RangeTableSet whole = BuildRangeTables(grid_map, rig);
+  long compared = 0, different = 0;
+  for (auto [x0, y0, width, height] : {std::array<int, 4>{16, 0, 16, 16}, {16, 16, 16, 16},
+                                       {5, 7, 11, 13}, {32, 16, 16, 16}}) {
+    const GridGeometry window = GridGeometry::Create(g.CellCenterX(x0) - g.xy_res() / 2,
+                                                     g.CellCenterY(y0) - g.xy_res() / 2,
+                                                     g.xy_res(), width, height, g.ntheta())
+                                    .value();
+    const RangeTableSet part = BuildWindowRangeTables(grid_map, rig, window, x0, y0);
+    REQUIRE(part.tables.size() == whole.tables.size());
+    for (std::size_t t = 0; t < part.tables.size(); ++t) {
+      for (int it = 0; it < g.ntheta(); ++it) {
+        for (int iy = 0; iy < height; ++iy) {
+          for (int ix = 0; ix < width; ++ix) {
+            if (!grid_map.IsFree(x0 + ix, y0 + iy)) continue;
+            ++compared;
+            different += part.tables[t].BinAt(window.Index(it, iy, ix)) !=
+                         whole.tables[t].BinAt(g.Index(it, y0 + iy, x0 + ix));
+          }
+        }
+      }
+    }
+  }
+  CHECK(compared > 50000);
+  CHECK(different == 0);
 }
 
 // The filter with all its mass on two mirror poses of the corridor, half each.
