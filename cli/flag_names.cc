@@ -39,6 +39,7 @@ std::string FlagForField(const std::string& field) {
       {"start_scans", "--starts"},
       {"steps", "--steps"},
       {"summary_json", "--summary"},
+      {"validate", "--validate"},
       {"waypoints", "--waypoints"},
       {"weight_hit", "--weight-hit"},
       {"weight_max", "--weight-max"},

@@ -7,4 +7,4 @@ add_library(amloc_adaptive
   sparse_belief.cc
   tile_model.cc
 )
-target_link_libraries(amloc_adaptive PUBLIC amloc_world amloc_filter amloc_kernels)
+target_link_libraries(amloc_adaptive PUBLIC amloc_world amloc_filter amloc_kernels amloc_io)

@@ -199,6 +199,90 @@ Status AdaptiveFilter::CheckDenseFits() const {
                        "{belief_out}");
 }
 
+Result<PictureGrid> AdaptiveFilter::MakePictureGrid(int max_side) const {
+  const GridGeometry& g = fine_->geometry;
+  const int factor = std::max(1, (std::max(g.nx(), g.ny()) + max_side - 1) / max_side);
+  Result<GridMap> grid = BuildGridMap(fine_->map, g.xy_res() * factor, 1, kMaxDenseCells);
+  if (!grid.ok()) return grid.error();
+  PictureGrid picture;
+  picture.grid_map = std::make_shared<const GridMap>(std::move(grid).value());
+  picture.cover = CoarseMap(*fine_, *picture.grid_map);
+  return picture;
+}
+
+Belief AdaptiveFilter::PictureMarginal(const PictureGrid& picture_grid) const {
+  const CoarseMap& to_picture = picture_grid.cover;
+  const GridMap& picture = *picture_grid.grid_map;
+  const GridGeometry& pg = picture.geometry;
+  Belief out(pg);
+  const auto raise = [&out](int px, int py, float v) {
+    if (px < 0 || py < 0) return;
+    float& cell = out.At(0, py, px);
+    cell = std::max(cell, v);
+  };
+  if (tiled_) {
+    const TileLayout& layout = sparse_.layout();
+    const float rho = static_cast<float>(
+        sparse_.free_cells() > 0 ? sparse_.remainder() / sparse_.free_cells() : 0.0);
+    if (rho > 0) {
+      for (int py = 0; py < pg.ny(); ++py) {
+        for (int px = 0; px < pg.nx(); ++px) {
+          if (picture.IsFree(px, py)) out.At(0, py, px) = rho;
+        }
+      }
+    }
+    const int n = fine_->geometry.ntheta();
+    for (const auto& tile : sparse_.tiles()) {
+      const int x0 = layout.TileX(tile->id) * kTileSize, y0 = layout.TileY(tile->id) * kTileSize;
+      for (int it = 0; it < n; ++it) {
+        if (tile->slice_mass[it] == 0) continue;
+        for (int y = 0; y < kTileSize && y0 + y < fine_->geometry.ny(); ++y) {
+          for (int x = 0; x < kTileSize && x0 + x < fine_->geometry.nx(); ++x) {
+            const float v = tile->belief.At(it, y, x);
+            if (v > 0) raise(to_picture.Column(x0 + x), to_picture.Row(y0 + y), v + rho);
+          }
+        }
+      }
+    }
+    return out;
+  }
+  // On the coarse level each coarse cell's mass is spread over its free fine cells.
+  const Belief& coarse = coarse_->belief();
+  const GridGeometry& cg = coarse.geometry();
+  for (int ct = 0; ct < cg.ntheta(); ++ct) {
+    for (int cy = 0; cy < cg.ny(); ++cy) {
+      const auto [y0, y1] = cover_.FineRows(cy);
+      if (y0 > y1) continue;
+      const float* row = coarse.Row(ct, cy);
+      for (int cx = 0; cx < cg.nx(); ++cx) {
+        if (row[cx] <= 0) continue;
+        const auto [x0, x1] = cover_.FineColumns(cx);
+        const double cells = cover_.FineCells(ct, cy, cx);
+        if (x0 > x1 || cells <= 0) continue;
+        const float v = static_cast<float>(row[cx] / cells);
+        for (int py = to_picture.Row(y0); py >= 0 && py <= to_picture.Row(y1); ++py) {
+          for (int px = to_picture.Column(x0); px >= 0 && px <= to_picture.Column(x1); ++px)
+            raise(px, py, v);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<SparseBeliefData> AdaptiveFilter::SparseState() const {
+  if (!tiled_) return std::nullopt;
+  return sparse_.Export();
+}
+
+Status AdaptiveFilter::LoadSparse(const SparseBeliefData& data, const std::string& file) {
+  Status imported = sparse_.Import(data, file);
+  if (!imported.ok()) return imported;
+  tiled_ = true;
+  if (sparse_.tiles().empty()) Respread();
+  return Status();
+}
+
 float AdaptiveFilter::FineValue(const Belief& coarse, int it, int iy, int ix) const {
   if (!fine_->IsFree(ix, iy)) return 0;  // also outside the grid
   const int cx = cover_.Column(ix), cy = cover_.Row(iy);

@@ -9,6 +9,7 @@
 #define AMLOC_ENGINE_ADAPTIVE_ADAPTIVE_FILTER_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,13 @@ struct AdaptiveParams {
   std::uint64_t max_dense_bytes = 1ull << 30;
 };
 
+// A grid of the same map with one angle bin for belief pictures, and how it
+// covers the fine grid.
+struct PictureGrid {
+  std::shared_ptr<const GridMap> grid_map;
+  CoarseMap cover;  // fine → picture cells
+};
+
 class AdaptiveFilter : public BeliefFilter {
  public:
   // A filter on the fine grid `fine` (its tables are never cast whole) starting on
@@ -58,6 +66,17 @@ class AdaptiveFilter : public BeliefFilter {
   Result<const Belief*> DenseBelief() override;
   // Returns whether DenseBelief can assemble the fine grid (an error saying why not).
   Status CheckDenseFits() const;
+  // Returns the picture grid: cells a whole number of fine cells wide, the
+  // fewest that keep both sides within `max_side` cells.
+  Result<PictureGrid> MakePictureGrid(int max_side) const;
+  // Returns, for each cell of `picture`, the largest value of a fine cell and
+  // heading inside it: a belief picture without assembling the fine grid.
+  Belief PictureMarginal(const PictureGrid& picture) const;
+  // Returns the belief as a sparse file holds it; nullopt while it is on the coarse level.
+  std::optional<SparseBeliefData> SparseState() const;
+  // Puts the belief on the tiles as `data` holds it (errors name `file`, as
+  // SparseBelief::Import); back to the coarse level when it holds no tile.
+  Status LoadSparse(const SparseBeliefData& data, const std::string& file);
   std::string Representation() const override { return "adaptive"; }
   std::string Describe() const override;
   int resets() const override { return resets_; }
@@ -66,6 +85,7 @@ class AdaptiveFilter : public BeliefFilter {
   bool tiled() const { return tiled_; }
   const SparseBelief& sparse() const { return sparse_; }
   const MarkovFilter& coarse() const { return *coarse_; }
+  MarkovFilter& coarse() { return *coarse_; }
   // Times the belief moved to the tiles, and back to the coarse level.
   int handoffs() const { return handoffs_; }
   int respreads() const { return respreads_; }

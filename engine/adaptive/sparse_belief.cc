@@ -116,6 +116,79 @@ void SparseBelief::LoadDense(const Belief& dense) {
   remainder_ = 0;
 }
 
+SparseBeliefData SparseBelief::Export() const {
+  const TileLayout& layout = cache_->layout();
+  const int n = layout.fine.ntheta();
+  SparseBeliefData data;
+  data.geometry = layout.fine;
+  data.tile_size = kTileSize;
+  data.remainder = remainder_;
+  data.remainder_cells = free_cells_;
+  data.values.reserve(tiles_.size() * static_cast<std::size_t>(n) * kSliceCells);
+  for (const auto& tile : tiles_) {
+    data.tiles.push_back({layout.TileX(tile->id) * kTileSize, layout.TileY(tile->id) * kTileSize});
+    for (int it = 0; it < n; ++it) {
+      const float* slice = tile->belief.Row(it, 0);
+      data.values.insert(data.values.end(), slice, slice + kSliceCells);
+    }
+  }
+  return data;
+}
+
+Status SparseBelief::Import(const SparseBeliefData& data, const std::string& file) {
+  const TileLayout& layout = cache_->layout();
+  const GridGeometry& g = layout.fine;
+  const GridGeometry& d = data.geometry;
+  if (data.tile_size != kTileSize || d.nx() != g.nx() || d.ny() != g.ny() ||
+      d.ntheta() != g.ntheta() || std::fabs(d.xy_res() - g.xy_res()) > 1e-9 ||
+      std::fabs(d.origin_x() - g.origin_x()) > 1e-6 ||
+      std::fabs(d.origin_y() - g.origin_y()) > 1e-6) {
+    return MakeError(file, 0, "shape",
+                     "a sparse belief of " + std::to_string(d.nx()) + " x " +
+                         std::to_string(d.ny()) + " x " + std::to_string(d.ntheta()) +
+                         " cells in tiles of " + std::to_string(data.tile_size) +
+                         " does not fit this grid of " + std::to_string(g.nx()) + " x " +
+                         std::to_string(g.ny()) + " x " + std::to_string(g.ntheta()) +
+                         " in tiles of " + std::to_string(kTileSize));
+  }
+  const std::size_t per_tile = static_cast<std::size_t>(g.ntheta()) * kSliceCells;
+  if (data.values.size() != data.tiles.size() * per_tile) {
+    return MakeError(file, 0, "shape",
+                     std::to_string(data.values.size()) + " values for " +
+                         std::to_string(data.tiles.size()) + " tiles of " +
+                         std::to_string(per_tile) + " cells");
+  }
+  std::vector<std::int64_t> ids;
+  for (const SparseBeliefData::TileOrigin& t : data.tiles) {
+    const int tx = t.ix / kTileSize, ty = t.iy / kTileSize;
+    if (cache_->FreeCells(tx, ty) == 0) {
+      return MakeError(file, 0, "tiles",
+                       "the tile at cell (" + std::to_string(t.ix) + ", " + std::to_string(t.iy) +
+                           ") has no free cell on this map");
+    }
+    ids.push_back(layout.Id(tx, ty));
+  }
+  Reset();
+  std::unordered_map<std::int64_t, std::size_t> position;
+  for (std::size_t i = 0; i < ids.size(); ++i) position[ids[i]] = i;
+  Load(ids, [&](std::int64_t id, Belief& belief) {
+    const float* values = data.values.data() + position.at(id) * per_tile;
+    const std::uint8_t* free = Find(id)->model->grid_map.free.data();
+    for (int it = 0; it < g.ntheta(); ++it) {
+      float* slice = belief.Row(it, 0);
+      std::memcpy(slice, values + static_cast<std::size_t>(it) * kSliceCells,
+                  kSliceCells * sizeof(float));
+      // Mass on cells the map does not hold free is dropped, as a motion update would.
+      kernels::ApplyMask(slice, free, kSliceCells);
+    }
+  });
+  remainder_ = data.remainder;
+  const double total = sparse_mass() + remainder_;
+  if (!(total > 0)) return MakeError(file, 0, "data", "the sparse belief holds no mass");
+  Renormalize(total);
+  return Status();
+}
+
 const Tile* SparseBelief::Find(std::int64_t id) const {
   const auto found = index_.find(id);
   return found == index_.end() ? nullptr : found->second;

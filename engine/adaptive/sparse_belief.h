@@ -21,6 +21,7 @@
 #include "engine/backend/motion_plan.h"
 #include "engine/filter/pose_estimate.h"
 #include "engine/grid/belief.h"
+#include "engine/io/sparse_belief_io.h"
 
 namespace amloc {
 
@@ -50,6 +51,11 @@ class SparseBelief {
   void LoadDense(const Belief& dense);
   // Sets the remainder share r.
   void set_remainder(double r) { remainder_ = r; }
+  // Returns S and r as a sparse belief file holds them (sparse_belief_io.h).
+  SparseBeliefData Export() const;
+  // Replaces the belief by `data`, normalised. Errors (naming `file`): another
+  // grid or tile size ("shape"), a tile without a free cell ("tiles"), no mass ("data").
+  Status Import(const SparseBeliefData& data, const std::string& file);
 
   // Adds the empty tiles within reach of `plan` around every tile with mass, then
   // shifts, blurs and rotates S (U is invariant), drops mass on non-free cells

@@ -1,6 +1,7 @@
 add_library(amloc_app
   active_driver.cc
   active_sensing_study.cc
+  belief_files.cc
   belief_model.cc
   entropy_run.cc
   localize_filter.cc

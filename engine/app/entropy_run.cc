@@ -3,12 +3,16 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/app/belief_model.h"
+#include "engine/app/localize_filter.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/belief_io.h"
+#include "engine/io/sparse_belief_io.h"
 
 namespace amloc {
 nlohmann::json EntropyReportJson(const EntropyReport& report) {
@@ -36,11 +40,92 @@ nlohmann::json EntropyReportJson(const EntropyReport& report) {
   return json;
 }
 
-Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
-  Result<LoadedBelief> loaded = LoadBelief(options.belief_path);
+namespace {
+
+// The belief `amloc entropy` reads: a dense file, or an adaptive run's sparse one.
+struct EntropyInput {
+  std::optional<LoadedBelief> dense;
+  std::optional<LoadedSparseBelief> sparse;
+
+  const GridGeometry& geometry() const {
+    return dense ? dense->belief.geometry() : sparse->belief.geometry;
+  }
+  const BeliefMetadata& metadata() const { return dense ? dense->metadata : sparse->metadata; }
+};
+
+Result<EntropyInput> ReadEntropyInput(const std::string& path) {
+  Result<bool> sparse = IsSparseBeliefFile(path);
+  if (!sparse.ok()) return sparse.error();
+  EntropyInput input;
+  if (sparse.value()) {
+    Result<LoadedSparseBelief> loaded = LoadSparseBelief(path);
+    if (!loaded.ok()) return loaded.error();
+    input.sparse = std::move(loaded).value();
+  } else {
+    Result<LoadedBelief> loaded = LoadBelief(path);
+    if (!loaded.ok()) return loaded.error();
+    input.dense = std::move(loaded).value();
+  }
+  return input;
+}
+
+// The exact method on the tiles of a sparse belief plus its aggregate, and with
+// `validate` the exhaustive sum on the dense array it stands for (where it fits).
+Result<EntropyReport> SparseEntropy(const SparseBeliefData& belief, const std::string& path,
+                                    std::shared_ptr<const GridMap> grid, const SensorRig& rig,
+                                    WorldOptions world_options, const EntropyRequest& request,
+                                    const std::optional<RecordedModel>& recorded,
+                                    const BackendWarning& warn) {
+  if (request.method != EntropyMethod::kExact) {
+    return MakeError(path, 0, "method",
+                     "a sparse belief (an adaptive run's) is ranked by the exact method; "
+                     "{validate} compares it with the exhaustive sum where its grid fits");
+  }
+  world_options.representation = Representation::kAdaptive;
+  Result<LocalizeFilter> run = BuildLocalizeFilter(grid, rig, world_options, {}, warn);
+  if (!run.ok()) return run.error();
+  const SensorModel& model = *run.value().world.model;
+  if (recorded) {
+    Status same = CheckSameModel(*recorded, model, BeliefSidecarPath(path));
+    if (!same.ok()) return same.error();
+  }
+  AdaptiveFilter& filter = *run.value().adaptive;
+  Status loaded = filter.LoadSparse(belief, path);
   if (!loaded.ok()) return loaded.error();
-  const Belief& belief = loaded.value().belief;
-  const GridGeometry& bg = belief.geometry();
+  std::vector<int> sensors = request.sensors;
+  if (sensors.empty()) {
+    sensors.resize(model.rig.beams.size());
+    std::iota(sensors.begin(), sensors.end(), 0);
+  }
+  EntropyReport report = ComputeExpectedEntropiesByHistograms(filter, model.likelihood, sensors);
+  report.ran_on = "the tiles and aggregate of the sparse belief on the cpu";
+  if (!request.validate) return report;
+  Result<const Belief*> dense = filter.DenseBelief();
+  if (!dense.ok()) {
+    Error e = dense.error();
+    e.field = "validate";
+    return e;
+  }
+  world_options.representation = Representation::kDense;
+  Result<World> world = BuildWorld(grid, rig, world_options);
+  if (!world.ok()) return world.error();
+  std::unique_ptr<MarkovFilter> reference = MakeFilter(world.value(), world_options, warn);
+  reference->backend().SetBelief(*dense.value());
+  EntropyRequest exhaustive;
+  exhaustive.method = EntropyMethod::kExhaustive;
+  exhaustive.sensors = sensors;
+  const EntropyReport sum = ComputeExpectedEntropies(reference->backend(), *grid,
+                                                     *world.value().model, exhaustive);
+  report.validation = CompareWithExhaustive(report, sum.expected_entropy, sum.time_ms);
+  return report;
+}
+
+}  // namespace
+
+Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
+  Result<EntropyInput> input = ReadEntropyInput(options.belief_path);
+  if (!input.ok()) return input.error();
+  const GridGeometry& bg = input.value().geometry();
   const std::string sidecar = BeliefSidecarPath(options.belief_path);
   if (options.grid_given && (!(std::fabs(options.world.xy_res - bg.xy_res()) <= 1e-9) ||
                              options.world.angles != bg.ntheta())) {
@@ -51,7 +136,7 @@ Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
                          "; leave {xy_res} and {angles} out to use it");
   }
   Result<std::optional<RecordedModel>> recorded =
-      ReadRecordedModel(loaded.value().metadata.extra, sidecar);
+      ReadRecordedModel(input.value().metadata().extra, sidecar);
   if (!recorded.ok()) return recorded.error();
   WorldOptions world_options = options.world;
   if (recorded.value()) {
@@ -67,6 +152,7 @@ Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
   }
   world_options.xy_res = bg.xy_res();
   world_options.angles = bg.ntheta();
+  if (input.value().sparse) world_options.representation = Representation::kAdaptive;
   Result<std::shared_ptr<const OccupancyMap>> map = LoadWorldMap(world_options);
   if (!map.ok()) return map.error();
   Result<std::shared_ptr<const GridMap>> grid = BuildWorldGrid(map.value(), world_options);
@@ -81,24 +167,33 @@ Result<EntropyRunResult> RunEntropy(const EntropyOptions& options) {
   }
   Result<SensorRig> rig = RigOfOptions(world_options, options.log_path);
   if (!rig.ok()) return rig.error();
-  Result<World> world = BuildWorld(grid.value(), rig.value(), world_options);
-  if (!world.ok()) return world.error();
-  const SensorModel& model = *world.value().model;
-  if (recorded.value()) {
-    Status same = CheckSameModel(*recorded.value(), model, sidecar);
-    if (!same.ok()) return same.error();
-  }
   EntropyRunResult result;
-  std::unique_ptr<MarkovFilter> filter =
-      MakeFilter(world.value(), world_options,
-                 [&result](const std::string& message) { result.warnings.push_back(message); });
-  ComputeBackend& backend = filter->backend();
-  backend.SetBelief(belief);
-  if (backend.Normalize() <= 0) {
-    return MakeError(options.belief_path, 0, "data", "belief holds no mass");
+  const BackendWarning warn = [&result](const std::string& message) {
+    result.warnings.push_back(message);
+  };
+  result.sensor = SensorKindName(rig.value().kind);
+  if (input.value().sparse) {
+    Result<EntropyReport> report =
+        SparseEntropy(input.value().sparse->belief, options.belief_path, grid.value(), rig.value(),
+                      world_options, options.request, recorded.value(), warn);
+    if (!report.ok()) return report.error();
+    result.report = std::move(report).value();
+  } else {
+    Result<World> world = BuildWorld(grid.value(), rig.value(), world_options);
+    if (!world.ok()) return world.error();
+    const SensorModel& model = *world.value().model;
+    if (recorded.value()) {
+      Status same = CheckSameModel(*recorded.value(), model, sidecar);
+      if (!same.ok()) return same.error();
+    }
+    std::unique_ptr<MarkovFilter> filter = MakeFilter(world.value(), world_options, warn);
+    ComputeBackend& backend = filter->backend();
+    backend.SetBelief(input.value().dense->belief);
+    if (backend.Normalize() <= 0) {
+      return MakeError(options.belief_path, 0, "data", "belief holds no mass");
+    }
+    result.report = ComputeExpectedEntropies(backend, *grid.value(), model, options.request);
   }
-  result.report = ComputeExpectedEntropies(backend, *grid.value(), model, options.request);
-  result.sensor = SensorKindName(model.rig.kind);
   if (!options.json_path.empty()) {
     Status written =
         WriteTextFileAtomically(options.json_path, result.ToJson(options).dump(2) + "\n");

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <utility>
 
+#include "engine/app/belief_files.h"
 #include "engine/io/atomic_file.h"
-#include "engine/io/belief_io.h"
 #include "engine/io/belief_picture.h"
 #include "engine/io/directory.h"
 #include "engine/io/png_image.h"
@@ -68,19 +68,19 @@ Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMa
   return WritePng(outputs_.png_dir + name, image.value());
 }
 
-Status LocalizeWriter::Finish(const LocalizeSummary& summary, const Belief* belief,
-                              const GridMap& grid_map, const nlohmann::json& model) {
+Status LocalizeWriter::Finish(const LocalizeSummary& summary, LocalizeFilter& run,
+                              const GridMap& grid_map) {
   // A vanished picture folder must not cost the summary: every output is attempted.
   Status first_failure;
   const auto note = [&first_failure](Status status) {
     if (first_failure.ok() && !status.ok()) first_failure = std::move(status);
   };
-  if (!outputs_.belief_out.empty() && belief != nullptr) {
+  if (!outputs_.belief_out.empty()) {
     BeliefMetadata metadata;
     metadata.map_to_world = grid_map.map_to_world;
     metadata.map_file = map_path_;
-    metadata.extra = {{"step", summary.steps}, {"log", log_path_}, {"model", model}};
-    note(SaveBelief(outputs_.belief_out, *belief, metadata));
+    metadata.extra = {{"step", summary.steps}, {"log", log_path_}};
+    note(SaveRunBelief(outputs_.belief_out, run, metadata));
   }
   if (!outputs_.summary_json.empty()) {
     note(WriteTextFileAtomically(outputs_.summary_json, summary.ToJson().dump(2) + "\n"));

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/app/localize_filter.h"
 #include "engine/app/localize_run.h"
 #include "engine/app/localize_summary.h"
 #include "engine/common/pose.h"
@@ -48,11 +49,10 @@ class LocalizeWriter {
   // Writes the belief picture of update `step` with the truth and estimate (grid frame).
   Status WritePicture(int step, const Belief& belief, const GridMap& grid_map,
                       const std::optional<Pose2>& truth, const Pose2& estimate);
-  // Writes the final belief (after `steps` updates; null when not asked for) and the summary; every
-  // output is attempted even when one fails, and the first failure is returned.
-  // `model` is the record of the sensor model (belief_model.h) the sidecar keeps.
-  Status Finish(const LocalizeSummary& summary, const Belief* belief, const GridMap& grid_map,
-                const nlohmann::json& model);
+  // Writes the final belief of `run` (when asked for; belief_files.h) and the
+  // summary; every output is attempted even when one fails, and the first
+  // failure is returned.
+  Status Finish(const LocalizeSummary& summary, LocalizeFilter& run, const GridMap& grid_map);
 
  private:
   const LocalizeOutputs& outputs_;

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/app/belief_files.h"
 #include "engine/app/belief_model.h"
 #include "engine/app/localize_filter.h"
 #include "engine/app/localize_outputs.h"
@@ -18,6 +19,9 @@
 
 namespace amloc {
 namespace {
+
+// The most cells a side of an adaptive belief's picture grid.
+constexpr int kPictureCells = 1200;
 
 // The run in progress: its world and filter, and what it has seen so far.
 class LocalizeSession {
@@ -44,11 +48,15 @@ class LocalizeSession {
   }
   // Returns the sensor update of `readings`: every beam, or the one the selector picks.
   ReadingCounts Correct(const std::vector<double>& readings, int& sensor);
+  // Writes the picture of the belief now: the dense grid, or the adaptive
+  // belief on its picture grid.
+  Status WritePicture();
 
   const LocalizeOptions& options_;
   const ProgressCallback& progress_;
   LocalizeFilter run_;
   BeliefFilter* filter_ = nullptr;
+  PictureGrid picture_grid_;  // adaptive only, when pictures are asked for
   BeamSelector selector_;
   LocalizeWriter writer_;
   Pose2 previous_odom_;
@@ -91,13 +99,15 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
           "", 0, needs_dense,
           std::string("{") + needs_dense + "} needs the dense belief ({representation} dense)");
     }
-    if (!options_.outputs.png_dir.empty() || !options_.outputs.belief_out.empty()) {
-      Status fits = run_.adaptive->CheckDenseFits();
-      if (!fits.ok()) return fits;
+    if (!options_.outputs.png_dir.empty()) {
+      Result<PictureGrid> picture = run_.adaptive->MakePictureGrid(kPictureCells);
+      if (!picture.ok()) return picture.error();
+      picture_grid_ = std::move(picture).value();
     }
   }
   if (!options_.prior_belief.empty()) {
-    Result<LoadedBelief> prior = LoadBelief(options_.prior_belief);
+    Result<LoadedBelief> prior = LoadDenseBelief(options_.prior_belief, *run_.world.grid_map,
+                                                 WorldMemoryLimit(options_.world));
     if (!prior.ok()) return prior.error();
     const GridGeometry& pg = prior.value().belief.geometry();
     const GridGeometry& g = run_.world.grid_map->geometry;
@@ -109,6 +119,17 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
   }
   previous_odom_ = first_scan.odom;
   return writer_.Open();
+}
+
+Status LocalizeSession::WritePicture() {
+  if (!run_.adaptive) {
+    Result<const Belief*> belief = filter_->DenseBelief();
+    if (!belief.ok()) return belief.error();
+    return writer_.WritePicture(step_, *belief.value(), *run_.world.grid_map, last_truth_grid_,
+                                last_estimate_.pose);
+  }
+  return writer_.WritePicture(step_, run_.adaptive->PictureMarginal(picture_grid_),
+                              *picture_grid_.grid_map, last_truth_grid_, last_estimate_.pose);
 }
 
 ReadingCounts LocalizeSession::Correct(const std::vector<double>& readings, int& sensor) {
@@ -170,10 +191,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   if (scan.truth) last_truth_grid_ = grid_map.WorldToGrid(Compose(*scan.truth, scan.sensor_mount));
   last_estimate_ = estimate;
   if (writer_.PictureDue(step_)) {
-    Result<const Belief*> belief = filter_->DenseBelief();
-    if (!belief.ok()) return belief.error();
-    Status written =
-        writer_.WritePicture(step_, *belief.value(), grid_map, last_truth_grid_, estimate.pose);
+    Status written = WritePicture();
     if (!written.ok()) return written;
   }
   if (progress_) {
@@ -217,16 +235,10 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
   s.peak_rss_mb = PeakResidentBytes() / 1048576.0;
   s.map = options_.world.map_path;
 
-  // The belief is assembled on the fine grid only when it is to be written (Prepare
-  // checked it can be).
   const LocalizeOutputs& out = options_.outputs;
-  const Belief* belief = nullptr;
-  if (!out.png_dir.empty() || !out.belief_out.empty()) belief = filter_->DenseBelief().value();
   Status picture;
-  if (step_ > 0 && !out.png_dir.empty() && !writer_.PictureDue(step_)) {
-    picture = writer_.WritePicture(step_, *belief, grid_map, last_truth_grid_, last_estimate_.pose);
-  }
-  Status written = writer_.Finish(s, belief, grid_map, RecordModel(model));
+  if (step_ > 0 && !out.png_dir.empty() && !writer_.PictureDue(step_)) picture = WritePicture();
+  Status written = writer_.Finish(s, run_, grid_map);
   if (!picture.ok()) return picture.error();
   if (!written.ok()) return written.error();
   return s;

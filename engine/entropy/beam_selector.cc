@@ -25,23 +25,7 @@ int BeamSelector::ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable
                                      const std::vector<int>& candidates) {
   int chosen = -1;
   if (Drawn(candidates, chosen)) return chosen;
-  // E_k[H] = H(Bel) − I_k: the lowest expected entropy is the highest information.
-  int best = candidates[0];
-  double most = -1;
-  for (int k : candidates) {
-    std::vector<double> mass = filter.RangeHistogram(k);
-    double total = 0;
-    for (double m : mass) total += m;
-    if (total > 0) {
-      for (double& m : mass) m /= total;
-    }
-    const double information = MutualInformation(mass, likelihood);
-    if (information > most) {
-      most = information;
-      best = k;
-    }
-  }
-  return best;
+  return ComputeExpectedEntropiesByHistograms(filter, likelihood, candidates).best;
 }
 
 }  // namespace amloc

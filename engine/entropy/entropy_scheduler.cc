@@ -106,23 +106,56 @@ EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& g
   report.best = ArgMin(report.sensors, report.expected_entropy);
 
   if (request.validate) {
-    EntropyValidation v;
     const Stopwatch reference_stopwatch;
-    v.exhaustive = RunMethod(EntropyMethod::kExhaustive, backend, grid_map, model, report.sensors,
-                             report.prior_entropy, request.mixture);
-    v.exhaustive_ms = reference_stopwatch.Milliseconds();
-    for (std::size_t i = 0; i < v.exhaustive.size(); ++i) {
-      const double deviation = std::fabs(report.expected_entropy[i] - v.exhaustive[i]);
-      v.max_abs_deviation = std::max(v.max_abs_deviation, deviation);
-      if (v.exhaustive[i] != 0) {
-        v.max_rel_deviation = std::max(v.max_rel_deviation, deviation / std::fabs(v.exhaustive[i]));
-      }
-    }
-    v.exhaustive_best = ArgMin(report.sensors, v.exhaustive);
-    v.best_agrees = v.exhaustive_best == report.best;
-    report.validation = v;
+    const std::vector<double> exhaustive =
+        RunMethod(EntropyMethod::kExhaustive, backend, grid_map, model, report.sensors,
+                  report.prior_entropy, request.mixture);
+    report.validation =
+        CompareWithExhaustive(report, exhaustive, reference_stopwatch.Milliseconds());
   }
   return report;
+}
+
+EntropyReport ComputeExpectedEntropiesByHistograms(BeliefFilter& filter,
+                                                   const LikelihoodTable& likelihood,
+                                                   const std::vector<int>& sensors) {
+  EntropyReport report;
+  report.method = EntropyMethod::kExact;
+  report.ran_on = filter.Describe();
+  report.sensors = sensors;
+  const Stopwatch stopwatch;
+  report.prior_entropy = filter.Entropy();
+  for (int k : sensors) {
+    std::vector<double> mass = filter.RangeHistogram(k);
+    double total = 0;
+    for (double m : mass) total += m;
+    if (total > 0) {
+      for (double& m : mass) m /= total;
+    }
+    // E_k[H] = H(Bel) − I_k.
+    report.expected_entropy.push_back(report.prior_entropy - MutualInformation(mass, likelihood));
+  }
+  report.time_ms = stopwatch.Milliseconds();
+  report.best = ArgMin(report.sensors, report.expected_entropy);
+  return report;
+}
+
+EntropyValidation CompareWithExhaustive(const EntropyReport& report,
+                                        const std::vector<double>& exhaustive,
+                                        double exhaustive_ms) {
+  EntropyValidation v;
+  v.exhaustive = exhaustive;
+  v.exhaustive_ms = exhaustive_ms;
+  for (std::size_t i = 0; i < v.exhaustive.size(); ++i) {
+    const double deviation = std::fabs(report.expected_entropy[i] - v.exhaustive[i]);
+    v.max_abs_deviation = std::max(v.max_abs_deviation, deviation);
+    if (v.exhaustive[i] != 0) {
+      v.max_rel_deviation = std::max(v.max_rel_deviation, deviation / std::fabs(v.exhaustive[i]));
+    }
+  }
+  v.exhaustive_best = ArgMin(report.sensors, v.exhaustive);
+  v.best_agrees = v.exhaustive_best == report.best;
+  return v;
 }
 
 }  // namespace amloc

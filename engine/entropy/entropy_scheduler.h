@@ -13,6 +13,7 @@
 #include "engine/entropy/expected_entropy.h"
 #include "engine/entropy/gaussian_mixture.h"
 #include "engine/backend/filter_backend.h"
+#include "engine/filter/belief_filter.h"
 #include "engine/filter/markov_filter.h"
 
 namespace amloc {
@@ -49,6 +50,19 @@ struct EntropyReport {
 // held by `backend`, with the tables and likelihoods of `model` over `grid_map`.
 EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& grid_map,
                                        const SensorModel& model, const EntropyRequest& request);
+
+// Returns the expected entropy of reading each of `sensors` once by the exact
+// method on any representation of the belief, from its range histograms
+// (BeliefFilter::RangeHistogram) and `likelihood`; no validation.
+EntropyReport ComputeExpectedEntropiesByHistograms(BeliefFilter& filter,
+                                                   const LikelihoodTable& likelihood,
+                                                   const std::vector<int>& sensors);
+
+// Returns how `report` deviates from `exhaustive` (the exhaustive E_k[H] of each
+// of its sensors), which took `exhaustive_ms` to compute.
+EntropyValidation CompareWithExhaustive(const EntropyReport& report,
+                                        const std::vector<double>& exhaustive,
+                                        double exhaustive_ms);
 
 }  // namespace amloc
 

@@ -3,7 +3,9 @@ add_library(amloc_io
   atomic_file.cc
   directory.cc
   npy.cc
+  belief_sidecar.cc
   belief_io.cc
+  sparse_belief_io.cc
   png_image.cc
   bitmap_font.cc
   belief_picture.cc

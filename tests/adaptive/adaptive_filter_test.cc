@@ -3,11 +3,15 @@
 // distance; a coarse level coarser than the grid still localizes; a kidnapped
 // robot comes back through the aggregate.
 #include <algorithm>
+#include <cmath>
 #include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 
+#include "engine/app/localize_filter.h"
 #include "engine/app/localize_run.h"
+#include "engine/app/log_input.h"
+#include "engine/log/scan_reader.h"
 #include "engine/app/representation_comparison.h"
 #include "engine/log/log_surgery.h"
 #include "tests/support/files.h"
@@ -48,6 +52,87 @@ TEST_CASE("A coarse level coarser than the grid localizes on the Intel log") {
   REQUIRE(s.metrics.first_within_step);
   CHECK(*s.metrics.first_within_step <= 10);
   CHECK(s.metrics.fraction_within_after_first.value_or(0) > 0.9);
+}
+
+// Returns the fine grid's belief as the adaptive filter holds it: the tiles and
+// aggregate, or each coarse cell's mass spread evenly over its free fine cells.
+Belief FineBelief(AdaptiveFilter& filter, const GridMap& fine) {
+  if (filter.tiled()) return filter.sparse().ToDense();
+  const GridMap& coarse_map = filter.coarse().grid_map();
+  const CoarseMap cover(fine, coarse_map);
+  const Belief& coarse = filter.coarse().belief();
+  const GridGeometry& g = fine.geometry;
+  Belief out(g);
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        const int cx = cover.Column(ix), cy = cover.Row(iy), ct = cover.Bin(it);
+        if (!fine.IsFree(ix, iy) || cx < 0 || cy < 0 || cover.FineCells(ct, cy, cx) == 0) continue;
+        out.At(it, iy, ix) =
+            static_cast<float>(coarse.At(ct, cy, cx) / cover.FineCells(ct, cy, cx));
+      }
+    }
+  }
+  return out;
+}
+
+// Returns, per picture cell, the largest value of `dense` over θ and the fine
+// cells that `picture` puts in it.
+Belief BlockMax(const Belief& dense, const PictureGrid& picture) {
+  const GridGeometry& g = dense.geometry();
+  Belief out(picture.grid_map->geometry);
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        const int px = picture.cover.Column(ix), py = picture.cover.Row(iy);
+        if (px < 0 || py < 0) continue;
+        out.At(0, py, px) = std::max(out.At(0, py, px), dense.At(it, iy, ix));
+      }
+    }
+  }
+  return out;
+}
+
+TEST_CASE("A picture of the adaptive belief is the block maximum of the fine grid") {
+  LocalizeOptions options = test::IntelLaserOptions(test::IntelLogPath(), 0.2, 36);
+  options.world.representation = Representation::kAdaptive;
+  options.world.memory_limit_bytes = 6ull << 20;  // a coarse level of 0.4 m or coarser
+  const std::shared_ptr<const GridMap> grid =
+      BuildWorldGrid(LoadWorldMap(options.world).value(), options.world).value();
+  ScanReader reader = OpenLogInput(options.input, options.world.sensor).value();
+  const ScanEvent first = *reader.Next().value();
+  const SensorRig rig = RigForScan(first, options.world.sonar, options.world.laser).value();
+  LocalizeFilter run = BuildLocalizeFilter(grid, rig, options.world, {}, {}).value();
+  AdaptiveFilter& filter = *run.adaptive;
+  REQUIRE(run.level.xy_factor > 1);
+  const PictureGrid picture = filter.MakePictureGrid(grid->geometry.nx() / 3).value();
+  REQUIRE(picture.grid_map->geometry.nx() <= grid->geometry.nx() / 3);
+  Pose2 odom = first.odom;
+  filter.Correct(ReadingsInRigOrder(rig, first));
+  for (bool tiled : {false, true}) {
+    for (int step = 0; filter.tiled() != tiled && step < 50; ++step) {
+      const std::optional<ScanEvent> scan = reader.Next().value();
+      REQUIRE(scan);
+      filter.Predict(IncrementBetween(odom, scan->odom));
+      filter.Correct(ReadingsInRigOrder(rig, *scan));
+      odom = scan->odom;
+    }
+    INFO((tiled ? "on the tiles" : "on the coarse level"));
+    REQUIRE(filter.tiled() == tiled);
+    const Belief shown = filter.PictureMarginal(picture);
+    const Belief want = BlockMax(FineBelief(filter, *grid), picture);
+    const GridGeometry& pg = picture.grid_map->geometry;
+    int compared = 0, differ = 0;
+    for (int py = 0; py < pg.ny(); ++py) {
+      for (int px = 0; px < pg.nx(); ++px) {
+        const double a = shown.At(0, py, px), b = want.At(0, py, px);
+        differ += std::fabs(a - b) > 1e-5 * b + 1e-30;
+        compared += b > 0;
+      }
+    }
+    CHECK(differ == 0);
+    CHECK(compared > 20);
+  }
 }
 
 TEST_CASE("The adaptive belief recovers a kidnapped robot through its aggregate") {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "engine/app/belief_files.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/world/world.h"
 #include "tests/support/belief_stats.h"
@@ -145,6 +146,31 @@ TEST_CASE("The aggregate's share follows its likelihood") {
   sparse.ApplyBeams(beams, 50.0);
   CHECK(sparse.remainder() > 0.999);
   CHECK(sparse.sparse_mass() + sparse.remainder() == Approx(1).epsilon(1e-6));
+}
+
+TEST_CASE("A sparse file's belief comes back as it was, and as a dense array") {
+  Fixture f;
+  SparseBelief sparse(f.cache);
+  sparse.LoadDense(Blobs(*f.grid_map, 5));
+  sparse.MixUniform(0.2);
+  const SparseBeliefData data = sparse.Export();
+  CHECK(data.tiles.size() == sparse.tiles().size());
+  CHECK(data.remainder == Approx(0.2));
+
+  SparseBelief back(f.cache);
+  REQUIRE(back.Import(data, "s.npy").ok());
+  CHECK(test::MaxRelativeDifference(back.ToDense(), sparse.ToDense()) < 1e-6);
+  CHECK(back.remainder() == Approx(sparse.remainder()));
+  const Belief dense = DenseFromSparse(data, *f.grid_map, 1ull << 30, "s.npy").value();
+  CHECK(test::MaxRelativeDifference(dense, sparse.ToDense()) < 1e-6);
+
+  SECTION("refused: another grid, a dense array over the limit") {
+    SparseBeliefData other = data;
+    other.geometry = test::MakeGridMap(RoomsMap(), 0.1, 72).geometry;
+    CHECK(back.Import(other, "s.npy").error().field == "shape");
+    CHECK(DenseFromSparse(other, *f.grid_map, 1ull << 30, "s.npy").error().field == "shape");
+    CHECK(DenseFromSparse(data, *f.grid_map, 1000, "s.npy").error().field == "shape");
+  }
 }
 
 TEST_CASE("Tile updates are bit-identical on one thread and on all") {

@@ -98,6 +98,12 @@ add_test(NAME "cli: entropy_outputs"
                  -DWORK_DIR=${AMLOC_CLI_WORK}/entropy_outputs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_entropy.cmake)
 
+# An adaptive run's sparse --belief-out, its entropy and pictures, against the dense run.
+add_test(NAME "cli: adaptive_outputs"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${AMLOC_CLI_MAP}
+                 -DLOG=${AMLOC_CLI_LOG} -DWORK_DIR=${AMLOC_CLI_WORK}/adaptive_outputs
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_adaptive_outputs.cmake)
+
 # `localize --backend vulkan` (lavapipe allowed) gives the CPU's poses and names
 # the device; a device failure mid-run continues on the CPU with the same poses.
 if(AMLOC_WITH_VULKAN)
