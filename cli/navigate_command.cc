@@ -36,6 +36,10 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
   AddCommonOptions(command, args.options.world, args.raw, SensorChoice::kSonarOnly);
   NavigateOptions& o = args.options;
   NavParams& nav = o.nav;
+  o.world.representation = Representation::kDense;
+  AddChoice(command, "--representation", o.world.representation, kRepresentationNames,
+            "Belief: dense grid, or adaptive (coarse level + fine tiles on the CPU; each "
+            "decision assembles it on the fine grid, which must fit); auto is dense here");
   command.add_option("--budget", o.budget_s, "Simulated seconds allowed to localize");
   command.add_option("--alpha", nav.alpha, "Eq. 9: weight of the path cost v(a) against E_a[H]");
   command.add_option("--target-spacing", nav.target_spacing, "Metres between target points");

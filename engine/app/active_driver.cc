@@ -27,7 +27,7 @@ void ActiveDriver::AddScan(const std::vector<double>& ranges) {
   obstacles_->AddScan(ranges, sim_.odom());
 }
 
-Status ActiveDriver::AfterScan(double now, MarkovFilter& filter, double entropy,
+Status ActiveDriver::AfterScan(double now, const Belief& belief, double entropy,
                                const Pose2& truth_grid, const Pose2& estimate,
                                NavigateRecords& records) {
   const std::optional<ReplanReason> reason =
@@ -35,7 +35,7 @@ Status ActiveDriver::AfterScan(double now, MarkovFilter& filter, double entropy,
   if (!reason) return {};
   const GridMap& grid_map = *world_.grid_map;
   const NavDecision d =
-      DecideTarget(filter.belief(), grid_map, *world_.field, *world_.model, options_.world.noise,
+      DecideTarget(belief, grid_map, *world_.field, *world_.model, options_.world.noise,
                    options_.nav, rule_.Stalls(now, sim_.odom()));
   ++decisions_;
   decision_ms_sum_ += d.total_ms;
@@ -47,11 +47,11 @@ Status ActiveDriver::AfterScan(double now, MarkovFilter& filter, double entropy,
     params.seed = options_.seed * 1000003ull + static_cast<std::uint64_t>(decisions_);
     params.threads = options_.world.backend.threads;
     validation_.Add(decisions_, now,
-                    ValidateDecision(d, filter.belief(), grid_map, world_.model,
+                    ValidateDecision(d, belief, grid_map, world_.model,
                                      options_.world.noise, options_.nav.alpha, params));
   }
   if (!options_.figures_dir.empty() && decisions_ <= options_.figure_decisions) {
-    Status written = WriteDecisionFigures(options_.figures_dir, decisions_, d, filter.belief(),
+    Status written = WriteDecisionFigures(options_.figures_dir, decisions_, d, belief,
                                           grid_map, truth_grid, estimate);
     if (!written.ok()) return written;
   }

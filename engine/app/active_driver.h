@@ -26,9 +26,9 @@ class ActiveDriver {
   // dynamic window's obstacles.
   void AddScan(const std::vector<double>& ranges);
   // Decides again when the re-plan rule says so after the scan at `now`
-  // (belief of `filter` with entropy `entropy`, the true pose and the estimate
+  // (`belief` on the fine grid with entropy `entropy`, the true pose and the estimate
   // in the grid frame), recording the decision and picturing the first ones.
-  Status AfterScan(double now, MarkovFilter& filter, double entropy, const Pose2& truth_grid,
+  Status AfterScan(double now, const Belief& belief, double entropy, const Pose2& truth_grid,
                    const Pose2& estimate, NavigateRecords& records);
 
   int decisions() const { return decisions_; }

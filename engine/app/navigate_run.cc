@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/app/active_driver.h"
+#include "engine/app/localize_filter.h"
 #include "engine/app/navigate_figures.h"
 #include "engine/app/navigate_records.h"
 #include "engine/grid/belief_window.h"
@@ -59,6 +60,46 @@ Status WriteOutputs(const NavigateOptions& options, const GridMap& grid_map,
   return written;
 }
 
+// The filter a navigation run updates: the dense grid on the world's tables, or
+// the adaptive belief (whose decisions assemble the fine grid, so it must fit).
+struct NavigateFilter {
+  std::unique_ptr<MarkovFilter> dense;
+  LocalizeFilter adaptive;
+  BeliefFilter* filter = nullptr;
+};
+
+Result<NavigateFilter> MakeNavigateFilter(const NavigateOptions& options, const NavWorld& world,
+                                          NavigateSummary& summary) {
+  NavigateFilter made;
+  const BackendWarning warn = [&summary](const std::string& message) {  // a Vulkan failure mid-run
+    summary.backend_warnings.push_back(message);
+  };
+  if (options.world.representation == Representation::kAdaptive) {
+    Result<LocalizeFilter> run = BuildLocalizeFilter(world.grid_map, world.model->rig,
+                                                     options.world, {}, warn);
+    if (!run.ok()) return run.error();
+    made.adaptive = std::move(run).value();
+    Status fits = made.adaptive.adaptive->CheckDenseFits();
+    if (!fits.ok()) {
+      Error e = fits.error();
+      e.message += "; navigate decides on it";
+      return e;
+    }
+    summary.backend = made.adaptive.adaptive->Describe();
+    made.filter = made.adaptive.filter;
+    return made;
+  }
+  BackendRequest backend_request = options.world.backend;
+  backend_request.warn = warn;
+  BackendChoice backend = CreateBackend(backend_request, world.model->tables, world.grid_map->free);
+  if (!backend.warning.empty()) summary.backend_warnings.push_back(backend.warning);
+  summary.backend = backend.name;
+  made.dense = std::make_unique<MarkovFilter>(world.grid_map, world.model,
+                                              std::move(backend.backend), options.world.noise);
+  made.filter = made.dense.get();
+  return made;
+}
+
 }  // namespace
 
 Result<NavWorld> BuildNavWorld(const WorldOptions& options, const NavParams& nav) {
@@ -91,14 +132,11 @@ Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWor
   RobotSimulator& sim = *created.value();
 
   NavigateSummary summary;
-  BackendRequest backend_request = options.world.backend;
-  backend_request.warn = [&summary](const std::string& message) {  // a Vulkan failure mid-run
-    summary.backend_warnings.push_back(message);
-  };
-  BackendChoice backend = CreateBackend(backend_request, world.model->tables, grid_map.free);
-  if (!backend.warning.empty()) summary.backend_warnings.push_back(backend.warning);
-  summary.backend = backend.name;
-  MarkovFilter filter(world.grid_map, world.model, std::move(backend.backend), options.world.noise);
+  Result<NavigateFilter> made = MakeNavigateFilter(options, world, summary);
+  if (!made.ok()) return made.error();
+  NavigateFilter& navigate_filter = made.value();
+  BeliefFilter& filter = *navigate_filter.filter;
+  summary.representation = filter.Representation();
 
   std::optional<ActiveDriver> active;
   if (options.policy == NavPolicy::kActive) active.emplace(options, world, sim);
@@ -123,8 +161,10 @@ Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWor
     scan.odom = sim.odom();
     scan.truth_grid = grid_map.WorldToGrid(sim.truth());
     scan.estimate_world = grid_map.GridToWorld(scan.estimate.pose);
+    // Decisions and the success test read the belief on the fine grid.
+    const Belief& belief = *filter.DenseBelief().value();
     scan.mass_near_truth =
-        MassNearPose(filter.belief(), scan.truth_grid, options.tolerance.xy_m, tolerance_theta);
+        MassNearPose(belief, scan.truth_grid, options.tolerance.xy_m, tolerance_theta);
     records.AddScan(scan);
     if (progress) progress(scan.time_s, scan.entropy, scan.mass_near_truth);
     if (!summary.success && scan.mass_near_truth >= options.success_mass) {
@@ -134,7 +174,7 @@ Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWor
       if (options.stop_on_success) break;
     }
     if (!active || scan.scan < options.initial_scans) continue;
-    Status decided = active->AfterScan(scan.time_s, filter, scan.entropy, scan.truth_grid,
+    Status decided = active->AfterScan(scan.time_s, belief, scan.entropy, scan.truth_grid,
                                        scan.estimate.pose, records);
     if (!decided.ok()) return decided.error();
   }

@@ -43,6 +43,7 @@ nlohmann::json NavigateSummary::ToJson() const {
       {"grid",
        {{"nx", grid.nx()}, {"ny", grid.ny()}, {"ntheta", grid.ntheta()}, {"xy_res", grid.xy_res()}}},
       {"backend", backend},
+      {"representation", representation},
   };
   if (!backend_warnings.empty()) out["backend_warnings"] = backend_warnings;
   if (validation) out["validation"] = validation->ToJson();

@@ -50,6 +50,7 @@ struct NavigateSummary {
   SimStats sim;
   GridGeometry grid;
   std::string backend;
+  std::string representation;  // "dense" or "adaptive"
   std::vector<std::string> backend_warnings;
   std::optional<ValidationTally> validation;  // with NavigateOptions::validate
 

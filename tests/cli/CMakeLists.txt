@@ -126,3 +126,9 @@ add_test(NAME "cli: navigate_validate"
                  -DMAP=${PROJECT_SOURCE_DIR}/maps/office.yaml
                  -DWORK_DIR=${AMLOC_CLI_WORK}/navigate_validate
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_navigate.cmake)
+# The adaptive belief drives the same navigation run as the dense one.
+add_test(NAME "cli: navigate_adaptive"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc>
+                 -DMAP=${PROJECT_SOURCE_DIR}/maps/office.yaml
+                 -DWORK_DIR=${AMLOC_CLI_WORK}/navigate_adaptive
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_navigate_adaptive.cmake)
