@@ -45,7 +45,10 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "entropy", "Expected entropy of reading each sensor once, from a saved belief");
   AddCommonOptions(*command, args->options.world, args->raw, SensorChoice::kFromBelief);
-  command->add_option("--belief", args->options.belief_path, "Belief .npy with its JSON sidecar: dense, or an adaptive run's sparse tiles (exact method)")
+  command
+      ->add_option("--belief", args->options.belief_path,
+                   "Belief .npy with its JSON sidecar: dense, or an adaptive run's sparse tiles "
+                   "(exact method)")
       ->required()
       ->check(CLI::ExistingFile);
   AddChoice(*command, "--method", args->options.request.method, kEntropyMethodNames,

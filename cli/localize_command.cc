@@ -124,10 +124,10 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
   command->add_option("--summary", args->options.outputs.summary_json,
                       "Write the run's summary JSON");
   command->add_option("--belief-out", args->options.outputs.belief_out,
-                      "Write the final belief (.npy + .json; an adaptive run writes its tiles, docs/model.md)");
+                      "Write the final belief (.npy + .json; an adaptive run writes its tiles)");
   command
       ->add_option("--belief", args->options.prior_belief,
-                   "Start from this belief (.npy, dense or sparse) instead of uniform (dense representation)")
+                   "Start a dense run from this belief (.npy, dense or sparse) instead of uniform")
       ->check(CLI::ExistingFile);
   command->add_option("--png", args->options.outputs.png_dir,
                       "Write belief pictures into this directory");

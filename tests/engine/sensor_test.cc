@@ -8,6 +8,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/filter/markov_filter.h"
@@ -50,13 +51,16 @@ std::shared_ptr<const OccupancyMap> RoomMap() {
   });
 }
 
-SensorRig OneBeamLaser() {
+// Returns a laser of `beams` with 0.1 m range bins out to `max_range`.
+SensorRig LaserRig(std::vector<BeamMount> beams, double max_range) {
   SensorRig rig;
   rig.kind = SensorKind::kLaser;
-  rig.beams = {BeamMount{Pose2{0, 0, 0}, 0.0}};
-  rig.binning = RangeBinning{0.1, 8.0};
+  rig.beams = std::move(beams);
+  rig.binning = RangeBinning{0.1, max_range};
   return rig;
 }
+
+SensorRig OneBeamLaser() { return LaserRig({BeamMount{Pose2{0, 0, 0}, 0.0}}, 8.0); }
 
 TEST_CASE("LikelihoodTable: every column sums to 1 and peaks at its own bin") {
   struct Case {
@@ -207,12 +211,11 @@ void ForEachSensorPose(const GridMap& grid_map, const SensorRig& rig, const std:
 TEST_CASE("RangeTable: laser bins agree with an independent ray cast from each cell centre") {
   auto grid_map = test::MakeGridMap(RoomMap(), 0.15, 18);
   const GridGeometry& g = grid_map.geometry;
-  SensorRig rig;
-  rig.kind = SensorKind::kLaser;
-  rig.binning = RangeBinning{0.1, 5.0};
   // Two beams one bin apart share a table; an off-bin angle and an off-centre mount do not.
-  rig.beams = {BeamMount{Pose2{0, 0, 0}, 0}, BeamMount{Pose2{0, 0, g.theta_res()}, 0},
-               BeamMount{Pose2{0, 0, 0.3}, 0}, BeamMount{Pose2{0.15, -0.05, -1.0}, 0}};
+  const SensorRig rig =
+      LaserRig({BeamMount{Pose2{0, 0, 0}, 0}, BeamMount{Pose2{0, 0, g.theta_res()}, 0},
+                BeamMount{Pose2{0, 0, 0.3}, 0}, BeamMount{Pose2{0.15, -0.05, -1.0}, 0}},
+               5.0);
   const RangeTableSet set = BuildRangeTables(grid_map, rig);
   CHECK(set.tables.size() == 3);
   CHECK(set.beam_table[0] == set.beam_table[1]);
@@ -268,10 +271,8 @@ TEST_CASE("RangeTable: a sonar's cone minimum is at most its centre ray") {
 TEST_CASE("RangeTable: a window's bins are the whole grid's, bit for bit") {
   auto grid_map = test::MakeGridMap(RoomMap(), 0.1, 72);
   const GridGeometry& g = grid_map.geometry;
-  SensorRig rig;
-  rig.kind = SensorKind::kLaser;
-  rig.binning = RangeBinning{0.1, 5.0};
-  rig.beams = {BeamMount{Pose2{0, 0, 0}, 0}, BeamMount{Pose2{0.1, 0.02, 0.5}, 0}};
+  const SensorRig rig =
+      LaserRig({BeamMount{Pose2{0, 0, 0}, 0}, BeamMount{Pose2{0.1, 0.02, 0.5}, 0}}, 5.0);
   const RangeTableSet whole = BuildRangeTables(grid_map, rig);
   long compared = 0, different = 0;
   for (auto [x0, y0, width, height] : {std::array<int, 4>{16, 0, 16, 16}, {16, 16, 16, 16},

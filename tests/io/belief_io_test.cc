@@ -125,13 +125,7 @@ TEST_CASE("belief sidecar faults name the sidecar and the field") {
         {"nx", nullptr}, {"xy_res", "ten centimetres"}, {"xy_res", -0.1}, {"theta_res", 0.1}};
     for (const auto& [field, value] : faults) {
       INFO(field << " = " << value);
-      nlohmann::json j = good;
-      if (value.is_null()) {
-        j.erase(field);
-      } else {
-        j[field] = value;
-      }
-      WriteBytes(sidecar, j.dump());
+      test::WriteJsonWithField(sidecar, good, field, value);
       Result<LoadedBelief> r = LoadBelief(path);
       REQUIRE_FALSE(r.ok());
       CHECK(r.error().file == sidecar);

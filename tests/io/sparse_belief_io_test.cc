@@ -83,13 +83,7 @@ TEST_CASE("a sparse belief's faults name the file and the field") {
   };
   for (const auto& [field, value, blamed] : faults) {
     INFO(field << " = " << value);
-    nlohmann::json j = good;
-    if (value.is_null()) {
-      j.erase(field);
-    } else {
-      j[field] = value;
-    }
-    WriteBytes(sidecar, j.dump());
+    test::WriteJsonWithField(sidecar, good, field, value);
     Result<LoadedSparseBelief> r = LoadSparseBelief(path);
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().field == blamed);

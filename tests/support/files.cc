@@ -46,6 +46,16 @@ nlohmann::json ReadJson(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
+void WriteJsonWithField(const std::string& path, nlohmann::json json, const std::string& field,
+                        const nlohmann::json& value) {
+  if (value.is_null()) {
+    json.erase(field);
+  } else {
+    json[field] = value;
+  }
+  WriteBytes(path, json.dump());
+}
+
 std::vector<std::string> Split(const std::string& line, char separator) {
   std::vector<std::string> fields;
   std::stringstream in(line);

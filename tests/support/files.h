@@ -26,6 +26,11 @@ std::string WriteLines(const std::string& path, const std::vector<std::string>& 
 // Returns the JSON document in the file at `path` (fails the test when it is missing).
 nlohmann::json ReadJson(const std::string& path);
 
+// Writes `json` to the file at `path` with its `field` set to `value`, or removed
+// where `value` is null: one fault of a sidecar.
+void WriteJsonWithField(const std::string& path, nlohmann::json json, const std::string& field,
+                        const nlohmann::json& value);
+
 // Returns the fields of `line` between `separator`s; a trailing one ends an empty field.
 std::vector<std::string> Split(const std::string& line, char separator = ',');
 
