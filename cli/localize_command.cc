@@ -129,6 +129,17 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->add_option("--belief", args->options.prior_belief,
                    "Start a dense run from this belief (.npy, dense or sparse) instead of uniform")
       ->check(CLI::ExistingFile);
+  command->add_option("--checkpoint", args->options.outputs.checkpoint,
+                      "Write the run's state and belief here (JSON + .npy) every "
+                      "--checkpoint-every updates, to --resume it after a crash");
+  command
+      ->add_option("--checkpoint-every", args->options.outputs.checkpoint_every,
+                   "Updates between checkpoints")
+      ->check(Positive());
+  command
+      ->add_option("--resume", args->options.resume,
+                   "Continue the run this checkpoint came from (same options and log)")
+      ->check(CLI::ExistingFile);
   command->add_option("--png", args->options.outputs.png_dir,
                       "Write belief pictures into this directory");
   command

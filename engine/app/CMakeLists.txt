@@ -4,6 +4,7 @@ add_library(amloc_app
   belief_files.cc
   belief_model.cc
   entropy_run.cc
+  localize_checkpoint.cc
   localize_filter.cc
   localize_outputs.cc
   localize_run.cc

@@ -1,6 +1,7 @@
 #include "engine/app/localize_outputs.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <utility>
 
 #include "engine/app/belief_files.h"
@@ -14,38 +15,60 @@ namespace amloc {
 Status PrepareLocalizeOutputs(const LocalizeOutputs& outputs) {
   Status writable = CheckAllWritable({{outputs.poses_csv, "poses_csv"},
                                       {outputs.summary_json, "summary_json"},
-                                      {outputs.belief_out, "belief_out"}});
+                                      {outputs.belief_out, "belief_out"},
+                                      {outputs.checkpoint, "checkpoint"}});
   if (!writable.ok()) return writable;
   if (outputs.png_dir.empty()) return Status();
   return EnsureDirectory(outputs.png_dir, "png_dir");
 }
 
-Status LocalizeWriter::Open() {
+Status LocalizeWriter::Open(std::optional<std::uint64_t> resume_bytes) {
   if (outputs_.poses_csv.empty()) return Status();
+  if (resume_bytes) {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(outputs_.poses_csv, error);
+    if (error || size < *resume_bytes) {
+      return MakeError(outputs_.poses_csv, 0, "poses_csv",
+                       "holds fewer rows than the checkpoint's " +
+                           std::to_string(*resume_bytes) + " bytes; resume needs the run's own");
+    }
+    std::filesystem::resize_file(outputs_.poses_csv, *resume_bytes, error);
+    poses_.open(outputs_.poses_csv, std::ios::app);
+    poses_bytes_ = *resume_bytes;
+    if (error || !poses_) {
+      return WithCode(MakeError(outputs_.poses_csv, 0, "", "cannot open for appending"),
+                      ErrorCode::kIo);
+    }
+    return Status();
+  }
   poses_.open(outputs_.poses_csv);
   if (!poses_) {
     return WithCode(MakeError(outputs_.poses_csv, 0, "", "cannot open for writing"),
                     ErrorCode::kIo);
   }
-  poses_ << "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,"
-            "sensor\n";
+  const std::string header =
+      "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor\n";
+  poses_ << header;
+  poses_bytes_ = header.size();
   return Status();
 }
 
 Status LocalizeWriter::AddUpdate(const UpdateRow& r) {
   if (!poses_.is_open()) return Status();
-  char row[320];
-  std::snprintf(row, sizeof(row), "%d,%.6f,%.4f,%.4f,%.5f,%.6f,", r.step, r.time, r.estimate.x,
+  char field[320];
+  std::snprintf(field, sizeof(field), "%d,%.6f,%.4f,%.4f,%.5f,%.6f,", r.step, r.time, r.estimate.x,
                 r.estimate.y, r.estimate.theta, r.entropy);
-  poses_ << row;
+  std::string row = field;
   if (r.error.xy_m) {
-    std::snprintf(row, sizeof(row), "%.4f,%.3f", *r.error.xy_m, *r.error.theta_deg);
-    poses_ << row;
+    std::snprintf(field, sizeof(field), "%.4f,%.3f", *r.error.xy_m, *r.error.theta_deg);
+    row += field;
   } else {
-    poses_ << ",";
+    row += ",";
   }
-  std::snprintf(row, sizeof(row), ",%.6f,%d,%d\n", r.mode_mass, r.readings_used, r.sensor);
+  std::snprintf(field, sizeof(field), ",%.6f,%d,%d\n", r.mode_mass, r.readings_used, r.sensor);
+  row += field;
   poses_ << row << std::flush;
+  poses_bytes_ += row.size();
   if (!poses_)
     return WithCode(MakeError(outputs_.poses_csv, 0, "", "write failed"), ErrorCode::kIo);
   return Status();

@@ -3,6 +3,7 @@
 #ifndef AMLOC_ENGINE_APP_LOCALIZE_OUTPUTS_H_
 #define AMLOC_ENGINE_APP_LOCALIZE_OUTPUTS_H_
 
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -40,8 +41,11 @@ class LocalizeWriter {
   LocalizeWriter(const LocalizeOutputs& outputs, std::string map_path, std::string log_path)
       : outputs_(outputs), map_path_(std::move(map_path)), log_path_(std::move(log_path)) {}
 
-  // Opens the poses CSV (when asked for) and writes its header.
-  Status Open();
+  // Opens the poses CSV (when asked for) and writes its header; resuming a run,
+  // cuts it back to its first `resume_bytes` bytes instead and appends.
+  Status Open(std::optional<std::uint64_t> resume_bytes = std::nullopt);
+  // Returns the bytes of the poses CSV so far (0 when not asked for).
+  std::uint64_t poses_bytes() const { return poses_bytes_; }
   // Appends `row` to the poses CSV and flushes it.
   Status AddUpdate(const UpdateRow& row);
   // Returns whether the picture of update `step` is due while the run goes on.
@@ -58,6 +62,7 @@ class LocalizeWriter {
   const LocalizeOutputs& outputs_;
   std::string map_path_, log_path_;
   std::ofstream poses_;
+  std::uint64_t poses_bytes_ = 0;
 };
 
 }  // namespace amloc

@@ -8,6 +8,7 @@
 
 #include "engine/app/belief_files.h"
 #include "engine/app/belief_model.h"
+#include "engine/app/localize_checkpoint.h"
 #include "engine/app/localize_filter.h"
 #include "engine/app/localize_outputs.h"
 #include "engine/common/stopwatch.h"
@@ -26,9 +27,12 @@ constexpr int kPictureCells = 1200;
 // The run in progress: its world and filter, and what it has seen so far.
 class LocalizeSession {
  public:
-  LocalizeSession(const LocalizeOptions& options, const ProgressCallback& progress)
+  // A session; with `resume` (null otherwise) it goes on from that checkpoint.
+  LocalizeSession(const LocalizeOptions& options, const ProgressCallback& progress,
+                  const LocalizeCheckpoint* resume)
       : options_(options),
         progress_(progress),
+        resume_(resume),
         selector_(options.sensing, options.sensing_method, options.seed),
         writer_(options.outputs, options.world.map_path, options.input.log_path) {}
 
@@ -36,6 +40,11 @@ class LocalizeSession {
   Status Prepare(std::shared_ptr<const GridMap> grid_map, const ScanEvent& first_scan);
   // Runs one update (motion, recovery, sensor) and records it.
   Status Process(const ScanEvent& scan);
+  // Returns whether `scan` is one the resumed checkpoint already holds.
+  bool Replaying() const { return resume_ != nullptr && step_ < resume_->state.step; }
+  // Steps over a scan the checkpoint holds: its odometry and clock, and at the
+  // checkpoint's own update the estimate the run reports.
+  void Replay(const ScanEvent& scan);
   // Writes the final outputs and returns the summary of the run.
   // `first_malformed` names the first malformed lines skipped (all are counted).
   Result<LocalizeSummary> Finish(const ScanReader& reader, const std::string& stopped_reason,
@@ -51,9 +60,19 @@ class LocalizeSession {
   // Writes the picture of the belief now: the dense grid, or the adaptive
   // belief on its picture grid.
   Status WritePicture();
+  // Remembers the update's estimate for the pictures and the summary.
+  void Remember(const ScanEvent& scan, const PoseEstimate& estimate, double entropy,
+                const Pose2& world);
+  // Returns what a checkpoint of this run must share with the run resuming it.
+  nlohmann::json Fingerprint() const;
+  // Puts the filter and the counts where the checkpoint left them.
+  Status Restore();
+  // Writes the checkpoint after this update when one is due.
+  Status CheckpointIfDue();
 
   const LocalizeOptions& options_;
   const ProgressCallback& progress_;
+  const LocalizeCheckpoint* resume_;
   LocalizeFilter run_;
   BeliefFilter* filter_ = nullptr;
   PictureGrid picture_grid_;  // adaptive only, when pictures are asked for
@@ -71,6 +90,7 @@ class LocalizeSession {
   double last_entropy_ = 0;
   double last_timestamp_ = 0;
   int timestamps_backwards_ = 0;
+  int resets_before_ = 0;  // resets of the run a checkpoint came from
   Stopwatch run_time_;
 };
 
@@ -118,7 +138,90 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
     run_.dense->SetBelief(prior.value().belief);
   }
   previous_odom_ = first_scan.odom;
-  return writer_.Open();
+  if (!run_.dense && (!options_.outputs.checkpoint.empty() || resume_ != nullptr)) {
+    return MakeError("", 0, resume_ != nullptr ? "resume" : "checkpoint",
+                     "checkpoints hold the dense belief ({representation} dense)");
+  }
+  if (resume_ == nullptr) return writer_.Open();
+  Status restored = Restore();
+  if (!restored.ok()) return restored;
+  return writer_.Open(resume_->state.poses_bytes);
+}
+
+nlohmann::json LocalizeSession::Fingerprint() const {
+  const GridGeometry& g = run_.world.grid_map->geometry;
+  const OdometryNoise& n = options_.world.noise;
+  return {{"map", options_.world.map_path},
+          {"log", options_.input.source()},
+          {"xy_res", g.xy_res()},
+          {"angles", g.ntheta()},
+          {"backend", filter_->Describe().substr(0, filter_->Describe().find(' '))},
+          {"model", RecordModel(*run_.world.model)},
+          {"noise", {n.rot_per_rot, n.rot_per_trans, n.trans_per_trans, n.trans_per_rot}},
+          {"recovery", options_.recovery},
+          {"active_sensing", SensingPolicyName(options_.sensing)},
+          {"entropy_method", EntropyMethodName(options_.sensing_method)},
+          {"seed", options_.seed},
+          {"prior_belief", options_.prior_belief},
+          {"poses_csv", !options_.outputs.poses_csv.empty()}};
+}
+
+Status LocalizeSession::Restore() {
+  const CheckpointState& state = resume_->state;
+  Status same = CheckSameFingerprint(state.fingerprint, Fingerprint(), options_.resume);
+  if (!same.ok()) return same;
+  const GridGeometry& g = run_.world.grid_map->geometry;
+  const GridGeometry& b = resume_->belief.geometry();
+  if (b.nx() != g.nx() || b.ny() != g.ny() || b.ntheta() != g.ntheta())
+    return MakeError(options_.resume, 0, "shape", "the checkpoint's belief is not this grid's");
+  if (!selector_.SetEngineState(state.selector_state))
+    return MakeError(options_.resume, 0, "selector_state", "not a random engine's state");
+  run_.dense->SetBelief(resume_->belief);
+  readings_ = state.readings;
+  errors_ = state.errors;
+  mode_masses_ = state.mode_masses;
+  timestamps_backwards_ = state.timestamps_backwards;
+  resets_before_ = state.resets;
+  filter_seconds_ = state.filter_seconds;
+  return Status();
+}
+
+Status LocalizeSession::CheckpointIfDue() {
+  const LocalizeOutputs& out = options_.outputs;
+  if (out.checkpoint.empty() || step_ % out.checkpoint_every != 0) return Status();
+  CheckpointState state;
+  state.step = step_;
+  state.fingerprint = Fingerprint();
+  state.readings = readings_;
+  state.errors = errors_;
+  state.mode_masses = mode_masses_;
+  state.timestamps_backwards = timestamps_backwards_;
+  state.resets = resets_before_ + filter_->resets();
+  state.filter_seconds = filter_seconds_;
+  state.selector_state = selector_.EngineState();
+  state.poses_bytes = writer_.poses_bytes();
+  return WriteCheckpoint(out.checkpoint, state, run_.dense->belief());
+}
+
+void LocalizeSession::Replay(const ScanEvent& scan) {
+  ++step_;
+  last_timestamp_ = scan.timestamp;
+  previous_odom_ = scan.odom;
+  if (step_ < resume_->state.step) return;
+  const PoseEstimate estimate = filter_->Estimate();
+  const Pose2 world =
+      Compose(run_.world.grid_map->GridToWorld(estimate.pose), Inverse(scan.sensor_mount));
+  Remember(scan, estimate, filter_->Entropy(), world);
+}
+
+void LocalizeSession::Remember(const ScanEvent& scan, const PoseEstimate& estimate,
+                               double entropy, const Pose2& world) {
+  last_world_ = world;
+  last_entropy_ = entropy;
+  last_truth_grid_.reset();
+  if (scan.truth)
+    last_truth_grid_ = run_.world.grid_map->WorldToGrid(Compose(*scan.truth, scan.sensor_mount));
+  last_estimate_ = estimate;
 }
 
 Status LocalizeSession::WritePicture() {
@@ -182,18 +285,16 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
   const StepError error = ErrorAgainst(world, scan.truth);
   errors_.push_back(error);
   mode_masses_.push_back(estimate.mode_mass);
-  last_world_ = world;
-  last_entropy_ = entropy;
   Status recorded = writer_.AddUpdate(UpdateRow{step_, scan.timestamp, world, entropy, error,
                                                 estimate.mode_mass, counts.used, sensor});
   if (!recorded.ok()) return recorded;
-  last_truth_grid_.reset();
-  if (scan.truth) last_truth_grid_ = grid_map.WorldToGrid(Compose(*scan.truth, scan.sensor_mount));
-  last_estimate_ = estimate;
+  Remember(scan, estimate, entropy, world);
   if (writer_.PictureDue(step_)) {
     Status written = WritePicture();
     if (!written.ok()) return written;
   }
+  Status checkpointed = CheckpointIfDue();
+  if (!checkpointed.ok()) return checkpointed;
   if (progress_) {
     progress_(LocalizeProgress{LocalizeProgress::Stage::kStep, step_, scan.timestamp, entropy,
                                error.xy_m, ""});
@@ -228,7 +329,7 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
   s.readings = readings_;
   s.log = {options_.input.source(), reader.stats(), reader.ignored_other_kind(),
            timestamps_backwards_, first_malformed};
-  s.resets = filter_->resets();
+  s.resets = resets_before_ + filter_->resets();
   s.recovery = options_.recovery;
   s.active_sensing = {SensingPolicyName(options_.sensing),
                       EntropyMethodName(options_.sensing_method), options_.seed};
@@ -264,7 +365,13 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
   // that can no longer be written): the outputs are finished, marked incomplete,
   // and then this error is returned.
   std::optional<Error> failure;
-  LocalizeSession session(options, progress);
+  std::optional<LocalizeCheckpoint> resume;
+  if (!options.resume.empty()) {
+    Result<LocalizeCheckpoint> read = ReadCheckpoint(options.resume);
+    if (!read.ok()) return read.error();
+    resume = std::move(read).value();
+  }
+  LocalizeSession session(options, progress, resume ? &*resume : nullptr);
   bool prepared = false;
   int steps = 0;
   std::vector<std::int64_t> first_malformed;  // the lines warned about
@@ -298,7 +405,11 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
     prepared = prepared || done.ok();
     if (done.ok()) {
       ++steps;
-      done = session.Process(*scan.value());
+      if (session.Replaying()) {
+        session.Replay(*scan.value());
+      } else {
+        done = session.Process(*scan.value());
+      }
     }
     if (!done.ok()) {
       failure = done.error();
@@ -315,6 +426,11 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
                                   std::to_string(malformed - LocalizeSummary::kMalformedListed) +
                                   " more malformed lines (" + std::to_string(malformed) +
                                   " in all, counted in the summary)"});
+  }
+  if (!failure && session.Replaying()) {
+    failure = MakeError(options.resume, 0, "resume",
+                        "the log ends after " + std::to_string(steps) +
+                            " updates, before the checkpoint's");
   }
   if (failure) {
     if (!prepared) return *failure;

@@ -26,6 +26,9 @@ struct LocalizeOutputs {
   std::string belief_out;    // the final belief (.npy and JSON sidecar)
   std::string png_dir;       // belief pictures
   int png_every = 25;        // pictures at updates 1–5, every png_every-th, and the last
+  // Checkpoints of a dense run (localize_checkpoint.h), every checkpoint_every updates.
+  std::string checkpoint;
+  int checkpoint_every = 50;
 };
 
 struct LocalizeOptions {
@@ -37,6 +40,7 @@ struct LocalizeOptions {
   // a uniform belief over the free cells into Bel (0 = off).
   double recovery = 0;
   std::string prior_belief;  // .npy to start from instead of uniform
+  std::string resume;        // a checkpoint of this run to continue from
   // Active sensing: one beam per scan, chosen by expected entropy or at random
   // (a faithful replay: the robot could have read any beam of the scan).
   SensingPolicy sensing = SensingPolicy::kAllBeams;
@@ -63,7 +67,10 @@ using ProgressCallback = std::function<void(const LocalizeProgress&)>;
 // (SIGINT/SIGTERM, a lost or stalled live robot, or any of those errors after the
 // first update) writes its outputs with "complete": false and "stopped": why, and
 // then returns an error. The poses CSV is streamed (a row per update, flushed);
-// the summary, belief and pictures are each replaced atomically.
+// the summary, belief and pictures are each replaced atomically. With `resume`
+// the run re-reads the log up to the checkpoint's update, cuts the poses CSV back
+// to that update and goes on from the checkpoint's belief, as the run it came
+// from would have (refused with a fingerprint field that differs).
 Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
                                     const ProgressCallback& progress);
 

@@ -1,8 +1,25 @@
 #include "engine/entropy/beam_selector.h"
 
+#include <sstream>
+
 namespace amloc {
 
 std::string SensingPolicyName(SensingPolicy policy) { return NameOf(policy, kSensingPolicyNames); }
+
+std::string BeamSelector::EngineState() const {
+  std::ostringstream out;
+  out << random_;
+  return out.str();
+}
+
+bool BeamSelector::SetEngineState(const std::string& state) {
+  std::istringstream in(state);
+  std::mt19937_64 engine;
+  in >> engine;
+  if (in.fail()) return false;
+  random_ = engine;
+  return true;
+}
 
 bool BeamSelector::Drawn(const std::vector<int>& candidates, int& chosen) {
   if (policy_ != SensingPolicy::kRandom && candidates.size() != 1) return false;

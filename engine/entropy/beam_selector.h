@@ -45,6 +45,10 @@ class BeamSelector {
   int ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,
                          const std::vector<int>& candidates);
   SensingPolicy policy() const { return policy_; }
+  // Returns the random engine's state as text, and sets it back from such text
+  // (false when `state` is not one): what a checkpoint keeps.
+  std::string EngineState() const;
+  bool SetEngineState(const std::string& state);
   EntropyMethod method() const { return method_; }
 
  private:
