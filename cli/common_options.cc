@@ -1,5 +1,6 @@
 #include "cli/common_options.h"
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli/exit_codes.h"
@@ -127,6 +128,13 @@ LogFormat LogFormatOf(const std::string& format) {
 Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path, LogFormat format,
                             bool quiet, WorldOptions& options) {
   if (raw.sensor != "auto" || log_path.empty()) return Status();
+  std::error_code error;
+  if (std::filesystem::exists(log_path, error) && !std::filesystem::is_regular_file(log_path, error)) {
+    // A pipe can be read once: the first scan read here would be lost to the run.
+    return MakeError(log_path, 0, "sensor",
+                     "the log is not a regular file (a pipe?), and auto would read its first scan "
+                     "before the run; name the sensor (sonar or laser)");
+  }
   Result<SensorKind> kind = FirstScanKind(log_path, format);
   if (!kind.ok()) return Status();  // the run itself reports an unreadable log or no scans
   options.sensor = kind.value();

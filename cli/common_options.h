@@ -62,7 +62,8 @@ LogFormat LogFormatOf(const std::string& format);
 
 // With --sensor auto, sets options.sensor to the kind of the first scan of the log
 // at `log_path` and, unless `quiet`, says so on stderr. A log without scans keeps
-// the default (laser): the run reports it.
+// the default (laser): the run reports it. A log that is not a regular file (a
+// pipe) is refused: it can be read only once.
 Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_path, LogFormat format,
                             bool quiet, WorldOptions& options);
 

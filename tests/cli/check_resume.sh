@@ -22,6 +22,11 @@ mv "$work/summary.json" "$work/reference.json"
 
 rm "$work/run.log"
 mkfifo "$work/run.log"
+# Without --sensor the pipe would be read twice: refused before it is opened.
+if "$amloc" localize --map "$map" --log "$work/run.log" 2> "$work/pipe.txt"; then
+  echo "a pipe was accepted with --sensor auto"; exit 1
+fi
+grep -q -- "--sensor: the log is not a regular file" "$work/pipe.txt"
 "$amloc" "${run[@]}" --checkpoint "$work/ckpt.json" --checkpoint-every 10 &
 pid=$!
 trap 'kill -9 $pid 2>/dev/null || true' EXIT
