@@ -29,6 +29,7 @@ std::string FlagForField(const std::string& field) {
       {"prior_belief", "--belief"},
       {"range_bin", "--range-bin"},
       {"readings", "--readings"},
+      {"reconnect", "--reconnect"},
       {"representation", "--representation"},
       {"resume", "--resume"},
       {"runs", "--runs"},

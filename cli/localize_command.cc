@@ -118,6 +118,11 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->add_option("--stall-timeout", args->options.input.stall_timeout_s,
                    "Live robot: seconds of silence after which it counts as lost")
       ->check(Positive());
+  command
+      ->add_option("--reconnect", args->options.input.reconnect_s,
+                   "Live robot: a lost link is connected again for up to S seconds (0 = off), "
+                   "keeping the belief; the summary counts the gaps")
+      ->check(NonNegative());
   AddLogFormatOption(*command, args->format);
   command->add_option("--poses", args->options.outputs.poses_csv,
                       "Write one CSV row per sensor update");

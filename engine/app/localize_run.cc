@@ -47,8 +47,10 @@ class LocalizeSession {
   void Replay(const ScanEvent& scan);
   // Writes the final outputs and returns the summary of the run.
   // `first_malformed` names the first malformed lines skipped (all are counted).
+  // `link` counts a live robot's drops under --reconnect (null otherwise).
   Result<LocalizeSummary> Finish(const ScanReader& reader, const std::string& stopped_reason,
-                                 const std::vector<std::int64_t>& first_malformed);
+                                 const std::vector<std::int64_t>& first_malformed,
+                                 const LinkGaps* link);
 
  private:
   void Warn(const std::string& message) {
@@ -304,7 +306,8 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
 
 Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
                                                 const std::string& stopped_reason,
-                                                const std::vector<std::int64_t>& first_malformed) {
+                                                const std::vector<std::int64_t>& first_malformed,
+                                                const LinkGaps* link) {
   const GridMap& grid_map = *run_.world.grid_map;
   const GridGeometry& g = grid_map.geometry;
   const SensorModel& model = *run_.world.model;
@@ -328,7 +331,8 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
               model.rig.binning.max_range, model.rig.binning.num_bins()};
   s.readings = readings_;
   s.log = {options_.input.source(), reader.stats(), reader.ignored_other_kind(),
-           timestamps_backwards_, first_malformed};
+           timestamps_backwards_, first_malformed, std::nullopt};
+  if (link != nullptr) s.log.link = *link;
   s.resets = resets_before_ + filter_->resets();
   s.recovery = options_.recovery;
   s.active_sensing = {SensingPolicyName(options_.sensing),
@@ -356,7 +360,9 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
   Result<std::shared_ptr<const GridMap>> grid_map = BuildWorldGrid(map.value(), options.world);
   if (!grid_map.ok()) return grid_map.error();
   const bool live = !options.input.connect.empty();
-  Result<ScanReader> opened = OpenLogInput(options.input, options.world.sensor);
+  const bool reconnecting = live && options.input.reconnect_s > 0;
+  const auto gaps = std::make_shared<LinkGaps>();
+  Result<ScanReader> opened = OpenLogInput(options.input, options.world.sensor, gaps);
   if (!opened.ok()) return opened.error();
   ScanReader& reader = opened.value();
 
@@ -448,7 +454,8 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
     if (!stopped.empty()) return MakeError(source, 0, "", stopped + " before the first scan");
     return NoScansError(source, options.world.sensor, reader.ignored_other_kind());
   }
-  Result<LocalizeSummary> summary = session.Finish(reader, stopped, first_malformed);
+  Result<LocalizeSummary> summary =
+      session.Finish(reader, stopped, first_malformed, reconnecting ? gaps.get() : nullptr);
   if (failure) return *failure;
   if (!summary.ok() || stopped.empty()) return summary;
   return WithCode(MakeError(source, 0, "",

@@ -61,6 +61,10 @@ nlohmann::json LocalizeSummary::ToJson() const {
                  {"skipped_by_type", log.stats.skipped_by_type},
                  {"other_sensor_scans", log.other_sensor_scans},
                  {"timestamps_backwards", log.timestamps_backwards}};
+  if (log.link) {
+    json["log"]["reconnects"] = log.link->reconnects;
+    json["log"]["reconnect_gap_s"] = log.link->gap_s;
+  }
   json["resets"] = resets;
   json["recovery"] = recovery;
   json["active_sensing"] = {{"policy", active_sensing.policy},

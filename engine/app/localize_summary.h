@@ -13,6 +13,7 @@
 #include "engine/eval/localization_metrics.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/log/log_reader.h"
+#include "engine/net/reconnecting_source.h"
 
 namespace amloc {
 
@@ -65,6 +66,8 @@ struct LocalizeSummary {
     int other_sensor_scans = 0;
     int timestamps_backwards = 0;
     std::vector<std::int64_t> first_malformed_lines;  // line numbers, up to kMalformedListed
+    // A live robot with --reconnect: the drops it came back from.
+    std::optional<LinkGaps> link;
   } log;
   int resets = 0;  // times the belief died and restarted uniform
   double recovery = 0;

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Process-level tests of the live robot link over loopback (127.0.0.1 only).
-#   live_link_test.sh converge|kill|sigint AMLOC MAPS_DIR WORK_DIR
+#   live_link_test.sh converge|kill|sigint|reconnect AMLOC MAPS_DIR WORK_DIR
 # converge: a simulated robot in the corridor serves its stream as fast as the
 #   localizer reads; `amloc localize --connect` must finish normally, localized.
 # kill: the robot is killed (SIGKILL) mid-stream; the localizer must exit non-zero
 #   with the poses CSV and a summary marked "complete": false on disk.
 # sigint: the localizer gets SIGINT mid-stream; same expectations.
+# reconnect: the robot is killed mid-stream and a new one serves on the same port;
+#   `--reconnect 20` must carry the run on to a normal end, the gaps counted.
 set -u
 mode=$1 amloc=$2 maps=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
@@ -22,9 +24,11 @@ for _ in $(seq 100); do [ -s port.txt ] && break; sleep 0.1; done
 [ -s port.txt ] || fail "the simulator did not report its port"
 port=$(cat port.txt)
 
+reconnect=()
+[ "$mode" = reconnect ] && reconnect=(--reconnect 20)
 "$amloc" localize --map "$maps/corridor.yaml" --connect 127.0.0.1:"$port" --sensor sonar \
   --xy-res 0.2 --angles 72 --threads 2 --stall-timeout 5 --poses poses.csv --summary summary.json \
-  --quiet >loc.out 2>loc.err &
+  "${reconnect[@]}" --quiet >loc.out 2>loc.err &
 loc=$!
 
 if [ "$mode" = converge ]; then
@@ -50,7 +54,28 @@ for _ in $(seq 200); do
   sleep 0.1
 done
 [ "$(wc -l <poses.csv 2>/dev/null || echo 0)" -ge 6 ] || fail "no poses streamed"
-if [ "$mode" = kill ]; then
+if [ "$mode" = reconnect ]; then
+  kill -9 $sim; wait $sim 2>/dev/null
+  sleep 1
+  "$amloc" simulate --map "$maps/corridor.yaml" --start 9,2.8,180 --controller waypoints \
+    --waypoints "6,2.8 6,1.4 19,1.4" --seed 5 --duration 20 --serve 127.0.0.1:"$port" \
+    --speedup 4 --accept-timeout 20 --quiet >sim2.out 2>sim2.err &
+  sim=$!
+  wait $loc; rc=$?
+  wait $sim
+  [ $rc -eq 0 ] || fail "localize exited $rc across the reconnection"
+  python3 - <<'PY' || fail "reconnect summary check"
+import json
+s = json.load(open("summary.json"))
+assert s["complete"] is True, s
+assert s["log"]["reconnects"] >= 1, s["log"]
+assert 0 < s["log"]["reconnect_gap_s"] < 20, s["log"]
+rows = open("poses.csv").read().splitlines()
+assert len(rows) - 1 == s["steps"] and s["steps"] >= 40, (len(rows), s["steps"])
+print("reconnected", s["log"]["reconnects"], "times, after", s["log"]["reconnect_gap_s"], "s;", s["steps"], "updates")
+PY
+  exit 0
+elif [ "$mode" = kill ]; then
   kill -9 $sim
 else
   kill -INT $loc
