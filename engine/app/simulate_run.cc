@@ -175,6 +175,7 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
 
   bool scripted = true;  // the command-line controller still drives
   bool goto_active = false;
+  int command_lines = 0;  // lines the client has sent, numbering the replies' errors
   const Clock::time_point wall_start = Clock::now();
   while (sim.time() < options.duration_s - 1e-9) {
     if (scripted && options.stop_when_done && options.controller == ControllerKind::kWaypoints &&
@@ -185,18 +186,12 @@ Result<SimulateResult> RunSimulate(const SimulateOptions& options,
       std::vector<std::string> commands;
       Status received = server->Receive(commands);
       for (const std::string& text : commands) {
-        Result<RobotCommand> command = ParseRobotCommand(text);
-        std::string reply;
-        if (!command.ok()) {
-          reply = "# ERROR " + command.error().ToString();
-        } else {
-          if (command.value().kind == RobotCommand::Kind::kGoTo ||
-              command.value().kind == RobotCommand::Kind::kVelocity ||
-              command.value().kind == RobotCommand::Kind::kStop) {
-            scripted = false;
-            goto_active = command.value().kind == RobotCommand::Kind::kGoTo;
-          }
-          reply = ApplyRobotCommand(command.value(), sim);
+        RobotCommand::Kind kind = RobotCommand::Kind::kNone;
+        const std::string reply = AnswerRobotCommand(text, ++command_lines, sim, &kind);
+        if (kind == RobotCommand::Kind::kGoTo || kind == RobotCommand::Kind::kVelocity ||
+            kind == RobotCommand::Kind::kStop) {
+          scripted = false;
+          goto_active = kind == RobotCommand::Kind::kGoTo;
         }
         if (!reply.empty()) {
           say(SimulateEvent::Kind::kCommand, text + "  ->  " + reply);

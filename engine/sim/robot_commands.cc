@@ -85,14 +85,18 @@ Result<RobotCommand> ParseRobotCommand(const std::string& line) {
   return MakeError("", 0, name, "unknown command (SONAR, GOTO, VEL, STOP, PING)");
 }
 
-std::string ApplyRobotCommand(const RobotCommand& command, RobotSimulator& sim) {
+Result<std::string> ApplyRobotCommand(const RobotCommand& command, RobotSimulator& sim) {
   switch (command.kind) {
     case RobotCommand::Kind::kNone:
-      return "";
+      return std::string();
     case RobotCommand::Kind::kReadSonar:
-      if (sim.config().sensor != SensorKind::kSonar ||
-          command.sonar >= static_cast<int>(sim.sonar_rig().beams.size())) {
-        return "# ERROR SONAR: no sonar " + std::to_string(command.sonar);
+      if (sim.config().sensor != SensorKind::kSonar) {
+        return MakeError("", 0, "k", "this robot has no sonars (its sensor is a laser)");
+      }
+      if (command.sonar >= static_cast<int>(sim.sonar_rig().beams.size())) {
+        return MakeError("", 0, "k",
+                         "no sonar " + std::to_string(command.sonar) + "; the ring has 0 to " +
+                             std::to_string(sim.sonar_rig().beams.size() - 1));
       }
       sim.ReadOnlySonarNext(command.sonar);
       return "# OK SONAR " + std::to_string(command.sonar);
@@ -104,14 +108,30 @@ std::string ApplyRobotCommand(const RobotCommand& command, RobotSimulator& sim) 
       return Format("# OK VEL %.3f %.3f", command.a, command.b);
     case RobotCommand::Kind::kStop:
       sim.SetController(MakeVelocityController(Velocity{}));
-      return "# OK STOP";
+      return std::string("# OK STOP");
     case RobotCommand::Kind::kPing: {
       char buffer[48];
       std::snprintf(buffer, sizeof(buffer), "# PONG %.3f", sim.time());
-      return buffer;
+      return std::string(buffer);
     }
   }
-  return "";
+  return std::string();
+}
+
+std::string AnswerRobotCommand(const std::string& line, int command_line, RobotSimulator& sim,
+                               RobotCommand::Kind* kind) {
+  if (kind != nullptr) *kind = RobotCommand::Kind::kNone;
+  Result<RobotCommand> command = ParseRobotCommand(line);
+  Result<std::string> reply =
+      command.ok() ? ApplyRobotCommand(command.value(), sim) : Result<std::string>(command.error());
+  if (reply.ok()) {
+    if (kind != nullptr) *kind = command.value().kind;
+    return reply.value();
+  }
+  Error error = reply.error();
+  error.file = "client";
+  error.line = command_line;
+  return "# ERROR " + error.ToString();
 }
 
 }  // namespace amloc

@@ -27,8 +27,16 @@ struct RobotCommand {
 Result<RobotCommand> ParseRobotCommand(const std::string& line);
 
 // Applies `command` to `sim` and returns the reply line (a `#` comment, so the
-// stream stays a valid log): `# OK …` or `# ERROR …`.
-std::string ApplyRobotCommand(const RobotCommand& command, RobotSimulator& sim);
+// stream stays a valid log): `# OK …` or `# PONG t`; empty for kNone. An error
+// (naming the field) for a command this robot cannot carry out.
+Result<std::string> ApplyRobotCommand(const RobotCommand& command, RobotSimulator& sim);
+
+// Returns the reply to the command on line `command_line` (1-based, counted on
+// the connection) of the client: `# OK …`, `# PONG t`, or for a malformed or
+// impossible command `# ERROR client:N: field: message`; empty for a blank or
+// comment line. `kind`, when given, is set to the command's kind (kNone if refused).
+std::string AnswerRobotCommand(const std::string& line, int command_line, RobotSimulator& sim,
+                               RobotCommand::Kind* kind = nullptr);
 
 }  // namespace amloc
 

@@ -290,8 +290,9 @@ int FuzzRobotCommand(const std::uint8_t* data, std::size_t size) {
             "command error names no field");
       continue;
     }
-    const std::string reply = ApplyRobotCommand(command.value(), *sim.value());
-    Check(reply.empty() || reply[0] == '#', "reply is not a comment line");
+    const Result<std::string> reply = ApplyRobotCommand(command.value(), *sim.value());
+    Check(!reply.ok() || reply.value().empty() || reply.value()[0] == '#',
+          "reply is not a comment line");
     for (int step = 0; step < 4; ++step) sim.value()->Step(lines);
     lines.clear();
     Check(FinitePose(sim.value()->truth()) && FinitePose(sim.value()->odom()),

@@ -1,5 +1,6 @@
 amloc_add_test(sim_test
   SOURCES sim_random_test.cc clearance_map_test.cc robot_simulator_test.cc localize_sim_test.cc
-          office_map_test.cc campus_map_test.cc
+          office_map_test.cc campus_map_test.cc protocol_doc_test.cc
   LIBS amloc_test_support yaml-cpp)
-target_compile_definitions(sim_test PRIVATE AMLOC_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_compile_definitions(sim_test PRIVATE AMLOC_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+                                           AMLOC_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md")

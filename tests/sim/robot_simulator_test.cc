@@ -253,9 +253,10 @@ TEST_CASE("Remote commands: parse, read one sonar, go to a relative point, stop"
   auto sim = RobotSimulator::Create(test::RepoMap("corridor"), Quiet(Pose2{5, 2.25, 0}));
   REQUIRE(sim.ok());
   RobotSimulator& s = *sim.value();
-  CHECK(ApplyRobotCommand(ParseRobotCommand("SONAR 24").value(), s).rfind("# ERROR", 0) == 0);
-  CHECK(ApplyRobotCommand(ParseRobotCommand("SONAR 3").value(), s) == "# OK SONAR 3");
-  CHECK(ApplyRobotCommand(ParseRobotCommand("GOTO 2 1").value(), s).rfind("# OK GOTO", 0) == 0);
+  CHECK(AnswerRobotCommand("SONAR 24", 7, s) ==
+        "# ERROR client:7: k: no sonar 24; the ring has 0 to 23");
+  CHECK(AnswerRobotCommand("SONAR 3", 8, s) == "# OK SONAR 3");
+  CHECK(AnswerRobotCommand("GOTO 2 1", 9, s).rfind("# OK GOTO", 0) == 0);
   std::vector<LogRecord> records = ParseAll(test::RunFor(s, 0.5));
   const auto* sonar = std::get_if<SonarRecord>(&records[records.size() - 2]);
   REQUIRE(sonar != nullptr);
@@ -269,10 +270,10 @@ TEST_CASE("Remote commands: parse, read one sonar, go to a relative point, stop"
   REQUIRE(sonar != nullptr);
   CHECK(std::count_if(sonar->ranges.begin(), sonar->ranges.end(), [](double r) { return r > 0; }) ==
         24);
-  CHECK(ApplyRobotCommand(ParseRobotCommand("VEL 0.3 0").value(), s) == "# OK VEL 0.300 0.000");
+  CHECK(AnswerRobotCommand("VEL 0.3 0", 10, s) == "# OK VEL 0.300 0.000");
   test::RunFor(s, 18.0);
   CHECK(s.truth().x > 7.3);
-  ApplyRobotCommand(ParseRobotCommand("STOP").value(), s);
+  CHECK(AnswerRobotCommand("STOP", 11, s) == "# OK STOP");
   test::RunFor(s, 20.0);
   const Pose2 stopped = s.truth();
   test::RunFor(s, 22.0);
