@@ -51,22 +51,42 @@ std::string Seconds(double s) {
   return buffer;
 }
 
-// Resolves `address` to an IPv4 socket address.
-Result<sockaddr_in> Resolve(const HostPort& address) {
-  sockaddr_in out{};
-  out.sin_family = AF_INET;
-  out.sin_port = htons(static_cast<std::uint16_t>(address.port));
-  if (inet_pton(AF_INET, address.host.c_str(), &out.sin_addr) == 1) return out;
+// A resolved socket address, IPv4 or IPv6.
+struct SocketAddress {
+  sockaddr_storage storage{};
+  socklen_t length = 0;
+  int family = AF_INET;
+
+  const sockaddr* get() const { return reinterpret_cast<const sockaddr*>(&storage); }
+  // Returns the port (host byte order).
+  int port() const {
+    return ntohs(family == AF_INET6 ? reinterpret_cast<const sockaddr_in6*>(&storage)->sin6_port
+                                    : reinterpret_cast<const sockaddr_in*>(&storage)->sin_port);
+  }
+};
+
+// Resolves `address` (a name, an IPv4 or an IPv6 address) to a socket address:
+// IPv4 where the name has one (so "localhost" stays 127.0.0.1 for both ends), else IPv6.
+Result<SocketAddress> Resolve(const HostPort& address) {
   addrinfo hints{};
-  hints.ai_family = AF_INET;
   hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_NUMERICSERV;
   addrinfo* found = nullptr;
-  const int rc = getaddrinfo(address.host.c_str(), nullptr, &hints, &found);
+  const std::string port = std::to_string(address.port);
+  int rc = EAI_NONAME;
+  for (int family : {AF_INET, AF_INET6}) {
+    hints.ai_family = family;
+    rc = getaddrinfo(address.host.c_str(), port.c_str(), &hints, &found);
+    if (rc == 0 && found != nullptr) break;
+  }
   if (rc != 0 || found == nullptr) {
     return MakeError(address.ToString(), 0, "host",
                      std::string("cannot resolve: ") + gai_strerror(rc));
   }
-  out.sin_addr = reinterpret_cast<sockaddr_in*>(found->ai_addr)->sin_addr;
+  SocketAddress out;
+  std::memcpy(&out.storage, found->ai_addr, found->ai_addrlen);
+  out.length = found->ai_addrlen;
+  out.family = found->ai_family;
   freeaddrinfo(found);
   return out;
 }
@@ -111,6 +131,13 @@ Result<HostPort> ParseHostPort(const std::string& text, const std::string& field
   }
   HostPort out;
   out.host = text.substr(0, colon);
+  if (out.host.size() > 2 && out.host.front() == '[' && out.host.back() == ']') {
+    out.host = out.host.substr(1, out.host.size() - 2);  // [IPv6]:PORT
+  } else if (out.host.find_first_of(":[]") != std::string::npos) {
+    return MakeError("", 0, field,
+                     "expected HOST:PORT with an IPv6 host in brackets ([::1]:PORT), got '" +
+                         text + "'");
+  }
   const std::string port = text.substr(colon + 1);
   char* end = nullptr;
   errno = 0;
@@ -133,17 +160,17 @@ TcpLineSource::~TcpLineSource() {
 
 Result<std::unique_ptr<TcpLineSource>> TcpLineSource::Connect(const HostPort& address,
                                                               const LinkTimeouts& timeouts) {
-  Result<sockaddr_in> resolved = Resolve(address);
+  Result<SocketAddress> resolved = Resolve(address);
   if (!resolved.ok()) return resolved.error();
   const std::string name = address.ToString();
   const Clock::time_point deadline = DeadlineIn(timeouts.connect_s);
   std::string last_error = "timed out";
   while (true) {
-    const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    const SocketAddress& sa = resolved.value();
+    const int fd = socket(sa.family, SOCK_STREAM | SOCK_CLOEXEC, 0);
     if (fd < 0) return LinkError(name, "socket: " + ErrnoText(errno));
     SetNonBlocking(fd);
-    const sockaddr_in& sa = resolved.value();
-    int rc = connect(fd, reinterpret_cast<const sockaddr*>(&sa), sizeof(sa));
+    int rc = connect(fd, sa.get(), sa.length);
     if (rc != 0 && errno == EINPROGRESS) {
       const int ready = WaitFor(fd, POLLOUT, deadline);
       int error = ETIMEDOUT;
@@ -239,23 +266,23 @@ TcpLineServer::~TcpLineServer() {
 
 Result<std::unique_ptr<TcpLineServer>> TcpLineServer::Listen(const HostPort& address,
                                                              const LinkTimeouts& timeouts) {
-  Result<sockaddr_in> resolved = Resolve(address);
+  Result<SocketAddress> resolved = Resolve(address);
   if (!resolved.ok()) return resolved.error();
-  const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  SocketAddress sa = resolved.value();
+  const int fd = socket(sa.family, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return LinkError(address.ToString(), "socket: " + ErrnoText(errno));
   const int one = 1;
   setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
-  sockaddr_in sa = resolved.value();
-  if (bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof(sa)) != 0 || listen(fd, 1) != 0) {
+  if (bind(fd, sa.get(), sa.length) != 0 || listen(fd, 1) != 0) {
     const int error = errno;
     close(fd);
     return LinkError(address.ToString(), "cannot listen: " + ErrnoText(error));
   }
-  socklen_t len = sizeof(sa);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len);
+  sa.length = sizeof(sa.storage);
+  getsockname(fd, reinterpret_cast<sockaddr*>(&sa.storage), &sa.length);
   SetNonBlocking(fd);
   HostPort bound = address;
-  bound.port = ntohs(sa.sin_port);
+  bound.port = sa.port();
   return std::unique_ptr<TcpLineServer>(new TcpLineServer(fd, bound, timeouts));
 }
 

@@ -22,12 +22,15 @@ inline constexpr const char* kEndOfStreamLine = "# END";
 struct HostPort {
   std::string host = "127.0.0.1";
   int port = 0;
-  // Returns "host:port".
-  std::string ToString() const { return host + ":" + std::to_string(port); }
+  // Returns "host:port", an IPv6 host in brackets ("[::1]:5000").
+  std::string ToString() const {
+    const bool ipv6 = host.find(':') != std::string::npos;
+    return (ipv6 ? "[" + host + "]" : host) + ":" + std::to_string(port);
+  }
 };
 
-// Returns HOST:PORT parsed (port 0–65535; 0 lets a server pick one), or an error
-// naming `field`.
+// Returns HOST:PORT parsed (port 0–65535; 0 lets a server pick one; an IPv6
+// host in brackets, [::1]:PORT), or an error naming `field`.
 Result<HostPort> ParseHostPort(const std::string& text, const std::string& field = "address");
 
 struct LinkTimeouts {

@@ -44,6 +44,30 @@ TEST_CASE("HOST:PORT parsing") {
   CHECK_FALSE(ParseHostPort("127.0.0.1:99999").ok());
   CHECK_FALSE(ParseHostPort(":5").ok());
   CHECK_FALSE(ParseHostPort("host:5x").ok());
+  CHECK(ParseHostPort("[::1]:5000").value().host == "::1");
+  CHECK(ParseHostPort("[::1]:5000").value().ToString() == "[::1]:5000");
+  CHECK_FALSE(ParseHostPort("::1:5000").ok());  // IPv6 goes in brackets
+}
+
+TEST_CASE("A stream runs over IPv6 as over IPv4") {
+  auto listened = TcpLineServer::Listen(HostPort{"::1", 0}, Short());
+  REQUIRE(listened.ok());
+  auto server = std::move(listened).value();
+  CHECK(server->name() == "[::1]:" + std::to_string(server->port()));
+  std::thread robot([&] {
+    REQUIRE(server->Accept(2.0).ok());
+    REQUIRE(server->Send("ODOM 1 0 0 0 0 0").ok());
+    REQUIRE(server->Send(std::string(kEndOfStreamLine)).ok());
+    REQUIRE(server->Flush().ok());
+    server->CloseClient();
+  });
+  auto source = TcpLineSource::Connect(HostPort{"::1", server->port()}, Short());
+  REQUIRE(source.ok());
+  CHECK(source.value()->NextLine().value() == "ODOM 1 0 0 0 0 0");
+  CHECK(source.value()->NextLine().value() == "# END");
+  CHECK_FALSE(source.value()->NextLine().has_value());
+  robot.join();
+  CHECK(source.value()->ended_normally());
 }
 
 TEST_CASE("A stream that ends normally is read to its end-of-stream line") {
