@@ -47,7 +47,8 @@ Status LocalizeWriter::Open(std::optional<std::uint64_t> resume_bytes) {
                     ErrorCode::kIo);
   }
   const std::string header =
-      "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor\n";
+      "step,time_s,x_m,y_m,theta_rad,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,"
+      "sensor\n";
   poses_ << header;
   poses_bytes_ = header.size();
   return Status();

@@ -14,9 +14,9 @@ nlohmann::json LocalizeSummary::ToJson() const {
   json["complete"] = complete;
   if (!stopped.empty()) json["stopped"] = stopped;
   json["steps"] = steps;
-  json["final"] = {{"x", final_pose.x},
-                   {"y", final_pose.y},
-                   {"theta", final_pose.theta},
+  json["final"] = {{"x_m", final_pose.x},
+                   {"y_m", final_pose.y},
+                   {"theta_rad", final_pose.theta},
                    {"entropy", final_entropy}};
   json["first_within_step"] = OrNull(metrics.first_within_step);
   json["fraction_within_after_first"] = OrNull(metrics.fraction_within_after_first);
@@ -31,7 +31,7 @@ nlohmann::json LocalizeSummary::ToJson() const {
                     {"model_s", timing.model_s},
                     {"per_update_ms", timing.per_update_ms}};
   json["grid"] = {{"nx", grid.nx},         {"ny", grid.ny},
-                  {"ntheta", grid.ntheta}, {"xy_res", grid.xy_res},
+                  {"ntheta", grid.ntheta}, {"xy_res_m", grid.xy_res},
                   {"cells", grid.cells},   {"free_xy_cells", grid.free_xy_cells}};
   json["representation"] = {{"name", representation.name}};
   if (representation.name == "adaptive") {
@@ -47,7 +47,7 @@ nlohmann::json LocalizeSummary::ToJson() const {
   json["sensor"] = {{"kind", sensor.kind},
                     {"beams", sensor.beams},
                     {"range_tables", sensor.range_tables},
-                    {"max_range", sensor.max_range},
+                    {"max_range_m", sensor.max_range},
                     {"bins", sensor.bins}};
   json["readings"] = {{"used", readings.used},
                       {"not_finite", readings.not_finite},

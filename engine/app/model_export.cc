@@ -29,7 +29,9 @@ Status WritePerSensorTables(const std::string& path, const RangeTableSet& set) {
                   {static_cast<std::int64_t>(sensors), g.ntheta(), g.ny(), g.nx()});
 }
 
-nlohmann::json PoseJson(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
+nlohmann::json PoseJson(const Pose2& p) {
+  return {{"x_m", p.x}, {"y_m", p.y}, {"theta_rad", p.theta}};
+}
 
 }  // namespace
 

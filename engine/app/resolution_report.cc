@@ -53,12 +53,12 @@ RunColumns ColumnsOf(const std::vector<ResolutionRow>& rows) {
 
 Status WriteResolutionCsv(const std::string& path, const std::vector<ResolutionRow>& rows) {
   std::string csv =
-      "xy_res,angles,nx,ny,cells,status,representation,memory_mb,peak_rss_mb,per_update_ms,first_"
+      "xy_res_m,angles,nx,ny,cells,status,representation,memory_mb,peak_rss_mb,per_update_ms,first_"
       "updates_ms,model_"
       "s,"
       "total_s,steps,first_within_step,converged_step,fraction_within_after_first,median_error_xy_"
       "m,"
-      "mode_first_collapsed_step,mode_fraction_collapsed_after_first,final_x,final_y,final_theta,"
+      "mode_first_collapsed_step,mode_fraction_collapsed_after_first,final_x_m,final_y_m,final_theta_rad,"
       "note\n";
   for (const ResolutionRow& r : rows) {
     const LocalizationMetrics& m = r.metrics;
@@ -86,7 +86,7 @@ nlohmann::json ResolutionRowsJson(const std::vector<ResolutionRow>& rows) {
   nlohmann::json grid_rows = nlohmann::json::array();
   for (const ResolutionRow& r : rows) {
     grid_rows.push_back(
-        {{"xy_res", r.xy_res},
+        {{"xy_res_m", r.xy_res},
          {"angles", r.angles},
          {"nx", r.nx},
          {"ny", r.ny},
@@ -106,9 +106,9 @@ nlohmann::json ResolutionRowsJson(const std::vector<ResolutionRow>& rows) {
          {"fraction_within_after_first", OrNull(r.metrics.fraction_within_after_first)},
          {"median_error_xy_m", OrNull(r.metrics.median_error_xy_m)},
          {"final",
-          {{"x", OrNull(FinalOf(r, &Pose2::x))},
-           {"y", OrNull(FinalOf(r, &Pose2::y))},
-           {"theta", OrNull(FinalOf(r, &Pose2::theta))}}},
+          {{"x_m", OrNull(FinalOf(r, &Pose2::x))},
+           {"y_m", OrNull(FinalOf(r, &Pose2::y))},
+           {"theta_rad", OrNull(FinalOf(r, &Pose2::theta))}}},
          {"mode_first_collapsed_step", OrNull(r.mode.first_collapsed_step)},
          {"mode_fraction_collapsed_after_first", OrNull(r.mode.fraction_collapsed_after_first)}});
   }

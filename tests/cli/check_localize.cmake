@@ -23,7 +23,7 @@ endif()
 file(STRINGS "${WORK_DIR}/poses.csv" rows)
 list(LENGTH rows n)
 list(GET rows 0 header)
-if(NOT header STREQUAL "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor")
+if(NOT header STREQUAL "step,time_s,x_m,y_m,theta_rad,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor")
   message(FATAL_ERROR "poses.csv header: ${header}")
 endif()
 if(NOT n EQUAL 61)
@@ -35,10 +35,10 @@ if(NOT last MATCHES "^60,")
 endif()
 
 file(READ "${WORK_DIR}/summary.json" json)
-json_require("${json}" summary.json steps final.x final.y final.theta final.entropy
+json_require("${json}" summary.json steps final.x_m final.y_m final.theta_rad final.entropy
              first_within_step fraction_within_after_first converged_step error_final.xy_m
              error_final.theta_deg timing.total_s timing.per_update_ms grid.nx grid.ny
-             grid.ntheta grid.xy_res grid.cells backend)
+             grid.ntheta grid.xy_res_m grid.cells backend)
 string(JSON steps GET "${json}" steps)
 string(JSON first GET "${json}" first_within_step)
 string(JSON ntheta GET "${json}" grid ntheta)

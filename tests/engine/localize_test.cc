@@ -52,7 +52,7 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
   CHECK(s.at("resets").get<int>() == 0);
 
   // The summary's fields.
-  for (const char* key : {"x", "y", "theta", "entropy"}) {
+  for (const char* key : {"x_m", "y_m", "theta_rad", "entropy"}) {
     INFO(key);
     CHECK(s.at("final").at(key).is_number());
   }
@@ -62,7 +62,7 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
   CHECK(s.at("timing").at("per_update_ms").get<double>() > 0);
   const nlohmann::json& grid = s.at("grid");
   CHECK(grid.at("ntheta").get<int>() == 72);
-  CHECK(grid.at("xy_res").get<double>() == Approx(0.2));
+  CHECK(grid.at("xy_res_m").get<double>() == Approx(0.2));
   const long nx = grid.at("nx").get<long>(), ny = grid.at("ny").get<long>();
   CHECK(nx > 150);  // the map is about 40 m × 37 m
   CHECK(ny > 150);
@@ -82,7 +82,8 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
   std::getline(csv, line);
   const std::vector<std::string> header = Split(line, ',');
   CHECK(line ==
-        "step,time,x,y,theta,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,sensor");
+        "step,time_s,x_m,y_m,theta_rad,entropy,error_xy_m,error_theta_deg,mode_mass,readings_used,"
+        "sensor");
   std::vector<std::string> last;
   int rows = 0;
   while (std::getline(csv, line)) {
@@ -96,8 +97,8 @@ TEST_CASE("RunLocalize: global localization on the Intel log converges") {
   }
   CHECK(rows == 60);
   REQUIRE(last.size() == header.size());
-  CHECK(std::stod(last[2]) == Approx(s["final"]["x"].get<double>()).margin(1e-4));
-  CHECK(std::stod(last[3]) == Approx(s["final"]["y"].get<double>()).margin(1e-4));
+  CHECK(std::stod(last[2]) == Approx(s["final"]["x_m"].get<double>()).margin(1e-4));
+  CHECK(std::stod(last[3]) == Approx(s["final"]["y_m"].get<double>()).margin(1e-4));
   CHECK(std::stod(last[6]) == Approx(s["error_final"]["xy_m"].get<double>()).margin(1e-4));
 }
 

@@ -154,13 +154,13 @@ TEST_CASE("The resolution study writes a row per grid, refusals included, and it
   }
   CHECK(refused == 1);
   CHECK(grids[0]["status"] == "ok");
-  CHECK(grids[0]["xy_res"] == 0.5);
+  CHECK(grids[0]["xy_res_m"] == 0.5);
   CHECK(grids[0]["angles"] == 12);
   CHECK(grids.back()["status"] == "refused");
-  CHECK(grids.back()["xy_res"] == 0.25);
+  CHECK(grids.back()["xy_res_m"] == 0.25);
   CHECK(grids.back()["angles"] == 36);
   const std::string csv = test::ReadBytes(dir + "/resolutions.csv");
-  for (const char* column : {"xy_res", "angles", "cells", "memory_mb", "per_update_ms",
+  for (const char* column : {"xy_res_m", "angles", "cells", "memory_mb", "per_update_ms",
                              "converged_step", "fraction_within_after_first", "median_error_xy_m",
                              "first_within_step", "peak_rss_mb", "status", "representation"}) {
     CHECK(csv.substr(0, csv.find('\n')).find(column) != std::string::npos);
