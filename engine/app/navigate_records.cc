@@ -23,11 +23,11 @@ std::string Fmt(const char* format, ...) {
 
 NavigateRecords::NavigateRecords()
     : path_csv_(
-          "time_s,true_x,true_y,true_theta_deg,odom_x,odom_y,odom_theta_deg,est_x,est_y,est_"
-          "theta_deg\n"),
+          "time_s,true_x_m,true_y_m,true_theta_deg,odom_x_m,odom_y_m,odom_theta_deg,est_x_m,"
+          "est_y_m,est_theta_deg\n"),
       belief_csv_(
-          "scan,time_s,entropy,est_x,est_y,est_theta_deg,error_xy_m,error_theta_deg,mass_near_"
-          "truth,mode_mass\n"),
+          "scan,time_s,entropy,est_x_m,est_y_m,est_theta_deg,error_xy_m,error_theta_deg,mass_"
+          "near_truth,mode_mass\n"),
       decisions_csv_(
           "decision,time_s,reason,ahead_m,left_m,expected_entropy,cost,objective,prior_entropy,"
           "entropy_now,components,evaluated,fit_ms,occupancy_ms,cost_ms,entropy_ms,total_ms\n") {}

@@ -4,7 +4,7 @@ namespace amloc {
 namespace {
 
 nlohmann::json PoseJson(const Pose2& p) {
-  return {{"x", p.x}, {"y", p.y}, {"theta_deg", RadiansToDegrees(p.theta)}};
+  return {{"x_m", p.x}, {"y_m", p.y}, {"theta_deg", RadiansToDegrees(p.theta)}};
 }
 
 }  // namespace
