@@ -26,6 +26,10 @@ struct SimulateArgs {
   bool quiet = false;
   double rot_bias_deg_per_m = 0;
   double rot_sigma_deg_per_sqrt_m = RadiansToDegrees(OdometryError{}.rot_sigma_per_sqrt_m);
+  // Angles typed in degrees, turned into the engine's radians before the run.
+  double sonar_spacing_deg = RadiansToDegrees(SonarRingSpec{}.spacing);
+  double sonar_cone_deg = RadiansToDegrees(SonarRingSpec{}.cone_width);
+  double rot_sigma_deg_per_sqrt_rad = RadiansToDegrees(OdometryError{}.rot_sigma_per_sqrt_rad);
 };
 
 int RunSimulateCommand(SimulateArgs& args) {
@@ -53,6 +57,9 @@ int RunSimulateCommand(SimulateArgs& args) {
   o.wall_follow.right_hand = args.wall_side == "right";
   o.config.odometry.rot_bias_per_m = DegreesToRadians(args.rot_bias_deg_per_m);
   o.config.odometry.rot_sigma_per_sqrt_m = DegreesToRadians(args.rot_sigma_deg_per_sqrt_m);
+  o.config.odometry.rot_sigma_per_sqrt_rad = DegreesToRadians(args.rot_sigma_deg_per_sqrt_rad);
+  o.config.sonar.spacing = DegreesToRadians(args.sonar_spacing_deg);
+  o.config.sonar.cone_width = DegreesToRadians(args.sonar_cone_deg);
   if (args.no_noise) {
     o.config.sonar_noise = RangeNoise::None();
     o.config.laser_noise = RangeNoise::None();
@@ -150,8 +157,9 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
   command->add_option("--sensor", args->sensor, "Range sensor: sonar (B21 ring) or laser (FLASER)")
       ->check(CLI::IsMember({"sonar", "laser"}));
   command->add_option("--sonars", c.sonar.count, "Sonars in the ring")->check(InRange(1, 360));
-  command->add_option("--sonar-spacing", c.sonar.spacing, "Angle between sonars (rad)");
-  command->add_option("--sonar-cone", c.sonar.cone_width, "Sonar cone, full opening angle (rad)")
+  command->add_option("--sonar-spacing", args->sonar_spacing_deg, "Angle between sonars (deg)");
+  command
+      ->add_option("--sonar-cone", args->sonar_cone_deg, "Sonar cone, full opening angle (deg)")
       ->check(NonNegative());
   command->add_option("--sonar-max-range", c.sonar.max_range, "Sonar maximum range (m)")
       ->check(Positive());
@@ -185,8 +193,9 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
                    "Odometry error: std. dev. of the distance after 1 m (grows with sqrt)")
       ->check(NonNegative());
   command
-      ->add_option("--odom-rot-sigma", oe.rot_sigma_per_sqrt_rad,
-                   "Odometry error: std. dev. (rad) of the heading after turning 1 rad")
+      ->add_option("--odom-rot-sigma", args->rot_sigma_deg_per_sqrt_rad,
+                   "Odometry error: std. dev. (deg) of the heading after turning 1 rad (57.3 deg; "
+                   "grows with sqrt)")
       ->check(NonNegative());
   command
       ->add_option("--odom-drift-sigma", args->rot_sigma_deg_per_sqrt_m,
