@@ -129,7 +129,8 @@ Status ResolveSensorFromLog(const CommonOptions& raw, const std::string& log_pat
                             bool quiet, WorldOptions& options) {
   if (raw.sensor != "auto" || log_path.empty()) return Status();
   std::error_code error;
-  if (std::filesystem::exists(log_path, error) && !std::filesystem::is_regular_file(log_path, error)) {
+  if (std::filesystem::exists(log_path, error) &&
+      !std::filesystem::is_regular_file(log_path, error)) {
     // A pipe can be read once: the first scan read here would be lost to the run.
     return MakeError(log_path, 0, "sensor",
                      "the log is not a regular file (a pipe?), and auto would read its first scan "

@@ -158,8 +158,7 @@ CommandRunner AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"sonar", "laser"}));
   command->add_option("--sonars", c.sonar.count, "Sonars in the ring")->check(InRange(1, 360));
   command->add_option("--sonar-spacing", args->sonar_spacing_deg, "Angle between sonars (deg)");
-  command
-      ->add_option("--sonar-cone", args->sonar_cone_deg, "Sonar cone, full opening angle (deg)")
+  command->add_option("--sonar-cone", args->sonar_cone_deg, "Sonar cone, full opening angle (deg)")
       ->check(NonNegative());
   command->add_option("--sonar-max-range", c.sonar.max_range, "Sonar maximum range (m)")
       ->check(Positive());

@@ -47,12 +47,12 @@ Status ActiveDriver::AfterScan(double now, const Belief& belief, double entropy,
     params.seed = options_.seed * 1000003ull + static_cast<std::uint64_t>(decisions_);
     params.threads = options_.world.backend.threads;
     validation_.Add(decisions_, now,
-                    ValidateDecision(d, belief, grid_map, world_.model,
-                                     options_.world.noise, options_.nav.alpha, params));
+                    ValidateDecision(d, belief, grid_map, world_.model, options_.world.noise,
+                                     options_.nav.alpha, params));
   }
   if (!options_.figures_dir.empty() && decisions_ <= options_.figure_decisions) {
-    Status written = WriteDecisionFigures(options_.figures_dir, decisions_, d, belief,
-                                          grid_map, truth_grid, estimate);
+    Status written = WriteDecisionFigures(options_.figures_dir, decisions_, d, belief, grid_map,
+                                          truth_grid, estimate);
     if (!written.ok()) return written;
   }
   Follow(d);

@@ -69,7 +69,8 @@ Result<ActiveSensingStudyResult> RunActiveSensingStudy(const ActiveSensingStudyO
   summary["log"] = input.log_path;
   summary["readings"] = length;
   summary["start_scans"] = starts;
-  summary["grid"] = {{"xy_res_m", options.base.world.xy_res}, {"angles", options.base.world.angles}};
+  summary["grid"] = {{"xy_res_m", options.base.world.xy_res},
+                     {"angles", options.base.world.angles}};
   summary["tolerance"] = {{"xy_m", options.base.tolerance.xy_m},
                           {"theta_deg", options.base.tolerance.theta_deg}};
   std::map<std::string,

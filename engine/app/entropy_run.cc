@@ -114,8 +114,8 @@ Result<EntropyReport> SparseEntropy(const SparseBeliefData& belief, const std::s
   EntropyRequest exhaustive;
   exhaustive.method = EntropyMethod::kExhaustive;
   exhaustive.sensors = sensors;
-  const EntropyReport sum = ComputeExpectedEntropies(reference->backend(), *grid,
-                                                     *world.value().model, exhaustive);
+  const EntropyReport sum =
+      ComputeExpectedEntropies(reference->backend(), *grid, *world.value().model, exhaustive);
   report.validation = CompareWithExhaustive(report, sum.expected_entropy, sum.time_ms);
   return report;
 }

@@ -67,8 +67,8 @@ Status WriteCheckpoint(const std::string& path, const CheckpointState& c, const 
   j["poses_bytes"] = c.poses_bytes;
   // Read the previous array's name before the new JSON replaces it.
   std::filesystem::path previous;
-  if (Result<Json> old = ReadSidecar(path, kFormat); old.ok() && old.value().contains("array") &&
-                                                     old.value()["array"].is_string()) {
+  if (Result<Json> old = ReadSidecar(path, kFormat);
+      old.ok() && old.value().contains("array") && old.value()["array"].is_string()) {
     previous = std::filesystem::path(path).parent_path() / old.value()["array"].get<std::string>();
   }
   s = WriteTextFileAtomically(path, j.dump(1) + "\n");
@@ -88,14 +88,14 @@ Result<LocalizeCheckpoint> ReadCheckpoint(const std::string& path) {
   std::vector<int> readings;
   std::vector<std::vector<Json>> errors;
   std::string array;
-  for (Status s : {Read(j, "step", path, c.step), Read(j, "fingerprint", path, c.fingerprint),
-                   Read(j, "readings", path, readings), Read(j, "errors", path, errors),
-                   Read(j, "mode_masses", path, c.mode_masses),
-                   Read(j, "timestamps_backwards", path, c.timestamps_backwards),
-                   Read(j, "resets", path, c.resets),
-                   Read(j, "filter_seconds", path, c.filter_seconds),
-                   Read(j, "selector_state", path, c.selector_state),
-                   Read(j, "poses_bytes", path, c.poses_bytes), Read(j, "array", path, array)}) {
+  for (Status s :
+       {Read(j, "step", path, c.step), Read(j, "fingerprint", path, c.fingerprint),
+        Read(j, "readings", path, readings), Read(j, "errors", path, errors),
+        Read(j, "mode_masses", path, c.mode_masses),
+        Read(j, "timestamps_backwards", path, c.timestamps_backwards),
+        Read(j, "resets", path, c.resets), Read(j, "filter_seconds", path, c.filter_seconds),
+        Read(j, "selector_state", path, c.selector_state),
+        Read(j, "poses_bytes", path, c.poses_bytes), Read(j, "array", path, array)}) {
     if (!s.ok()) return s.error();
   }
   if (readings.size() != 4) return MakeError(path, 0, "readings", "must hold 4 counts");

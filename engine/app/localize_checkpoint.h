@@ -45,8 +45,7 @@ struct LocalizeCheckpoint {
 };
 
 // Writes `state` and `belief` as described above; errors name the file.
-Status WriteCheckpoint(const std::string& path, const CheckpointState& state,
-                       const Belief& belief);
+Status WriteCheckpoint(const std::string& path, const CheckpointState& state, const Belief& belief);
 
 // Returns the checkpoint in `path`; errors name the file and the field.
 Result<LocalizeCheckpoint> ReadCheckpoint(const std::string& path);

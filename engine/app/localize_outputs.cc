@@ -29,8 +29,8 @@ Status LocalizeWriter::Open(std::optional<std::uint64_t> resume_bytes) {
     const std::uintmax_t size = std::filesystem::file_size(outputs_.poses_csv, error);
     if (error || size < *resume_bytes) {
       return MakeError(outputs_.poses_csv, 0, "poses_csv",
-                       "holds fewer rows than the checkpoint's " +
-                           std::to_string(*resume_bytes) + " bytes; resume needs the run's own");
+                       "holds fewer rows than the checkpoint's " + std::to_string(*resume_bytes) +
+                           " bytes; resume needs the run's own");
     }
     std::filesystem::resize_file(outputs_.poses_csv, *resume_bytes, error);
     poses_.open(outputs_.poses_csv, std::ios::app);

@@ -216,8 +216,8 @@ void LocalizeSession::Replay(const ScanEvent& scan) {
   Remember(scan, estimate, filter_->Entropy(), world);
 }
 
-void LocalizeSession::Remember(const ScanEvent& scan, const PoseEstimate& estimate,
-                               double entropy, const Pose2& world) {
+void LocalizeSession::Remember(const ScanEvent& scan, const PoseEstimate& estimate, double entropy,
+                               const Pose2& world) {
   last_world_ = world;
   last_entropy_ = entropy;
   last_truth_grid_.reset();
@@ -330,8 +330,8 @@ Result<LocalizeSummary> LocalizeSession::Finish(const ScanReader& reader,
   s.sensor = {SensorKindName(model.rig.kind), model.rig.beams.size(), model.tables->tables.size(),
               model.rig.binning.max_range, model.rig.binning.num_bins()};
   s.readings = readings_;
-  s.log = {options_.input.source(), reader.stats(), reader.ignored_other_kind(),
-           timestamps_backwards_, first_malformed, std::nullopt};
+  s.log = {options_.input.source(), reader.stats(),  reader.ignored_other_kind(),
+           timestamps_backwards_,   first_malformed, std::nullopt};
   if (link != nullptr) s.log.link = *link;
   s.resets = resets_before_ + filter_->resets();
   s.recovery = options_.recovery;
@@ -434,9 +434,9 @@ Result<LocalizeSummary> RunLocalize(const LocalizeOptions& options,
                                   " in all, counted in the summary)"});
   }
   if (!failure && session.Replaying()) {
-    failure = MakeError(options.resume, 0, "resume",
-                        "the log ends after " + std::to_string(steps) +
-                            " updates, before the checkpoint's");
+    failure = MakeError(
+        options.resume, 0, "resume",
+        "the log ends after " + std::to_string(steps) + " updates, before the checkpoint's");
   }
   if (failure) {
     if (!prepared) return *failure;

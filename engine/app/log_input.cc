@@ -14,16 +14,16 @@ Result<ScanReader> OpenLogInput(const LogInput& input, SensorKind kind,
     Result<std::unique_ptr<TcpLineSource>> connected =
         ConnectToRobot(input.connect, "connect", input.stall_timeout_s);
     if (!connected.ok()) return connected.error();
-    return ScanReader(
-        std::make_unique<LogReader>(std::move(connected).value(), LogFormat::kCarmen), kind);
+    return ScanReader(std::make_unique<LogReader>(std::move(connected).value(), LogFormat::kCarmen),
+                      kind);
   }
   Result<HostPort> address = ParseHostPort(input.connect, "connect");
   if (!address.ok()) return address.error();
   LinkTimeouts timeouts;
   timeouts.stall_s = input.stall_timeout_s;
-  Result<std::unique_ptr<ReconnectingSource>> connected = ReconnectingSource::Connect(
-      address.value(), timeouts, input.reconnect_s,
-      gaps ? std::move(gaps) : std::make_shared<LinkGaps>());
+  Result<std::unique_ptr<ReconnectingSource>> connected =
+      ReconnectingSource::Connect(address.value(), timeouts, input.reconnect_s,
+                                  gaps ? std::move(gaps) : std::make_shared<LinkGaps>());
   if (!connected.ok()) return connected.error();
   return ScanReader(std::make_unique<LogReader>(std::move(connected).value(), LogFormat::kCarmen),
                     kind);

@@ -39,11 +39,11 @@ void NavigateRecords::AddScan(const ScanRecord& r) {
   path_csv_ += Fmt("%.2f,%.4f,%.4f,%.2f,%.4f,%.4f,%.2f,%.4f,%.4f,%.2f\n", r.time_s, t.x, t.y,
                    RadiansToDegrees(t.theta), o.x, o.y, RadiansToDegrees(o.theta), e.x, e.y,
                    RadiansToDegrees(e.theta));
-  belief_csv_ += Fmt("%d,%.2f,%.5f,%.4f,%.4f,%.2f,%.4f,%.2f,%.5f,%.5f\n", r.scan, r.time_s,
-                     r.entropy, e.x, e.y, RadiansToDegrees(e.theta),
-                     PositionDistance(r.estimate.pose, r.truth_grid),
-                     RadiansToDegrees(HeadingDistance(r.estimate.pose, r.truth_grid)),
-                     r.mass_near_truth, r.estimate.mode_mass);
+  belief_csv_ +=
+      Fmt("%d,%.2f,%.5f,%.4f,%.4f,%.2f,%.4f,%.2f,%.5f,%.5f\n", r.scan, r.time_s, r.entropy, e.x,
+          e.y, RadiansToDegrees(e.theta), PositionDistance(r.estimate.pose, r.truth_grid),
+          RadiansToDegrees(HeadingDistance(r.estimate.pose, r.truth_grid)), r.mass_near_truth,
+          r.estimate.mode_mass);
   truth_path_.push_back({r.truth_grid.x, r.truth_grid.y});
   estimate_path_.push_back({r.estimate.pose.x, r.estimate.pose.y});
 }
@@ -51,12 +51,11 @@ void NavigateRecords::AddScan(const ScanRecord& r) {
 void NavigateRecords::AddDecision(int decision, double time_s, ReplanReason reason,
                                   const NavDecision& d, double entropy, const Pose2& truth_grid) {
   decision_marks_.push_back({truth_grid.x, truth_grid.y});
-  decisions_csv_ +=
-      Fmt("%d,%.2f,%s,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%d,%.2f,%.2f,%.2f,%.2f,%.2f\n",
-          decision, time_s, ReplanReasonName(reason).c_str(), d.ahead, d.left,
-          d.best_expected_entropy, d.best_cost, d.best_objective, d.prior_entropy, entropy,
-          d.mixture.size(), d.evaluated, d.fit_ms, d.occupancy_ms, d.cost_ms, d.entropy_ms,
-          d.total_ms);
+  decisions_csv_ += Fmt(
+      "%d,%.2f,%s,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%d,%.2f,%.2f,%.2f,%.2f,%.2f\n", decision,
+      time_s, ReplanReasonName(reason).c_str(), d.ahead, d.left, d.best_expected_entropy,
+      d.best_cost, d.best_objective, d.prior_entropy, entropy, d.mixture.size(), d.evaluated,
+      d.fit_ms, d.occupancy_ms, d.cost_ms, d.entropy_ms, d.total_ms);
 }
 
 Status NavigateRecords::WriteCsvs(const std::string& path_csv, const std::string& belief_csv,

@@ -75,8 +75,8 @@ Result<NavigateFilter> MakeNavigateFilter(const NavigateOptions& options, const 
     summary.backend_warnings.push_back(message);
   };
   if (options.world.representation == Representation::kAdaptive) {
-    Result<LocalizeFilter> run = BuildLocalizeFilter(world.grid_map, world.model->rig,
-                                                     options.world, {}, warn);
+    Result<LocalizeFilter> run =
+        BuildLocalizeFilter(world.grid_map, world.model->rig, options.world, {}, warn);
     if (!run.ok()) return run.error();
     made.adaptive = std::move(run).value();
     Status fits = made.adaptive.adaptive->CheckDenseFits();

@@ -41,7 +41,10 @@ nlohmann::json NavigateSummary::ToJson() const {
         {"emergency_stops", sim.emergency_stops},
         {"min_clearance_m", sim.min_clearance_m}}},
       {"grid",
-       {{"nx", grid.nx()}, {"ny", grid.ny()}, {"ntheta", grid.ntheta()}, {"xy_res_m", grid.xy_res()}}},
+       {{"nx", grid.nx()},
+        {"ny", grid.ny()},
+        {"ntheta", grid.ntheta()},
+        {"xy_res_m", grid.xy_res()}}},
       {"backend", backend},
       {"representation", representation},
   };

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/eval/localization_metrics.h"
 #include "engine/app/nav_policy.h"
 #include "engine/app/validation_tally.h"
 #include "engine/common/pose.h"
+#include "engine/eval/localization_metrics.h"
 #include "engine/grid/grid_geometry.h"
 #include "engine/sim/robot_simulator.h"
 

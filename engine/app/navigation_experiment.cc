@@ -63,7 +63,10 @@ nlohmann::json NavigationExperimentSummary::ToJson() const {
            {{"mass", success_mass}, {"xy_m", tolerance.xy_m}, {"theta_deg", tolerance.theta_deg}}},
           {"medians", "over the successful runs; null when none succeeded"},
           {"grid",
-           {{"nx", grid.nx()}, {"ny", grid.ny()}, {"ntheta", grid.ntheta()}, {"xy_res_m", grid.xy_res()}}},
+           {{"nx", grid.nx()},
+            {"ny", grid.ny()},
+            {"ntheta", grid.ntheta()},
+            {"xy_res_m", grid.xy_res()}}},
           {"alpha", alpha},
           {"policies", by_policy}};
 }

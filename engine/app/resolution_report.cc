@@ -58,7 +58,8 @@ Status WriteResolutionCsv(const std::string& path, const std::vector<ResolutionR
       "s,"
       "total_s,steps,first_within_step,converged_step,fraction_within_after_first,median_error_xy_"
       "m,"
-      "mode_first_collapsed_step,mode_fraction_collapsed_after_first,final_x_m,final_y_m,final_theta_rad,"
+      "mode_first_collapsed_step,mode_fraction_collapsed_after_first,final_x_m,final_y_m,final_"
+      "theta_rad,"
       "note\n";
   for (const ResolutionRow& r : rows) {
     const LocalizationMetrics& m = r.metrics;

@@ -15,9 +15,10 @@ int ArgMin(const std::vector<int>& sensors, const std::vector<double>& values) {
 }
 
 // E_k[H] for each sensor by one method (the prior entropy already known).
-std::vector<double> RunMethod(EntropyMethod method, ComputeBackend& backend, const GridMap& grid_map,
-                              const SensorModel& model, const std::vector<int>& sensors,
-                              double prior_entropy, const MixtureParams& mixture_params) {
+std::vector<double> RunMethod(EntropyMethod method, ComputeBackend& backend,
+                              const GridMap& grid_map, const SensorModel& model,
+                              const std::vector<int>& sensors, double prior_entropy,
+                              const MixtureParams& mixture_params) {
   const RangeTableSet& tables = *model.tables;
   const LikelihoodTable& likelihood = model.likelihood;
   const int bins = likelihood.num_bins();

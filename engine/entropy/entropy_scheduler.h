@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/backend/filter_backend.h"
 #include "engine/entropy/expected_entropy.h"
 #include "engine/entropy/gaussian_mixture.h"
-#include "engine/backend/filter_backend.h"
 #include "engine/filter/belief_filter.h"
 #include "engine/filter/markov_filter.h"
 

@@ -55,7 +55,8 @@ Result<GridGeometry> ReadSidecarGeometry(const Json& j, const std::string& sidec
     if (!read.ok()) return read.error();
     *value = read.value();
   }
-  for (auto [key, value] : {std::pair{"nx", &nx}, std::pair{"ny", &ny}, std::pair{"ntheta", &ntheta}}) {
+  for (auto [key, value] :
+       {std::pair{"nx", &nx}, std::pair{"ny", &ny}, std::pair{"ntheta", &ntheta}}) {
     Result<int> read = IntField(j, key, sidecar);
     if (!read.ok()) return read.error();
     *value = read.value();

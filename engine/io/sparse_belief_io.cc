@@ -18,8 +18,7 @@ using Json = nlohmann::json;
 
 // Returns the shape of the tiles' array.
 std::vector<std::int64_t> TilesShape(const SparseBeliefData& b) {
-  return {static_cast<std::int64_t>(b.tiles.size()), b.geometry.ntheta(), b.tile_size,
-          b.tile_size};
+  return {static_cast<std::int64_t>(b.tiles.size()), b.geometry.ntheta(), b.tile_size, b.tile_size};
 }
 
 // Reads a required non-negative finite number of the sidecar.
@@ -106,8 +105,8 @@ Result<LoadedSparseBelief> LoadSparseBelief(const std::string& npy_path) {
       ReadTiles(j, b.geometry, b.tile_size, sidecar);
   if (!tiles.ok()) return tiles.error();
   b.tiles = std::move(tiles).value();
-  for (auto [key, value] : {std::pair{"remainder", &b.remainder},
-                            std::pair{"remainder_cells", &b.remainder_cells}}) {
+  for (auto [key, value] :
+       {std::pair{"remainder", &b.remainder}, std::pair{"remainder_cells", &b.remainder_cells}}) {
     Result<double> number = NonNegativeField(j, key, sidecar);
     if (!number.ok()) return number.error();
     *value = number.value();

@@ -49,11 +49,11 @@ std::optional<std::string> ReconnectingSource::NextLine() {
       }
     }
     if (!back) {
-      status_ = WithCode(MakeError(link_->name(), 0, "",
-                                   status_.error().message + "; not back within the " +
-                                       std::to_string(static_cast<int>(window_s_)) +
-                                       " s of {reconnect}"),
-                         ErrorCode::kIo);
+      status_ =
+          WithCode(MakeError(link_->name(), 0, "",
+                             status_.error().message + "; not back within the " +
+                                 std::to_string(static_cast<int>(window_s_)) + " s of {reconnect}"),
+                   ErrorCode::kIo);
       return std::nullopt;
     }
     gaps_->reconnects += 1;

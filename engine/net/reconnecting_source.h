@@ -37,8 +37,7 @@ class ReconnectingSource : public LineSource {
 
  private:
   ReconnectingSource(std::unique_ptr<TcpLineSource> link, HostPort address,
-                     const LinkTimeouts& timeouts, double window_s,
-                     std::shared_ptr<LinkGaps> gaps);
+                     const LinkTimeouts& timeouts, double window_s, std::shared_ptr<LinkGaps> gaps);
 
   std::unique_ptr<TcpLineSource> link_;
   HostPort address_;

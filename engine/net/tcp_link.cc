@@ -134,9 +134,9 @@ Result<HostPort> ParseHostPort(const std::string& text, const std::string& field
   if (out.host.size() > 2 && out.host.front() == '[' && out.host.back() == ']') {
     out.host = out.host.substr(1, out.host.size() - 2);  // [IPv6]:PORT
   } else if (out.host.find_first_of(":[]") != std::string::npos) {
-    return MakeError("", 0, field,
-                     "expected HOST:PORT with an IPv6 host in brackets ([::1]:PORT), got '" +
-                         text + "'");
+    return MakeError(
+        "", 0, field,
+        "expected HOST:PORT with an IPv6 host in brackets ([::1]:PORT), got '" + text + "'");
   }
   const std::string port = text.substr(colon + 1);
   char* end = nullptr;

@@ -3,17 +3,17 @@
 // distance; a coarse level coarser than the grid still localizes; a kidnapped
 // robot comes back through the aggregate.
 #include <algorithm>
-#include <cmath>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "engine/app/localize_filter.h"
 #include "engine/app/localize_run.h"
 #include "engine/app/log_input.h"
-#include "engine/log/scan_reader.h"
 #include "engine/app/representation_comparison.h"
 #include "engine/log/log_surgery.h"
+#include "engine/log/scan_reader.h"
 #include "tests/support/files.h"
 #include "tests/support/intel.h"
 #include "tests/support/temp_dir.h"

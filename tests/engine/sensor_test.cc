@@ -275,12 +275,12 @@ TEST_CASE("RangeTable: a window's bins are the whole grid's, bit for bit") {
       LaserRig({BeamMount{Pose2{0, 0, 0}, 0}, BeamMount{Pose2{0.1, 0.02, 0.5}, 0}}, 5.0);
   const RangeTableSet whole = BuildRangeTables(grid_map, rig);
   long compared = 0, different = 0;
-  for (auto [x0, y0, width, height] : {std::array<int, 4>{16, 0, 16, 16}, {16, 16, 16, 16},
-                                       {5, 7, 11, 13}, {32, 16, 16, 16}}) {
-    const GridGeometry window = GridGeometry::Create(g.CellCenterX(x0) - g.xy_res() / 2,
-                                                     g.CellCenterY(y0) - g.xy_res() / 2,
-                                                     g.xy_res(), width, height, g.ntheta())
-                                    .value();
+  for (auto [x0, y0, width, height] :
+       {std::array<int, 4>{16, 0, 16, 16}, {16, 16, 16, 16}, {5, 7, 11, 13}, {32, 16, 16, 16}}) {
+    const GridGeometry window =
+        GridGeometry::Create(g.CellCenterX(x0) - g.xy_res() / 2, g.CellCenterY(y0) - g.xy_res() / 2,
+                             g.xy_res(), width, height, g.ntheta())
+            .value();
     const RangeTableSet part = BuildWindowRangeTables(grid_map, rig, window, x0, y0);
     REQUIRE(part.tables.size() == whole.tables.size());
     for (std::size_t t = 0; t < part.tables.size(); ++t) {

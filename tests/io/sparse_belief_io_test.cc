@@ -71,8 +71,8 @@ TEST_CASE("a sparse belief's faults name the file and the field") {
 
   // Each fault: a sidecar field, its new value (null: removed), the field blamed.
   const std::tuple<std::string, nlohmann::json, std::string> faults[] = {
-      {"tiles", nlohmann::json::array({{0, 4}, {0, 4}}), "tiles[1]"},  // repeated
-      {"tiles", nlohmann::json::array({{0, 4}, {2, 8}}), "tiles[1]"},  // off the lattice
+      {"tiles", nlohmann::json::array({{0, 4}, {0, 4}}), "tiles[1]"},   // repeated
+      {"tiles", nlohmann::json::array({{0, 4}, {2, 8}}), "tiles[1]"},   // off the lattice
       {"tiles", nlohmann::json::array({{0, 4}, {12, 8}}), "tiles[1]"},  // outside the grid
       {"tiles", nlohmann::json::array({{0, 4}}), "shape"},  // one tile, two in the array
       {"tiles", nullptr, "tiles"},
