@@ -24,7 +24,7 @@ std::string FlagForField(const std::string& field) {
       {"method", "--method"},
       {"out_dir", "--out"},
       {"path_csv", "--path"},
-      {"png_dir", "--png"},
+      {"png_dir", "--figures"},
       {"poses_csv", "--poses"},
       {"prior_belief", "--belief"},
       {"range_bin", "--range-bin"},

@@ -145,10 +145,11 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->add_option("--resume", args->options.resume,
                    "Continue the run this checkpoint came from (same options and log)")
       ->check(CLI::ExistingFile);
-  command->add_option("--png", args->options.outputs.png_dir,
-                      "Write belief pictures into this directory");
+  // --figures as in navigate and the experiments; --png, its former name, still works.
+  command->add_option("--figures,--png", args->options.outputs.png_dir,
+                      "Write belief pictures (PNG) into this directory");
   command
-      ->add_option("--png-every", args->options.outputs.png_every,
+      ->add_option("--figures-every,--png-every", args->options.outputs.png_every,
                    "Picture at updates 1-5, every N-th and the last")
       ->check(Positive());
   command

@@ -50,8 +50,8 @@ amloc_bad_cli(xy_res_nan EXIT 2 ARGS localize --map ${_map} --log ${_log} --xy-r
   STDERR "--xy-res: must be > 0, got nan")
 amloc_bad_cli(angles_zero EXIT 2 ARGS localize --map ${_map} --log ${_log} --angles 0 --quiet
   STDERR "--angles: must be in \\[1, 36000\\], got 0")
-amloc_bad_cli(png_every_negative EXIT 2 ARGS localize --map ${_map} --log ${_log} --png-every -3 --quiet
-  STDERR "--png-every: must be > 0, got -3")
+amloc_bad_cli(png_every_negative EXIT 2 ARGS localize --map ${_map} --log ${_log} --figures-every -3 --quiet
+  STDERR "--figures-every: must be > 0, got -3")
 amloc_bad_cli(max_steps_negative ARGS localize --map ${_map} --log ${_log} --max-steps -2 --quiet
   STDERR "--max-steps: must be >= 0, got -2")
 amloc_bad_cli(tolerance_negative ARGS localize --map ${_map} --log ${_log} --tolerance-xy -1 --quiet

@@ -13,7 +13,7 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 foreach(representation dense adaptive)
   run_amloc(localize --map "${MAP}" --log "${LOG}" --xy-res 0.2 --angles 72 --max-steps 8
             --threads 2 --representation ${representation} --quiet
-            --belief-out "${WORK_DIR}/${representation}.npy" --png "${WORK_DIR}/${representation}")
+            --belief-out "${WORK_DIR}/${representation}.npy" --figures "${WORK_DIR}/${representation}")
 endforeach()
 
 file(READ "${WORK_DIR}/adaptive.json" sidecar)
