@@ -5,6 +5,7 @@ add_library(amloc_adaptive
   adaptive_world.cc
   coarse_map.cc
   sparse_belief.cc
+  sparse_belief_conversion.cc
   tile_model.cc
 )
 target_link_libraries(amloc_adaptive PUBLIC amloc_world amloc_filter amloc_kernels amloc_io)

@@ -110,6 +110,11 @@ class SparseBelief {
   double free_cells_ = 0;
 };
 
+// Returns `data` as a dense array on the grid of `grid_map` (the grid it was
+// saved from): each tile's values on the free cells it covers, plus
+// remainder / remainder_cells on every free cell.
+Belief AssembleDense(const SparseBeliefData& data, const GridMap& grid_map);
+
 template <typename Fill>
 void SparseBelief::Load(const std::vector<std::int64_t>& ids, const Fill& fill) {
   Activate(ids);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "engine/adaptive/sparse_belief.h"
 #include "engine/app/belief_model.h"
 #include "engine/world/memory_budget.h"
 
@@ -44,33 +45,7 @@ Result<Belief> DenseFromSparse(const SparseBeliefData& sparse, const GridMap& gr
                      "the sparse belief's grid would need " + Gib(bytes) +
                          " as a dense array, over the " + Gib(max_bytes) + " allowed");
   }
-  Belief dense(g);
-  const float rho = static_cast<float>(
-      sparse.remainder_cells > 0 ? sparse.remainder / sparse.remainder_cells : 0.0);
-  if (rho > 0) {
-    for (int it = 0; it < g.ntheta(); ++it) {
-      for (int iy = 0; iy < g.ny(); ++iy) {
-        float* row = dense.Row(it, iy);
-        for (int ix = 0; ix < g.nx(); ++ix) row[ix] = grid_map.IsFree(ix, iy) ? rho : 0.0f;
-      }
-    }
-  }
-  const int size = sparse.tile_size;
-  const std::size_t per_slice = static_cast<std::size_t>(size) * size;
-  for (std::size_t t = 0; t < sparse.tiles.size(); ++t) {
-    const SparseBeliefData::TileOrigin& origin = sparse.tiles[t];
-    const float* values = sparse.values.data() + t * per_slice * g.ntheta();
-    for (int it = 0; it < g.ntheta(); ++it) {
-      for (int y = 0; y < size && origin.iy + y < g.ny(); ++y) {
-        const float* src = values + it * per_slice + static_cast<std::size_t>(y) * size;
-        float* dst = dense.Row(it, origin.iy + y);
-        for (int x = 0; x < size && origin.ix + x < g.nx(); ++x) {
-          if (grid_map.IsFree(origin.ix + x, origin.iy + y)) dst[origin.ix + x] += src[x];
-        }
-      }
-    }
-  }
-  return dense;
+  return AssembleDense(sparse, grid_map);
 }
 
 Result<LoadedBelief> LoadDenseBelief(const std::string& path, const GridMap& grid_map,

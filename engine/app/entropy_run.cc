@@ -106,16 +106,27 @@ Result<EntropyReport> SparseEntropy(const SparseBeliefData& belief, const std::s
     e.field = "validate";
     return e;
   }
-  world_options.representation = Representation::kDense;
-  Result<World> world = BuildWorld(grid, rig, world_options);
-  if (!world.ok()) return world.error();
-  std::unique_ptr<MarkovFilter> reference = MakeFilter(world.value(), world_options, warn);
-  reference->backend().SetBelief(*dense.value());
+  // Where the coarse level is the fine grid its filter holds the fine tables
+  // already; elsewhere they are cast for the reference.
+  const CoarseLevel& level = run.value().level;
+  MarkovFilter* reference = &filter.coarse();
+  std::optional<World> world;
+  std::unique_ptr<MarkovFilter> own;
+  if (level.xy_factor > 1 || level.angle_factor > 1) {
+    world_options.representation = Representation::kDense;
+    Result<World> built = BuildWorld(grid, rig, world_options);
+    if (!built.ok()) return built.error();
+    world = std::move(built).value();
+    own = MakeFilter(*world, world_options, warn);
+    reference = own.get();
+  }
+  const Belief assembled = *dense.value();  // a copy: it may be the coarse level's own
+  reference->backend().SetBelief(assembled);
   EntropyRequest exhaustive;
   exhaustive.method = EntropyMethod::kExhaustive;
   exhaustive.sensors = sensors;
-  const EntropyReport sum =
-      ComputeExpectedEntropies(reference->backend(), *grid, *world.value().model, exhaustive);
+  const EntropyReport sum = ComputeExpectedEntropies(reference->backend(), reference->grid_map(),
+                                                     reference->model(), exhaustive);
   report.validation = CompareWithExhaustive(report, sum.expected_entropy, sum.time_ms);
   return report;
 }

@@ -153,11 +153,12 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
 nlohmann::json LocalizeSession::Fingerprint() const {
   const GridGeometry& g = run_.world.grid_map->geometry;
   const OdometryNoise& n = options_.world.noise;
+  const std::string backend = filter_->Describe();
   return {{"map", options_.world.map_path},
           {"log", options_.input.source()},
           {"xy_res", g.xy_res()},
           {"angles", g.ntheta()},
-          {"backend", filter_->Describe().substr(0, filter_->Describe().find(' '))},
+          {"backend", backend.substr(0, backend.find(' '))},  // "cpu", "vulkan"
           {"model", RecordModel(*run_.world.model)},
           {"noise", {n.rot_per_rot, n.rot_per_trans, n.trans_per_trans, n.trans_per_rot}},
           {"recovery", options_.recovery},

@@ -1,5 +1,6 @@
 #include "engine/entropy/beam_selector.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace amloc {
@@ -42,7 +43,9 @@ int BeamSelector::ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable
                                      const std::vector<int>& candidates) {
   int chosen = -1;
   if (Drawn(candidates, chosen)) return chosen;
-  return ComputeExpectedEntropiesByHistograms(filter, likelihood, candidates).best;
+  // The lowest expected entropy is the most information: no need for H(Bel).
+  const std::vector<double> information = InformationByHistograms(filter, likelihood, candidates);
+  return candidates[std::max_element(information.begin(), information.end()) - information.begin()];
 }
 
 }  // namespace amloc

@@ -117,6 +117,21 @@ EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& g
   return report;
 }
 
+std::vector<double> InformationByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,
+                                            const std::vector<int>& sensors) {
+  std::vector<double> information;
+  for (int k : sensors) {
+    std::vector<double> mass = filter.RangeHistogram(k);
+    double total = 0;
+    for (double m : mass) total += m;
+    if (total > 0) {
+      for (double& m : mass) m /= total;
+    }
+    information.push_back(MutualInformation(mass, likelihood));
+  }
+  return information;
+}
+
 EntropyReport ComputeExpectedEntropiesByHistograms(BeliefFilter& filter,
                                                    const LikelihoodTable& likelihood,
                                                    const std::vector<int>& sensors) {
@@ -126,16 +141,8 @@ EntropyReport ComputeExpectedEntropiesByHistograms(BeliefFilter& filter,
   report.sensors = sensors;
   const Stopwatch stopwatch;
   report.prior_entropy = filter.Entropy();
-  for (int k : sensors) {
-    std::vector<double> mass = filter.RangeHistogram(k);
-    double total = 0;
-    for (double m : mass) total += m;
-    if (total > 0) {
-      for (double& m : mass) m /= total;
-    }
-    // E_k[H] = H(Bel) − I_k.
-    report.expected_entropy.push_back(report.prior_entropy - MutualInformation(mass, likelihood));
-  }
+  for (double information : InformationByHistograms(filter, likelihood, sensors))
+    report.expected_entropy.push_back(report.prior_entropy - information);
   report.time_ms = stopwatch.Milliseconds();
   report.best = ArgMin(report.sensors, report.expected_entropy);
   return report;

@@ -51,9 +51,14 @@ struct EntropyReport {
 EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& grid_map,
                                        const SensorModel& model, const EntropyRequest& request);
 
+// Returns I_k, the information reading each of `sensors` once gives about the
+// pose, on any representation of the belief: from its range histograms
+// (BeliefFilter::RangeHistogram) and `likelihood`. E_k[H] = H(Bel) − I_k.
+std::vector<double> InformationByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,
+                                            const std::vector<int>& sensors);
+
 // Returns the expected entropy of reading each of `sensors` once by the exact
-// method on any representation of the belief, from its range histograms
-// (BeliefFilter::RangeHistogram) and `likelihood`; no validation.
+// method on any representation of the belief (InformationByHistograms); no validation.
 EntropyReport ComputeExpectedEntropiesByHistograms(BeliefFilter& filter,
                                                    const LikelihoodTable& likelihood,
                                                    const std::vector<int>& sensors);

@@ -43,9 +43,9 @@ GaussianComponent FitAround(const Belief& belief, const Candidate& seed,
                             const MixtureParams& params) {
   const GridGeometry& g = belief.geometry();
   // Offsets from the seed; θ as the signed bin difference, so angles average on the circle.
-  const WindowMoments m = MomentsAroundCell(belief, seed.it, seed.iy, seed.ix,
-                                            params.merge_radius_xy, params.merge_radius_theta,
-                                            WindowShape::kSquare);
+  const WindowMoments m =
+      MomentsAroundCell(belief, seed.it, seed.iy, seed.ix, params.merge_radius_xy,
+                        params.merge_radius_theta, WindowShape::kSquare);
   const Eigen::Vector3d mean = m.Mean();
   GaussianComponent c;
   c.weight = m.mass;
