@@ -2,20 +2,26 @@
 
 #include <cmath>
 #include <cstdio>
-#include <utility>
 #include <vector>
 
 namespace amloc {
 namespace {
 
-// The beam model's fields with their sidecar keys.
-std::vector<std::pair<const char*, double BeamModelParams::*>> BeamModelFields() {
-  return {{"hit_sigma", &BeamModelParams::hit_sigma},
-          {"short_lambda", &BeamModelParams::short_lambda},
-          {"weight_hit", &BeamModelParams::weight_hit},
-          {"weight_short", &BeamModelParams::weight_short},
-          {"weight_max", &BeamModelParams::weight_max},
-          {"weight_random", &BeamModelParams::weight_random}};
+// A beam-model parameter: its option field, its sidecar key (with its unit;
+// version-1 sidecars used the field's name) and the member it sets.
+struct BeamModelField {
+  const char* field;
+  const char* key;
+  double BeamModelParams::*member;
+};
+
+std::vector<BeamModelField> BeamModelFields() {
+  return {{"hit_sigma", "hit_sigma_m", &BeamModelParams::hit_sigma},
+          {"short_lambda", "short_lambda_per_m", &BeamModelParams::short_lambda},
+          {"weight_hit", "weight_hit", &BeamModelParams::weight_hit},
+          {"weight_short", "weight_short", &BeamModelParams::weight_short},
+          {"weight_max", "weight_max", &BeamModelParams::weight_max},
+          {"weight_random", "weight_random", &BeamModelParams::weight_random}};
 }
 
 bool Same(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(a)); }
@@ -33,8 +39,8 @@ nlohmann::json RecordModel(const SensorModel& model) {
   for (const BeamMount& beam : model.rig.beams)
     mounts.push_back(RadiansToDegrees(beam.mount.theta));
   nlohmann::json beam_model = nlohmann::json::object();
-  for (const auto& [key, field] : BeamModelFields())
-    beam_model[key] = model.likelihood.params().*field;
+  for (const BeamModelField& f : BeamModelFields())
+    beam_model[f.key] = model.likelihood.params().*f.member;
   return {{"sensor", SensorKindName(model.rig.kind)},
           {"beams", model.rig.beams.size()},
           {"max_range_m", model.rig.binning.max_range},
@@ -70,11 +76,14 @@ Result<std::optional<RecordedModel>> ReadRecordedModel(const nlohmann::json& ext
     if (!value.ok()) return value.error();
     *target = value.value();
   }
-  for (const auto& [key, field] : BeamModelFields()) {
+  const nlohmann::json beam_model = m.value("beam_model", nlohmann::json());
+  for (const BeamModelField& f : BeamModelFields()) {
+    const bool version1 =
+        beam_model.is_object() && !beam_model.contains(f.key) && beam_model.contains(f.field);
     Result<double> value =
-        number(m.value("beam_model", nlohmann::json()), key, "extra.model.beam_model.");
+        number(beam_model, version1 ? f.field : f.key, "extra.model.beam_model.");
     if (!value.ok()) return value.error();
-    recorded.beam_model.*field = value.value();
+    recorded.beam_model.*f.member = value.value();
   }
   return std::optional<RecordedModel>(recorded);
 }
@@ -102,10 +111,11 @@ Status CheckSameModel(const RecordedModel& recorded, const SensorModel& used,
     return differs("range_bin", Number(used.rig.binning.bin_width) + " m range bins",
                    Number(recorded.bin_width_m) + " m");
   }
-  for (const auto& [key, field] : BeamModelFields()) {
-    if (!Same(used.likelihood.params().*field, recorded.beam_model.*field)) {
-      return differs(key, std::string(key) + " " + Number(used.likelihood.params().*field),
-                     Number(recorded.beam_model.*field));
+  for (const BeamModelField& f : BeamModelFields()) {
+    if (!Same(used.likelihood.params().*f.member, recorded.beam_model.*f.member)) {
+      return differs(f.field,
+                     std::string(f.field) + " " + Number(used.likelihood.params().*f.member),
+                     Number(recorded.beam_model.*f.member));
     }
   }
   return Status();

@@ -22,8 +22,8 @@ struct RecordedModel {
 };
 
 // Returns the sidecar's record of `model`: {"sensor", "beams", "max_range_m",
-// "bin_width_m", "mounts_deg", "beam_model": {"hit_sigma" (m), "short_lambda"
-// (1/m), "weight_hit", "weight_short", "weight_max", "weight_random"}}.
+// "bin_width_m", "mounts_deg", "beam_model": {"hit_sigma_m", "short_lambda_per_m",
+// "weight_hit", "weight_short", "weight_max", "weight_random"}}.
 nlohmann::json RecordModel(const SensorModel& model);
 
 // Returns the model recorded in a sidecar's `extra` (nullopt when it records

@@ -204,7 +204,7 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
               {{"nx", grid_map->geometry.nx()},
                {"ny", grid_map->geometry.ny()},
                {"ntheta", grid_map->geometry.ntheta()},
-               {"xy_res", grid_map->geometry.xy_res()}}}};
+               {"xy_res_m", grid_map->geometry.xy_res()}}}};
   MeanCurve entropy[2], xy[2], theta[2];
   for (int p = 0; p < 2; ++p) {
     const std::string name = SensingPolicyName(policies[p]);

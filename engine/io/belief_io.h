@@ -2,15 +2,16 @@
 // (nθ, ny, nx) in C order, without the in-memory row padding, so numpy.load
 // opens it as is; `b.json` (same stem) holds the geometry:
 //
-//   {"format": "amloc-belief", "version": 1, "array": "b.npy", "dtype": "float32",
-//    "shape": [nθ, ny, nx], "origin_x": …, "origin_y": …, "xy_res": …,
-//    "nx": …, "ny": …, "ntheta": …, "theta_res": 2π/nθ,
+//   {"format": "amloc-belief", "version": 2, "array": "b.npy", "dtype": "float32",
+//    "shape": [nθ, ny, nx], "origin_x_m": …, "origin_y_m": …, "xy_res_m": …,
+//    "nx": …, "ny": …, "ntheta": …, "theta_res_rad": 2π/nθ,
 //    "frame": "grid (map frame) …", "angle_convention": "bin k centred at k·2π/ntheta …",
-//    "map_to_world": {"x": …, "y": …, "yaw": …}, "map_file": "…",
+//    "map_to_world": {"x_m": …, "y_m": …, "yaw_rad": …}, "map_file": "…",
 //    "total_mass": Σ Bel, "extra": {free-form fields}}
 //
-// Cell (ix, iy) covers [origin_x + ix·xy_res, origin_x + (ix+1)·xy_res) × (the
-// same in y) in the grid (map) frame; map_to_world places that frame in the world.
+// Cell (ix, iy) covers [origin_x_m + ix·xy_res_m, origin_x_m + (ix+1)·xy_res_m) ×
+// (the same in y) in the grid (map) frame; map_to_world places that frame in the
+// world. Version 1 wrote the same keys without their unit suffixes; both are read.
 #ifndef AMLOC_ENGINE_IO_BELIEF_IO_H_
 #define AMLOC_ENGINE_IO_BELIEF_IO_H_
 

@@ -16,8 +16,9 @@ namespace amloc {
 // where there is one (the error names the field).
 Result<nlohmann::json> ReadSidecar(const std::string& sidecar, const std::string& format);
 
-// Returns the grid the sidecar describes (origin_x, origin_y, xy_res, nx, ny,
-// ntheta, theta_res), refused above `max_cells`; errors name the first field at fault.
+// Returns the grid the sidecar describes (origin_x_m, origin_y_m, xy_res_m, nx,
+// ny, ntheta, theta_res_rad; version 1's names without the units are read too),
+// refused above `max_cells`; errors name the first field at fault.
 Result<GridGeometry> ReadSidecarGeometry(const nlohmann::json& j, const std::string& sidecar,
                                          double max_cells);
 

@@ -5,11 +5,11 @@
 // numpy.load opens it as is; `b.json` (same stem) holds the grid and where
 // each tile lies:
 //
-//   {"format": "amloc-sparse-belief", "version": 1, "array": "b.npy",
+//   {"format": "amloc-sparse-belief", "version": 2, "array": "b.npy",
 //    "dtype": "float32", "shape": [T, nθ, 16, 16], "tile_size": 16,
 //    "tiles": [[ix0, iy0], …] (the first cell of tile t), "remainder": r,
 //    "remainder_cells": free cells × nθ, the grid fields of a dense belief
-//    (origin_x … theta_res, frame, angle_convention), "map_to_world",
+//    (origin_x_m … theta_res_rad, frame, angle_convention), "map_to_world",
 //    "map_file", "total_mass": Σ S + r, "extra": {…}}
 //
 // Cell (it, iy, ix) of the grid holds the value of the tile covering it (0 where

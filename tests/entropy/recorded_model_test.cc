@@ -67,7 +67,7 @@ TEST_CASE("A malformed model record names the sidecar's field") {
       {"model", {{"sensor", "laser"}, {"beams", 24}, {"max_range_m", 20}, {"bin_width_m", 0.1}}}};
   const auto missing = ReadRecordedModel(no_sigma, "b.json");
   REQUIRE_FALSE(missing.ok());
-  CHECK(missing.error().field == "extra.model.beam_model.hit_sigma");
+  CHECK(missing.error().field == "extra.model.beam_model.hit_sigma_m");
   CHECK_FALSE(ReadRecordedModel(nlohmann::json::object(), "b.json").value().has_value());
 }
 

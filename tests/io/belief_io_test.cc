@@ -47,12 +47,13 @@ TEST_CASE("belief round-trips through .npy and its JSON sidecar") {
   CHECK(j["ny"] == 5);
   CHECK(j["ntheta"] == 8);
   CHECK(j["shape"] == nlohmann::json::array({8, 5, 7}));
-  CHECK(j["origin_x"].get<double>() == 1.5);
-  CHECK(j["origin_y"].get<double>() == -2.25);
-  CHECK(j["xy_res"].get<double>() == 0.1);
-  CHECK(j["theta_res"].get<double>() == b.geometry().theta_res());
+  CHECK(j["version"] == 2);
+  CHECK(j["origin_x_m"].get<double>() == 1.5);
+  CHECK(j["origin_y_m"].get<double>() == -2.25);
+  CHECK(j["xy_res_m"].get<double>() == 0.1);
+  CHECK(j["theta_res_rad"].get<double>() == b.geometry().theta_res());
   CHECK_THAT(j["angle_convention"].get<std::string>(), Catch::Contains("k*2*pi/ntheta"));
-  CHECK(j["map_to_world"]["yaw"].get<double>() == 0.5);
+  CHECK(j["map_to_world"]["yaw_rad"].get<double>() == 0.5);
   CHECK(j["map_file"] == "maps/office.yaml");
   CHECK(j["array"] == "b.npy");
   CHECK(j["extra"]["step"] == 3);
@@ -77,6 +78,34 @@ TEST_CASE("belief round-trips through .npy and its JSON sidecar") {
   CHECK(r.value().metadata.map_to_world.theta == 0.5);
   CHECK(r.value().metadata.map_file == "maps/office.yaml");
   CHECK(r.value().metadata.extra == meta.extra);
+}
+
+TEST_CASE("a version-1 sidecar, whose keys had no unit suffixes, still loads") {
+  TempDir dir;
+  const std::string path = dir.File("b.npy");
+  BeliefMetadata meta;
+  meta.map_to_world = {1.0, 2.0, 0.5};
+  REQUIRE(SaveBelief(path, MakeBelief(), meta).ok());
+  nlohmann::json j = nlohmann::json::parse(ReadBytes(dir.File("b.json")));
+  j["version"] = 1;
+  for (const auto& [now, before] :
+       {std::pair{"origin_x_m", "origin_x"}, std::pair{"origin_y_m", "origin_y"},
+        std::pair{"xy_res_m", "xy_res"}, std::pair{"theta_res_rad", "theta_res"}}) {
+    j[before] = j[now];
+    j.erase(now);
+  }
+  j["map_to_world"] = {{"x", 1.0}, {"y", 2.0}, {"yaw", 0.5}};
+  WriteBytes(dir.File("b.json"), j.dump());
+  Result<LoadedBelief> r = LoadBelief(path);
+  REQUIRE(r.ok());
+  CHECK(r.value().belief.geometry().origin_x() == 1.5);
+  CHECK(r.value().belief.geometry().xy_res() == 0.1);
+  CHECK(r.value().metadata.map_to_world.theta == 0.5);
+  j["xy_res"] = -0.1;
+  WriteBytes(dir.File("b.json"), j.dump());
+  r = LoadBelief(path);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().field == "xy_res");
 }
 
 TEST_CASE("belief sidecar path replaces the extension") {
@@ -121,8 +150,10 @@ TEST_CASE("belief sidecar faults name the sidecar and the field") {
 
   SECTION("a field missing, ill-typed, refused by the grid or inconsistent") {
     // Each fault: a sidecar field and its new value (null: the field is removed).
-    const std::pair<std::string, nlohmann::json> faults[] = {
-        {"nx", nullptr}, {"xy_res", "ten centimetres"}, {"xy_res", -0.1}, {"theta_res", 0.1}};
+    const std::pair<std::string, nlohmann::json> faults[] = {{"nx", nullptr},
+                                                             {"xy_res_m", "ten centimetres"},
+                                                             {"xy_res_m", -0.1},
+                                                             {"theta_res_rad", 0.1}};
     for (const auto& [field, value] : faults) {
       INFO(field << " = " << value);
       test::WriteJsonWithField(sidecar, good, field, value);
