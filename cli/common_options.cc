@@ -1,5 +1,6 @@
 #include "cli/common_options.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -19,6 +20,19 @@ Status Resolve(const CommonOptions& raw, WorldOptions& options) {
   options.backend.kind = backend.value();
   options.memory_limit_bytes = static_cast<std::uint64_t>(raw.memory_limit_gb * 1073741824.0);
   return Status();
+}
+
+// Adds the non-negative option `flag`, typed in a unit with degrees and stored
+// as `value` = typed × `per_degree` (its radian form); shows the default as typed.
+void AddRadiansOption(CLI::App& command, const std::string& flag, double& value, double per_degree,
+                      const std::string& help) {
+  char shown[32];
+  std::snprintf(shown, sizeof(shown), "%.6g", value / per_degree);
+  command
+      .add_option_function<double>(
+          flag, [&value, per_degree](double typed) { value = typed * per_degree; }, help)
+      ->check(NonNegative())
+      ->default_str(shown);
 }
 
 }  // namespace
@@ -78,20 +92,16 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
       .add_option("--weight-random", beam.weight_random, "Beam model: weight of random readings")
       ->check(Positive());
   OdometryNoise& noise = options.noise;
-  command
-      .add_option("--noise-rot-per-rot", noise.rot_per_rot, "Odometry: rad of noise per rad turned")
-      ->check(NonNegative());
-  command
-      .add_option("--noise-rot-per-trans", noise.rot_per_trans, "Odometry: rad of noise per metre")
-      ->check(NonNegative());
+  AddRadiansOption(command, "--noise-rot-per-rot", noise.rot_per_rot, 1.0,
+                   "Odometry: deg of noise per deg turned");
+  AddRadiansOption(command, "--noise-rot-per-trans", noise.rot_per_trans, DegreesToRadians(1.0),
+                   "Odometry: deg of noise per metre driven");
   command
       .add_option("--noise-trans-per-trans", noise.trans_per_trans,
-                  "Odometry: m of noise per metre")
+                  "Odometry: m of noise per metre driven")
       ->check(NonNegative());
-  command
-      .add_option("--noise-trans-per-rot", noise.trans_per_rot,
-                  "Odometry: m of noise per rad turned")
-      ->check(NonNegative());
+  AddRadiansOption(command, "--noise-trans-per-rot", noise.trans_per_rot,
+                   1.0 / DegreesToRadians(1.0), "Odometry: m of noise per deg turned");
   command.add_option("--backend", raw.backend, "Compute backend: auto, cpu or vulkan")
       ->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
   command.add_option("--threads", options.backend.threads, "Worker threads (0 = all cores)")

@@ -57,3 +57,15 @@ if "$amloc" "${base[@]}" --xy-res 0.25 --resume "$work/ckpt.json" 2> "$work/refu
 fi
 grep -q -- "--xy-res: this run has 0.25, the checkpoint was taken with 0.2" "$work/refused.txt"
 echo "resumed: the same poses and summary as the uninterrupted run"
+
+# The odometry noise is typed in degrees: 5.7296 deg per metre and 0.0017453 m per
+# deg are 0.1 rad per metre and 0.1 m per rad, as the checkpoint records them.
+"$amloc" "${run[@]}" --max-steps 1 --checkpoint "$work/noise.json" --checkpoint-every 1 \
+  --noise-rot-per-trans 5.729577951308232 --noise-trans-per-rot 0.0017453292519943296
+python3 - "$work/noise.json" <<'PY'
+import json, sys
+noise = json.load(open(sys.argv[1]))["fingerprint"]["noise"]
+expected = [0.1, 0.1, 0.1, 0.1]  # rot per rot, rot per trans, trans per trans, trans per rot
+assert all(abs(a - b) < 1e-12 for a, b in zip(noise, expected)), noise
+print("noise options in degrees recorded in radians:", noise)
+PY
