@@ -190,12 +190,13 @@ class DictParser {
     if (descr == "<f4") return NpyDtype::kFloat32;
     if (descr == "|u1" || descr == "<u1" || descr == "u1") return NpyDtype::kUint8;
     if (descr == "<u2") return NpyDtype::kUint16;
+    if (descr == "<f8") return NpyDtype::kFloat64;
     if (!descr.empty() && descr[0] == '>') {
       return Fail("descr", "big-endian type '" + descr +
-                               "' is not supported (need '<f4', '|u1' "
-                               "or '<u2')");
+                               "' is not supported (need '<f4', '|u1', "
+                               "'<u2' or '<f8')");
     }
-    return Fail("descr", "unsupported type '" + descr + "' (need '<f4', '|u1' or '<u2')");
+    return Fail("descr", "unsupported type '" + descr + "' (need '<f4', '|u1', '<u2' or '<f8')");
   }
 
   const std::string& text_;
@@ -287,8 +288,10 @@ Result<NpyArray<T>> ReadNpyImpl(const std::string& path, NpyDtype want) {
 }  // namespace
 
 const char* NpyDescr(NpyDtype dtype) {
-  static constexpr EnumName<NpyDtype> kDescrs[] = {
-      {NpyDtype::kFloat32, "<f4"}, {NpyDtype::kUint8, "|u1"}, {NpyDtype::kUint16, "<u2"}};
+  static constexpr EnumName<NpyDtype> kDescrs[] = {{NpyDtype::kFloat32, "<f4"},
+                                                   {NpyDtype::kUint8, "|u1"},
+                                                   {NpyDtype::kUint16, "<u2"},
+                                                   {NpyDtype::kFloat64, "<f8"}};
   return NameOf(dtype, kDescrs);
 }
 
@@ -300,6 +303,8 @@ std::size_t NpyItemSize(NpyDtype dtype) {
       return 1;
     case NpyDtype::kUint16:
       return 2;
+    case NpyDtype::kFloat64:
+      return 8;
   }
   return 0;
 }
@@ -376,6 +381,10 @@ Status WriteNpy(const std::string& path, const std::uint16_t* data,
                 const std::vector<std::int64_t>& shape) {
   return WriteRowsImpl(path, NpyDtype::kUint16, data, shape, LastDim(shape));
 }
+Status WriteNpy(const std::string& path, const double* data,
+                const std::vector<std::int64_t>& shape) {
+  return WriteRowsImpl(path, NpyDtype::kFloat64, data, shape, LastDim(shape));
+}
 
 Result<NpyArray<float>> ReadNpyFloat32(const std::string& path) {
   return ReadNpyImpl<float>(path, NpyDtype::kFloat32);
@@ -385,6 +394,9 @@ Result<NpyArray<std::uint8_t>> ReadNpyUint8(const std::string& path) {
 }
 Result<NpyArray<std::uint16_t>> ReadNpyUint16(const std::string& path) {
   return ReadNpyImpl<std::uint16_t>(path, NpyDtype::kUint16);
+}
+Result<NpyArray<double>> ReadNpyFloat64(const std::string& path) {
+  return ReadNpyImpl<double>(path, NpyDtype::kFloat64);
 }
 
 }  // namespace amloc

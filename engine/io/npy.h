@@ -13,10 +13,10 @@
 
 namespace amloc {
 
-// Element types supported on disk: '<f4', '|u1', '<u2'.
-enum class NpyDtype { kFloat32, kUint8, kUint16 };
+// Element types supported on disk: '<f4', '|u1', '<u2', '<f8'.
+enum class NpyDtype { kFloat32, kUint8, kUint16, kFloat64 };
 
-// Returns the NumPy type string of `dtype` ("<f4", "|u1", "<u2").
+// Returns the NumPy type string of `dtype` ("<f4", "|u1", "<u2", "<f8").
 const char* NpyDescr(NpyDtype dtype);
 // Returns the size in bytes of one element of `dtype`.
 std::size_t NpyItemSize(NpyDtype dtype);
@@ -43,6 +43,8 @@ Status WriteNpy(const std::string& path, const std::uint8_t* data,
                 const std::vector<std::int64_t>& shape);
 Status WriteNpy(const std::string& path, const std::uint16_t* data,
                 const std::vector<std::int64_t>& shape);
+Status WriteNpy(const std::string& path, const double* data,
+                const std::vector<std::int64_t>& shape);
 
 // A .npy array read back: its shape and its elements in C order.
 template <typename T>
@@ -63,15 +65,16 @@ struct NpyHeaderInfo {
 // Returns the header parsed from the start of a .npy file, `bytes` (at least the
 // whole header); errors name `file` and the field at fault (magic, version,
 // header_len, descr, fortran_order, shape). Big-endian, Fortran-order and other
-// dtypes than the three supported are refused.
+// dtypes than the four supported are refused.
 Result<NpyHeaderInfo> ParseNpyHeader(const std::string& bytes, const std::string& file);
 
 // Returns the array in the .npy file `path`, which must hold '<f4' (resp. '|u1',
-// '<u2') data; errors name the file and the field at fault ("data" for a
+// '<u2', '<f8') data; errors name the file and the field at fault ("data" for a
 // truncated or over-long payload).
 Result<NpyArray<float>> ReadNpyFloat32(const std::string& path);
 Result<NpyArray<std::uint8_t>> ReadNpyUint8(const std::string& path);
 Result<NpyArray<std::uint16_t>> ReadNpyUint16(const std::string& path);
+Result<NpyArray<double>> ReadNpyFloat64(const std::string& path);
 
 // Returns the shape as NumPy prints it, e.g. "(360, 100, 100)" or "(5,)".
 std::string NpyShapeString(const std::vector<std::int64_t>& shape);

@@ -133,6 +133,20 @@ TEST_CASE("uint8 and uint16 arrays round-trip") {
   CHECK(bytes[offset + 7] == '\x01');
 }
 
+TEST_CASE("float64 arrays round-trip exactly") {
+  TempDir dir;
+  const std::vector<double> values = {0.1, 1.0 / 3.0, 1e-300, 12345.678901234567};
+  REQUIRE(WriteNpy(dir.File("d.npy"), values.data(), {2, 2}).ok());
+  CHECK(ReadBytes(dir.File("d.npy")).find("'descr': '<f8'") != std::string::npos);
+  Result<NpyArray<double>> back = ReadNpyFloat64(dir.File("d.npy"));
+  REQUIRE(back.ok());
+  CHECK(back.value().shape == std::vector<std::int64_t>{2, 2});
+  CHECK(back.value().data == values);
+  Result<NpyArray<float>> as_float = ReadNpyFloat32(dir.File("d.npy"));
+  REQUIRE_FALSE(as_float.ok());
+  CHECK(as_float.error().field == "descr");
+}
+
 TEST_CASE("npy reader accepts v2.0 and v3.0 headers and Python 2 longs") {
   TempDir dir;
   const std::string data = FloatBytes({1.5f, -2.0f, 3.25f});
