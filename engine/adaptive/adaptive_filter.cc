@@ -283,6 +283,43 @@ Status AdaptiveFilter::LoadSparse(const SparseBeliefData& data, const std::strin
   return Status();
 }
 
+AdaptiveCheckpoint AdaptiveFilter::SaveCheckpoint() const {
+  AdaptiveCheckpoint c;
+  c.tiled = tiled_;
+  if (tiled_) {
+    c.sparse = sparse_.Export();
+    c.slice_masses = sparse_.SliceMasses();
+  } else {
+    c.coarse = coarse_->belief();
+  }
+  c.handoffs = handoffs_;
+  c.respreads = respreads_;
+  c.peak_tiles = peak_tiles_;
+  c.last_epsilon = last_epsilon_;
+  return c;
+}
+
+Status AdaptiveFilter::RestoreCheckpoint(const AdaptiveCheckpoint& c, const std::string& file) {
+  if (c.tiled) {
+    Status restored = sparse_.Restore(c.sparse, c.slice_masses, file);
+    if (!restored.ok()) return restored;
+  } else {
+    const GridGeometry& want = coarse_->grid_map().geometry;
+    const GridGeometry& got = c.coarse.geometry();
+    if (got.nx() != want.nx() || got.ny() != want.ny() || got.ntheta() != want.ntheta())
+      return MakeError(file, 0, "shape",
+                       "the checkpoint's coarse belief is not this coarse grid's");
+    coarse_->SetBelief(c.coarse);
+    sparse_.Reset();
+  }
+  tiled_ = c.tiled;
+  handoffs_ = c.handoffs;
+  respreads_ = c.respreads;
+  peak_tiles_ = c.peak_tiles;
+  last_epsilon_ = c.last_epsilon;
+  return Status();
+}
+
 float AdaptiveFilter::FineValue(const Belief& coarse, int it, int iy, int ix) const {
   if (!fine_->IsFree(ix, iy)) return 0;  // also outside the grid
   const int cx = cover_.Column(ix), cy = cover_.Row(iy);

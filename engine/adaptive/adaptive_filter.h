@@ -8,6 +8,7 @@
 #ifndef AMLOC_ENGINE_ADAPTIVE_ADAPTIVE_FILTER_H_
 #define AMLOC_ENGINE_ADAPTIVE_ADAPTIVE_FILTER_H_
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,6 +46,19 @@ struct PictureGrid {
   CoarseMap cover;  // fine → picture cells
 };
 
+// What the filter holds between updates, exactly, for a checkpoint: the level
+// the belief is on with its values, and the counts the summary reports.
+struct AdaptiveCheckpoint {
+  bool tiled = false;
+  Belief coarse;                     // the coarse level's belief, when not tiled
+  SparseBeliefData sparse;           // the tiles (empty ones too) and r, when tiled
+  std::vector<double> slice_masses;  // the tiles' slice masses, when tiled
+  int handoffs = 0;
+  int respreads = 0;
+  std::uint64_t peak_tiles = 0;
+  double last_epsilon = 0;
+};
+
 class AdaptiveFilter : public BeliefFilter {
  public:
   // A filter on the fine grid `fine` (its tables are never cast whole) starting on
@@ -77,6 +91,11 @@ class AdaptiveFilter : public BeliefFilter {
   // Puts the belief on the tiles as `data` holds it (errors name `file`, as
   // SparseBelief::Import); back to the coarse level when it holds no tile.
   Status LoadSparse(const SparseBeliefData& data, const std::string& file);
+  // Returns the state a checkpoint keeps.
+  AdaptiveCheckpoint SaveCheckpoint() const;
+  // Puts the filter back where SaveCheckpoint found it; errors name `file` (a
+  // belief of another grid, tiles that do not fit).
+  Status RestoreCheckpoint(const AdaptiveCheckpoint& checkpoint, const std::string& file);
   std::string Representation() const override { return "adaptive"; }
   std::string Describe() const override;
   int resets() const override { return resets_; }

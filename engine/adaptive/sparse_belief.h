@@ -56,6 +56,12 @@ class SparseBelief {
   // Replaces the belief by `data`, normalised. Errors (naming `file`): another
   // grid or tile size ("shape"), a tile without a free cell ("tiles"), no mass ("data").
   Status Import(const SparseBeliefData& data, const std::string& file);
+  // Returns every tile's slice masses, tile by tile in Export's order.
+  std::vector<double> SliceMasses() const;
+  // Puts back exactly what Export and SliceMasses returned (a checkpoint): the same
+  // tiles, values, masses and remainder, nothing renormalised. Errors as Import's.
+  Status Restore(const SparseBeliefData& data, const std::vector<double>& slice_masses,
+                 const std::string& file);
 
   // Adds the empty tiles within reach of `plan` around every tile with mass, then
   // shifts, blurs and rotates S (U is invariant), drops mass on non-free cells
@@ -92,6 +98,9 @@ class SparseBelief {
   const Tile* Find(std::int64_t id) const;
 
  private:
+  // Returns the ids of the tiles of `data`, checked to fit this grid (errors name `file`).
+  Result<std::vector<std::int64_t>> TileIdsOf(const SparseBeliefData& data,
+                                              const std::string& file) const;
   // Adds empty tiles for `ids` not yet active (those without a free cell are skipped).
   void Activate(const std::vector<std::int64_t>& ids);
   // Sets the slice masses and the mass of `tile` from its belief.

@@ -1,5 +1,6 @@
 // Conversions of the sparse belief: to and from a dense array and the sparse
 // belief file's data (sparse_belief_io.h).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -93,7 +94,8 @@ SparseBeliefData SparseBelief::Export() const {
   return data;
 }
 
-Status SparseBelief::Import(const SparseBeliefData& data, const std::string& file) {
+Result<std::vector<std::int64_t>> SparseBelief::TileIdsOf(const SparseBeliefData& data,
+                                                          const std::string& file) const {
   const TileLayout& layout = cache_->layout();
   const GridGeometry& g = layout.fine;
   const GridGeometry& d = data.geometry;
@@ -126,10 +128,18 @@ Status SparseBelief::Import(const SparseBeliefData& data, const std::string& fil
     }
     ids.push_back(layout.Id(tx, ty));
   }
+  return ids;
+}
+
+Status SparseBelief::Import(const SparseBeliefData& data, const std::string& file) {
+  Result<std::vector<std::int64_t>> ids = TileIdsOf(data, file);
+  if (!ids.ok()) return ids.error();
+  const GridGeometry& g = cache_->layout().fine;
+  const std::size_t per_tile = static_cast<std::size_t>(g.ntheta()) * kSliceCells;
   Reset();
   // Every tile has a free cell, so Load fills them all, in the order of `ids`.
   std::size_t next = 0;
-  Load(ids, [&](std::int64_t id, Belief& belief) {
+  Load(ids.value(), [&](std::int64_t id, Belief& belief) {
     const float* values = data.values.data() + next++ * per_tile;
     const std::uint8_t* free = Find(id)->model->grid_map.free.data();
     for (int it = 0; it < g.ntheta(); ++it) {
@@ -144,6 +154,44 @@ Status SparseBelief::Import(const SparseBeliefData& data, const std::string& fil
   const double total = sparse_mass() + remainder_;
   if (!(total > 0)) return MakeError(file, 0, "data", "the sparse belief holds no mass");
   Renormalize(total);
+  return Status();
+}
+
+std::vector<double> SparseBelief::SliceMasses() const {
+  std::vector<double> masses;
+  for (const auto& tile : tiles_)
+    masses.insert(masses.end(), tile->slice_mass.begin(), tile->slice_mass.end());
+  return masses;
+}
+
+Status SparseBelief::Restore(const SparseBeliefData& data, const std::vector<double>& slice_masses,
+                             const std::string& file) {
+  Result<std::vector<std::int64_t>> ids = TileIdsOf(data, file);
+  if (!ids.ok()) return ids.error();
+  const int n = cache_->layout().fine.ntheta();
+  if (slice_masses.size() != data.tiles.size() * n) {
+    return MakeError(file, 0, "slice_masses",
+                     "must hold " + std::to_string(n) + " masses for each of the " +
+                         std::to_string(data.tiles.size()) + " tiles");
+  }
+  if (!std::is_sorted(ids.value().begin(), ids.value().end()) ||
+      std::adjacent_find(ids.value().begin(), ids.value().end()) != ids.value().end()) {
+    return MakeError(file, 0, "tiles", "must be distinct and in the order the tiles were saved");
+  }
+  Reset();
+  Activate(ids.value());
+  const std::size_t per_tile = static_cast<std::size_t>(n) * kSliceCells;
+  for (std::size_t t = 0; t < tiles_.size(); ++t) {
+    Tile& tile = *tiles_[t];
+    for (int it = 0; it < n; ++it) {
+      std::memcpy(tile.belief.Row(it, 0), data.values.data() + t * per_tile + it * kSliceCells,
+                  kSliceCells * sizeof(float));
+    }
+    tile.slice_mass.assign(slice_masses.begin() + t * n, slice_masses.begin() + (t + 1) * n);
+    tile.mass = 0;
+    for (double m : tile.slice_mass) tile.mass += m;
+  }
+  remainder_ = data.remainder;
   return Status();
 }
 

@@ -1,5 +1,6 @@
 #include "engine/app/localize_checkpoint.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,13 +17,16 @@ constexpr char kFormat[] = "amloc-checkpoint";
 
 using Json = nlohmann::json;
 
-// Returns the array of `path`'s checkpoint after update `step`: ckpt.json → ckpt.000020.npy.
-std::filesystem::path ArrayPath(const std::string& path, int step) {
+// Returns the array of `path`'s checkpoint after update `step`: ckpt.json →
+// ckpt.000020.npy (or, with `kind` "masses", ckpt.000020.masses.npy).
+std::filesystem::path ArrayPath(const std::string& path, int step, const std::string& kind = "") {
   char suffix[32];
-  std::snprintf(suffix, sizeof(suffix), ".%06d.npy", step);
+  std::snprintf(suffix, sizeof(suffix), ".%06d", step);
   std::filesystem::path array = path;
   array.replace_extension();
   array += suffix;
+  if (!kind.empty()) array += "." + kind;
+  array += ".npy";
   return array;
 }
 
@@ -42,15 +46,8 @@ Status Read(const Json& j, const std::string& key, const std::string& file, T& v
   return Status();
 }
 
-}  // namespace
-
-Status WriteCheckpoint(const std::string& path, const CheckpointState& c, const Belief& belief) {
-  const GridGeometry& g = belief.geometry();
-  const std::filesystem::path array = ArrayPath(path, c.step);
-  Status s =
-      WriteNpyRows(array.string(), belief.data(), {g.ntheta(), g.ny(), g.nx()}, g.row_stride());
-  if (!s.ok()) return s;
-  Json j = SidecarJson(kFormat, array.string(), g, BeliefMetadata());
+// Adds the run's state `c` to the checkpoint's JSON `j`.
+void AddState(const CheckpointState& c, Json& j) {
   j["step"] = c.step;
   j["fingerprint"] = c.fingerprint;
   j["readings"] = {c.readings.used, c.readings.not_finite, c.readings.non_positive,
@@ -65,17 +62,154 @@ Status WriteCheckpoint(const std::string& path, const CheckpointState& c, const 
   j["filter_seconds"] = c.filter_seconds;
   j["selector_state"] = c.selector_state;
   j["poses_bytes"] = c.poses_bytes;
-  // Read the previous array's name before the new JSON replaces it.
-  std::filesystem::path previous;
-  if (Result<Json> old = ReadSidecar(path, kFormat);
-      old.ok() && old.value().contains("array") && old.value()["array"].is_string()) {
-    previous = std::filesystem::path(path).parent_path() / old.value()["array"].get<std::string>();
-  }
-  s = WriteTextFileAtomically(path, j.dump(1) + "\n");
+}
+
+// Returns the files a checkpoint's JSON names beside it: its array, and an
+// adaptive run's slice masses.
+std::vector<std::filesystem::path> NamedArrays(const Json& j, const std::string& path) {
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  std::vector<std::filesystem::path> files;
+  if (j.contains("array") && j["array"].is_string())
+    files.push_back(dir / j["array"].get<std::string>());
+  if (j.contains("adaptive") && j["adaptive"].is_object() &&
+      j["adaptive"].contains("slice_masses") && j["adaptive"]["slice_masses"].is_string())
+    files.push_back(dir / j["adaptive"]["slice_masses"].get<std::string>());
+  return files;
+}
+
+// Replaces the checkpoint at `path` by `j`, whose arrays are written, then
+// removes the arrays of the checkpoint it replaced.
+Status Commit(const std::string& path, const Json& j) {
+  std::vector<std::filesystem::path> previous;
+  if (Result<Json> old = ReadSidecar(path, kFormat); old.ok())
+    previous = NamedArrays(old.value(), path);
+  Status s = WriteTextFileAtomically(path, j.dump(1) + "\n");
   if (!s.ok()) return s;
+  const std::vector<std::filesystem::path> now = NamedArrays(j, path);
   std::error_code ignored;
-  if (!previous.empty() && previous != array) std::filesystem::remove(previous, ignored);
+  for (const std::filesystem::path& file : previous) {
+    if (std::find(now.begin(), now.end(), file) == now.end())
+      std::filesystem::remove(file, ignored);
+  }
   return Status();
+}
+
+// Writes `belief` as the checkpoint's array; returns its sidecar fields.
+Result<Json> WriteDenseArray(const std::string& path, int step, const Belief& belief) {
+  const GridGeometry& g = belief.geometry();
+  const std::filesystem::path array = ArrayPath(path, step);
+  Status s =
+      WriteNpyRows(array.string(), belief.data(), {g.ntheta(), g.ny(), g.nx()}, g.row_stride());
+  if (!s.ok()) return s.error();
+  return SidecarJson(kFormat, array.string(), g, BeliefMetadata());
+}
+
+// Reads the dense array the checkpoint `j` (from `path`) names, of its grid.
+Result<Belief> ReadDenseArray(const Json& j, const std::string& path,
+                              const std::string& array_path) {
+  Result<GridGeometry> geometry = ReadSidecarGeometry(j, path, kMaxDenseCells);
+  if (!geometry.ok()) return geometry.error();
+  const GridGeometry& g = geometry.value();
+  Result<NpyArray<float>> values = ReadNpyFloat32(array_path);
+  if (!values.ok()) return values.error();
+  if (values.value().shape != std::vector<std::int64_t>{g.ntheta(), g.ny(), g.nx()})
+    return MakeError(array_path, 0, "shape", "does not match " + path);
+  Belief belief(g);
+  std::size_t k = 0;
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      float* row = belief.Row(it, iy);
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        const float v = values.value().data[k++];
+        if (!std::isfinite(v) || v < 0) return MakeError(array_path, 0, "data", "not a belief");
+        row[ix] = v;
+      }
+    }
+  }
+  return belief;
+}
+
+// Reads the tiles, remainder and slice masses of a tiled adaptive checkpoint.
+Status ReadTiles(const Json& j, const std::string& path, const std::string& array_path,
+                 AdaptiveCheckpoint& c) {
+  const Json& a = j["adaptive"];
+  std::vector<std::vector<int>> tiles;
+  std::string masses_name;
+  for (Status s : {Read(a, "tiles", path, tiles), Read(a, "remainder", path, c.sparse.remainder),
+                   Read(a, "remainder_cells", path, c.sparse.remainder_cells),
+                   Read(a, "slice_masses", path, masses_name)}) {
+    if (!s.ok()) return s;
+  }
+  Result<GridGeometry> geometry = ReadSidecarGeometry(j, path, kMaxSparseCells);
+  if (!geometry.ok()) return geometry.error();
+  c.sparse.geometry = geometry.value();
+  const std::int64_t n = c.sparse.geometry.ntheta(),
+                     count = static_cast<std::int64_t>(tiles.size());
+  for (const std::vector<int>& t : tiles) {
+    if (t.size() != 2) return MakeError(path, 0, "tiles", "entries are [ix0, iy0]");
+    c.sparse.tiles.push_back({t[0], t[1]});
+  }
+  Result<NpyArray<float>> values = ReadNpyFloat32(array_path);
+  if (!values.ok()) return values.error();
+  if (values.value().shape != std::vector<std::int64_t>{count, n, 16, 16})
+    return MakeError(array_path, 0, "shape", "does not match the tiles of " + path);
+  for (float v : values.value().data) {
+    if (!std::isfinite(v) || v < 0) return MakeError(array_path, 0, "data", "not a belief");
+  }
+  c.sparse.values = std::move(values.value().data);
+  const std::string masses_path =
+      (std::filesystem::path(path).parent_path() / masses_name).string();
+  Result<NpyArray<double>> masses = ReadNpyFloat64(masses_path);
+  if (!masses.ok()) return masses.error();
+  if (masses.value().shape != std::vector<std::int64_t>{count, n})
+    return MakeError(masses_path, 0, "shape", "does not match the tiles of " + path);
+  c.slice_masses = std::move(masses.value().data);
+  return Status();
+}
+
+}  // namespace
+
+Status WriteCheckpoint(const std::string& path, const CheckpointState& c, const Belief& belief) {
+  Result<Json> j = WriteDenseArray(path, c.step, belief);
+  if (!j.ok()) return j.error();
+  AddState(c, j.value());
+  return Commit(path, j.value());
+}
+
+Status WriteCheckpoint(const std::string& path, const CheckpointState& c,
+                       const AdaptiveCheckpoint& adaptive) {
+  Json level = {{"tiled", adaptive.tiled},
+                {"handoffs", adaptive.handoffs},
+                {"respreads", adaptive.respreads},
+                {"peak_tiles", adaptive.peak_tiles},
+                {"last_epsilon", adaptive.last_epsilon}};
+  Json j;
+  if (!adaptive.tiled) {
+    Result<Json> dense = WriteDenseArray(path, c.step, adaptive.coarse);
+    if (!dense.ok()) return dense.error();
+    j = std::move(dense).value();
+  } else {
+    const SparseBeliefData& sparse = adaptive.sparse;
+    const std::int64_t count = static_cast<std::int64_t>(sparse.tiles.size());
+    const std::int64_t n = sparse.geometry.ntheta();
+    const std::filesystem::path array = ArrayPath(path, c.step);
+    const std::filesystem::path masses = ArrayPath(path, c.step, "masses");
+    Status s = WriteNpy(array.string(), sparse.values.data(),
+                        {count, n, sparse.tile_size, sparse.tile_size});
+    if (!s.ok()) return s;
+    s = WriteNpy(masses.string(), adaptive.slice_masses.data(), {count, n});
+    if (!s.ok()) return s;
+    j = SidecarJson(kFormat, array.string(), sparse.geometry, BeliefMetadata());
+    Json tiles = Json::array();
+    for (const SparseBeliefData::TileOrigin& t : sparse.tiles) tiles.push_back({t.ix, t.iy});
+    level["tiles"] = tiles;
+    level["remainder"] = sparse.remainder;
+    level["remainder_cells"] = sparse.remainder_cells;
+    level["slice_masses"] = masses.filename().string();
+  }
+  j["adaptive"] = level;
+  AddState(c, j);
+  return Commit(path, j);
 }
 
 Result<LocalizeCheckpoint> ReadCheckpoint(const std::string& path) {
@@ -110,26 +244,32 @@ Result<LocalizeCheckpoint> ReadCheckpoint(const std::string& path) {
     if (e[1].is_number()) step.theta_deg = e[1].get<double>();
     c.errors.push_back(step);
   }
-  Result<GridGeometry> geometry = ReadSidecarGeometry(j, path, kMaxDenseCells);
-  if (!geometry.ok()) return geometry.error();
-  const GridGeometry& g = geometry.value();
   const std::string array_path = (std::filesystem::path(path).parent_path() / array).string();
-  Result<NpyArray<float>> values = ReadNpyFloat32(array_path);
-  if (!values.ok()) return values.error();
-  if (values.value().shape != std::vector<std::int64_t>{g.ntheta(), g.ny(), g.nx()})
-    return MakeError(array_path, 0, "shape", "does not match " + path);
-  checkpoint.belief = Belief(g);
-  std::size_t k = 0;
-  for (int it = 0; it < g.ntheta(); ++it) {
-    for (int iy = 0; iy < g.ny(); ++iy) {
-      float* row = checkpoint.belief.Row(it, iy);
-      for (int ix = 0; ix < g.nx(); ++ix) {
-        const float v = values.value().data[k++];
-        if (!std::isfinite(v) || v < 0) return MakeError(array_path, 0, "data", "not a belief");
-        row[ix] = v;
-      }
-    }
+  if (!j.contains("adaptive")) {
+    Result<Belief> belief = ReadDenseArray(j, path, array_path);
+    if (!belief.ok()) return belief.error();
+    checkpoint.belief = std::move(belief).value();
+    return checkpoint;
   }
+  const Json& a = j["adaptive"];
+  if (!a.is_object()) return MakeError(path, 0, "adaptive", "must be a JSON object");
+  AdaptiveCheckpoint adaptive;
+  for (Status s :
+       {Read(a, "tiled", path, adaptive.tiled), Read(a, "handoffs", path, adaptive.handoffs),
+        Read(a, "respreads", path, adaptive.respreads),
+        Read(a, "peak_tiles", path, adaptive.peak_tiles),
+        Read(a, "last_epsilon", path, adaptive.last_epsilon)}) {
+    if (!s.ok()) return s.error();
+  }
+  if (adaptive.tiled) {
+    Status tiles = ReadTiles(j, path, array_path, adaptive);
+    if (!tiles.ok()) return tiles.error();
+  } else {
+    Result<Belief> coarse = ReadDenseArray(j, path, array_path);
+    if (!coarse.ok()) return coarse.error();
+    adaptive.coarse = std::move(coarse).value();
+  }
+  checkpoint.adaptive = std::move(adaptive);
   return checkpoint;
 }
 

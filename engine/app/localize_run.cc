@@ -140,10 +140,6 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
     run_.dense->SetBelief(prior.value().belief);
   }
   previous_odom_ = first_scan.odom;
-  if (!run_.dense && (!options_.outputs.checkpoint.empty() || resume_ != nullptr)) {
-    return MakeError("", 0, resume_ != nullptr ? "resume" : "checkpoint",
-                     "checkpoints hold the dense belief ({representation} dense)");
-  }
   if (resume_ == nullptr) return writer_.Open();
   Status restored = Restore();
   if (!restored.ok()) return restored;
@@ -153,12 +149,15 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
 nlohmann::json LocalizeSession::Fingerprint() const {
   const GridGeometry& g = run_.world.grid_map->geometry;
   const OdometryNoise& n = options_.world.noise;
-  const std::string backend = filter_->Describe();
+  // The compute backend's name ("cpu", "vulkan"): an adaptive run's coarse level's.
+  const std::string backend =
+      run_.adaptive ? run_.adaptive->coarse().Describe() : filter_->Describe();
   return {{"map", options_.world.map_path},
           {"log", options_.input.source()},
           {"xy_res", g.xy_res()},
           {"angles", g.ntheta()},
-          {"backend", backend.substr(0, backend.find(' '))},  // "cpu", "vulkan"
+          {"backend", backend.substr(0, backend.find(' '))},
+          {"representation", filter_->Representation()},
           {"model", RecordModel(*run_.world.model)},
           {"noise", {n.rot_per_rot, n.rot_per_trans, n.trans_per_trans, n.trans_per_rot}},
           {"recovery", options_.recovery},
@@ -173,13 +172,20 @@ Status LocalizeSession::Restore() {
   const CheckpointState& state = resume_->state;
   Status same = CheckSameFingerprint(state.fingerprint, Fingerprint(), options_.resume);
   if (!same.ok()) return same;
-  const GridGeometry& g = run_.world.grid_map->geometry;
-  const GridGeometry& b = resume_->belief.geometry();
-  if (b.nx() != g.nx() || b.ny() != g.ny() || b.ntheta() != g.ntheta())
-    return MakeError(options_.resume, 0, "shape", "the checkpoint's belief is not this grid's");
   if (!selector_.SetEngineState(state.selector_state))
     return MakeError(options_.resume, 0, "selector_state", "not a random engine's state");
-  run_.dense->SetBelief(resume_->belief);
+  if (run_.adaptive) {
+    if (!resume_->adaptive)
+      return MakeError(options_.resume, 0, "adaptive", "missing: not an adaptive run's checkpoint");
+    Status restored = run_.adaptive->RestoreCheckpoint(*resume_->adaptive, options_.resume);
+    if (!restored.ok()) return restored;
+  } else {
+    const GridGeometry& g = run_.world.grid_map->geometry;
+    const GridGeometry& b = resume_->belief.geometry();
+    if (resume_->adaptive || b.nx() != g.nx() || b.ny() != g.ny() || b.ntheta() != g.ntheta())
+      return MakeError(options_.resume, 0, "shape", "the checkpoint's belief is not this grid's");
+    run_.dense->SetBelief(resume_->belief);
+  }
   readings_ = state.readings;
   errors_ = state.errors;
   mode_masses_ = state.mode_masses;
@@ -203,6 +209,7 @@ Status LocalizeSession::CheckpointIfDue() {
   state.filter_seconds = filter_seconds_;
   state.selector_state = selector_.EngineState();
   state.poses_bytes = writer_.poses_bytes();
+  if (run_.adaptive) return WriteCheckpoint(out.checkpoint, state, run_.adaptive->SaveCheckpoint());
   return WriteCheckpoint(out.checkpoint, state, run_.dense->belief());
 }
 

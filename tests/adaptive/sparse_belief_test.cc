@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "engine/app/belief_files.h"
@@ -170,6 +171,33 @@ TEST_CASE("A sparse file's belief comes back as it was, and as a dense array") {
     CHECK(back.Import(other, "s.npy").error().field == "shape");
     CHECK(DenseFromSparse(other, *f.grid_map, 1ull << 30, "s.npy").error().field == "shape");
     CHECK(DenseFromSparse(data, *f.grid_map, 1000, "s.npy").error().field == "shape");
+  }
+}
+
+TEST_CASE("A checkpoint's restore puts back every bit, and later updates match") {
+  Fixture f;
+  SparseBelief sparse(f.cache);
+  sparse.LoadDense(Blobs(*f.grid_map, 7));
+  sparse.MixUniform(0.1);
+  const MotionPlan plan =
+      PlanMotion(OdometryIncrement{0.3, 0.4, -0.2}, OdometryNoise(), f.grid_map->geometry);
+  sparse.ApplyMotion(plan);  // slice masses kept by scaling, not recounted
+  SparseBelief back(f.cache);
+  REQUIRE(back.Restore(sparse.Export(), sparse.SliceMasses(), "c.json").ok());
+  CHECK(back.SliceMasses() == sparse.SliceMasses());
+  CHECK(back.remainder() == sparse.remainder());
+  sparse.ApplyMotion(plan);
+  back.ApplyMotion(plan);
+  const SparseBeliefData a = sparse.Export(), b = back.Export();
+  REQUIRE(a.tiles.size() == b.tiles.size());
+  CHECK(std::memcmp(a.values.data(), b.values.data(), a.values.size() * sizeof(float)) == 0);
+  CHECK(back.SliceMasses() == sparse.SliceMasses());
+  CHECK(back.remainder() == sparse.remainder());
+
+  SECTION("refused: slice masses that do not match the tiles") {
+    std::vector<double> masses = sparse.SliceMasses();
+    masses.pop_back();
+    CHECK(back.Restore(sparse.Export(), masses, "c.json").error().field == "slice_masses");
   }
 }
 

@@ -103,6 +103,11 @@ add_test(NAME "cli: resume_after_kill"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.sh $<TARGET_FILE:amloc>
                  ${AMLOC_CLI_MAP} ${AMLOC_CLI_LOG} ${AMLOC_CLI_WORK}/resume_after_kill)
 
+# An adaptive run resumed from its coarse level and from its tiles ends as an uninterrupted one.
+add_test(NAME "cli: resume_adaptive"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_resume_adaptive.sh $<TARGET_FILE:amloc>
+                 ${AMLOC_CLI_MAP} ${AMLOC_CLI_LOG} ${AMLOC_CLI_WORK}/resume_adaptive)
+
 # An adaptive run's sparse --belief-out, its entropy and pictures, against the dense run.
 add_test(NAME "cli: adaptive_outputs"
          COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc> -DMAP=${AMLOC_CLI_MAP}
