@@ -8,6 +8,7 @@ packages=(
   libbenchmark-dev catch2
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
   libvulkan-dev glslang-tools mesa-vulkan-drivers
+  python3-dev python3-numpy python3-pytest pybind11-dev
 )
 # Arguments replace the list: `bash .ci/install-deps.sh clang` installs clang if missing.
 if (($#)); then packages=("$@"); fi

@@ -26,7 +26,7 @@ struct LocalizeOutputs {
   std::string belief_out;    // the final belief (.npy and JSON sidecar)
   std::string png_dir;       // belief pictures
   int png_every = 25;        // pictures at updates 1–5, every png_every-th, and the last
-  // Checkpoints of a dense run (localize_checkpoint.h), every checkpoint_every updates.
+  // Checkpoints of the run (localize_checkpoint.h), every checkpoint_every updates.
   std::string checkpoint;
   int checkpoint_every = 50;
 };
