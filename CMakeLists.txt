@@ -21,6 +21,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
+# libzip through pkg-config: Debian 12's CMake config of libzip-dev names the
+# zipcmp tool of another package and fails without it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)

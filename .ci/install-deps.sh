@@ -6,7 +6,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libtbb-dev libhwy-dev
   libbenchmark-dev catch2
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev libzip-dev
   libvulkan-dev glslang-tools mesa-vulkan-drivers
   python3-dev python3-numpy python3-pytest pybind11-dev
 )

@@ -1,6 +1,7 @@
 #include "engine/app/belief_files.h"
 
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 #include "engine/adaptive/sparse_belief.h"
@@ -10,6 +11,13 @@
 namespace amloc {
 
 Status SaveRunBelief(const std::string& path, LocalizeFilter& run, BeliefMetadata metadata) {
+  if (IsNpzPath(path)) {
+    // The archive holds the dense array: an adaptive run's assembled where it fits.
+    metadata.extra["model"] = RecordModel(*run.world.model);
+    Result<const Belief*> belief = run.filter->DenseBelief();
+    if (!belief.ok()) return belief.error();
+    return SaveBeliefNpz(path, *belief.value(), metadata);
+  }
   if (run.adaptive) {
     if (std::optional<SparseBeliefData> state = run.adaptive->SparseState()) {
       metadata.extra["model"] = RecordModel(*run.world.model);
@@ -25,6 +33,10 @@ Status SaveRunBelief(const std::string& path, LocalizeFilter& run, BeliefMetadat
   Result<const Belief*> belief = run.filter->DenseBelief();
   if (!belief.ok()) return belief.error();
   return SaveBelief(path, *belief.value(), metadata);
+}
+
+bool IsNpzPath(const std::string& path) {
+  return std::filesystem::path(path).extension() == ".npz";
 }
 
 Result<Belief> DenseFromSparse(const SparseBeliefData& sparse, const GridMap& grid_map,

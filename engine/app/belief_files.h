@@ -16,9 +16,14 @@ namespace amloc {
 // Writes the belief of `run` to `path`: the dense grid as a dense file; the
 // adaptive belief's tiles as a sparse file or, while it is still on a coarse
 // level coarser than the grid, that level as a dense file of the coarse grid
-// (extra.level "coarse"). The sidecar's extra.model records the model that
-// computed it (belief_model.h).
+// (extra.level "coarse"). A `.npz` path gets a compressed archive of the dense
+// array on the grid (SaveBeliefNpz; an adaptive belief assembled, refused where
+// that does not fit). The sidecar's extra.model records the model that computed
+// it (belief_model.h).
 Status SaveRunBelief(const std::string& path, LocalizeFilter& run, BeliefMetadata metadata);
+
+// Returns whether `path` names a compressed archive (.npz) rather than a .npy file.
+bool IsNpzPath(const std::string& path);
 
 // Returns `sparse` as a dense array on the grid of `grid_map`, its remainder spread
 // evenly over the map's free cells. Errors (naming `file`): another grid

@@ -121,6 +121,12 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
           "", 0, needs_dense,
           std::string("{") + needs_dense + "} needs the dense belief ({representation} dense)");
     }
+    if (IsNpzPath(options_.outputs.belief_out)) {
+      Status fits = run_.adaptive->CheckDenseFits();
+      if (!fits.ok())
+        return MakeError("", 0, "belief_out",
+                         fits.error().message + "; a .npy path keeps the tiles");
+    }
     if (!options_.outputs.png_dir.empty()) {
       Result<PictureGrid> picture = run_.adaptive->MakePictureGrid(kPictureCells);
       if (!picture.ok()) return picture.error();

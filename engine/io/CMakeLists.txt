@@ -1,8 +1,9 @@
-# File formats: .npy arrays, belief files with JSON sidecars, PNG pictures and plots.
+# File formats: .npy arrays and .npz archives, belief files with JSON sidecars, PNG pictures and plots.
 add_library(amloc_io
   atomic_file.cc
   directory.cc
   npy.cc
+  npz.cc
   belief_sidecar.cc
   belief_io.cc
   sparse_belief_io.cc
@@ -13,4 +14,4 @@ add_library(amloc_io
 )
 target_link_libraries(amloc_io
   PUBLIC amloc_common nlohmann_json::nlohmann_json
-  PRIVATE PNG::PNG ZLIB::ZLIB)
+  PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::LIBZIP)

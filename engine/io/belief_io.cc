@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/belief_sidecar.h"
 #include "engine/io/npy.h"
+#include "engine/io/npz.h"
 
 namespace amloc {
 
@@ -37,6 +39,37 @@ Status SaveBelief(const std::string& npy_path, const Belief& belief,
   j["layout"] = "[theta][y][x], C order, x fastest";
   j["total_mass"] = TotalMass(belief);
   return WriteTextFileAtomically(sidecar, j.dump(2) + "\n");
+}
+
+Status SaveBeliefNpz(const std::string& npz_path, const Belief& belief,
+                     const BeliefMetadata& metadata) {
+  const GridGeometry& g = belief.geometry();
+  if (!metadata.extra.is_object()) {
+    return MakeError(npz_path, 0, "extra", "free-form metadata must be a JSON object");
+  }
+  if (g.cells() == 0) return MakeError(npz_path, 0, "", "empty belief");
+  // Grid-frame cell centres, moved into the world where the grid is not rotated in it.
+  const Pose2& to_world = metadata.map_to_world;
+  const bool world = to_world.theta == 0;
+  std::vector<double> theta(g.ntheta()), y(g.ny()), x(g.nx());
+  for (int i = 0; i < g.ntheta(); ++i) theta[i] = g.BinTheta(i);
+  for (int i = 0; i < g.ny(); ++i) y[i] = g.CellCenterY(i) + (world ? to_world.y : 0);
+  for (int i = 0; i < g.nx(); ++i) x[i] = g.CellCenterX(i) + (world ? to_world.x : 0);
+  nlohmann::json j = SidecarJson(kFormat, "belief.npy", g, metadata);
+  j["shape"] = {g.ntheta(), g.ny(), g.nx()};
+  j["layout"] = "[theta][y][x], C order, x fastest";
+  j["total_mass"] = TotalMass(belief);
+  j["axes_frame"] = world ? "world" : "grid";
+  const auto axis = [](const std::vector<double>& v) {
+    return NpyBytes(NpyDtype::kFloat64, {static_cast<std::int64_t>(v.size())}, v.data(), v.size());
+  };
+  return WriteNpz(npz_path,
+                  {{"belief.npy", NpyBytes(NpyDtype::kFloat32, {g.ntheta(), g.ny(), g.nx()},
+                                           belief.data(), g.row_stride())},
+                   {"theta_rad.npy", axis(theta)},
+                   {"y_m.npy", axis(y)},
+                   {"x_m.npy", axis(x)},
+                   {"metadata.json", j.dump(2) + "\n"}});
 }
 
 Result<LoadedBelief> LoadBelief(const std::string& npy_path) {

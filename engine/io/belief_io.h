@@ -47,6 +47,14 @@ std::string BeliefSidecarPath(const std::string& npy_path);
 Status SaveBelief(const std::string& npy_path, const Belief& belief,
                   const BeliefMetadata& metadata);
 
+// Writes `belief` as a compressed NumPy archive `npz_path` (numpy.load opens it):
+// "belief" (float32 (nθ, ny, nx)), its axes at cell centres "theta_rad", "y_m" and
+// "x_m" (float64; in the world frame when the grid is not rotated in it, else in
+// the grid frame, as "axes_frame" says) and "metadata.json", the sidecar's fields
+// with `metadata`. Replaced atomically; errors name the file.
+Status SaveBeliefNpz(const std::string& npz_path, const Belief& belief,
+                     const BeliefMetadata& metadata);
+
 // Returns the belief in `npy_path` and its sidecar. Errors name the file and the
 // field at fault: a missing or ill-typed sidecar field, a geometry the grid
 // refuses, an array whose shape differs from the sidecar's (field "shape"), or a

@@ -350,6 +350,20 @@ Result<NpyHeaderInfo> ParseNpyHeader(const std::string& bytes, const std::string
   return DictParser(dict, file).Parse(std::move(info));
 }
 
+std::string NpyBytes(NpyDtype dtype, const std::vector<std::int64_t>& shape, const void* data,
+                     std::size_t row_stride) {
+  std::size_t elements = 0;
+  ShapeElements(shape, &elements);
+  const std::size_t row_len = shape.empty() ? 1 : static_cast<std::size_t>(shape.back());
+  const std::size_t rows = row_len == 0 ? 0 : elements / row_len;
+  const std::size_t item = NpyItemSize(dtype);
+  std::string bytes = NpyHeader(dtype, shape);
+  bytes.reserve(bytes.size() + elements * item);
+  const auto* in = static_cast<const char*>(data);
+  for (std::size_t r = 0; r < rows; ++r) bytes.append(in + r * row_stride * item, row_len * item);
+  return bytes;
+}
+
 Status WriteNpyRows(const std::string& path, const float* data,
                     const std::vector<std::int64_t>& shape, std::size_t row_stride) {
   return WriteRowsImpl(path, NpyDtype::kFloat32, data, shape, row_stride);

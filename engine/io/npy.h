@@ -37,6 +37,11 @@ Status WriteNpyRows(const std::string& path, const std::uint8_t* data,
 Status WriteNpyRows(const std::string& path, const std::uint16_t* data,
                     const std::vector<std::int64_t>& shape, std::size_t row_stride);
 
+// Returns the bytes of the .npy file WriteNpyRows writes for the same array (for
+// an archive member); `shape` must be valid and `row_stride` ≥ its last dimension.
+std::string NpyBytes(NpyDtype dtype, const std::vector<std::int64_t>& shape, const void* data,
+                     std::size_t row_stride);
+
 // Writes a contiguous C-order array of `shape` (atomically).
 Status WriteNpy(const std::string& path, const float* data, const std::vector<std::int64_t>& shape);
 Status WriteNpy(const std::string& path, const std::uint8_t* data,

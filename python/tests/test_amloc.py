@@ -96,3 +96,22 @@ def test_localize_returns_the_summary_it_writes(tmp_path):
     assert summary["sensor"]["kind"] == "laser"
     assert summary == json.loads(summary_path.read_text())
     assert summary["fraction_within_after_first"] > 0.9
+
+
+def test_belief_out_npz_loads_with_numpy(tmp_path):
+    npz = tmp_path / "b.npz"
+    amloc.localize(MAP, LOG, xy_res=0.4, angles=36, belief_out=str(npz), backend="cpu",
+                   max_steps=5)
+    with np.load(npz) as z:
+        belief, x, y, theta = z["belief"], z["x_m"], z["y_m"], z["theta_rad"]
+        meta = json.loads(z["metadata.json"])
+    assert belief.dtype == np.float32 and belief.shape == (36, len(y), len(x))
+    assert float(belief.sum(dtype=np.float64)) == pytest.approx(1.0, abs=1e-4)
+    assert theta.shape == (36,) and x[1] - x[0] == pytest.approx(0.4)
+    assert meta["axes_frame"] == "world" and meta["extra"]["step"] == 5
+    assert meta["extra"]["model"]["sensor"] == "laser"
+    assert x[0] == pytest.approx(meta["origin_x_m"] + 0.2 + meta["map_to_world"]["x_m"])
+    world = amloc.World(MAP, sensor="laser", xy_res=0.4, angles=36, log=LOG)
+    assert np.allclose(x, world.axes("world")[2]) and np.allclose(y, world.axes("world")[1])
+    # Compressed: far smaller than the raw float32 array.
+    assert npz.stat().st_size < belief.nbytes / 2
