@@ -3,7 +3,8 @@
 # .ci/fuzz.sh fuzzes: clang, -O1, AddressSanitizer + UndefinedBehaviorSanitizer
 # with -fno-sanitize-recover=all, and libFuzzer's coverage instrumentation
 # (fuzzer-no-link) so the fuzz targets and the test suite share one build.
-# Vulkan and benchmarks are off. Usage: bash .ci/sanitized-build.sh [TARGET…]
+# Vulkan, benchmarks and the Python module (whose interpreter is not
+# instrumented) are off. Usage: bash .ci/sanitized-build.sh [TARGET…]
 # (default: everything). Environment: AMLOC_ASAN_BUILD_DIR (default build-asan),
 # JOBS (default nproc).
 set -euo pipefail
@@ -18,7 +19,8 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_C_FLAGS="-O1 -gline-tables-only $san" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only $san" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DAMLOC_WITH_VULKAN=OFF -DAMLOC_BUILD_BENCH=OFF -DAMLOC_BUILD_FUZZERS=ON >/dev/null
+  -DAMLOC_WITH_VULKAN=OFF -DAMLOC_BUILD_BENCH=OFF -DAMLOC_BUILD_PYTHON=OFF \
+  -DAMLOC_BUILD_FUZZERS=ON >/dev/null
 if (($#)); then
   cmake --build "$build_dir" -j"$jobs" --target "$@"
 else
