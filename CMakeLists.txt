@@ -26,6 +26,7 @@ find_package(ZLIB REQUIRED)
 # zipcmp tool of another package and fails without it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)

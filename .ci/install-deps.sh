@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libtbb-dev libhwy-dev
   libbenchmark-dev catch2
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev libzip-dev
+  libcairo2-dev fonts-dejavu-core
   libvulkan-dev glslang-tools mesa-vulkan-drivers
   python3-dev python3-numpy python3-pytest pybind11-dev
 )

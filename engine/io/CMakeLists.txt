@@ -1,4 +1,5 @@
-# File formats: .npy arrays and .npz archives, belief files with JSON sidecars, PNG pictures and plots.
+# File formats: .npy arrays and .npz archives, belief files with JSON sidecars, PNG pictures,
+# and plots drawn with cairo.
 add_library(amloc_io
   atomic_file.cc
   directory.cc
@@ -8,10 +9,10 @@ add_library(amloc_io
   belief_io.cc
   sparse_belief_io.cc
   png_image.cc
-  bitmap_font.cc
+  cairo_canvas.cc
   belief_picture.cc
   plot.cc
 )
 target_link_libraries(amloc_io
-  PUBLIC amloc_common nlohmann_json::nlohmann_json
+  PUBLIC amloc_common nlohmann_json::nlohmann_json PkgConfig::CAIRO
   PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::LIBZIP)

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "engine/io/bitmap_font.h"
+#include "engine/io/cairo_canvas.h"
 
 namespace amloc {
 
@@ -54,7 +54,17 @@ struct Axis {
       }
     }
   }
+  // Returns the label of tick `t`: a plain number, or 10 to a superscript power
+  // for decades beyond 10^-3 … 10^4.
   std::string Label(double t) const {
+    const double decade = std::round(t);
+    if (log && std::fabs(t - decade) < 1e-9 && (decade < -3 || decade > 4)) {
+      static const char* const kSuperscript[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+      std::string label = decade < 0 ? "10⁻" : "10";
+      for (char digit : std::to_string(static_cast<long>(std::fabs(decade))))
+        label += kSuperscript[digit - '0'];
+      return label;
+    }
     double v = log ? std::pow(10.0, t) : t;
     if (!log && std::fabs(v) < 1e-9 * (hi - lo)) v = 0;
     char buf[32];
@@ -62,6 +72,14 @@ struct Axis {
     return buf;
   }
 };
+
+// Returns `c` mixed with white, `share` of `c` kept: an opaque tint for bands.
+Rgb Tint(Rgb c, double share) {
+  const auto mix = [share](std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::lround(255 - share * (255 - v)));
+  };
+  return Rgb{mix(c.r), mix(c.g), mix(c.b)};
+}
 
 }  // namespace
 
@@ -90,128 +108,171 @@ Result<RgbImage> RenderPlot(const std::vector<PlotSeries>& series, const PlotOpt
   ax.MakeTicks();
   ay.MakeTicks();
 
-  // Layout: margins fit the tick labels, axis labels and title.
-  const int fs = std::max(1, options.font_scale), text_h = kGlyphHeight * fs, pad = 4 * fs;
-  int tick_w = 0;
-  for (double t : ay.ticks) tick_w = std::max(tick_w, TextWidth(ay.Label(t), fs));
-  const int left = pad + (options.y_label.empty() ? 0 : text_h + pad) + tick_w + pad + 2 * fs;
-  const int top = options.title.empty() ? 2 * pad : text_h + 2 * pad;
-  const int bottom = 2 * fs + pad + text_h + (options.x_label.empty() ? pad : 2 * pad + text_h);
-  const int right = pad + TextWidth(ax.Label(ax.ticks.back()), fs) / 2 + pad;
-  const int pw = options.width - left - right, ph = options.height - top - bottom;
+  CairoCanvas canvas(options.width, options.height);
+  cairo_t* cr = canvas.cr();
+  // Sizes follow the image: 13 px tick labels on an 800 × 500 plot.
+  const double unit = std::max(0.5, std::min(options.width / 800.0, options.height / 500.0));
+  const double tick_size = 13 * unit, label_size = 14 * unit, title_size = 15 * unit;
+  const double pad = 6 * unit, tick_len = 5 * unit;
+
+  // Layout: margins fit the tick labels, axis labels and title; the legend sits
+  // to the right of the plot.
+  double tick_w = 0;
+  for (double t : ay.ticks) tick_w = std::max(tick_w, canvas.TextWidth(ay.Label(t), tick_size));
+  double legend_w = 0;
+  int legend_rows = 0;
+  const double swatch = 24 * unit;
+  if (options.legend) {
+    for (const PlotSeries& p : series) {
+      if (p.label.empty()) continue;
+      legend_w = std::max(legend_w, swatch + pad + canvas.TextWidth(p.label, tick_size));
+      ++legend_rows;
+    }
+    if (legend_rows > 0 && !options.band_note.empty())
+      legend_w = std::max(legend_w, canvas.TextWidth(options.band_note, tick_size));
+  }
+  const double left =
+      pad + (options.y_label.empty() ? 0 : label_size + pad) + tick_w + pad + tick_len;
+  const double top = options.title.empty() ? 2 * pad : title_size + 3 * pad;
+  const double bottom =
+      tick_len + pad + tick_size + (options.x_label.empty() ? pad : 2 * pad + label_size);
+  const double right = legend_rows > 0
+                           ? 3 * pad + legend_w + pad
+                           : pad + canvas.TextWidth(ax.Label(ax.ticks.back()), tick_size) / 2;
+  const double pw = options.width - left - right, ph = options.height - top - bottom;
   if (pw < 20 || ph < 20) return MakeError("", 0, "size", "image too small for the plot");
 
-  const auto px = [&](double t) {
-    return left + static_cast<int>(std::lround((t - ax.lo) / (ax.hi - ax.lo) * (pw - 1)));
-  };
-  const auto py = [&](double t) {
-    return top + static_cast<int>(std::lround((1 - (t - ay.lo) / (ay.hi - ay.lo)) * (ph - 1)));
-  };
-  RgbImage image(options.width, options.height, kWhite);
-
-  // Grid lines, tick marks and tick labels.
-  for (double t : ax.ticks) {
-    const int x = px(t);
-    image.DrawLine(x, top, x, top + ph - 1, kGridColor);
-    image.DrawLine(x, top + ph, x, top + ph + 2 * fs, kBlack);
-    const std::string label = ax.Label(t);
-    DrawText(image, x - TextWidth(label, fs) / 2, top + ph + 2 * fs + pad, label, kBlack, fs);
-  }
-  for (double t : ay.ticks) {
-    const int y = py(t);
-    image.DrawLine(left, y, left + pw - 1, y, kGridColor);
-    image.DrawLine(left - 2 * fs, y, left - 1, y, kBlack);
-    const std::string label = ay.Label(t);
-    DrawText(image, left - 2 * fs - pad - TextWidth(label, fs), y - text_h / 2, label, kBlack, fs);
-  }
-
-  // Bands first (under every line), column by column between neighbouring points.
+  const auto px = [&](double t) { return left + (t - ax.lo) / (ax.hi - ax.lo) * pw; };
+  const auto py = [&](double t) { return top + (1 - (t - ay.lo) / (ay.hi - ay.lo)) * ph; };
   const auto colour = [&](std::size_t s) {
     return series[s].color ? *series[s].color : kPalette[s % (sizeof kPalette / sizeof *kPalette)];
   };
+
+  // Grid lines, tick marks and tick labels.
+  cairo_set_line_width(cr, 1);
+  for (double t : ax.ticks) {
+    const double x = std::round(px(t)) + 0.5;
+    canvas.SetColor(kGridColor);
+    cairo_move_to(cr, x, top);
+    cairo_line_to(cr, x, top + ph);
+    cairo_stroke(cr);
+    canvas.SetColor(kBlack);
+    cairo_move_to(cr, x, top + ph);
+    cairo_line_to(cr, x, top + ph + tick_len);
+    cairo_stroke(cr);
+    canvas.Text(x, top + ph + tick_len + pad / 2 + tick_size, ax.Label(t), tick_size, 0.5);
+  }
+  for (double t : ay.ticks) {
+    const double y = std::round(py(t)) + 0.5;
+    canvas.SetColor(kGridColor);
+    cairo_move_to(cr, left, y);
+    cairo_line_to(cr, left + pw, y);
+    cairo_stroke(cr);
+    canvas.SetColor(kBlack);
+    cairo_move_to(cr, left - tick_len, y);
+    cairo_line_to(cr, left, y);
+    cairo_stroke(cr);
+    canvas.Text(left - tick_len - pad / 2, y + tick_size * 0.35, ay.Label(t), tick_size, 1);
+  }
+
+  // Inside the frame: bands first (under every line), then the lines and markers.
+  cairo_save(cr);
+  cairo_rectangle(cr, left, top, pw, ph);
+  cairo_clip(cr);
   for (std::size_t s = 0; s < series.size(); ++s) {
     const PlotSeries& p = series[s];
     if (p.band.empty()) continue;
-    const Rgb c = colour(s);
-    const auto tint = [](std::uint8_t v) { return static_cast<std::uint8_t>(255 - (255 - v) / 4); };
-    const Rgb light{tint(c.r), tint(c.g), tint(c.b)};
-    const auto edge = [&](std::size_t i, double sign) {  // pixel row of y ± band
+    canvas.SetColor(Tint(colour(s), 0.25));
+    const auto edge = [&](std::size_t i, double sign) {  // y ± band, in pixels
       const double v = p.y[i] + sign * std::fabs(std::isfinite(p.band[i]) ? p.band[i] : 0.0);
-      return ay.Valid(v) ? py(std::clamp(ay.Map(v), ay.lo, ay.hi)) : top + ph - 1;
+      return ay.Valid(v) ? py(ay.Map(v)) : top + ph;
     };
-    for (std::size_t i = 0; i + 1 < p.x.size(); ++i) {
-      if (!ax.Valid(p.x[i]) || !ay.Valid(p.y[i]) || !ax.Valid(p.x[i + 1]) || !ay.Valid(p.y[i + 1]))
+    // One polygon per run of valid points (seamless): the upper edge out, the lower back.
+    const auto valid = [&](std::size_t i) { return ax.Valid(p.x[i]) && ay.Valid(p.y[i]); };
+    for (std::size_t first = 0; first < p.x.size();) {
+      if (!valid(first)) {
+        ++first;
         continue;
-      const int x0 = px(ax.Map(p.x[i])), x1 = px(ax.Map(p.x[i + 1]));
-      const int hi0 = edge(i, 1), lo0 = edge(i, -1), hi1 = edge(i + 1, 1), lo1 = edge(i + 1, -1);
-      for (int x = std::min(x0, x1); x <= std::max(x0, x1); ++x) {
-        const double f = x1 == x0 ? 0.0 : static_cast<double>(x - x0) / (x1 - x0);
-        const int ya = static_cast<int>(std::lround(hi0 + f * (hi1 - hi0)));
-        const int yb = static_cast<int>(std::lround(lo0 + f * (lo1 - lo0)));
-        image.FillRect(x, std::min(ya, yb), 1, std::abs(yb - ya) + 1, light);
       }
+      std::size_t last = first;
+      while (last + 1 < p.x.size() && valid(last + 1)) ++last;
+      for (std::size_t i = first; i <= last; ++i) cairo_line_to(cr, px(ax.Map(p.x[i])), edge(i, 1));
+      for (std::size_t i = last + 1; i-- > first;)
+        cairo_line_to(cr, px(ax.Map(p.x[i])), edge(i, -1));
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      first = last + 1;
     }
   }
   for (std::size_t s = 0; s < series.size(); ++s) {
     const PlotSeries& p = series[s];
-    bool have_prev = false;
-    int prev_x = 0, prev_y = 0;
+    canvas.SetColor(colour(s));
+    cairo_set_line_width(cr, 2.5 * unit);
+    const double dash = 6 * unit;
+    cairo_set_dash(cr, &dash, p.dashed ? 1 : 0, 0);
+    bool drawing = false;
     for (std::size_t i = 0; i < p.x.size(); ++i) {
       if (!ax.Valid(p.x[i]) || !ay.Valid(p.y[i])) {
-        have_prev = false;  // a gap breaks the line
+        drawing = false;  // a gap breaks the line
         continue;
       }
-      const int x = px(ax.Map(p.x[i])), y = py(ay.Map(p.y[i]));
-      if (have_prev) image.DrawLine(prev_x, prev_y, x, y, colour(s), fs);
-      image.FillRect(x - fs, y - fs, 2 * fs + 1, 2 * fs + 1, colour(s));  // point marker
-      have_prev = true;
-      prev_x = x;
-      prev_y = y;
+      const double x = px(ax.Map(p.x[i])), y = py(ay.Map(p.y[i]));
+      drawing ? cairo_line_to(cr, x, y) : cairo_move_to(cr, x, y);
+      drawing = true;
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    if (p.dashed) continue;
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+      if (!ax.Valid(p.x[i]) || !ay.Valid(p.y[i])) continue;
+      cairo_arc(cr, px(ax.Map(p.x[i])), py(ay.Map(p.y[i])), 3 * unit, 0, 6.283185307179586);
+      cairo_fill(cr);
     }
   }
+  cairo_restore(cr);
 
   // Frame, labels, title, legend.
-  image.DrawLine(left - 1, top - 1, left + pw, top - 1, kBlack);
-  image.DrawLine(left - 1, top + ph, left + pw, top + ph, kBlack);
-  image.DrawLine(left - 1, top - 1, left - 1, top + ph, kBlack);
-  image.DrawLine(left + pw, top - 1, left + pw, top + ph, kBlack);
-  if (!options.title.empty()) {
-    DrawText(image, left + (pw - TextWidth(options.title, fs)) / 2, pad, options.title, kBlack, fs);
-  }
-  if (!options.x_label.empty()) {
-    DrawText(image, left + (pw - TextWidth(options.x_label, fs)) / 2, options.height - pad - text_h,
-             options.x_label, kBlack, fs);
-  }
-  if (!options.y_label.empty()) {
-    DrawTextVertical(image, pad, top + (ph + TextWidth(options.y_label, fs)) / 2, options.y_label,
-                     kBlack, fs);
-  }
-  if (options.legend) {
-    int width = 0, rows = 0;
-    for (const PlotSeries& p : series) {
+  canvas.SetColor(kBlack);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, std::round(left) + 0.5, std::round(top) + 0.5, std::round(pw),
+                  std::round(ph));
+  cairo_stroke(cr);
+  if (!options.title.empty())
+    canvas.Text(left + pw / 2, 2 * pad + title_size * 0.8, options.title, title_size, 0.5, true);
+  if (!options.x_label.empty())
+    canvas.Text(left + pw / 2, options.height - pad - label_size * 0.25, options.x_label,
+                label_size, 0.5);
+  if (!options.y_label.empty())
+    canvas.TextUp(pad + label_size * 0.8, top + ph / 2, options.y_label, label_size);
+  if (legend_rows > 0) {
+    const double row_h = tick_size * 1.6, lx = left + pw + 3 * pad;
+    double y = top + row_h / 2;
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      const PlotSeries& p = series[s];
       if (p.label.empty()) continue;
-      width = std::max(width, TextWidth(p.label, fs));
-      ++rows;
-    }
-    if (rows > 0) {
-      const int swatch = 6 * fs, row_h = text_h + pad;
-      const int box_w = pad + swatch + pad + width + pad, box_h = rows * row_h + pad;
-      const int bx = left + pw - box_w - pad, by = top + pad;
-      image.FillRect(bx, by, box_w, box_h, kWhite);
-      image.DrawLine(bx, by, bx + box_w, by, kBlack);
-      image.DrawLine(bx, by + box_h, bx + box_w, by + box_h, kBlack);
-      image.DrawLine(bx, by, bx, by + box_h, kBlack);
-      image.DrawLine(bx + box_w, by, bx + box_w, by + box_h, kBlack);
-      int y = by + pad;
-      for (std::size_t s = 0; s < series.size(); ++s) {
-        if (series[s].label.empty()) continue;
-        image.FillRect(bx + pad, y + text_h / 2 - fs / 2 - 1, swatch, fs + 1, colour(s));
-        DrawText(image, bx + 2 * pad + swatch, y, series[s].label, kBlack, fs);
-        y += row_h;
+      if (!p.band.empty()) {
+        canvas.SetColor(Tint(colour(s), 0.25));
+        cairo_rectangle(cr, lx, y - tick_size * 0.5, swatch, tick_size);
+        cairo_fill(cr);
       }
+      canvas.SetColor(colour(s));
+      cairo_set_line_width(cr, 2.5 * unit);
+      const double dash = 6 * unit;
+      cairo_set_dash(cr, &dash, p.dashed ? 1 : 0, 0);
+      cairo_move_to(cr, lx, y);
+      cairo_line_to(cr, lx + swatch, y);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      canvas.SetColor(kBlack);
+      canvas.Text(lx + swatch + pad, y + tick_size * 0.35, p.label, tick_size);
+      y += row_h;
+    }
+    if (!options.band_note.empty()) {
+      canvas.SetColor(Rgb{90, 90, 90});
+      canvas.Text(lx, y + tick_size * 0.35, options.band_note, tick_size);
     }
   }
-  return image;
+  return canvas.ToImage();
 }
 
 Status WritePlotPng(const std::string& path, const std::vector<PlotSeries>& series,

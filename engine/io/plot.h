@@ -1,6 +1,7 @@
-// A minimal line-plot renderer for experiment results: x/y series with an
-// optional ±band (e.g. one standard deviation), numeric ticks, title, axis
-// labels, linear or log axes.
+// Line plots of experiment results, drawn with cairo in DejaVu Sans: x/y series
+// with an optional ±band (e.g. one standard deviation), ticks with their labels,
+// title, axis labels, linear or log axes, and a legend beside the plot so it
+// never covers the data.
 #ifndef AMLOC_ENGINE_IO_PLOT_H_
 #define AMLOC_ENGINE_IO_PLOT_H_
 
@@ -18,14 +19,16 @@ struct PlotSeries {
   std::vector<double> x, y;  // same length; non-finite points (or ≤ 0 on a log axis) are skipped
   std::vector<double> band;  // empty, or one half-width per point: shades y ± band
   std::optional<Rgb> color;  // default: the palette colour of the series' index
+  bool dashed = false;       // a guide (e.g. a slope) rather than data: dashed, no markers
 };
 
 struct PlotOptions {
   std::string title, x_label, y_label;
   bool log_x = false, log_y = false;
   int width = 800, height = 500;
-  int font_scale = 2;  // pixels per font pixel (the font is 5×7)
   bool legend = true;
+  // What the shaded bands are, written under the legend (e.g. "shaded: ± 1 std").
+  std::string band_note;
 };
 
 // Returns the plot of `series` as an image. Errors: no plottable point, series

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/io/bitmap_font.h"
+#include "engine/io/cairo_canvas.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
 
@@ -24,23 +24,17 @@ int CountColour(const RgbImage& image, Rgb c) {
   return n;
 }
 
-TEST_CASE("bitmap font draws glyphs of the documented size") {
-  CHECK(TextWidth("", 1) == 0);
-  CHECK(TextWidth("1", 1) == 5);
-  CHECK(TextWidth("12", 2) == 22);
-  RgbImage image(20, 10);
-  DrawText(image, 1, 1, "-", kBlack);  // the minus is the middle row of the glyph
-  for (int x = 1; x <= 5; ++x) CHECK(image.Get(x, 4) == kBlack);
-  CHECK(image.Get(1, 3) == kWhite);
-  CHECK(CountColour(image, kBlack) == 5);
-  RgbImage lower(20, 10), upper(20, 10);
-  DrawText(lower, 0, 0, "ab", kBlack);
-  DrawText(upper, 0, 0, "AB", kBlack);
-  CHECK(lower.pixels() == upper.pixels());
-  RgbImage vertical(10, 20);
-  DrawTextVertical(vertical, 1, 10, "-", kBlack);  // a vertical bar at column 1 + 3
-  for (int y = 5; y <= 9; ++y) CHECK(vertical.Get(4, y) == kBlack);
-  CHECK(CountColour(vertical, kBlack) == 5);
+TEST_CASE("text is set in DejaVu Sans as typed, upper and lower case") {
+  CairoCanvas canvas(200, 50);
+  const double lower = canvas.TextWidth("ms per update", 13);
+  CHECK(lower > 40);  // a real font was found: ~7 px per letter
+  CHECK(lower != Approx(canvas.TextWidth("MS PER UPDATE", 13)));
+  CHECK(canvas.TextWidth("ms", 26) == Approx(2 * canvas.TextWidth("ms", 13)).epsilon(0.05));
+  canvas.SetColor(kBlack);
+  canvas.Text(10, 30, "amloc", 20);
+  const RgbImage image = canvas.ToImage();
+  CHECK(CountColour(image, kBlack) > 20);
+  CHECK(image.Get(150, 10) == kWhite);
 }
 
 TEST_CASE("line plot with bands and log axes renders and writes a PNG") {
@@ -60,7 +54,7 @@ TEST_CASE("line plot with bands and log axes renders and writes a PNG") {
   CHECK(r.value().height() == 500);
   CHECK(CountColour(r.value(), Rgb{200, 0, 0}) > 100);      // the passive line
   CHECK(CountColour(r.value(), Rgb{31, 119, 180}) > 100);   // the active line, palette colour 0
-  CHECK(CountColour(r.value(), Rgb{199, 221, 237}) > 500);  // its band, a light tint
+  CHECK(CountColour(r.value(), Rgb{199, 221, 236}) > 500);  // its band, a light tint
   const std::string path = dir.File("plot.png");
   REQUIRE(WritePlotPng(path, {a, b}, options).ok());
   CHECK(ReadBytes(path).compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
@@ -69,6 +63,33 @@ TEST_CASE("line plot with bands and log axes renders and writes a PNG") {
     options.log_x = options.log_y = false;
     WritePng(std::string(out) + "/plot_lin.png", RenderPlot({a, b}, options).value());
   }
+}
+
+TEST_CASE("the legend stands beside the plot, not over the data") {
+  // A line across the whole plot: a legend inside the frame would cover part of it.
+  PlotSeries flat{"flat", {0, 1, 2, 3, 4}, {1, 1, 1, 1, 1}, {0.5, 0.5, 0.5, 0.5, 0.5}, {}};
+  PlotOptions options;
+  options.band_note = "shaded: ± 1 std";
+  const RgbImage image = RenderPlot({flat}, options).value();
+  // The frame's right edge: the rightmost column that is black over half the image's height.
+  int frame_right = -1;
+  for (int x = image.width() - 1; x >= 0 && frame_right < 0; --x) {
+    int black = 0;
+    for (int y = 0; y < image.height(); ++y) black += image.Get(x, y) == kBlack;
+    if (black > image.height() / 2) frame_right = x;
+  }
+  REQUIRE(frame_right > image.width() / 2);
+  REQUIRE(frame_right < image.width() - 60);
+  int line_right = 0, line_inside = 0;
+  const Rgb line{31, 119, 180};
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      if (image.Get(x, y) != line) continue;
+      (x > frame_right ? line_right : line_inside) += 1;
+    }
+  }
+  CHECK(line_right > 10);    // the legend's swatch, beside the frame
+  CHECK(line_inside > 500);  // the data line, whole
 }
 
 TEST_CASE("line plot refuses empty or inconsistent series") {

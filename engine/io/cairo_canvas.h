@@ -1,0 +1,46 @@
+// A cairo image surface to draw figures on, with text in DejaVu Sans (the
+// packaged font, fonts-dejavu-core), converted to an RgbImage when done.
+#ifndef AMLOC_ENGINE_IO_CAIRO_CANVAS_H_
+#define AMLOC_ENGINE_IO_CAIRO_CANVAS_H_
+
+#include <cairo.h>
+
+#include <string>
+
+#include "engine/io/png_image.h"
+
+namespace amloc {
+
+class CairoCanvas {
+ public:
+  // A white canvas of `width` × `height` pixels.
+  CairoCanvas(int width, int height);
+  ~CairoCanvas();
+  CairoCanvas(const CairoCanvas&) = delete;
+  CairoCanvas& operator=(const CairoCanvas&) = delete;
+
+  cairo_t* cr() { return cr_; }
+  // Sets the source colour.
+  void SetColor(Rgb c, double alpha = 1.0);
+  // Returns the advance width of `text` at `size` pixels.
+  double TextWidth(const std::string& text, double size, bool bold = false);
+  // Draws `text` with its baseline at y; `align` 0 puts its left end at x, 0.5
+  // its centre, 1 its right end.
+  void Text(double x, double y, const std::string& text, double size, double align = 0,
+            bool bold = false);
+  // Draws `text` turned 90° counter-clockwise, centred on (x, y), reading upwards.
+  void TextUp(double x, double y, const std::string& text, double size);
+  // Returns the pixels drawn so far.
+  RgbImage ToImage();
+
+ private:
+  // Selects the font at `size` pixels.
+  void Font(double size, bool bold);
+
+  cairo_surface_t* surface_;
+  cairo_t* cr_;
+};
+
+}  // namespace amloc
+
+#endif  // AMLOC_ENGINE_IO_CAIRO_CANVAS_H_
