@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages amloc builds, tests and benchmarks with; only
-# the missing ones, so it is quick (and needs no network) on a ready machine.
+# Installs the Debian 12 packages amloc builds, tests and benchmarks with (slurm-wlm
+# and munge: the one-node Slurm cluster of tests/slurm); only the missing ones, so
+# it is quick (and needs no network) on a ready machine.
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
@@ -10,6 +11,7 @@ packages=(
   libcairo2-dev fonts-dejavu-core
   libvulkan-dev glslang-tools mesa-vulkan-drivers
   python3-dev python3-numpy python3-pytest pybind11-dev
+  slurm-wlm munge
 )
 # Arguments replace the list: `bash .ci/install-deps.sh clang` installs clang if missing.
 if (($#)); then packages=("$@"); fi

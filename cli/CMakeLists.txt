@@ -3,12 +3,15 @@ add_executable(amloc
   common_options.cc
   entropy_command.cc
   experiment_command.cc
+  experiment_reports.cc
   flag_names.cc
   validators.cc
   localize_command.cc
+  merge_command.cc
   model_command.cc
   navigate_command.cc
   representations_study_command.cc
+  shard_options.cc
   simulate_command.cc
   study_command.cc
 )

@@ -33,6 +33,8 @@ CommandRunner AddSimulateCommand(CLI::App& app);
 CommandRunner AddNavigateCommand(CLI::App& app);
 // `amloc experiment active-navigation` under the `experiment` command.
 CommandRunner AddNavigationExperimentCommand(CLI::App& experiment);
+// `amloc merge`: the shards of a sharded experiment assembled into its outputs.
+CommandRunner AddMergeCommand(CLI::App& app);
 // `amloc study …`: resolution, active-sensing and kidnapped-robot studies over logs.
 CommandRunner AddStudyCommand(CLI::App& app);
 // `amloc study representations` under the `study` command.

@@ -1,8 +1,11 @@
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/experiment_reports.h"
+#include "cli/shard_options.h"
 #include "cli/validators.h"
 #include "engine/app/sensing_experiment.h"
 
@@ -12,28 +15,31 @@ namespace {
 struct SensingExperimentArgs {
   SensingExperimentOptions options;
   CommonOptions raw;
+  std::optional<ShardSpec> shard;
 };
 
-int RunSensingExperimentCommand(SensingExperimentArgs& args) {
+int RunSensingExperimentCommand(SensingExperimentArgs& args, const CLI::App& command) {
+  SensingExperimentOptions& o = args.options;
+  o.shard = ShardRequestOf(command, kSensingExperimentCommand, args.shard);
+  if (SayIfShardComplete(o.shard, o.out_dir)) return 0;
   int last_run = 0;
   Result<SensingExperimentResult> result =
-      RunSensingExperiment(args.options, [&](int run, const std::string& policy, int step) {
-        if (run != last_run || step == args.options.steps) {
-          std::fprintf(stderr, "amloc: run %d/%d %s, %d readings\n", run, args.options.runs,
-                       policy.c_str(), step);
+      RunSensingExperiment(o, [&](int run, const std::string& policy, int step) {
+        if (run != last_run || step == o.steps) {
+          std::fprintf(stderr, "amloc: %s %s, %d readings\n",
+                       RunLabel(o.shard, run, o.runs).c_str(), policy.c_str(), step);
           last_run = run;
         }
       });
   if (!result.ok()) return ReportError(result.error());
-  const int last = args.options.steps;
-  std::printf("after %d readings, mean over %d runs:\n", last, args.options.runs);
-  for (const SensingPolicyCurves& p : result.value().policies) {
-    std::printf("  %-8s entropy %.3f nats  L1 error %.2f m, %.1f deg\n", p.policy.c_str(),
-                p.entropy.mean[last], p.l1_xy_m.mean[last], p.l1_theta_deg.mean[last]);
+  if (o.shard) {
+    SayShardDone(*o.shard, o.out_dir);
+    return 0;
   }
+  PrintSensingCurves(result.value(), o.steps, o.runs);
   std::printf(
       "wrote %s/{entropy,random}.csv, entropy.png, error_xy.png, error_theta.png, summary.json\n",
-      args.options.out_dir.c_str());
+      o.out_dir.c_str());
   return 0;
 }
 
@@ -55,10 +61,11 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
   AddChoice(*command, "--entropy-method", sensing->options.method, kEntropyMethodNames,
             "Expected entropy: exact, gaussian or exhaustive");
   command->add_option("--out", sensing->options.out_dir, "Output directory")->required();
+  AddShardOption(*command, sensing->shard);
   CommandRunner navigation = AddNavigationExperimentCommand(*experiment);
   return [sensing, command, navigation]() -> int {
     if (!*command) return navigation();
-    return RunSensingExperimentCommand(*sensing);
+    return RunSensingExperimentCommand(*sensing, *command);
   };
 }
 

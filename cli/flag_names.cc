@@ -35,6 +35,7 @@ std::string FlagForField(const std::string& field) {
       {"runs", "--runs"},
       {"sensor", "--sensor"},
       {"serve", "--serve"},
+      {"shard", "--shard"},
       {"short_lambda", "--short-lambda"},
       {"sonar_max_range", "--sonar-max-range"},
       {"start", "--start"},

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       amloc::cli::AddLocalizeCommand(app), amloc::cli::AddModelCommand(app),
       amloc::cli::AddEntropyCommand(app),  amloc::cli::AddExperimentCommand(app),
       amloc::cli::AddSimulateCommand(app), amloc::cli::AddNavigateCommand(app),
-      amloc::cli::AddStudyCommand(app)};
+      amloc::cli::AddStudyCommand(app),    amloc::cli::AddMergeCommand(app)};
   AddExitCodesFooter(app);
   try {
     app.parse(argc, argv);

@@ -8,6 +8,8 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/experiment_reports.h"
+#include "cli/shard_options.h"
 #include "cli/validators.h"
 #include "engine/app/navigate_run.h"
 #include "engine/app/navigation_experiment.h"
@@ -26,6 +28,7 @@ struct NavArgs {
   CommonOptions raw;
   std::string start;
   std::string start_region;
+  std::optional<ShardSpec> shard;  // of `experiment active-navigation`
   double scan_sigma_theta_deg = RadiansToDegrees(ScanEntropyParams{}.scan_sigma_theta);
 };
 
@@ -122,7 +125,10 @@ int RunNavigateCommand(NavArgs& args) {
   return 0;
 }
 
-int RunExperimentCommand(NavArgs& args, NavigationExperimentOptions& experiment) {
+int RunExperimentCommand(NavArgs& args, NavigationExperimentOptions& experiment,
+                         const CLI::App& command) {
+  experiment.shard = ShardRequestOf(command, kNavigationExperimentCommand, args.shard);
+  if (SayIfShardComplete(experiment.shard, experiment.out_dir)) return 0;
   Status resolved = ResolveNav(args);
   if (!resolved.ok()) return ReportError(resolved.error());
   if (!args.start_region.empty()) {
@@ -136,21 +142,18 @@ int RunExperimentCommand(NavArgs& args, NavigationExperimentOptions& experiment)
   experiment.base = args.options;
   Result<NavigationExperimentSummary> summary =
       RunNavigationExperiment(experiment, [&](int run, NavPolicy policy, const NavigateSummary& r) {
-        std::fprintf(stderr, "amloc: run %d/%d %-6s %s", run, experiment.runs,
+        std::fprintf(stderr, "amloc: %s %-6s %s",
+                     RunLabel(experiment.shard, run, experiment.runs).c_str(),
                      NavPolicyName(policy).c_str(), r.success ? "localized" : "failed");
         if (r.success) std::fprintf(stderr, " after %.1f s", *r.time_s);
         std::fprintf(stderr, "\n");
       });
   if (!summary.ok()) return ReportError(summary.error());
-  std::printf("%-8s %6s %8s %14s %16s\n", "policy", "runs", "success", "median time s",
-              "median distance m");
-  for (const auto& [name, p] : summary.value().policies) {
-    const auto number = [](const std::optional<double>& v) {
-      return v ? std::to_string(*v) : std::string("-");
-    };
-    std::printf("%-8s %6d %8d %14s %16s\n", name.c_str(), p.runs, p.success,
-                number(p.TimeMedian()).c_str(), number(p.DistanceMedian()).c_str());
+  if (experiment.shard) {
+    SayShardDone(*experiment.shard, experiment.out_dir);
+    return 0;
   }
+  PrintPolicyTable(summary.value().policies);
   std::printf("wrote %s/summary.json, runs.csv and a CSV per run\n", experiment.out_dir.c_str());
   return 0;
 }
@@ -207,9 +210,10 @@ CommandRunner AddNavigationExperimentCommand(CLI::App& experiment) {
   command->add_option("--seed", options->seed, "Seed of the start poses and simulators");
   command->add_option("--out", options->out_dir, "Output directory")->required();
   command->add_flag("--figures", options->figures, "Decision pictures and the path of every run");
+  AddShardOption(*command, args->shard);
   return [args, options, command]() -> int {
     if (!*command) return -1;
-    return RunExperimentCommand(*args, *options);
+    return RunExperimentCommand(*args, *options, *command);
   };
 }
 

@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/shard_options.h"
 #include "cli/validators.h"
 #include "engine/app/active_sensing_study.h"
 #include "engine/app/resolution_study.h"
@@ -94,6 +95,7 @@ struct StudyArgs {
   int runs = 4;
   int readings = 60;
   std::string starts;
+  std::optional<ShardSpec> shard;
   // kidnap
   std::string first = "0:25", second = "35:60";
   std::string recoveries = "0,0.05";
@@ -165,10 +167,12 @@ int RunResolutions(StudyArgs& args) {
   return 0;
 }
 
-int RunActiveSensing(StudyArgs& args) {
+int RunActiveSensing(StudyArgs& args, const CLI::App& command) {
+  ActiveSensingStudyOptions study;
+  study.shard = ShardRequestOf(command, kActiveSensingStudyCommand, args.shard);
+  if (SayIfShardComplete(study.shard, args.out_dir)) return 0;
   Status resolved = ResolveStudy(args);
   if (!resolved.ok()) return ReportError(resolved.error());
-  ActiveSensingStudyOptions study;
   study.base = args.options;
   study.runs = args.runs;
   study.readings = args.readings;
@@ -186,10 +190,18 @@ int RunActiveSensing(StudyArgs& args) {
     }
   }
   auto bar = std::make_shared<ProgressBar>();
+  const std::string shard_label = study.shard ? "shard " + ShardName(study.shard->spec) + ": " : "";
   Result<ActiveSensingStudyResult> result =
-      RunActiveSensingStudy(study, [bar](const StudyProgress& p) { (*bar)(p); });
+      RunActiveSensingStudy(study, [bar, shard_label](StudyProgress p) {
+        p.label = shard_label + p.label;
+        (*bar)(p);
+      });
   bar->EndLine();
   if (!result.ok()) return ReportError(result.error());
+  if (study.shard) {
+    SayShardDone(*study.shard, args.out_dir);
+    return 0;
+  }
   const ActiveSensingStudyResult& s = result.value();
   const int last = s.readings - 1;
   std::printf("mean over %zu runs (start scans", s.start_scans.size());
@@ -342,6 +354,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
                      "Comma-separated 0-based start scans (instead of --runs)");
   AddChoice(*active, "--entropy-method", sensing->options.sensing_method, kEntropyMethodNames,
             "Expected entropy: exact, gaussian or exhaustive");
+  AddShardOption(*active, sensing->shard);
 
   CLI::App* kid = study->add_subcommand("kidnap",
                                         "Splice two pieces of a CARMEN log with continuous "
@@ -361,7 +374,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
     if (*resolutions) return RunResolutions(*res);
     const int compared = representations();
     if (compared >= 0) return compared;
-    if (*active) return RunActiveSensing(*sensing);
+    if (*active) return RunActiveSensing(*sensing, *active);
     return RunKidnap(*kidnap);
   };
 }

@@ -4,14 +4,15 @@
 #ifndef AMLOC_ENGINE_APP_ACTIVE_SENSING_STUDY_H_
 #define AMLOC_ENGINE_APP_ACTIVE_SENSING_STUDY_H_
 
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/app/active_sensing_assembly.h"
 #include "engine/app/localize_run.h"
+#include "engine/app/shard.h"
 #include "engine/app/study_progress.h"
 #include "engine/common/status.h"
-#include "engine/eval/statistics.h"
 
 namespace amloc {
 
@@ -21,30 +22,16 @@ struct ActiveSensingStudyOptions {
   int readings = 60;             // updates (one beam each) per replay
   std::vector<int> start_scans;  // 0-based; empty = `runs` starts spread over the log
   std::string out_dir;
-};
-
-// One policy's replays: mean ± std curves against the number of readings.
-struct PolicyCurves {
-  std::string policy;  // "entropy" or "random"
-  MeanCurve entropy, error_xy;
-  int runs_within_xy_at_end = 0;  // position within tolerance at the last reading
-  int runs_with_truth = 0;
-};
-
-// What the study found, and the summary.json it wrote.
-struct ActiveSensingStudyResult {
-  std::vector<int> start_scans;
-  int readings = 0;
-  std::vector<PolicyCurves> policies;
-  nlohmann::json summary;  // as written to summary.json
+  std::optional<ShardRequest> shard;  // set: replay this shard's start scans only (shard.h)
 };
 
 // Replays the log with each policy from every start scan (a fresh uniform prior
-// at each) and writes into out_dir active_sensing.csv (policy, run, start_scan,
+// at each; run r starts at the r-th) and writes into out_dir a record per run
+// (run_NN.json), then, unsharded, active_sensing.csv (policy, run, start_scan,
 // reading, entropy, error_xy_m), entropy.png and error_xy.png (mean ± std over
 // the runs against the number of readings, like the paper's Figs. 15–16) and
-// summary.json (per policy the mean and std curves, per-run first fixes).
-// Returns the curves.
+// summary.json (per policy the mean and std curves, per-run first fixes),
+// returning the curves; sharded, only its records and manifest, returning none.
 Result<ActiveSensingStudyResult> RunActiveSensingStudy(const ActiveSensingStudyOptions& options,
                                                        const StudyProgressCallback& progress);
 

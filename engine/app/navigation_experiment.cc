@@ -3,25 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <string>
 
 #include "engine/control/clearance_map.h"
-#include "engine/io/atomic_file.h"
 #include "engine/io/directory.h"
 #include "engine/sim/sim_random.h"
 
 namespace amloc {
 namespace {
-
-std::optional<double> Median(std::vector<double> values) {
-  if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-nlohmann::json OrNull(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
 
 // Returns a start pose in `region` (world) where the robot has `clearance`.
 Result<Pose2> RandomStart(const ClearanceMap& map, const std::array<double, 4>& region,
@@ -36,23 +25,7 @@ Result<Pose2> RandomStart(const ClearanceMap& map, const std::array<double, 4>& 
 
 }  // namespace
 
-double PolicyTally::SuccessRate() const {
-  return runs > 0 ? static_cast<double>(success) / runs : 0.0;
-}
-
-std::optional<double> PolicyTally::TimeMedian() const { return Median(times); }
-
-std::optional<double> PolicyTally::DistanceMedian() const { return Median(distances); }
-
 nlohmann::json NavigationExperimentSummary::ToJson() const {
-  nlohmann::json by_policy = nlohmann::json::object();
-  for (const auto& [name, t] : policies) {
-    by_policy[name] = {{"runs", t.runs},
-                       {"success", t.success},
-                       {"success_rate", t.SuccessRate()},
-                       {"time_s_median", OrNull(t.TimeMedian())},
-                       {"distance_m_median", OrNull(t.DistanceMedian())}};
-  }
   return {{"map", map},
           {"runs", runs},
           {"seed", seed},
@@ -68,7 +41,7 @@ nlohmann::json NavigationExperimentSummary::ToJson() const {
             {"ntheta", grid.ntheta()},
             {"xy_res_m", grid.xy_res()}}},
           {"alpha", alpha},
-          {"policies", by_policy}};
+          {"policies", PoliciesJson(policies)}};
 }
 
 std::optional<std::array<double, 4>> CorridorOfMap(const std::string& map_path) {
@@ -90,6 +63,11 @@ std::optional<std::array<double, 4>> CorridorOfMap(const std::string& map_path) 
 Result<NavigationExperimentSummary> RunNavigationExperiment(
     const NavigationExperimentOptions& options, const NavigationExperimentProgress& progress) {
   if (options.runs <= 0) return MakeError("", 0, "runs", "must be positive");
+  const ShardSpec spec = options.shard ? options.shard->spec : ShardSpec{};
+  if (spec.count > options.runs) {
+    return MakeError("", 0, "shard",
+                     "more shards than {runs} (" + std::to_string(options.runs) + ")");
+  }
   Status made = EnsureDirectory(options.out_dir, "out_dir");
   if (!made.ok()) return made.error();
   Result<NavWorld> world = BuildNavWorld(options.base.world, options.base.nav);
@@ -116,46 +94,6 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
   const ClearanceMap clearance(world.value().map);
   const double robot_radius = RobotSpec{}.radius;
 
-  std::string runs_csv =
-      "run,policy,start_x,start_y,start_theta_deg,success,time_s,distance_m,scans,decisions,final_"
-      "entropy,final_mass_near_truth\n";
-  for (int run = 1; run <= options.runs; ++run) {
-    SimRandom rng(options.seed * 1000003ull + static_cast<std::uint64_t>(run));
-    Result<Pose2> start = RandomStart(clearance, region, robot_radius + 0.1, rng);
-    if (!start.ok()) return start.error();
-    for (const NavPolicy policy : options.policies) {
-      NavigateOptions o = options.base;
-      o.policy = policy;
-      o.start = start.value();
-      o.seed = options.seed * 7919ull + static_cast<std::uint64_t>(run);
-      char stem[64];
-      std::snprintf(stem, sizeof(stem), "/%s_%02d", NavPolicyName(policy).c_str(), run);
-      const std::string base = options.out_dir + stem;
-      o.belief_csv = base + "_belief.csv";
-      o.path_csv = base + "_path.csv";
-      o.decisions_csv = policy == NavPolicy::kActive ? base + "_decisions.csv" : "";
-      o.summary_json = base + "_summary.json";
-      o.figures_dir = options.figures ? base + "_figures" : "";
-      Result<NavigateSummary> result = RunNavigate(o, world.value(), nullptr);
-      if (!result.ok()) return result.error();
-      const NavigateSummary& r = result.value();
-      PolicyTally& t = summary.policies[NavPolicyName(policy)];
-      ++t.runs;
-      if (r.success) {
-        ++t.success;
-        t.times.push_back(*r.time_s);
-        t.distances.push_back(r.distance_m);
-      }
-      char row[400];
-      std::snprintf(row, sizeof(row), "%d,%s,%.3f,%.3f,%.1f,%d,%s,%.2f,%d,%d,%.4f,%.4f\n", run,
-                    NavPolicyName(policy).c_str(), start.value().x, start.value().y,
-                    RadiansToDegrees(start.value().theta), r.success ? 1 : 0,
-                    r.success ? std::to_string(*r.time_s).c_str() : "", r.distance_m, r.scans,
-                    r.decisions, r.final_state.entropy, r.final_state.mass_near_truth);
-      runs_csv += row;
-      if (progress) progress(run, policy, r);
-    }
-  }
   summary.map = options.base.world.map_path;
   summary.runs = options.runs;
   summary.seed = options.seed;
@@ -164,12 +102,61 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
   summary.tolerance = options.base.tolerance;
   summary.grid = world.value().grid_map->geometry;
   summary.alpha = options.base.nav.alpha;
-  for (const auto& [path, text] :
-       {std::pair<std::string, std::string>{options.out_dir + "/runs.csv", runs_csv},
-        {options.out_dir + "/summary.json", summary.ToJson().dump(2) + "\n"}}) {
-    Status written = WriteTextFileAtomically(path, text);
-    if (!written.ok()) return written.error();
+  const nlohmann::json settings = summary.ToJson();
+  std::optional<ShardManifest> manifest;
+  if (options.shard) {
+    manifest = StartManifest(*options.shard, summary.map, summary.seed, options.runs);
+    manifest->settings = settings;
+    Status started = WriteShardManifest(options.out_dir, *manifest);
+    if (!started.ok()) return started.error();
   }
+  for (int run : RunsOfShard(spec, options.runs)) {
+    SimRandom rng(options.seed * 1000003ull + static_cast<std::uint64_t>(run));
+    Result<Pose2> start = RandomStart(clearance, region, robot_radius + 0.1, rng);
+    if (!start.ok()) return start.error();
+    NavRunRecord record;
+    record.run = run;
+    for (const NavPolicy policy : options.policies) {
+      NavigateOptions o = options.base;
+      o.policy = policy;
+      o.start = start.value();
+      o.seed = options.seed * 7919ull + static_cast<std::uint64_t>(run);
+      char stem[64];
+      std::snprintf(stem, sizeof(stem), "%s_%02d", NavPolicyName(policy).c_str(), run);
+      const std::string base = options.out_dir + "/" + stem;
+      o.belief_csv = base + "_belief.csv";
+      o.path_csv = base + "_path.csv";
+      o.decisions_csv = policy == NavPolicy::kActive ? base + "_decisions.csv" : "";
+      o.summary_json = base + "_summary.json";
+      o.figures_dir = options.figures ? base + "_figures" : "";
+      Result<NavigateSummary> result = RunNavigate(o, world.value(), nullptr);
+      if (!result.ok()) return result.error();
+      const NavigateSummary& r = result.value();
+      record.rows.push_back(NavRunRow{
+          NavPolicyName(policy), start.value(), r.success ? r.time_s : std::nullopt, r.distance_m,
+          r.scans, r.decisions, r.final_state.entropy, r.final_state.mass_near_truth});
+      if (manifest) {
+        for (const std::string* path :
+             {&o.belief_csv, &o.path_csv, &o.summary_json, &o.decisions_csv, &o.figures_dir}) {
+          if (!path->empty()) manifest->files.push_back(path->substr(options.out_dir.size() + 1));
+        }
+      }
+      if (progress) progress(run, policy, r);
+    }
+    Status written = WriteNavRecord(options.out_dir, record);
+    if (!written.ok()) return written.error();
+    if (manifest) manifest->files.push_back(RunRecordName(run));
+  }
+  if (manifest) {
+    manifest->done = true;
+    Status finished = WriteShardManifest(options.out_dir, *manifest);
+    if (!finished.ok()) return finished.error();
+    return summary;
+  }
+  Result<std::map<std::string, PolicyTally>> tallies =
+      AssembleNavigationExperiment(options.out_dir, options.runs, settings);
+  if (!tallies.ok()) return tallies.error();
+  summary.policies = std::move(tallies).value();
   return summary;
 }
 

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "engine/app/navigate_run.h"
+#include "engine/app/navigation_assembly.h"
+#include "engine/app/shard.h"
 
 namespace amloc {
 
@@ -28,21 +30,8 @@ struct NavigationExperimentOptions {
   std::uint64_t seed = 1;
   std::vector<NavPolicy> policies{NavPolicy::kActive, NavPolicy::kWander, NavPolicy::kWall};
   std::string out_dir;
-  bool figures = false;  // decision pictures and the path of every run
-};
-
-// One policy's runs.
-struct PolicyTally {
-  int runs = 0;
-  int success = 0;
-  std::vector<double> times, distances;  // of the successful runs
-
-  // Returns runs that succeeded / runs (0 without runs).
-  double SuccessRate() const;
-  // Returns the median time to success, or nullopt when none succeeded.
-  std::optional<double> TimeMedian() const;
-  // Returns the median distance to success, or nullopt when none succeeded.
-  std::optional<double> DistanceMedian() const;
+  bool figures = false;               // decision pictures and the path of every run
+  std::optional<ShardRequest> shard;  // set: run this shard's runs only (shard.h)
 };
 
 struct NavigationExperimentSummary {
@@ -51,7 +40,7 @@ struct NavigationExperimentSummary {
   std::uint64_t seed = 0;
   double budget_s = 0;
   std::array<double, 4> start_region{};  // world x0, y0, x1, y1
-  std::string start_region_source;  // "given", "corridor of the rooms sidecar" or "whole map"
+  std::string start_region_source;       // "given", "corridor of the rooms sidecar" or "whole map"
   double success_mass = 0;
   Tolerance tolerance;
   GridGeometry grid;
@@ -68,9 +57,11 @@ struct NavigationExperimentSummary {
 using NavigationExperimentProgress =
     std::function<void(int run, NavPolicy policy, const NavigateSummary& run_summary)>;
 
-// Runs the experiment and writes into out_dir: per run and policy
-// `<policy>_NN_belief.csv` and `<policy>_NN_path.csv` (and `_decisions.csv` for
-// active), `runs.csv` (one row per run and policy) and summary.json. Returns the summary.
+// Runs the experiment and writes into out_dir: per run a record (run_NN.json)
+// and per policy `<policy>_NN_belief.csv`, `<policy>_NN_path.csv` and
+// `_summary.json` (and `_decisions.csv` for active); then, unsharded, `runs.csv`
+// (one row per run and policy) and summary.json, returning the summary; sharded,
+// the shard's manifest, returning the settings without policies.
 Result<NavigationExperimentSummary> RunNavigationExperiment(
     const NavigationExperimentOptions& options, const NavigationExperimentProgress& progress);
 

@@ -160,7 +160,7 @@ nlohmann::json WriteResolutionPlots(const std::string& out_dir,
     plot("time_vs_cells.png",
          {PlotSeries{"mean over the run", cells, per_update, {}, {}},
           PlotSeries{"updates 2-6 (belief spread)", cells, first_updates, {}, {}},
-          PlotSeries{"linear (slope 1)", cells, guide, {}, Rgb{160, 160, 160}}},
+          PlotSeries{"linear (slope 1)", cells, guide, {}, Rgb{120, 120, 120}, true}},
          time_options);
     PlotOptions memory_options = time_options;
     memory_options.title = "Memory against grid size";

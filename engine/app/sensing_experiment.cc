@@ -1,15 +1,12 @@
 #include "engine/app/sensing_experiment.h"
 
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <vector>
 
 #include "engine/entropy/beam_selector.h"
 #include "engine/filter/markov_filter.h"
-#include "engine/io/atomic_file.h"
 #include "engine/io/directory.h"
-#include "engine/io/plot.h"
 #include "engine/sim/controllers.h"
 #include "engine/sim/random_pose.h"
 #include "engine/sim/range_sim.h"
@@ -21,14 +18,6 @@ namespace {
 struct TrajectoryPoint {
   Pose2 truth;  // world
   Pose2 odom;
-};
-
-// What a policy's belief looked like after each reading.
-struct StepRecord {
-  int sensor = -1;
-  double entropy = 0;
-  double l1_xy = 0;
-  double l1_theta_deg = 0;
 };
 
 // Returns Σ Bel(l)·‖(x, y)_l − truth‖ and Σ Bel(l)·|θ_l − θ_true| (degrees), truth in
@@ -89,56 +78,6 @@ Result<std::vector<TrajectoryPoint>> Wander(std::shared_ptr<const OccupancyMap> 
   return trajectory;
 }
 
-// Writes one policy's records as CSV.
-Status WritePolicyCsv(const std::string& path, const std::vector<std::vector<StepRecord>>& runs) {
-  std::string text = "run,step,sensor,entropy,l1_xy_m,l1_theta_deg\n";
-  char row[160];
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    for (std::size_t i = 0; i < runs[r].size(); ++i) {
-      const StepRecord& s = runs[r][i];
-      std::snprintf(row, sizeof(row), "%zu,%zu,%d,%.6f,%.5f,%.4f\n", r + 1, i, s.sensor, s.entropy,
-                    s.l1_xy, s.l1_theta_deg);
-      text += row;
-    }
-  }
-  return WriteTextFileAtomically(path, text);
-}
-
-// Returns the mean and standard deviation over runs of `field` at each step.
-template <typename Field>
-MeanCurve Aggregate(const std::vector<std::vector<StepRecord>>& runs, Field field) {
-  MeanCurve series;
-  const std::size_t steps = runs.front().size();
-  for (std::size_t i = 0; i < steps; ++i) {
-    double sum = 0, sum2 = 0;
-    for (const auto& run : runs) {
-      sum += field(run[i]);
-      sum2 += field(run[i]) * field(run[i]);
-    }
-    const double n = static_cast<double>(runs.size());
-    const double mean = sum / n;
-    series.mean.push_back(mean);
-    series.stddev.push_back(std::sqrt(std::max(0.0, sum2 / n - mean * mean)));
-    series.count.push_back(static_cast<int>(runs.size()));
-  }
-  return series;
-}
-
-Status PlotBoth(const std::string& path, const std::string& title, const std::string& y_label,
-                const MeanCurve& active, const MeanCurve& random) {
-  std::vector<double> x(active.mean.size());
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i);
-  PlotOptions options;
-  options.title = title;
-  options.x_label = "number of sonar readings";
-  options.y_label = y_label;
-  return WritePlotPng(
-      path,
-      {PlotSeries{"active (min expected entropy)", x, active.mean, active.stddev, {}},
-       PlotSeries{"random", x, random.mean, random.stddev, {}}},
-      options);
-}
-
 }  // namespace
 
 Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOptions& options,
@@ -146,8 +85,19 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
   if (options.runs <= 0 || options.steps <= 0) {
     return MakeError("", 0, options.runs <= 0 ? "runs" : "steps", "must be positive");
   }
+  const ShardSpec spec = options.shard ? options.shard->spec : ShardSpec{};
+  if (spec.count > options.runs) {
+    return MakeError("", 0, "shard",
+                     "more shards than {runs} (" + std::to_string(options.runs) + ")");
+  }
   Status made = EnsureDirectory(options.out_dir, "out_dir");
   if (!made.ok()) return made.error();
+  std::optional<ShardManifest> manifest;
+  if (options.shard) {
+    manifest = StartManifest(*options.shard, options.world.map_path, options.seed, options.runs);
+    Status started = WriteShardManifest(options.out_dir, *manifest);
+    if (!started.ok()) return started.error();
+  }
   const SensorRig rig = MakeSonarRing(options.world.sonar);
   Result<World> world = BuildWorld(options.world, rig);
   if (!world.ok()) return world.error();
@@ -157,23 +107,24 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
   const RangeNoise noise = RangeNoise::Sonar();
 
   const SensingPolicy policies[] = {SensingPolicy::kEntropy, SensingPolicy::kRandom};
-  std::vector<std::vector<StepRecord>> records[2];
   std::vector<int> all_sensors(rig.beams.size());
   for (std::size_t k = 0; k < all_sensors.size(); ++k) all_sensors[k] = static_cast<int>(k);
   std::string backend_name;
-  for (int run = 1; run <= options.runs; ++run) {
+  for (int run : RunsOfShard(spec, options.runs)) {
     Result<std::vector<TrajectoryPoint>> trajectory = Wander(map, options, run);
     if (!trajectory.ok()) return trajectory.error();
+    SensingRunRecord record;
+    record.run = run;
     for (int p = 0; p < 2; ++p) {
       BackendChoice backend = CreateBackend(options.world.backend, model->tables, grid_map->free);
       backend_name = backend.name;
       MarkovFilter filter(grid_map, model, std::move(backend.backend), options.world.noise);
       BeamSelector selector(policies[p], options.method, options.seed + run);
-      std::vector<StepRecord> steps;
+      std::vector<SensingStep>& steps = record.policies[p];
       // Index 0: the uniform prior, before any reading.
       const Pose2 start = grid_map->WorldToGrid(trajectory.value().front().truth);
       const auto [xy0, theta0] = L1Errors(filter.belief(), start);
-      steps.push_back(StepRecord{-1, filter.Entropy(), xy0, theta0});
+      steps.push_back(SensingStep{-1, filter.Entropy(), xy0, theta0});
       for (int i = 0; i < options.steps; ++i) {
         const TrajectoryPoint& point = trajectory.value()[i];
         if (i > 0) filter.Predict(IncrementBetween(trajectory.value()[i - 1].odom, point.odom));
@@ -184,51 +135,34 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
                                                   beam.cone_width, rig.binning.max_range);
         filter.CorrectBeam(k, NoisyRange(truth_range, rig.binning.max_range, noise, reading_rng));
         const auto [xy, theta] = L1Errors(filter.belief(), grid_map->WorldToGrid(point.truth));
-        steps.push_back(StepRecord{k, filter.Entropy(), xy, theta});
+        steps.push_back(SensingStep{k, filter.Entropy(), xy, theta});
         if (progress) progress(run, SensingPolicyName(policies[p]), i + 1);
       }
-      records[p].push_back(std::move(steps));
     }
+    Status written = WriteSensingRecord(options.out_dir, record);
+    if (!written.ok()) return written.error();
+    if (manifest) manifest->files.push_back(RunRecordName(run));
   }
 
+  const nlohmann::json settings = {{"runs", options.runs},
+                                   {"steps", options.steps},
+                                   {"map", options.world.map_path},
+                                   {"seed", options.seed},
+                                   {"method", EntropyMethodName(options.method)},
+                                   {"backend", backend_name},
+                                   {"index", "number of readings; 0 is the uniform prior"},
+                                   {"grid",
+                                    {{"nx", grid_map->geometry.nx()},
+                                     {"ny", grid_map->geometry.ny()},
+                                     {"ntheta", grid_map->geometry.ntheta()},
+                                     {"xy_res_m", grid_map->geometry.xy_res()}}}};
+  if (!manifest) return AssembleSensingExperiment(options.out_dir, options.runs, settings);
+  manifest->settings = settings;
+  manifest->done = true;
+  Status finished = WriteShardManifest(options.out_dir, *manifest);
+  if (!finished.ok()) return finished.error();
   SensingExperimentResult result;
-  nlohmann::json& summary = result.summary;
-  summary = {{"runs", options.runs},
-             {"steps", options.steps},
-             {"map", options.world.map_path},
-             {"seed", options.seed},
-             {"method", EntropyMethodName(options.method)},
-             {"backend", backend_name},
-             {"index", "number of readings; 0 is the uniform prior"},
-             {"grid",
-              {{"nx", grid_map->geometry.nx()},
-               {"ny", grid_map->geometry.ny()},
-               {"ntheta", grid_map->geometry.ntheta()},
-               {"xy_res_m", grid_map->geometry.xy_res()}}}};
-  MeanCurve entropy[2], xy[2], theta[2];
-  for (int p = 0; p < 2; ++p) {
-    const std::string name = SensingPolicyName(policies[p]);
-    Status written = WritePolicyCsv(options.out_dir + "/" + name + ".csv", records[p]);
-    if (!written.ok()) return written.error();
-    entropy[p] = Aggregate(records[p], [](const StepRecord& s) { return s.entropy; });
-    xy[p] = Aggregate(records[p], [](const StepRecord& s) { return s.l1_xy; });
-    theta[p] = Aggregate(records[p], [](const StepRecord& s) { return s.l1_theta_deg; });
-    summary[name] = {{"entropy_mean", entropy[p].mean}, {"entropy_std", entropy[p].stddev},
-                     {"l1_xy_mean", xy[p].mean},        {"l1_xy_std", xy[p].stddev},
-                     {"l1_theta_mean", theta[p].mean},  {"l1_theta_std", theta[p].stddev}};
-    result.policies.push_back(SensingPolicyCurves{name, entropy[p], xy[p], theta[p]});
-  }
-  const std::string& dir = options.out_dir;
-  for (const Status& s : {PlotBoth(dir + "/entropy.png", "Entropy of the belief", "entropy (nats)",
-                                   entropy[0], entropy[1]),
-                          PlotBoth(dir + "/error_xy.png", "Belief-weighted position error",
-                                   "L1 error (m)", xy[0], xy[1]),
-                          PlotBoth(dir + "/error_theta.png", "Belief-weighted heading error",
-                                   "L1 error (deg)", theta[0], theta[1])}) {
-    if (!s.ok()) return s.error();
-  }
-  Status written = WriteTextFileAtomically(dir + "/summary.json", summary.dump(2) + "\n");
-  if (!written.ok()) return written.error();
+  result.summary = settings;
   return result;
 }
 

@@ -8,12 +8,12 @@
 
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
-#include <vector>
 
 #include "engine/app/localize_run.h"
-#include "engine/eval/statistics.h"
+#include "engine/app/sensing_assembly.h"
+#include "engine/app/shard.h"
 
 namespace amloc {
 
@@ -25,28 +25,19 @@ struct SensingExperimentOptions {
   std::uint64_t seed = 1;
   double step_period_s = 0.5;  // simulated time between readings
   std::string out_dir;
+  std::optional<ShardRequest> shard;  // set: run this shard's runs only (shard.h)
 };
 
 // Progress: run (1-based), policy name, step.
 using ExperimentProgress = std::function<void(int run, const std::string& policy, int step)>;
 
-// One policy's curves, indexed by the number of readings (0: the uniform prior).
-struct SensingPolicyCurves {
-  std::string policy;                        // "entropy" or "random"
-  MeanCurve entropy, l1_xy_m, l1_theta_deg;  // over the runs
-};
-
-// What the experiment found, and the summary.json it wrote.
-struct SensingExperimentResult {
-  std::vector<SensingPolicyCurves> policies;
-  nlohmann::json summary;  // as written to summary.json
-};
-
-// Runs the experiment and writes into out_dir: entropy.csv and random.csv (run,
-// step, sensor, entropy, l1_xy_m, l1_theta_deg), PNG plots of the mean ± std
-// against the number of readings, and summary.json (`runs`, `steps`, per policy
-// `entropy_mean`, `entropy_std`, `l1_xy_mean`, `l1_theta_mean`, … indexed by the
-// number of readings, index 0 the uniform prior). Returns the curves.
+// Runs the experiment and writes into out_dir a record per run (run_NN.json),
+// then, unsharded, entropy.csv and random.csv (run, step, sensor, entropy,
+// l1_xy_m, l1_theta_deg), PNG plots of the mean ± std against the number of
+// readings, and summary.json (`runs`, `steps`, per policy `entropy_mean`,
+// `entropy_std`, `l1_xy_mean`, `l1_theta_mean`, … indexed by the number of
+// readings, index 0 the uniform prior), returning the curves; sharded, only the
+// shard's records and its manifest, returning no curves.
 Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOptions& options,
                                                      const ExperimentProgress& progress);
 

@@ -142,3 +142,11 @@ add_test(NAME "cli: navigate_adaptive"
                  -DMAP=${PROJECT_SOURCE_DIR}/maps/office.yaml
                  -DWORK_DIR=${AMLOC_CLI_WORK}/navigate_adaptive
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_navigate_adaptive.cmake)
+
+# `--shard K/N` and `amloc merge`: merged shards are the unsharded run byte for byte;
+# bad shards and shards that do not fit together are refused by name.
+amloc_cli_test(merge_help EXPECT zero ARGS merge --help
+  STDOUT "--out" "shards")
+add_test(NAME "cli: shards_merged"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_shards.sh $<TARGET_FILE:amloc>
+                 ${PROJECT_SOURCE_DIR}/maps ${AMLOC_CLI_LOG} ${AMLOC_CLI_WORK}/shards_merged)

@@ -1,0 +1,136 @@
+#include "engine/app/navigation_assembly.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "engine/app/json_file.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/json_optional.h"
+
+namespace amloc {
+namespace {
+
+using Json = nlohmann::json;
+
+std::optional<double> Median(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+Json RowJson(const NavRunRow& r) {
+  return {{"policy", r.policy},
+          {"start", {r.start.x, r.start.y, r.start.theta}},
+          {"time_s", OrNull(r.time_s)},
+          {"distance_m", r.distance_m},
+          {"scans", r.scans},
+          {"decisions", r.decisions},
+          {"final_entropy", r.final_entropy},
+          {"final_mass_near_truth", r.final_mass_near_truth}};
+}
+
+Result<NavRunRow> RowOf(const Json& j, const std::string& path) {
+  NavRunRow r;
+  std::vector<double> start;
+  Json time;
+  for (const Status& s :
+       {ReadField(j, "policy", path, r.policy), ReadField(j, "start", path, start),
+        ReadField(j, "time_s", path, time), ReadField(j, "distance_m", path, r.distance_m),
+        ReadField(j, "scans", path, r.scans), ReadField(j, "decisions", path, r.decisions),
+        ReadField(j, "final_entropy", path, r.final_entropy),
+        ReadField(j, "final_mass_near_truth", path, r.final_mass_near_truth)}) {
+    if (!s.ok()) return s.error();
+  }
+  if (start.size() != 3) return MakeError(path, 0, "start", "must hold x, y, theta");
+  r.start = {start[0], start[1], start[2]};
+  if (time.is_number()) r.time_s = time.get<double>();
+  return r;
+}
+
+// Reads the record of run `run` from `dir`.
+Result<NavRunRecord> ReadNavRecord(const std::string& dir, int run) {
+  const std::string path = dir + "/" + RunRecordName(run);
+  Result<Json> read = ReadJsonFile(path);
+  if (!read.ok()) return read.error();
+  NavRunRecord record;
+  std::vector<Json> rows;
+  for (const Status& s : {ReadField(read.value(), "run", path, record.run),
+                          ReadField(read.value(), "rows", path, rows)}) {
+    if (!s.ok()) return s.error();
+  }
+  if (record.run != run) return MakeError(path, 0, "run", "is not " + std::to_string(run));
+  for (const Json& j : rows) {
+    Result<NavRunRow> row = RowOf(j, path);
+    if (!row.ok()) return row.error();
+    record.rows.push_back(std::move(row).value());
+  }
+  return record;
+}
+
+}  // namespace
+
+double PolicyTally::SuccessRate() const {
+  return runs > 0 ? static_cast<double>(success) / runs : 0.0;
+}
+
+std::optional<double> PolicyTally::TimeMedian() const { return Median(times); }
+
+std::optional<double> PolicyTally::DistanceMedian() const { return Median(distances); }
+
+Json PoliciesJson(const std::map<std::string, PolicyTally>& policies) {
+  Json by_policy = Json::object();
+  for (const auto& [name, t] : policies) {
+    by_policy[name] = {{"runs", t.runs},
+                       {"success", t.success},
+                       {"success_rate", t.SuccessRate()},
+                       {"time_s_median", OrNull(t.TimeMedian())},
+                       {"distance_m_median", OrNull(t.DistanceMedian())}};
+  }
+  return by_policy;
+}
+
+Status WriteNavRecord(const std::string& dir, const NavRunRecord& record) {
+  Json rows = Json::array();
+  for (const NavRunRow& r : record.rows) rows.push_back(RowJson(r));
+  const Json j = {{"run", record.run}, {"rows", rows}};
+  return WriteTextFileAtomically(dir + "/" + RunRecordName(record.run), j.dump(2) + "\n");
+}
+
+Result<std::map<std::string, PolicyTally>> AssembleNavigationExperiment(const std::string& dir,
+                                                                        int runs,
+                                                                        const Json& settings) {
+  std::map<std::string, PolicyTally> tallies;
+  std::string csv =
+      "run,policy,start_x,start_y,start_theta_deg,success,time_s,distance_m,scans,decisions,final_"
+      "entropy,final_mass_near_truth\n";
+  for (int run = 1; run <= runs; ++run) {
+    Result<NavRunRecord> record = ReadNavRecord(dir, run);
+    if (!record.ok()) return record.error();
+    for (const NavRunRow& r : record.value().rows) {
+      PolicyTally& t = tallies[r.policy];
+      ++t.runs;
+      if (r.time_s) {
+        ++t.success;
+        t.times.push_back(*r.time_s);
+        t.distances.push_back(r.distance_m);
+      }
+      char row[400];
+      std::snprintf(row, sizeof(row), "%d,%s,%.3f,%.3f,%.1f,%d,%s,%.2f,%d,%d,%.4f,%.4f\n", run,
+                    r.policy.c_str(), r.start.x, r.start.y, RadiansToDegrees(r.start.theta),
+                    r.time_s ? 1 : 0, r.time_s ? std::to_string(*r.time_s).c_str() : "",
+                    r.distance_m, r.scans, r.decisions, r.final_entropy, r.final_mass_near_truth);
+      csv += row;
+    }
+  }
+  Json summary = settings;
+  summary["policies"] = PoliciesJson(tallies);
+  for (const auto& [path, text] : {std::pair<std::string, std::string>{dir + "/runs.csv", csv},
+                                   {dir + "/summary.json", summary.dump(2) + "\n"}}) {
+    Status written = WriteTextFileAtomically(path, text);
+    if (!written.ok()) return written.error();
+  }
+  return tallies;
+}
+
+}  // namespace amloc

@@ -1,0 +1,69 @@
+#!/bin/bash
+# `--shard K/N` and `amloc merge`: three shards of a small active-sensing
+# experiment, two of an active-navigation one and two of an active-sensing
+# study over the Intel log, merged, give the unsharded run's files byte for byte (apart from the per-run timings of navigation); a
+# complete shard rerun does nothing; bad --shard values and shards that do not
+# fit together are refused, naming what is wrong.
+#
+#   check_shards.sh AMLOC MAPS_DIR LOG WORK_DIR
+set -euo pipefail
+amloc=$1 maps=$2 log=$3 work=$4
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+
+# Runs "$@" expecting exit status $1 and stderr matching $2.
+expect_fail() {
+  local code=$1 pattern=$2
+  shift 2
+  set +e
+  "$@" > out.txt 2> err.txt
+  local got=$?
+  set -e
+  if [[ $got != "$code" ]] || ! grep -q -e "$pattern" err.txt; then
+    echo "expected exit $code and '$pattern' from: $*"; cat err.txt; exit 1
+  fi
+}
+
+sensing=(experiment active-sensing --map "$maps/corridor.yaml" --runs 5 --steps 6 --xy-res 0.4
+         --angles 36 --seed 2)
+"$amloc" "${sensing[@]}" --out full > /dev/null 2>&1
+for k in 0 1 2; do "$amloc" "${sensing[@]}" --shard "$k/3" --out "s$k" > /dev/null 2> "s$k.txt"; done
+grep -q "shard 1/3: run 5/5 (2 of 2 in this shard)" s1.txt
+"$amloc" "${sensing[@]}" --shard 1/3 --out s1 2> again.txt
+grep -q "shard 1/3 in s1 is complete: nothing to do" again.txt
+"$amloc" merge --out merged s2 s0 s1 > /dev/null
+diff <(ls full) <(ls merged)
+for f in full/*; do cmp "$f" "merged/${f#full/}"; done
+
+expect_fail 2 "--shard: K must be in 0..2" "$amloc" "${sensing[@]}" --shard 3/3 --out x
+expect_fail 2 "--shard: expected K/N" "$amloc" "${sensing[@]}" --shard 1 --out x
+expect_fail 2 "--shard: N must be >= 1" "$amloc" "${sensing[@]}" --shard 0/0 --out x
+expect_fail 3 "missing shard(s) 1/3" "$amloc" merge --out m s0 s2
+expect_fail 3 "shard 2/3 given twice: s2 and s2" "$amloc" merge --out m s0 s1 s2 s2
+"$amloc" experiment active-sensing --map "$maps/corridor.yaml" --runs 5 --steps 6 --xy-res 0.4 \
+  --angles 72 --seed 2 --shard 1/3 --out other > /dev/null 2>&1
+expect_fail 3 "shard 1/3 in other does not fit shard 0/3 in s0: option --angles differs" \
+  "$amloc" merge --out m s0 other s2
+expect_fail 3 "no shard.json" "$amloc" merge --out m s0 full
+
+navigation=(experiment active-navigation --map "$maps/office.yaml" --runs 3 --budget 15
+            --xy-res 0.4 --angles 36 --threads 1)
+"$amloc" "${navigation[@]}" --out nav_full > /dev/null 2>&1
+for k in 0 1; do "$amloc" "${navigation[@]}" --shard "$k/2" --out "n$k" > /dev/null 2>&1; done
+"$amloc" merge --out nav_merged n0 n1 > /dev/null
+diff <(ls nav_full) <(ls nav_merged)
+for f in nav_full/*; do
+  case $f in *_decisions.csv | *_summary.json) continue ;; esac  # decision timings differ
+  cmp "$f" "nav_merged/${f#nav_full/}"
+done
+cmp nav_full/summary.json nav_merged/summary.json
+study=(study active-sensing --map "$maps/intel/intel.yaml" --log "$log" --runs 3 --readings 8
+       --xy-res 0.4 --angles 36)
+"$amloc" "${study[@]}" --out study_full > /dev/null 2>&1
+for k in 0 1; do "$amloc" "${study[@]}" --shard "$k/2" --out "t$k" > /dev/null 2> "t$k.txt"; done
+grep -q "shard 1/2: random from scan" t1.txt
+"$amloc" merge --out study_merged t1 t0 > /dev/null
+diff <(ls study_full) <(ls study_merged)
+for f in study_full/*; do cmp "$f" "study_merged/${f#study_full/}"; done
+echo "shards merged byte for byte"
