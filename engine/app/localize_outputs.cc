@@ -81,10 +81,12 @@ bool LocalizeWriter::PictureDue(int step) const {
 }
 
 Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMap& grid_map,
-                                    const std::optional<Pose2>& truth, const Pose2& estimate) {
+                                    const std::optional<Pose2>& truth, const Pose2& estimate,
+                                    const std::string& caption) {
   BeliefPictureOptions picture;
   picture.truth = truth;
   picture.estimate = estimate;
+  picture.caption = caption;
   Result<RgbImage> image = RenderBeliefPicture(belief, grid_map, picture);
   if (!image.ok()) return image.error();
   char name[64];

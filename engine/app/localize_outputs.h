@@ -50,9 +50,11 @@ class LocalizeWriter {
   Status AddUpdate(const UpdateRow& row);
   // Returns whether the picture of update `step` is due while the run goes on.
   bool PictureDue(int step) const;
-  // Writes the belief picture of update `step` with the truth and estimate (grid frame).
+  // Writes the belief picture of update `step` with the truth and estimate (grid
+  // frame) under `caption`.
   Status WritePicture(int step, const Belief& belief, const GridMap& grid_map,
-                      const std::optional<Pose2>& truth, const Pose2& estimate);
+                      const std::optional<Pose2>& truth, const Pose2& estimate,
+                      const std::string& caption);
   // Writes the final belief of `run` (when asked for; belief_files.h) and the
   // summary; every output is attempted even when one fails, and the first
   // failure is returned.

@@ -90,6 +90,7 @@ class LocalizeSession {
   PoseEstimate last_estimate_;
   std::optional<Pose2> last_truth_grid_;
   double last_entropy_ = 0;
+  double first_timestamp_ = 0;  // the first scan's, the pictures' time origin
   double last_timestamp_ = 0;
   int timestamps_backwards_ = 0;
   int resets_before_ = 0;  // resets of the run a checkpoint came from
@@ -221,6 +222,7 @@ Status LocalizeSession::CheckpointIfDue() {
 
 void LocalizeSession::Replay(const ScanEvent& scan) {
   ++step_;
+  if (step_ == 1) first_timestamp_ = scan.timestamp;
   last_timestamp_ = scan.timestamp;
   previous_odom_ = scan.odom;
   if (step_ < resume_->state.step) return;
@@ -241,14 +243,18 @@ void LocalizeSession::Remember(const ScanEvent& scan, const PoseEstimate& estima
 }
 
 Status LocalizeSession::WritePicture() {
+  char caption[128];
+  std::snprintf(caption, sizeof(caption), "update %d  ·  t = %.1f s  ·  H = %.2f nats", step_,
+                last_timestamp_ - first_timestamp_, last_entropy_);
   if (!run_.adaptive) {
     Result<const Belief*> belief = filter_->DenseBelief();
     if (!belief.ok()) return belief.error();
     return writer_.WritePicture(step_, *belief.value(), *run_.world.grid_map, last_truth_grid_,
-                                last_estimate_.pose);
+                                last_estimate_.pose, caption);
   }
   return writer_.WritePicture(step_, run_.adaptive->PictureMarginal(picture_grid_),
-                              *picture_grid_.grid_map, last_truth_grid_, last_estimate_.pose);
+                              *picture_grid_.grid_map, last_truth_grid_, last_estimate_.pose,
+                              caption);
 }
 
 ReadingCounts LocalizeSession::Correct(const std::vector<double>& readings, int& sensor) {
@@ -280,6 +286,7 @@ Status LocalizeSession::Process(const ScanEvent& scan) {
                   step_, scan.timestamp, last_timestamp_);
     Warn(text);
   }
+  if (step_ == 1) first_timestamp_ = scan.timestamp;
   last_timestamp_ = scan.timestamp;
   const Stopwatch update_time;
   if (step_ > 1) filter_->Predict(IncrementBetween(previous_odom_, scan.odom));

@@ -1,9 +1,12 @@
-// Pictures of a belief in the style of the paper's figures: the (x, y) marginal
-// drawn over the map, darker where the robot is more likely to be.
+// Pictures of a belief fit for a paper: the map in greys, the (x, y) marginal of
+// the belief over it in a perceptual colour ramp (colormap.h) on a log scale with
+// its colorbar, axis ticks in metres (the map's world frame), a scale bar, the
+// truth and the estimate marked with a legend, and a caption.
 #ifndef AMLOC_ENGINE_IO_BELIEF_PICTURE_H_
 #define AMLOC_ENGINE_IO_BELIEF_PICTURE_H_
 
 #include <optional>
+#include <string>
 
 #include "engine/common/pose.h"
 #include "engine/common/status.h"
@@ -21,40 +24,44 @@ enum class ThetaReduction {
 
 struct BeliefPictureOptions {
   ThetaReduction reduction = ThetaReduction::kMax;
-  // Pixels per grid cell; 0 picks the largest integer that keeps the longer image
-  // side within `target_size` (at least 1).
+  // Pixels per grid cell; 0 picks the largest integer that keeps the longer side
+  // of the map within `target_size` (at least 1).
   int scale = 0;
   int target_size = 800;
-  // Shading: with v the reduced value of a cell and v_max the largest over the
-  // grid, darkness = 1 + log10(v / v_max) / decades, clamped to [0, 1], and the
-  // grey level is 255·(1 − darkness). The most likely cell is black; a cell
-  // `decades` orders of magnitude below it (or zero) is white, so a mode 100×
-  // weaker than the peak still shows at half darkness with the default 4.
+  // Colour: with v the reduced value of a cell and v_max the largest over the
+  // grid, t = 1 + log10(v / v_max) / decades on the ramp (RampColor), so the most
+  // likely cell is the darkest; cells `decades` orders of magnitude below it (or
+  // zero) show the map's free space, white.
   double decades = 4.0;
-  // Poses in the grid (map) frame, metres and radians: drawn as a circle with a
-  // heading tick, truth in green and estimate in red.
+  // Poses in the grid (map) frame, metres and radians: a ring with a heading
+  // tick, truth in green and estimate in red.
   std::optional<Pose2> truth;
   std::optional<Pose2> estimate;
+  std::string caption;  // above the picture, e.g. "update 7 · t = 12.3 s · H = 3.21 nats"
 };
 
-inline constexpr Rgb kPictureObstacle{80, 80, 80};  // occupied or unknown cells
+inline constexpr Rgb kPictureObstacle{96, 96, 96};  // occupied or unknown cells
 inline constexpr Rgb kPictureTruth{0, 170, 0};
 inline constexpr Rgb kPictureEstimate{220, 0, 0};
 
-// Returns the picture of `belief` over `map`: one `scale` × `scale` block per
-// cell, the top image row showing the highest y. Cells the map marks not free
-// are dark grey whatever their belief; free cells are shaded as described in
-// BeliefPictureOptions. Errors: belief and map grids of different sizes, a
-// non-positive scale or decade count.
-Result<RgbImage> RenderBeliefPicture(const Belief& belief, const GridMap& map,
-                                     const BeliefPictureOptions& options = {});
+// Where the grid lies in a picture: the map area's top-left pixel, the pixels per
+// cell and the number of rows (the top image row shows the highest y).
+struct BeliefPictureLayout {
+  int left = 0, top = 0, scale = 1, ny = 0;
+  // Returns the pixel (column, row) of the centre of cell (ix, iy).
+  void CellCentre(int ix, int iy, int* px, int* py) const {
+    *px = left + ix * scale + scale / 2;
+    *py = top + (ny - 1 - iy) * scale + scale / 2;
+  }
+};
 
-// Returns the pixel (column, row) of the centre of the picture block of cell
-// (ix, iy) when each cell is `scale` pixels wide and the grid has `ny` rows.
-inline void BeliefPicturePixel(int ix, int iy, int ny, int scale, int* px, int* py) {
-  *px = ix * scale + scale / 2;
-  *py = (ny - 1 - iy) * scale + scale / 2;
-}
+// Returns the picture of `belief` over `map` (and its layout, when asked): one
+// `scale` × `scale` block per cell inside margins for the axes, colorbar, legend
+// and caption. Cells the map marks not free are grey whatever their belief.
+// Errors: belief and map grids of different sizes, a non-positive scale or decade count.
+Result<RgbImage> RenderBeliefPicture(const Belief& belief, const GridMap& map,
+                                     const BeliefPictureOptions& options = {},
+                                     BeliefPictureLayout* layout = nullptr);
 
 }  // namespace amloc
 

@@ -1,6 +1,7 @@
 #include "engine/io/cairo_canvas.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace amloc {
 
@@ -49,6 +50,25 @@ void CairoCanvas::TextUp(double x, double y, const std::string& text, double siz
   cairo_restore(cr_);
 }
 
+void CairoCanvas::Blit(const RgbImage& image, int x, int y) {
+  cairo_surface_flush(surface_);
+  const int width = cairo_image_surface_get_width(surface_);
+  const int height = cairo_image_surface_get_height(surface_);
+  const int stride = cairo_image_surface_get_stride(surface_);
+  unsigned char* data = cairo_image_surface_get_data(surface_);
+  for (int row = 0; row < image.height(); ++row) {
+    if (y + row < 0 || y + row >= height) continue;
+    auto* out = reinterpret_cast<std::uint32_t*>(data + static_cast<long>(y + row) * stride);
+    for (int col = 0; col < image.width(); ++col) {
+      if (x + col < 0 || x + col >= width) continue;
+      const Rgb c = image.Get(col, row);
+      out[x + col] =
+          (static_cast<std::uint32_t>(c.r) << 16) | (static_cast<std::uint32_t>(c.g) << 8) | c.b;
+    }
+  }
+  cairo_surface_mark_dirty(surface_);
+}
+
 RgbImage CairoCanvas::ToImage() {
   cairo_surface_flush(surface_);
   const int width = cairo_image_surface_get_width(surface_);
@@ -67,6 +87,14 @@ RgbImage CairoCanvas::ToImage() {
     }
   }
   return image;
+}
+
+std::string PowerOfTen(int exponent) {
+  static const char* const kSuperscript[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string label = exponent < 0 ? "10⁻" : "10";
+  for (char digit : std::to_string(exponent < 0 ? -exponent : exponent))
+    label += kSuperscript[digit - '0'];
+  return label;
 }
 
 }  // namespace amloc

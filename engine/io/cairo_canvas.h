@@ -30,6 +30,8 @@ class CairoCanvas {
             bool bold = false);
   // Draws `text` turned 90° counter-clockwise, centred on (x, y), reading upwards.
   void TextUp(double x, double y, const std::string& text, double size);
+  // Copies `image` onto the canvas with its top-left corner at pixel (x, y).
+  void Blit(const RgbImage& image, int x, int y);
   // Returns the pixels drawn so far.
   RgbImage ToImage();
 
@@ -40,6 +42,9 @@ class CairoCanvas {
   cairo_surface_t* surface_;
   cairo_t* cr_;
 };
+
+// Returns "10" with `exponent` in superscript digits ("10⁻³").
+std::string PowerOfTen(int exponent);
 
 }  // namespace amloc
 

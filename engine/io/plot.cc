@@ -58,13 +58,8 @@ struct Axis {
   // for decades beyond 10^-3 … 10^4.
   std::string Label(double t) const {
     const double decade = std::round(t);
-    if (log && std::fabs(t - decade) < 1e-9 && (decade < -3 || decade > 4)) {
-      static const char* const kSuperscript[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-      std::string label = decade < 0 ? "10⁻" : "10";
-      for (char digit : std::to_string(static_cast<long>(std::fabs(decade))))
-        label += kSuperscript[digit - '0'];
-      return label;
-    }
+    if (log && std::fabs(t - decade) < 1e-9 && (decade < -3 || decade > 4))
+      return PowerOfTen(static_cast<int>(decade));
     double v = log ? std::pow(10.0, t) : t;
     if (!log && std::fabs(v) < 1e-9 * (hi - lo)) v = 0;
     char buf[32];

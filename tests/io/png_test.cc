@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/io/belief_picture.h"
+#include "engine/io/colormap.h"
 #include "engine/io/png_image.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
@@ -122,43 +123,49 @@ TEST_CASE("lines and circles cover the expected pixels") {
   CHECK(disc.Get(29, 20) == kWhite);
 }
 
-TEST_CASE("belief picture puts a delta belief's dark block at its cell, top row = highest y") {
+// Returns the colour at the centre of cell (ix, iy) of a belief picture.
+Rgb CellColour(const RgbImage& image, const BeliefPictureLayout& layout, int ix, int iy) {
+  int px = 0, py = 0;
+  layout.CellCentre(ix, iy, &px, &py);
+  return image.Get(px, py);
+}
+
+TEST_CASE("belief picture puts a delta belief's darkest block at its cell, top row = highest y") {
   const int nx = 10, ny = 6, scale = 8;
   const GridMap map = BorderMap(nx, ny, 4);
   Belief b(map.geometry);
   b.At(2, 1, 3) = 1.0f;  // θ bin 2, row iy = 1, column ix = 3
   BeliefPictureOptions options;
   options.scale = scale;
-  Result<RgbImage> r = RenderBeliefPicture(b, map, options);
+  BeliefPictureLayout layout;
+  Result<RgbImage> r = RenderBeliefPicture(b, map, options, &layout);
   REQUIRE(r.ok());
   const RgbImage& image = r.value();
-  REQUIRE(image.width() == nx * scale);
-  REQUIRE(image.height() == ny * scale);
+  REQUIRE(layout.scale == scale);
+  REQUIRE(image.width() > nx * scale + layout.left);  // margins for the axes and colorbar
   MaybeKeep(image, "delta.png");
-  // Cell (3, 1) is the second row from the bottom: image rows (ny − 2)·scale ….
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) {
+  // Every pixel of the map area: cell (3, 1), the second row from the bottom, is
+  // the ramp's darkest colour; other free cells white, the border grey.
+  for (int y = 0; y < ny * scale; ++y) {
+    for (int x = 0; x < nx * scale; ++x) {
       const int ix = x / scale, iy = ny - 1 - y / scale;
       const Rgb expected = !map.IsFree(ix, iy)    ? kPictureObstacle
-                           : (ix == 3 && iy == 1) ? kBlack
+                           : (ix == 3 && iy == 1) ? RampColor(1)
                                                   : kWhite;
-      if (image.Get(x, y) != expected) FAIL("pixel " << x << ", " << y);
+      if (image.Get(layout.left + x, layout.top + y) != expected) FAIL("pixel " << x << ", " << y);
     }
   }
   int px = 0, py = 0;
-  BeliefPicturePixel(3, 1, ny, scale, &px, &py);
-  CHECK(px == 28);
-  CHECK(py == 36);
-  CHECK(image.Get(px, py) == kBlack);
+  layout.CellCentre(3, 1, &px, &py);
+  CHECK(px == layout.left + 28);
+  CHECK(py == layout.top + 36);
 
-  options.scale = 0;  // automatic: the longer side near 800 pixels
-  Result<RgbImage> big = RenderBeliefPicture(b, map, options);
-  REQUIRE(big.ok());
-  CHECK(big.value().width() == 800);
-  CHECK(big.value().height() == 480);
+  options.scale = 0;  // automatic: the map's longer side near 800 pixels
+  REQUIRE(RenderBeliefPicture(b, map, options, &layout).ok());
+  CHECK(layout.scale * nx == 800);
 }
 
-TEST_CASE("belief picture shades on a log scale and reduces θ by max or sum") {
+TEST_CASE("belief picture colours on a log scale and reduces θ by max or sum") {
   const GridMap map = BorderMap(12, 8, 4);
   Belief b(map.geometry);
   for (int it = 0; it < 4; ++it) b.At(it, 2, 2) = 0.1f;  // spread over θ: sum 0.4, max 0.1
@@ -166,20 +173,28 @@ TEST_CASE("belief picture shades on a log scale and reduces θ by max or sum") {
   b.At(0, 4, 5) = 0.003f;                                // 100× below the max-peak
   BeliefPictureOptions options;
   options.scale = 4;
-  const auto grey = [&](const RgbImage& im, int ix, int iy) {
-    int px = 0, py = 0;
-    BeliefPicturePixel(ix, iy, 8, 4, &px, &py);
-    return static_cast<int>(im.Get(px, py).r);
-  };
-  const RgbImage max_image = RenderBeliefPicture(b, map, options).value();
-  CHECK(grey(max_image, 8, 5) == 0);
-  CHECK(grey(max_image, 2, 2) > 0);
-  CHECK(grey(max_image, 5, 4) == Approx(128).margin(2));  // 2 of 4 decades below: half dark
+  BeliefPictureLayout layout;
+  const RgbImage max_image = RenderBeliefPicture(b, map, options, &layout).value();
+  CHECK(CellColour(max_image, layout, 8, 5) == RampColor(1));
+  CHECK(CellColour(max_image, layout, 2, 2) == RampColor(1 + std::log10(0.1 / 0.3) / 4));
+  CHECK(CellColour(max_image, layout, 5, 4) == RampColor(0.5));  // 2 of 4 decades below
   options.reduction = ThetaReduction::kSum;
-  const RgbImage sum_image = RenderBeliefPicture(b, map, options).value();
-  CHECK(grey(sum_image, 2, 2) == 0);
-  CHECK(grey(sum_image, 8, 5) > 0);
-  CHECK(grey(sum_image, 6, 6) == 255);
+  const RgbImage sum_image = RenderBeliefPicture(b, map, options, &layout).value();
+  CHECK(CellColour(sum_image, layout, 2, 2) == RampColor(1));
+  CHECK(CellColour(sum_image, layout, 8, 5) == RampColor(1 + std::log10(0.3 / 0.4) / 4));
+  CHECK(CellColour(sum_image, layout, 6, 6) == kWhite);
+}
+
+TEST_CASE("the colour ramp darkens evenly from pale to deep") {
+  const auto lightness = [](Rgb c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; };
+  double previous = 256;
+  for (int i = 0; i <= 20; ++i) {
+    const double l = lightness(RampColor(i / 20.0));
+    CHECK(l < previous);
+    previous = l;
+  }
+  CHECK(lightness(RampColor(0)) > 200);
+  CHECK(lightness(RampColor(1)) < 80);
 }
 
 TEST_CASE("belief picture draws truth and estimate markers in the grid frame") {
@@ -190,18 +205,22 @@ TEST_CASE("belief picture draws truth and estimate markers in the grid frame") {
   options.scale = 10;
   options.truth = Pose2{0.55, 0.35, 0.0};         // centre of cell (5, 3), heading +x
   options.estimate = Pose2{1.45, 0.85, kPi / 2};  // centre of cell (14, 8), heading +y
-  const RgbImage image = RenderBeliefPicture(b, map, options).value();
+  options.caption = "update 1";
+  BeliefPictureLayout layout;
+  const RgbImage image = RenderBeliefPicture(b, map, options, &layout).value();
   MaybeKeep(image, "markers.png");
   const int radius = 15;  // max(6, 1.5·scale)
-  // Truth centre at pixel (55, (12 − 3.5)·10 = 85); its tick runs to the right.
-  CHECK(image.Get(55 + radius, 85) == kPictureTruth);
-  CHECK(image.Get(55, 85 - radius) == kPictureTruth);
-  CHECK(image.Get(55 + 2 * radius - 1, 85) == kPictureTruth);
-  CHECK(image.Get(55 - 2 * radius + 3, 85) != kPictureTruth);
+  // Truth centre at (55, (12 − 3.5)·10 = 85) in the map area; its tick runs to the right.
+  const int tx = layout.left + 55, ty = layout.top + 85;
+  CHECK(image.Get(tx + radius, ty) == kPictureTruth);
+  CHECK(image.Get(tx, ty - radius) == kPictureTruth);
+  CHECK(image.Get(tx + 2 * radius - 5, ty) == kPictureTruth);
+  CHECK(image.Get(tx - 2 * radius + 5, ty) != kPictureTruth);
   // Estimate centre at (145, 35); heading +y points up the image.
-  CHECK(image.Get(145 - radius, 35) == kPictureEstimate);
-  CHECK(image.Get(145, 35 - 2 * radius + 1) == kPictureEstimate);
-  CHECK(image.Get(145, 35 + radius + 5) != kPictureEstimate);
+  const int ex = layout.left + 145, ey = layout.top + 35;
+  CHECK(image.Get(ex - radius, ey) == kPictureEstimate);
+  CHECK(image.Get(ex, ey - 2 * radius + 5) == kPictureEstimate);
+  CHECK(image.Get(ex, ey + radius + 5) != kPictureEstimate);
 }
 
 TEST_CASE("belief picture refuses a map of another size") {
