@@ -1,6 +1,8 @@
 #include "engine/app/navigate_figures.h"
 
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include "engine/io/belief_picture.h"
 #include "engine/io/png_image.h"
@@ -31,10 +33,15 @@ Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision
 }
 
 Status WritePathFigure(const std::string& dir, const GridMap& grid_map,
-                       const NavigateRecords& records) {
+                       const NavigateRecords& records, double success_mass) {
+  std::optional<std::size_t> localized_from;
+  const std::vector<double>& mass = records.mass_near_truth();
+  for (std::size_t i = 0; i < mass.size() && !localized_from; ++i) {
+    if (mass[i] >= success_mass) localized_from = i;
+  }
   return WritePng(dir + "/path.png",
                   RenderPathOnMap(grid_map, records.truth_path(), records.estimate_path(),
-                                  records.decision_marks()));
+                                  localized_from, records.targets()));
 }
 
 }  // namespace amloc

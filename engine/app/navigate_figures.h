@@ -19,9 +19,10 @@ Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision
                             const Belief& belief, const GridMap& grid_map, const Pose2& truth_grid,
                             const Pose2& estimate);
 
-// Writes `dir`/path.png: the true and estimated paths and the decision points.
+// Writes `dir`/path.png: the true path, the estimated one from the first scan
+// whose mass near the truth reached `success_mass`, and the chosen targets.
 Status WritePathFigure(const std::string& dir, const GridMap& grid_map,
-                       const NavigateRecords& records);
+                       const NavigateRecords& records, double success_mass);
 
 }  // namespace amloc
 

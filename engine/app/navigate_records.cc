@@ -46,11 +46,16 @@ void NavigateRecords::AddScan(const ScanRecord& r) {
           r.estimate.mode_mass);
   truth_path_.push_back({r.truth_grid.x, r.truth_grid.y});
   estimate_path_.push_back({r.estimate.pose.x, r.estimate.pose.y});
+  mass_near_truth_.push_back(r.mass_near_truth);
 }
 
 void NavigateRecords::AddDecision(int decision, double time_s, ReplanReason reason,
                                   const NavDecision& d, double entropy, const Pose2& truth_grid) {
-  decision_marks_.push_back({truth_grid.x, truth_grid.y});
+  if (d.found) {
+    // The target lies ahead and left of where the robot truly is, as it drives there.
+    const Pose2 target = Compose(truth_grid, Pose2{d.ahead, d.left, 0});
+    targets_.push_back({{truth_grid.x, truth_grid.y}, {target.x, target.y}});
+  }
   decisions_csv_ += Fmt(
       "%d,%.2f,%s,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%d,%.2f,%.2f,%.2f,%.2f,%.2f\n", decision,
       time_s, ReplanReasonName(reason).c_str(), d.ahead, d.left, d.best_expected_entropy,

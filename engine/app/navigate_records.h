@@ -45,13 +45,18 @@ class NavigateRecords {
 
   const std::vector<PathPoint>& truth_path() const { return truth_path_; }
   const std::vector<PathPoint>& estimate_path() const { return estimate_path_; }
-  const std::vector<PathPoint>& decision_marks() const { return decision_marks_; }
+  // Per scan: the belief mass near the truth (the success test's).
+  const std::vector<double>& mass_near_truth() const { return mass_near_truth_; }
+  // Per decision: where the robot was and the target it chose.
+  const std::vector<NavTargetMark>& targets() const { return targets_; }
 
  private:
   std::string path_csv_;
   std::string belief_csv_;
   std::string decisions_csv_;
-  std::vector<PathPoint> truth_path_, estimate_path_, decision_marks_;  // grid frame
+  std::vector<PathPoint> truth_path_, estimate_path_;  // grid frame
+  std::vector<double> mass_near_truth_;
+  std::vector<NavTargetMark> targets_;  // grid frame
 };
 
 }  // namespace amloc

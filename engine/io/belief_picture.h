@@ -11,6 +11,7 @@
 #include "engine/common/pose.h"
 #include "engine/common/status.h"
 #include "engine/grid/belief.h"
+#include "engine/io/map_figure.h"
 #include "engine/io/png_image.h"
 #include "engine/map/grid_map.h"
 
@@ -44,24 +45,13 @@ inline constexpr Rgb kPictureObstacle{96, 96, 96};  // occupied or unknown cells
 inline constexpr Rgb kPictureTruth{0, 170, 0};
 inline constexpr Rgb kPictureEstimate{220, 0, 0};
 
-// Where the grid lies in a picture: the map area's top-left pixel, the pixels per
-// cell and the number of rows (the top image row shows the highest y).
-struct BeliefPictureLayout {
-  int left = 0, top = 0, scale = 1, ny = 0;
-  // Returns the pixel (column, row) of the centre of cell (ix, iy).
-  void CellCentre(int ix, int iy, int* px, int* py) const {
-    *px = left + ix * scale + scale / 2;
-    *py = top + (ny - 1 - iy) * scale + scale / 2;
-  }
-};
-
 // Returns the picture of `belief` over `map` (and its layout, when asked): one
 // `scale` × `scale` block per cell inside margins for the axes, colorbar, legend
 // and caption. Cells the map marks not free are grey whatever their belief.
 // Errors: belief and map grids of different sizes, a non-positive scale or decade count.
 Result<RgbImage> RenderBeliefPicture(const Belief& belief, const GridMap& map,
                                      const BeliefPictureOptions& options = {},
-                                     BeliefPictureLayout* layout = nullptr);
+                                     MapLayout* layout = nullptr);
 
 }  // namespace amloc
 

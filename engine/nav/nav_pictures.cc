@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/io/map_figure.h"
+
 namespace amloc {
 namespace {
 
@@ -66,42 +68,58 @@ RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>
 
 RgbImage RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,
                          const std::vector<PathPoint>& estimate,
-                         const std::vector<PathPoint>& markers, int scale) {
+                         std::optional<std::size_t> localized_from,
+                         const std::vector<NavTargetMark>& targets) {
   const GridGeometry& g = grid_map.geometry;
-  scale = std::max(1, scale);
-  RgbImage image(g.nx() * scale, g.ny() * scale, kWhite);
+  const int scale = std::max(1, 800 / std::max(g.nx(), g.ny()));
+  RgbImage cells(g.nx() * scale, g.ny() * scale, kWhite);
   for (int iy = 0; iy < g.ny(); ++iy) {
     for (int ix = 0; ix < g.nx(); ++ix) {
-      if (!grid_map.IsFree(ix, iy)) {
-        image.FillRect(ix * scale, (g.ny() - 1 - iy) * scale, scale, scale, Rgb{90, 90, 90});
-      }
+      if (!grid_map.IsFree(ix, iy))
+        cells.FillRect(ix * scale, (g.ny() - 1 - iy) * scale, scale, scale, Rgb{96, 96, 96});
     }
   }
-  const auto pixel = [&](const PathPoint& p, int* px, int* py) {
-    *px = static_cast<int>(std::lround((p.x - g.origin_x()) / g.xy_res() * scale));
-    *py = static_cast<int>(std::lround(g.ny() * scale - (p.y - g.origin_y()) / g.xy_res() * scale));
-  };
-  const auto draw = [&](const std::vector<PathPoint>& path, Rgb c) {
-    for (std::size_t i = 1; i < path.size(); ++i) {
-      int x0, y0, x1, y1;
-      pixel(path[i - 1], &x0, &y0);
-      pixel(path[i], &x1, &y1);
-      image.DrawLine(x0, y0, x1, y1, c, 2);
+  MapFigure figure(grid_map, scale, cells, "", "");
+  CairoCanvas& canvas = figure.canvas();
+  cairo_t* cr = canvas.cr();
+  const auto stroke = [&](const std::vector<PathPoint>& path, std::size_t first, Rgb c) {
+    canvas.SetColor(c);
+    cairo_set_line_width(cr, 2.5);
+    for (std::size_t i = first; i < path.size(); ++i) {
+      const double x = figure.PixelX(path[i].x), y = figure.PixelY(path[i].y);
+      i == first ? cairo_move_to(cr, x, y) : cairo_line_to(cr, x, y);
     }
+    cairo_stroke(cr);
   };
-  draw(estimate, kRobot);
-  draw(truth, kChoice);
-  for (const PathPoint& p : markers) {
-    int x, y;
-    pixel(p, &x, &y);
-    image.DrawCircle(x, y, 2 * scale, kMarker, 2);
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const double fx = figure.PixelX(targets[k].from.x), fy = figure.PixelY(targets[k].from.y);
+    const double tx = figure.PixelX(targets[k].target.x), ty = figure.PixelY(targets[k].target.y);
+    canvas.SetColor(kMarker);
+    cairo_set_line_width(cr, 1.2);
+    const double dash = 4;
+    cairo_set_dash(cr, &dash, 1, 0);
+    cairo_move_to(cr, fx, fy);
+    cairo_line_to(cr, tx, ty);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_arc(cr, tx, ty, 8, 0, 6.283185307179586);
+    cairo_fill(cr);
+    canvas.SetColor(kWhite);
+    canvas.Text(tx, ty + 4, std::to_string(k + 1), 11, 0.5, true);
   }
+  if (localized_from && *localized_from < estimate.size())
+    stroke(estimate, *localized_from, kRobot);
+  stroke(truth, 0, kChoice);
   if (!truth.empty()) {
-    int x, y;
-    pixel(truth.front(), &x, &y);
-    image.DrawCircle(x, y, 3 * scale, kChoice, 2, true);
+    canvas.SetColor(kChoice);
+    cairo_arc(cr, figure.PixelX(truth.front().x), figure.PixelY(truth.front().y), 6, 0,
+              6.283185307179586);
+    cairo_fill(cr);
   }
-  return image;
+  figure.AddLegend("true path (dot: start)", kChoice, LegendMark::kLine);
+  figure.AddLegend("estimate, once localized", kRobot, LegendMark::kLine);
+  figure.AddLegend("targets, in order", kMarker, LegendMark::kLine);
+  return figure.Finish();
 }
 
 }  // namespace amloc

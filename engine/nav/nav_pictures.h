@@ -5,6 +5,7 @@
 #ifndef AMLOC_ENGINE_NAV_NAV_PICTURES_H_
 #define AMLOC_ENGINE_NAV_NAV_PICTURES_H_
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,12 +28,20 @@ struct PathPoint {
   double x = 0, y = 0;
 };
 
-// Returns the map (free white, the rest grey) with the true path in green, the
-// estimated path in red, and `markers` (e.g. decision points) as blue circles,
-// `scale` pixels per grid cell.
+// A decision drawn over the map: where the robot was and the target it chose.
+struct NavTargetMark {
+  PathPoint from, target;
+};
+
+// Returns the figure of a run over the map (map_figure.h: world metres, scale
+// bar): the true path in green, the estimated path in red from scan
+// `localized_from` on (where the belief had localized; none when it never did),
+// and each decision's target, numbered in order, joined to where it was chosen.
+// The map's longer side is near 800 pixels.
 RgbImage RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,
                          const std::vector<PathPoint>& estimate,
-                         const std::vector<PathPoint>& markers, int scale = 4);
+                         std::optional<std::size_t> localized_from,
+                         const std::vector<NavTargetMark>& targets);
 
 }  // namespace amloc
 

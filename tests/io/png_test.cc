@@ -124,7 +124,7 @@ TEST_CASE("lines and circles cover the expected pixels") {
 }
 
 // Returns the colour at the centre of cell (ix, iy) of a belief picture.
-Rgb CellColour(const RgbImage& image, const BeliefPictureLayout& layout, int ix, int iy) {
+Rgb CellColour(const RgbImage& image, const MapLayout& layout, int ix, int iy) {
   int px = 0, py = 0;
   layout.CellCentre(ix, iy, &px, &py);
   return image.Get(px, py);
@@ -137,7 +137,7 @@ TEST_CASE("belief picture puts a delta belief's darkest block at its cell, top r
   b.At(2, 1, 3) = 1.0f;  // θ bin 2, row iy = 1, column ix = 3
   BeliefPictureOptions options;
   options.scale = scale;
-  BeliefPictureLayout layout;
+  MapLayout layout;
   Result<RgbImage> r = RenderBeliefPicture(b, map, options, &layout);
   REQUIRE(r.ok());
   const RgbImage& image = r.value();
@@ -173,7 +173,7 @@ TEST_CASE("belief picture colours on a log scale and reduces θ by max or sum") 
   b.At(0, 4, 5) = 0.003f;                                // 100× below the max-peak
   BeliefPictureOptions options;
   options.scale = 4;
-  BeliefPictureLayout layout;
+  MapLayout layout;
   const RgbImage max_image = RenderBeliefPicture(b, map, options, &layout).value();
   CHECK(CellColour(max_image, layout, 8, 5) == RampColor(1));
   CHECK(CellColour(max_image, layout, 2, 2) == RampColor(1 + std::log10(0.1 / 0.3) / 4));
@@ -206,7 +206,7 @@ TEST_CASE("belief picture draws truth and estimate markers in the grid frame") {
   options.truth = Pose2{0.55, 0.35, 0.0};         // centre of cell (5, 3), heading +x
   options.estimate = Pose2{1.45, 0.85, kPi / 2};  // centre of cell (14, 8), heading +y
   options.caption = "update 1";
-  BeliefPictureLayout layout;
+  MapLayout layout;
   const RgbImage image = RenderBeliefPicture(b, map, options, &layout).value();
   MaybeKeep(image, "markers.png");
   const int radius = 15;  // max(6, 1.5·scale)
