@@ -2,8 +2,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
@@ -57,6 +61,27 @@ class ProgressPrinter {
   bool open_line_ = false;
   std::chrono::steady_clock::time_point last_{};
 };
+
+// Returns the updates of --strip ("1,5,10,last": last is 0); throws a usage error.
+std::vector<int> ParseStrip(const std::string& text) {
+  std::vector<int> steps;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item == "last") {
+      steps.push_back(0);
+      continue;
+    }
+    char* end = nullptr;
+    const long step = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || step < 1 || step > 100000000) {
+      throw CLI::ValidationError(
+          "--strip", "expected updates >= 1 or last, like 1,5,10,last; got '" + item + "'");
+    }
+    steps.push_back(static_cast<int>(step));
+  }
+  if (steps.empty()) throw CLI::ValidationError("--strip", "expected at least one update");
+  return steps;
+}
 
 int RunLocalizeCommand(LocalizeArgs& args) {
   if (args.options.input.log_path.empty() == args.options.input.connect.empty()) {
@@ -146,8 +171,14 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
                    "Continue the run this checkpoint came from (same options and log)")
       ->check(CLI::ExistingFile);
   // --figures as in navigate and the experiments; --png, its former name, still works.
-  command->add_option("--figures,--png", args->options.outputs.png_dir,
-                      "Write belief pictures (PNG) into this directory");
+  CLI::Option* figures = command->add_option("--figures,--png", args->options.outputs.png_dir,
+                                             "Write belief pictures (PNG) into this directory");
+  command
+      ->add_option_function<std::string>(
+          "--strip",
+          [args](const std::string& text) { args->options.outputs.strip = ParseStrip(text); },
+          "Also these updates side by side in strip.png, e.g. 1,5,10,last (Fig. 14)")
+      ->needs(figures);
   command
       ->add_option("--figures-every,--png-every", args->options.outputs.png_every,
                    "Picture at updates 1-5, every N-th and the last")

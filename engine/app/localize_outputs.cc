@@ -1,5 +1,6 @@
 #include "engine/app/localize_outputs.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <utility>
@@ -76,8 +77,10 @@ Status LocalizeWriter::AddUpdate(const UpdateRow& r) {
 }
 
 bool LocalizeWriter::PictureDue(int step) const {
+  const std::vector<int>& strip = outputs_.strip;
   return !outputs_.png_dir.empty() &&
-         (step <= 5 || (outputs_.png_every > 0 && step % outputs_.png_every == 0));
+         (step <= 5 || (outputs_.png_every > 0 && step % outputs_.png_every == 0) ||
+          std::find(strip.begin(), strip.end(), step) != strip.end());
 }
 
 Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMap& grid_map,
@@ -91,7 +94,14 @@ Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMa
   if (!image.ok()) return image.error();
   char name[64];
   std::snprintf(name, sizeof(name), "/belief_%05d.png", step);
+  KeepForStrip(step, image.value());
   return WritePng(outputs_.png_dir + name, image.value());
+}
+
+void LocalizeWriter::KeepForStrip(int step, const RgbImage& image) {
+  const std::vector<int>& strip = outputs_.strip;
+  if (std::find(strip.begin(), strip.end(), step) != strip.end()) strip_images_[step] = image;
+  if (std::find(strip.begin(), strip.end(), 0) != strip.end()) strip_images_[0] = image;
 }
 
 Status LocalizeWriter::Finish(const LocalizeSummary& summary, LocalizeFilter& run,
@@ -110,6 +120,15 @@ Status LocalizeWriter::Finish(const LocalizeSummary& summary, LocalizeFilter& ru
   }
   if (!outputs_.summary_json.empty()) {
     note(WriteTextFileAtomically(outputs_.summary_json, summary.ToJson().dump(2) + "\n"));
+  }
+  if (!outputs_.strip.empty()) {
+    // Updates the run never reached (a short log, or before a resume) are left out.
+    std::vector<RgbImage> shown;
+    for (int step : outputs_.strip) {
+      const auto kept = strip_images_.find(step);
+      if (kept != strip_images_.end()) shown.push_back(kept->second);
+    }
+    if (!shown.empty()) note(WritePng(outputs_.png_dir + "/strip.png", RenderPictureStrip(shown)));
   }
   return first_failure;
 }

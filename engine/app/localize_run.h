@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/app/localize_summary.h"
 #include "engine/app/log_input.h"
@@ -26,6 +27,9 @@ struct LocalizeOutputs {
   std::string belief_out;    // the final belief (.npy and JSON sidecar)
   std::string png_dir;       // belief pictures
   int png_every = 25;        // pictures at updates 1–5, every png_every-th, and the last
+  // Updates side by side in png_dir/strip.png, in this order (0 = the last), as the
+  // paper's Fig. 14; each is also pictured on its own.
+  std::vector<int> strip;
   // Checkpoints of the run (localize_checkpoint.h), every checkpoint_every updates.
   std::string checkpoint;
   int checkpoint_every = 50;

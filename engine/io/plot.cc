@@ -55,10 +55,10 @@ struct Axis {
     }
   }
   // Returns the label of tick `t`: a plain number, or 10 to a superscript power
-  // for decades beyond 10^-3 … 10^4.
+  // for decades beyond 10^-3 … 10^3.
   std::string Label(double t) const {
     const double decade = std::round(t);
-    if (log && std::fabs(t - decade) < 1e-9 && (decade < -3 || decade > 4))
+    if (log && std::fabs(t - decade) < 1e-9 && (decade < -3 || decade > 3))
       return PowerOfTen(static_cast<int>(decade));
     double v = log ? std::pow(10.0, t) : t;
     if (!log && std::fabs(v) < 1e-9 * (hi - lo)) v = 0;

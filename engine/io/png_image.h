@@ -52,6 +52,10 @@ class RgbImage {
   std::vector<std::uint8_t> pixels_;
 };
 
+// Returns `images` side by side, at most `per_row` to a row, 12 white pixels
+// apart (each in a cell as large as the largest).
+RgbImage RenderPictureStrip(const std::vector<RgbImage>& images, int per_row = 4);
+
 // Writes `image` to `path` as an 8-bit RGB PNG, atomically; errors name the file.
 Status WritePng(const std::string& path, const RgbImage& image);
 

@@ -103,6 +103,11 @@ add_test(NAME "cli: resume_after_kill"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.sh $<TARGET_FILE:amloc>
                  ${AMLOC_CLI_MAP} ${AMLOC_CLI_LOG} ${AMLOC_CLI_WORK}/resume_after_kill)
 
+# The README's gallery figures are what its commands make.
+add_test(NAME "cli: gallery"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_gallery.sh $<TARGET_FILE:amloc>
+                 ${PROJECT_SOURCE_DIR} ${AMLOC_CLI_WORK}/gallery)
+
 # An adaptive run resumed from its coarse level and from its tiles ends as an uninterrupted one.
 add_test(NAME "cli: resume_adaptive"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_resume_adaptive.sh $<TARGET_FILE:amloc>
