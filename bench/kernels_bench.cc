@@ -2,6 +2,7 @@
 // reference, so the SIMD speed-up of each can be read off one run.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -62,6 +63,71 @@ void BM_KernelAddLookup(benchmark::State& state) {
   Report(state, 9);
 }
 
+// One sonar scan's log-likelihood on the 3.6-million-element row: 24 beams, each
+// reading the bins at its own offset (the ring's 15-slice steps at 100/100/360),
+// then the maximum where the belief is positive. Beam by beam: AddLookup per beam
+// over 4096-element chunks, then MaxWherePositive (the CPU backend before issue
+// 15). Fused: SumLookups, all beams per block of sums in registers.
+constexpr int kScanBeams = 24;
+constexpr std::size_t kBeamStride = 15 * 11200;  // 15 slices of 100 rows of 112
+
+struct ScanInputs {
+  AlignedBuffer<std::uint8_t> bins{kElements + kScanBeams * kBeamStride};
+  std::vector<std::vector<float>> tables;
+  ScanInputs() {
+    std::mt19937 rng(8);
+    for (std::size_t i = 0; i < bins.size(); ++i) bins[i] = static_cast<std::uint8_t>(rng() % 64);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (int k = 0; k < kScanBeams; ++k) {
+      tables.emplace_back(64);
+      for (float& t : tables.back()) t = -5.0f * unit(rng);
+    }
+  }
+};
+
+ScanInputs& Scan() {
+  static ScanInputs scan;
+  return scan;
+}
+
+template <bool kFused>
+void BM_KernelScanLookups(benchmark::State& state) {
+  KernelInputs& in = Inputs();
+  ScanInputs& scan = Scan();
+  std::vector<const std::uint8_t*> bins;
+  std::vector<const float*> tables;
+  for (int k = 0; k < kScanBeams; ++k) {
+    bins.push_back(scan.bins.data() + k * kBeamStride);
+    tables.push_back(scan.tables[k].data());
+  }
+  float* sums = in.lookup_sum.data();
+  constexpr std::size_t kChunk = 4096;
+  for (auto _ : state) {
+    float best = 0;
+    if (kFused) {
+      for (std::size_t c = 0; c < kElements; c += kChunk) {
+        const std::size_t n = std::min(kChunk, kElements - c);
+        std::vector<const std::uint8_t*> at(bins);
+        for (auto& b : at) b += c;
+        best = std::max(best, kernels::SumLookups(at.data(), tables.data(), kScanBeams, 64, n,
+                                                  in.probability.data() + c, sums + c));
+      }
+    } else {
+      for (std::size_t c = 0; c < kElements; c += kChunk) {
+        const std::size_t n = std::min(kChunk, kElements - c);
+        std::fill(sums + c, sums + c + n, 0.0f);
+        for (int k = 0; k < kScanBeams; ++k) {
+          kernels::AddLookup(bins[k] + c, tables[k], n, sums + c);
+        }
+      }
+      best = kernels::MaxWherePositive(sums, in.probability.data(), kElements);
+    }
+    benchmark::DoNotOptimize(best);
+    benchmark::ClobberMemory();
+  }
+  Report(state, kScanBeams + 8);
+}
+
 template <bool kReference>
 void BM_KernelMultiplyByExp(benchmark::State& state) {
   KernelInputs& in = Inputs();
@@ -115,6 +181,8 @@ void BM_KernelSum(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_KernelAddLookup, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_KernelAddLookup, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_KernelScanLookups, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_KernelScanLookups, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_KernelMultiplyByExp, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_KernelMultiplyByExp, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_KernelAddShiftedScaled, false)->Unit(benchmark::kMillisecond);

@@ -1,7 +1,8 @@
-# Highway kernels: foreach_target.h compiles belief_kernels.cc once per SIMD
+# Highway kernels: foreach_target.h compiles each kernel file once per SIMD
 # target and HWY_DYNAMIC_DISPATCH picks one at run time, so no -march is needed.
 add_library(amloc_kernels
   belief_kernels.cc
+  lookup_kernels.cc
   histogram_kernels.cc
   reference_kernels.cc
 )

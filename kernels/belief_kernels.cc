@@ -5,9 +5,10 @@
 // HWY_DYNAMIC_DISPATCH in the wrappers at the bottom picks the best one the CPU
 // supports at run time.
 //
-// Loop shape: a vector loop over whole vectors, then a remainder of fewer than one
-// vector. Elementwise kernels whose result is exact per element (AddLookup, Scale,
-// ApplyMask, MaxWherePositive, Sum's promotion) finish with plain scalar code,
+// The scan's lookups (AddLookup, SumLookups, MaxWherePositive) are in
+// lookup_kernels.cc. Loop shape: a vector loop over whole vectors, then a remainder
+// of fewer than one vector. Elementwise kernels whose result is exact per element
+// (Scale, ApplyMask, Sum's promotion) finish with plain scalar code,
 // which gives the same bits as the vector lanes. Kernels whose vector math differs
 // from scalar math (Exp, Log, fused multiply-add) finish with one-lane vectors of
 // the same target, so every element of a row gets the same arithmetic. No masked
@@ -93,6 +94,111 @@ void WeightedSum(const float* const* HWY_RESTRICT sources, const float* HWY_REST
   for (; i + N <= n; i += N) WeightedSumStep(d, sources, weights, count, i, dst);
   const hn::CappedTag<float, 1> d1;
   for (; i < n; ++i) WeightedSumStep(d1, sources, weights, count, i, dst);
+}
+
+// ---------------------------------------------------------------------------
+// SlidingWeightedSum
+
+template <class D>
+HWY_INLINE void SlidingWeightedSumStep(D d, const float* const* HWY_RESTRICT sources,
+                                       const float* HWY_RESTRICT weights, std::size_t taps,
+                                       std::size_t outputs, std::size_t i,
+                                       float* const* HWY_RESTRICT dsts) {
+  for (std::size_t g = 0; g < outputs; ++g) {
+    const float* const* window = sources + g + taps - 1;  // window[−j]: tap j
+    auto sum = hn::Zero(d);
+    for (std::size_t j = 0; j < taps; ++j) {
+      sum = hn::MulAdd(hn::Set(d, weights[j]), hn::LoadU(d, *(window - j) + i), sum);
+    }
+    hn::StoreU(sum, d, dsts[g] + i);
+  }
+}
+
+void SlidingWeightedSum(const float* const* HWY_RESTRICT sources, const float* HWY_RESTRICT weights,
+                        std::size_t taps, std::size_t outputs, std::size_t n,
+                        float* const* HWY_RESTRICT dsts) {
+  const hn::ScalableTag<float> d;
+  const std::size_t N = hn::Lanes(d);
+  std::size_t i = 0;
+  // The outputs of one vector position share their sources' cache lines, which
+  // stay in L1 while every output reads them.
+  for (; i + N <= n; i += N) SlidingWeightedSumStep(d, sources, weights, taps, outputs, i, dsts);
+  const hn::CappedTag<float, 1> d1;
+  for (; i < n; ++i) SlidingWeightedSumStep(d1, sources, weights, taps, outputs, i, dsts);
+}
+
+// ---------------------------------------------------------------------------
+// ShiftedWeightedSum
+//
+// The set of taps that apply changes only where i crosses shifts[j] or
+// n_src + shifts[j]; between those breakpoints every element sums the same taps,
+// so each piece is one WeightedSum over the applicable taps.
+
+// Taps handled with stack storage; more go through the one-lane path.
+constexpr std::size_t kMaxShiftTaps = 64;
+
+// Clamps v to [0, n].
+HWY_INLINE std::size_t ClampTo(std::ptrdiff_t v, std::size_t n) {
+  if (v <= 0) return 0;
+  return static_cast<std::size_t>(v) < n ? static_cast<std::size_t>(v) : n;
+}
+
+void ShiftedWeightedSum(const float* HWY_RESTRICT src, std::size_t n_src,
+                        const std::ptrdiff_t* HWY_RESTRICT shifts,
+                        const float* HWY_RESTRICT weights, std::size_t count, std::size_t n,
+                        float* HWY_RESTRICT dst) {
+  const hn::ScalableTag<float> d;
+  const hn::CappedTag<float, 1> d1;
+  const auto sn_src = static_cast<std::ptrdiff_t>(n_src);
+  if (count > kMaxShiftTaps) {
+    for (std::size_t i = 0; i < n; ++i) {
+      auto sum = hn::Zero(d1);
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) - shifts[k];
+        if (j >= 0 && j < sn_src) {
+          sum = hn::MulAdd(hn::Set(d1, weights[k]), hn::LoadU(d1, src + j), sum);
+        }
+      }
+      hn::StoreU(sum, d1, dst + i);
+    }
+    return;
+  }
+  std::size_t cuts[2 * kMaxShiftTaps + 2];
+  std::size_t num_cuts = 0;
+  cuts[num_cuts++] = 0;
+  cuts[num_cuts++] = n;
+  for (std::size_t k = 0; k < count; ++k) {
+    cuts[num_cuts++] = ClampTo(shifts[k], n);
+    cuts[num_cuts++] = ClampTo(sn_src + shifts[k], n);
+  }
+  // Insertion sort: at most 130 entries, usually a dozen.
+  for (std::size_t a = 1; a < num_cuts; ++a) {
+    const std::size_t v = cuts[a];
+    std::size_t b = a;
+    for (; b > 0 && cuts[b - 1] > v; --b) cuts[b] = cuts[b - 1];
+    cuts[b] = v;
+  }
+  const float* rows[kMaxShiftTaps];
+  float row_weights[kMaxShiftTaps];
+  for (std::size_t c = 0; c + 1 < num_cuts; ++c) {
+    const std::size_t begin = cuts[c], end = cuts[c + 1];
+    if (begin == end) continue;
+    std::size_t taps = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      // Applies to all of [begin, end) or to none of it.
+      const std::ptrdiff_t first = static_cast<std::ptrdiff_t>(begin) - shifts[k];
+      if (first < 0 || first >= sn_src) continue;
+      rows[taps] = src + first;
+      row_weights[taps] = weights[k];
+      ++taps;
+    }
+    float* out = dst + begin;
+    const std::size_t length = end - begin;
+    const std::size_t N = hn::Lanes(d);
+    std::size_t i = 0;
+    for (; i + N <= length; i += N) WeightedSumStep(d, rows, row_weights, taps, i, out);
+    for (; i < length; ++i) WeightedSumStep(d1, rows, row_weights, taps, i, out);
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -213,206 +319,38 @@ double EntropySum(const float* HWY_RESTRICT p, std::size_t n) {
 }
 
 // ---------------------------------------------------------------------------
-// AddLookup
-//
-// Two strategies. Gathers are general but slow on many cores (on AMD Zen 4 a
-// 16-lane gather costs about as much as 16 scalar loads). When the largest bin of
-// the row is small, as for range bins (|D| around 64-128), the table instead sits
-// in registers and each lane picks its entry with in-register permutes, one per
-// table unit, blended by index range. A unit is one vector (TableLookupLanes), or
-// on AVX-512 two vectors, 32 entries (vpermt2ps).
-
-#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-constexpr std::size_t kVectorsPerUnit = 2;
-#else
-constexpr std::size_t kVectorsPerUnit = 1;
-#endif
-// Table units held in registers: up to 128 entries on AVX-512 (4 × 32) and 32 on
-// AVX2 (4 × 8; more units spill the 16 ymm registers and lose to the gather).
-// Targets without AVX2 have no fast permute and gather in scalar code anyway, so
-// they always take the gather path. Measured on AMD Zen 4, rows of 1120: 4.6× the
-// scalar reference with 64 entries, 3.0× with 128; the gather path runs at 0.9×.
-#if HWY_ARCH_X86 && HWY_TARGET > HWY_AVX2
-constexpr std::size_t kMaxUnits = 0;
-#else
-constexpr std::size_t kMaxUnits = 4;
-#endif
-
-// Returns the largest of bins[0, n), n >= Lanes(float).
-template <typename Bin>
-HWY_INLINE std::size_t MaxBin(const Bin* HWY_RESTRICT bins, std::size_t n) {
-  const hn::ScalableTag<float> df;
-  const hn::RebindToSigned<decltype(df)> di;
-  const hn::Rebind<Bin, decltype(di)> db;
-  const std::size_t N = hn::Lanes(df);
-  auto vmax = hn::Zero(di);
-  std::size_t i = 0;
-  for (; i + N <= n; i += N) vmax = hn::Max(vmax, hn::PromoteTo(di, hn::LoadU(db, bins + i)));
-  // The last, overlapping vector covers the remainder.
-  vmax = hn::Max(vmax, hn::PromoteTo(di, hn::LoadU(db, bins + n - N)));
-  return static_cast<std::size_t>(hn::GetLane(hn::MaxOfLanes(di, vmax)));
-}
-
-// acc[i] += table[bins[i]] by gathers; any table size.
-template <typename Bin>
-HWY_INLINE void AddLookupGather(const Bin* HWY_RESTRICT bins, const float* HWY_RESTRICT table,
-                                std::size_t n, float* HWY_RESTRICT acc) {
-  const hn::ScalableTag<float> df;
-  const hn::RebindToSigned<decltype(df)> di;
-  const hn::Rebind<Bin, decltype(di)> db;  // one bin per float lane
-  const std::size_t N = hn::Lanes(df);
-  std::size_t i = 0;
-  // Iterations are independent, so several gathers are in flight at once.
-  for (; i + N <= n; i += N) {
-    const auto idx = hn::PromoteTo(di, hn::LoadU(db, bins + i));
-    hn::StoreU(hn::Add(hn::LoadU(df, acc + i), hn::GatherIndex(df, table, idx)), df, acc + i);
-  }
-  for (; i < n; ++i) acc[i] += table[bins[i]];
-}
-
-// Entry idx mod (entries per unit) of table unit `u` (vectors t[2u], t[2u+1] on
-// AVX-512, t[u] elsewhere); `lane` is the index vector ready for the permute.
-template <class DF, class VI, class Lane>
-HWY_INLINE hn::Vec<DF> LookupInUnit(DF df, const hn::Vec<DF>* t, std::size_t u, VI idx, Lane lane) {
-#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
-  (void)df;
-  (void)lane;
-  // vpermt2ps uses the low 5 index bits: bit 4 picks t[2u + 1].
-  return hn::Vec<DF>{_mm512_permutex2var_ps(t[2 * u].raw, idx.raw, t[2 * u + 1].raw)};
-#else
-  (void)df;
-  (void)idx;
-  return hn::TableLookupLanes(t[u], lane);
-#endif
-}
-
-// acc[i] += table[bins[i]] with the table in kUnits register units; every bin is
-// below `entries`, which is more than (kUnits − 1) units' worth.
-template <std::size_t kUnits, typename Bin>
-HWY_INLINE void AddLookupPermute(const Bin* HWY_RESTRICT bins, const float* HWY_RESTRICT table,
-                                 std::size_t entries, std::size_t n, float* HWY_RESTRICT acc) {
-  const hn::ScalableTag<float> df;
-  const hn::RebindToSigned<decltype(df)> di;
-  const hn::Rebind<Bin, decltype(di)> db;
-  const std::size_t N = hn::Lanes(df);
-  constexpr std::size_t kVectors = kUnits * kVectorsPerUnit;
-  // Load the table without reading past entry `entries` − 1: whole vectors
-  // directly, the partial last one through a zero-padded copy.
-  hn::Vec<decltype(df)> t[kVectors];
-  for (std::size_t k = 0; k < kVectors; ++k) {
-    if ((k + 1) * N <= entries) {
-      t[k] = hn::LoadU(df, table + k * N);
-    } else {
-      HWY_ALIGN float part[hn::MaxLanes(df)] = {};
-      if (k * N < entries) std::memcpy(part, table + k * N, (entries - k * N) * sizeof(float));
-      t[k] = hn::Load(df, part);
-    }
-  }
-  const std::size_t unit_entries = kVectorsPerUnit * N;
-  const auto low_bits = hn::Set(di, static_cast<std::int32_t>(N - 1));
-  std::size_t i = 0;
-  for (; i + N <= n; i += N) {
-    const auto idx = hn::PromoteTo(di, hn::LoadU(db, bins + i));
-    const auto lane = hn::IndicesFromVec(df, hn::And(idx, low_bits));
-    auto value = LookupInUnit(df, t, 0, idx, lane);
-    // Unit u serves the lanes with idx >= u·unit_entries; later units overwrite.
-    for (std::size_t u = 1; u < kUnits; ++u) {
-      const auto last_before_u = hn::Set(di, static_cast<std::int32_t>(u * unit_entries - 1));
-      const auto in_u = hn::RebindMask(df, hn::Gt(idx, last_before_u));
-      value = hn::IfThenElse(in_u, LookupInUnit(df, t, u, idx, lane), value);
-    }
-    hn::StoreU(hn::Add(hn::LoadU(df, acc + i), value), df, acc + i);
-  }
-  for (; i < n; ++i) acc[i] += table[bins[i]];
-}
-
-template <typename Bin>
-HWY_INLINE void AddLookupT(const Bin* HWY_RESTRICT bins, const float* HWY_RESTRICT table,
-                           std::size_t n, float* HWY_RESTRICT acc) {
-#if HWY_TARGET != HWY_SCALAR
-  const hn::ScalableTag<float> df;
-  const std::size_t N = hn::Lanes(df);
-  if (kMaxUnits > 0 && n >= N) {
-    // Every bin indexes into `table`, so entries [0, max bin] may be read.
-    const std::size_t entries = MaxBin(bins, n) + 1;
-    const std::size_t unit_entries = kVectorsPerUnit * N;
-    const std::size_t units = (entries + unit_entries - 1) / unit_entries;
-    if (units <= kMaxUnits) {
-      switch (units) {
-        case 1:
-          return AddLookupPermute<1>(bins, table, entries, n, acc);
-        case 2:
-          return AddLookupPermute<2>(bins, table, entries, n, acc);
-        case 3:
-          return AddLookupPermute<3>(bins, table, entries, n, acc);
-        default:
-          return AddLookupPermute<4>(bins, table, entries, n, acc);
-      }
-    }
-  }
-#endif
-  AddLookupGather(bins, table, n, acc);
-}
-
-void AddLookup8(const std::uint8_t* HWY_RESTRICT bins, const float* HWY_RESTRICT table,
-                std::size_t n, float* HWY_RESTRICT acc) {
-  AddLookupT(bins, table, n, acc);
-}
-
-void AddLookup16(const std::uint16_t* HWY_RESTRICT bins, const float* HWY_RESTRICT table,
-                 std::size_t n, float* HWY_RESTRICT acc) {
-  AddLookupT(bins, table, n, acc);
-}
-
-// ---------------------------------------------------------------------------
-// MaxWherePositive
-
-float MaxWherePositive(const float* HWY_RESTRICT values, const float* HWY_RESTRICT weights,
-                       std::size_t n) {
-  const hn::ScalableTag<float> d;
-  const std::size_t N = hn::Lanes(d);
-  const float kNegInf = -std::numeric_limits<float>::infinity();
-  const auto neg_inf = hn::Set(d, kNegInf);
-  const auto zero = hn::Zero(d);
-  // Two accumulators hide the latency of the max (the loop is load-bound).
-  auto max0 = neg_inf;
-  auto max1 = neg_inf;
-  std::size_t i = 0;
-  for (; i + 2 * N <= n; i += 2 * N) {
-    const auto v0 = hn::LoadU(d, values + i);
-    const auto v1 = hn::LoadU(d, values + i + N);
-    max0 = hn::Max(max0, hn::IfThenElse(hn::Gt(hn::LoadU(d, weights + i), zero), v0, neg_inf));
-    max1 = hn::Max(max1, hn::IfThenElse(hn::Gt(hn::LoadU(d, weights + i + N), zero), v1, neg_inf));
-  }
-  for (; i + N <= n; i += N) {
-    const auto v = hn::LoadU(d, values + i);
-    max0 = hn::Max(max0, hn::IfThenElse(hn::Gt(hn::LoadU(d, weights + i), zero), v, neg_inf));
-  }
-  // The lanes are reduced by hand: Highway 1.0.3's MaxOfLanes on EMU128 starts
-  // from the lowest finite float, so all −inf lanes would give −FLT_MAX.
-  float lanes[HWY_MAX_BYTES / sizeof(float)];
-  hn::StoreU(hn::Max(max0, max1), d, lanes);
-  float result = kNegInf;
-  for (std::size_t j = 0; j < N; ++j) result = lanes[j] > result ? lanes[j] : result;
-  for (; i < n; ++i) {
-    if (weights[i] > 0.0f && values[i] > result) result = values[i];
-  }
-  return result;
-}
-
-// ---------------------------------------------------------------------------
 // MultiplyByExp
 
+// Returns exp(x) for x in [kMinExpArg, 0], the same bits as hn::Exp: its range
+// reduction and polynomial, but 2^q applied in one multiply (q ≥ −126, so 2^q and
+// the result are normal) and no sign or lower-bound handling, which this range
+// does not need; 9 of Exp's ~25 operations fewer.
 template <class D>
-HWY_INLINE void MultiplyByExpStep(D d, float* HWY_RESTRICT bel, const float* HWY_RESTRICT log_lik,
-                                  hn::Vec<D> offset) {
-  const auto x = hn::Sub(hn::LoadU(d, log_lik), offset);
+HWY_INLINE hn::Vec<D> ExpNonPositive(D d, hn::Vec<D> x) {
+  hn::impl::ExpImpl<float> impl;
+  // q = round(x / ln 2) for x <= 0, as Exp computes it.
+  const auto q =
+      impl.ToInt32(d, hn::MulAdd(x, hn::Set(d, 1.442695040888963407359924681f), hn::Set(d, -0.5f)));
+  const auto y = hn::Add(impl.ExpPoly(d, impl.ExpReduce(d, x, q)), hn::Set(d, 1.0f));
+  return hn::Mul(y, impl.Pow2I(d, q));
+}
+
+// Stores and returns bel · exp(log_lik − offset), flushed to zero below kFlushToZero.
+template <class D>
+HWY_INLINE hn::Vec<D> MultiplyByExpStep(D d, float* HWY_RESTRICT bel,
+                                        const float* HWY_RESTRICT log_lik, hn::Vec<D> offset) {
+  // Above 0 (outside the contract: cells whose bel is 0 may have any log_lik) the
+  // argument is clamped to 0, so 0 · exp never becomes 0 · inf = NaN.
+  const auto x = hn::Min(hn::Sub(hn::LoadU(d, log_lik), offset), hn::Zero(d));
   const auto min_arg = hn::Set(d, kMinExpArg);
-  // Exp is valid for any x <= 104; the clamp keeps its reconstruction out of the
-  // subnormal range, and the select turns those factors into exact zeros.
-  const auto factor = hn::IfThenZeroElse(hn::Lt(x, min_arg), hn::Exp(d, hn::Max(x, min_arg)));
+  // The clamp keeps the exponential's reconstruction out of the subnormal range,
+  // and the select turns those factors into exact zeros.
+  const auto factor =
+      hn::IfThenZeroElse(hn::Lt(x, min_arg), ExpNonPositive(d, hn::Max(x, min_arg)));
   const auto product = hn::Mul(hn::LoadU(d, bel), factor);
-  hn::StoreU(hn::IfThenZeroElse(hn::Lt(product, hn::Set(d, kFlushToZero)), product), d, bel);
+  const auto kept = hn::IfThenZeroElse(hn::Lt(product, hn::Set(d, kFlushToZero)), product);
+  hn::StoreU(kept, d, bel);
+  return kept;
 }
 
 void MultiplyByExp(float* HWY_RESTRICT bel, const float* HWY_RESTRICT log_lik, std::size_t n,
@@ -441,13 +379,12 @@ namespace amloc::kernels {
 
 HWY_EXPORT(AddShiftedScaled);
 HWY_EXPORT(WeightedSum);
+HWY_EXPORT(SlidingWeightedSum);
+HWY_EXPORT(ShiftedWeightedSum);
 HWY_EXPORT(ApplyMask);
 HWY_EXPORT(Sum);
 HWY_EXPORT(Scale);
 HWY_EXPORT(EntropySum);
-HWY_EXPORT(AddLookup8);
-HWY_EXPORT(AddLookup16);
-HWY_EXPORT(MaxWherePositive);
 HWY_EXPORT(MultiplyByExp);
 HWY_EXPORT(TargetNameOfThisCode);
 
@@ -461,6 +398,16 @@ void WeightedSum(const float* const* sources, const float* weights, std::size_t 
   HWY_DYNAMIC_DISPATCH(WeightedSum)(sources, weights, count, n, dst);
 }
 
+void SlidingWeightedSum(const float* const* sources, const float* weights, std::size_t taps,
+                        std::size_t outputs, std::size_t n, float* const* dsts) {
+  HWY_DYNAMIC_DISPATCH(SlidingWeightedSum)(sources, weights, taps, outputs, n, dsts);
+}
+
+void ShiftedWeightedSum(const float* src, std::size_t n_src, const std::ptrdiff_t* shifts,
+                        const float* weights, std::size_t count, std::size_t n, float* dst) {
+  HWY_DYNAMIC_DISPATCH(ShiftedWeightedSum)(src, n_src, shifts, weights, count, n, dst);
+}
+
 void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n) {
   HWY_DYNAMIC_DISPATCH(ApplyMask)(row, mask, n);
 }
@@ -470,18 +417,6 @@ double Sum(const float* row, std::size_t n) { return HWY_DYNAMIC_DISPATCH(Sum)(r
 void Scale(float* row, std::size_t n, float factor) { HWY_DYNAMIC_DISPATCH(Scale)(row, n, factor); }
 
 double EntropySum(const float* p, std::size_t n) { return HWY_DYNAMIC_DISPATCH(EntropySum)(p, n); }
-
-void AddLookup(const std::uint8_t* bins, const float* table, std::size_t n, float* acc) {
-  HWY_DYNAMIC_DISPATCH(AddLookup8)(bins, table, n, acc);
-}
-
-void AddLookup(const std::uint16_t* bins, const float* table, std::size_t n, float* acc) {
-  HWY_DYNAMIC_DISPATCH(AddLookup16)(bins, table, n, acc);
-}
-
-float MaxWherePositive(const float* values, const float* weights, std::size_t n) {
-  return HWY_DYNAMIC_DISPATCH(MaxWherePositive)(values, weights, n);
-}
 
 void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset) {
   HWY_DYNAMIC_DISPATCH(MultiplyByExp)(bel, log_lik, n, offset);

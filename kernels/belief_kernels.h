@@ -31,6 +31,22 @@ void AddShiftedScaled(const float* src, float* dst, std::size_t n, std::ptrdiff_
 void WeightedSum(const float* const* sources, const float* weights, std::size_t count,
                  std::size_t n, float* dst);
 
+// dsts[g][i] = Σ_j weights[j] · sources[g + taps − 1 − j][i] for g < outputs and i in
+// [0, n), summed in order j = 0 … taps − 1: per output, the bits of WeightedSum over
+// sources g + taps − 1, g + taps − 2, …, g. A sliding window: `outputs` sums read
+// outputs + taps − 1 sources once per element, instead of outputs · taps. No dst
+// may overlap a source.
+void SlidingWeightedSum(const float* const* sources, const float* weights, std::size_t taps,
+                        std::size_t outputs, std::size_t n, float* const* dsts);
+
+// dst[i] = Σ_j weights[j] · src[i − shifts[j]] for i in [0, n), over the taps j with
+// 0 ≤ i − shifts[j] < n_src, in order j, each term a multiply-add onto the sum of the
+// ones before it from 0 (dst[i] = 0 where no tap applies). With n_src = n these are
+// the bits of zeroing dst and calling AddShiftedScaled once per tap in order, in one
+// pass. `dst` must not overlap `src`.
+void ShiftedWeightedSum(const float* src, std::size_t n_src, const std::ptrdiff_t* shifts,
+                        const float* weights, std::size_t count, std::size_t n, float* dst);
+
 // row[i] = 0 where mask[i] == 0; other elements are unchanged.
 void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n);
 
@@ -51,11 +67,25 @@ void AddLookup(const std::uint8_t* bins, const float* table, std::size_t n, floa
 // acc[i] += table[bins[i]] for 16-bit bins.
 void AddLookup(const std::uint16_t* bins, const float* table, std::size_t n, float* acc);
 
+// sums[i] = Σ_k tables[k][bins[k][i]] for i in [0, n), added in float from 0 in the
+// order k = 0, 1, …, count − 1 (the same bits as zeroing sums and calling AddLookup
+// once per table in order; count = 0 stores zeros). Returns max sums[i] over i with
+// weights[i] > 0, or −infinity when there is none (MaxWherePositive of the result).
+// Every bins[k][i] must be below `entries`, and each table must hold `entries`
+// floats; bins, tables and weights must not overlap sums. Tables of up to 128
+// entries (AVX-512) or 32 (AVX2) are held in registers, larger ones gathered.
+float SumLookups(const std::uint8_t* const* bins, const float* const* tables, std::size_t count,
+                 std::size_t entries, std::size_t n, const float* weights, float* sums);
+// SumLookups for 16-bit bins.
+float SumLookups(const std::uint16_t* const* bins, const float* const* tables, std::size_t count,
+                 std::size_t entries, std::size_t n, const float* weights, float* sums);
+
 // Returns max values[i] over i with weights[i] > 0, or −infinity when there is none.
 float MaxWherePositive(const float* values, const float* weights, std::size_t n);
 
 // bel[i] *= exp(log_lik[i] − offset), and results below kFlushToZero become 0.
-// Callers pass offset ≥ max log_lik so the factor is at most 1. Relative error of
+// Callers pass offset ≥ max log_lik where bel > 0, so the factor is at most 1;
+// elsewhere log_lik − offset is taken as at most 0, so a zero bel stays 0. Relative error of
 // each product ≤ 1e-6 (float exponential).
 void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset);
 

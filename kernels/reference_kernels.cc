@@ -16,6 +16,29 @@ void AddShiftedScaled(const float* src, float* dst, std::size_t n, std::ptrdiff_
   }
 }
 
+void SlidingWeightedSum(const float* const* sources, const float* weights, std::size_t taps,
+                        std::size_t outputs, std::size_t n, float* const* dsts) {
+  for (std::size_t g = 0; g < outputs; ++g) {
+    for (std::size_t i = 0; i < n; ++i) {
+      float sum = 0.0f;
+      for (std::size_t j = 0; j < taps; ++j) sum += weights[j] * sources[g + taps - 1 - j][i];
+      dsts[g][i] = sum;
+    }
+  }
+}
+
+void ShiftedWeightedSum(const float* src, std::size_t n_src, const std::ptrdiff_t* shifts,
+                        const float* weights, std::size_t count, std::size_t n, float* dst) {
+  for (std::size_t i = 0; i < n; ++i) {
+    float sum = 0.0f;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) - shifts[k];
+      if (j >= 0 && j < static_cast<std::ptrdiff_t>(n_src)) sum += weights[k] * src[j];
+    }
+    dst[i] = sum;
+  }
+}
+
 void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     if (mask[i] == 0) row[i] = 0.0f;
@@ -73,6 +96,33 @@ void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset
     const float product = bel[i] * std::exp(log_lik[i] - offset);
     bel[i] = product < kFlushToZero ? 0.0f : product;
   }
+}
+
+namespace {
+
+template <typename Bin>
+float SumLookupsT(const Bin* const* bins, const float* const* tables, std::size_t count,
+                  std::size_t n, const float* weights, float* sums) {
+  float result = -std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    float sum = 0.0f;
+    for (std::size_t k = 0; k < count; ++k) sum += tables[k][bins[k][i]];
+    sums[i] = sum;
+    if (weights[i] > 0.0f && sum > result) result = sum;
+  }
+  return result;
+}
+
+}  // namespace
+
+float SumLookups(const std::uint8_t* const* bins, const float* const* tables, std::size_t count,
+                 std::size_t /*entries*/, std::size_t n, const float* weights, float* sums) {
+  return SumLookupsT(bins, tables, count, n, weights, sums);
+}
+
+float SumLookups(const std::uint16_t* const* bins, const float* const* tables, std::size_t count,
+                 std::size_t /*entries*/, std::size_t n, const float* weights, float* sums) {
+  return SumLookupsT(bins, tables, count, n, weights, sums);
 }
 
 void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,

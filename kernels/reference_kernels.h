@@ -14,6 +14,14 @@ namespace amloc::kernels::reference {
 void AddShiftedScaled(const float* src, float* dst, std::size_t n, std::ptrdiff_t shift,
                       float weight);
 
+// dsts[g][i] = Σ_j weights[j] · sources[g + taps − 1 − j][i].
+void SlidingWeightedSum(const float* const* sources, const float* weights, std::size_t taps,
+                        std::size_t outputs, std::size_t n, float* const* dsts);
+
+// dst[i] = Σ_j weights[j] · src[i − shifts[j]] over 0 ≤ i − shifts[j] < n_src, i < n.
+void ShiftedWeightedSum(const float* src, std::size_t n_src, const std::ptrdiff_t* shifts,
+                        const float* weights, std::size_t count, std::size_t n, float* dst);
+
 // row[i] = 0 where mask[i] == 0.
 void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n);
 
@@ -32,6 +40,13 @@ void WeightedSum(const float* const* sources, const float* weights, std::size_t 
 void AddLookup(const std::uint8_t* bins, const float* table, std::size_t n, float* acc);
 // acc[i] += table[bins[i]] for 16-bit bins.
 void AddLookup(const std::uint16_t* bins, const float* table, std::size_t n, float* acc);
+
+// sums[i] = Σ_k tables[k][bins[k][i]] in float from 0, k in order; returns max sums[i]
+// over weights[i] > 0, or −infinity.
+float SumLookups(const std::uint8_t* const* bins, const float* const* tables, std::size_t count,
+                 std::size_t entries, std::size_t n, const float* weights, float* sums);
+float SumLookups(const std::uint16_t* const* bins, const float* const* tables, std::size_t count,
+                 std::size_t entries, std::size_t n, const float* weights, float* sums);
 
 // Returns max values[i] over i with weights[i] > 0, or −infinity when there is none.
 float MaxWherePositive(const float* values, const float* weights, std::size_t n);

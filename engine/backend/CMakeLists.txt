@@ -3,6 +3,7 @@
 add_library(amloc_backend
   bin_changes.cc
   cpu_backend.cc
+  cpu_backend_entropy.cc
   host_belief_ops.cc
   reference_backend.cc
 )

@@ -1,41 +1,42 @@
 #include "engine/backend/cpu_backend.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 
+#include "engine/backend/cpu_parallel.h"
 #include "kernels/belief_kernels.h"
-#include "kernels/histogram_kernels.h"
 
 namespace amloc {
 namespace {
 
-// Cells per lookup chunk: 16 KiB of sums, well inside a 32 KiB L1 data cache.
-constexpr std::size_t kLookupChunk = 4096;
+using cpu::ForEachSlice;
+using cpu::ForEachSliceInOrder;
+using cpu::RowIsZero;
+using cpu::Wrap;
 
-// Rows per block of the range-histogram sweep: its prefix sums (4 rows of doubles)
-// and histograms stay in L1 and L2, and a 100-row grid gives 25 tasks.
-constexpr int kHistogramBlockRows = 4;
+// Output slices per sliding-window θ mix of the motion update: 4 outputs read
+// 4 + taps − 1 sources (15 for the bench's 12 taps) instead of 4 · taps.
+constexpr int kMixGroup = 4;
 
-int Wrap(int i, int n) { return ((i % n) + n) % n; }
-
-bool RowIsZero(const float* row, int nx) {
-  return std::all_of(row, row + nx, [](float v) { return v == 0.0f; });
-}
-
-// Runs `body(it)` for every slice in parallel, one slice per task.
-template <typename Body>
-void ForEachSlice(tbb::task_arena& arena, int slices, const Body& body) {
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, slices, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int it = r.begin(); it != r.end(); ++it) body(it);
-    });
-  });
+// Returns the slices 0 … n − 1 in steps of `step` (mod n): r, r + step, r + 2·step,
+// … for each residue r below gcd(step, n). Beams whose table offsets differ by
+// `step` then read, at slice it + step, the table slices read at it, one beam along.
+std::vector<int> SliceOrder(int n, int step) {
+  step = Wrap(step, n);
+  if (step == 0) step = 1;
+  const int cycles = std::gcd(step, n);
+  std::vector<int> order;
+  order.reserve(n);
+  for (int r = 0; r < cycles; ++r) {
+    for (int j = 0; j < n / cycles; ++j) order.push_back((r + j * step) % n);
+  }
+  return order;
 }
 
 }  // namespace
@@ -111,27 +112,29 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       scratch_spans_[it] = Span{};
       return;
     }
-    float* between = y_pass_.local().data();
-    std::memset(between + out.first * stride, 0, out.rows() * stride * sizeof(float));
-    for (int j = 0; j < taps_y; ++j) {
-      const int s = ky.first + j;
-      const int first = std::max(out.first, in.first + s), last = std::min(out.last, in.last + s);
-      if (first > last) continue;
-      kernels::AddShiftedScaled(belief_.Row(it, first - s), between + first * stride,
-                                (last - first + 1) * stride, 0, ky.weights[j]);
-    }
+    // Each pass writes every element of its rows once (ShiftedWeightedSum), instead
+    // of zeroing them and adding one tap at a time.
+    std::vector<std::ptrdiff_t> shifts(std::max(ky.weights.size(), kx.weights.size()));
+    float* between = y_pass_.local().data() + out.first * stride;
+    const auto row = static_cast<std::ptrdiff_t>(stride);
+    for (int j = 0; j < taps_y; ++j) shifts[j] = (ky.first + j + in.first - out.first) * row;
+    kernels::ShiftedWeightedSum(belief_.Row(it, in.first), in.rows() * stride, shifts.data(),
+                                ky.weights.data(), ky.weights.size(), out.rows() * stride, between);
     float* shifted = scratch_.Row(it, out.first);
-    const float* source = between + out.first * stride;
-    std::memset(shifted, 0, out.rows() * stride * sizeof(float));
+    std::ptrdiff_t largest = 0;
     for (std::size_t j = 0; j < kx.weights.size(); ++j) {
-      const std::ptrdiff_t s = kx.first + static_cast<std::ptrdiff_t>(j);
-      if (std::abs(s) <= padding) {
-        kernels::AddShiftedScaled(source, shifted, out.rows() * stride, s, kx.weights[j]);
-      } else {
-        for (int r = 0; r < out.rows(); ++r) {
-          kernels::AddShiftedScaled(source + r * stride, shifted + r * stride, nx, s,
-                                    kx.weights[j]);
-        }
+      shifts[j] = kx.first + static_cast<std::ptrdiff_t>(j);
+      largest = std::max(largest, std::abs(shifts[j]));
+    }
+    if (largest <= padding) {
+      // The padding (zeros) absorbs every shift: the run of rows is one row.
+      kernels::ShiftedWeightedSum(between, out.rows() * stride, shifts.data(), kx.weights.data(),
+                                  kx.weights.size(), out.rows() * stride, shifted);
+    } else {
+      // Row by row; the padding of `shifted` is masked off in phase 2.
+      for (int r = 0; r < out.rows(); ++r) {
+        kernels::ShiftedWeightedSum(between + r * stride, nx, shifts.data(), kx.weights.data(),
+                                    kx.weights.size(), stride, shifted + r * stride);
       }
     }
     scratch_spans_[it] = out;
@@ -140,33 +143,53 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   // non-free cells (and in the row padding), and sum the slice. Output slices are
   // handed out in contiguous runs, so neighbouring outputs reuse their sources
   // from cache.
-  ForEachSlice(arena_, n, [&](int it) {
+  const int taps = static_cast<int>(plan.theta.weights.size());
+  const auto source_of = [&](int it, int j) { return Wrap(it - plan.theta.first - j, n); };
+  // Drops the mass on non-free cells and sums output slice `it`.
+  const auto finish = [&](int it) {
+    const Span& span = spans_[it];
+    float* out = belief_.Row(it, span.first);
+    kernels::ApplyMask(out, free_mask_.data() + span.first * stride, span.rows() * stride);
+    slice_sums_[it] = kernels::Sum(out, span.rows() * stride);
+  };
+  // Zeroes the rows of output slice `it` that held mass and are outside `mixed`.
+  const auto clear_outside = [&](int it, const Span& mixed) {
+    const Span& span = spans_[it];
+    for (int iy = span.first; iy <= span.last; ++iy) {
+      if (iy < mixed.first || iy > mixed.last)
+        std::memset(belief_.Row(it, iy), 0, stride * sizeof(float));
+    }
+  };
+  // Mixes output slice `it` except rows `skip` (left to the caller, who mixes them
+  // with every tap); returns false when no source holds mass.
+  const auto mix_rows = [&](int it, const Span& skip) {
     std::vector<const float*> rows;
     std::vector<float> weights;
     Span mixed{ny, -1};
-    for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
-      const Span& src = scratch_spans_[Wrap(it - plan.theta.first - static_cast<int>(j), n)];
+    for (int j = 0; j < taps; ++j) {
+      const Span& src = scratch_spans_[source_of(it, j)];
       if (src.empty()) continue;
       mixed.first = std::min(mixed.first, src.first);
       mixed.last = std::max(mixed.last, src.last);
     }
     // Rows that held mass before and are not rewritten now must become zero.
+    clear_outside(it, mixed);
     Span& span = spans_[it];
-    for (int iy = span.first; iy <= span.last; ++iy) {
-      if (iy < mixed.first || iy > mixed.last)
-        std::memset(belief_.Row(it, iy), 0, stride * sizeof(float));
-    }
     slice_sums_[it] = 0;
     if (mixed.empty()) {
       span = Span{};
-      return;
+      return false;
     }
     span = mixed;
     // Split the rows where the set of contributing slices changes, and mix each
     // piece in one pass.
     std::vector<int> cuts{mixed.first, mixed.last + 1};
-    for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
-      const Span& src = scratch_spans_[Wrap(it - plan.theta.first - static_cast<int>(j), n)];
+    if (!skip.empty()) {
+      cuts.push_back(skip.first);
+      cuts.push_back(skip.last + 1);
+    }
+    for (int j = 0; j < taps; ++j) {
+      const Span& src = scratch_spans_[source_of(it, j)];
       if (src.empty()) continue;
       cuts.push_back(src.first);
       cuts.push_back(src.last + 1);
@@ -175,10 +198,13 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
     for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
       const int first = cuts[c], last = cuts[c + 1] - 1;
+      if (first >= mixed.first && last <= mixed.last && first >= skip.first && last <= skip.last) {
+        continue;  // inside `skip`
+      }
       rows.clear();
       weights.clear();
-      for (std::size_t j = 0; j < plan.theta.weights.size(); ++j) {
-        const int source = Wrap(it - plan.theta.first - static_cast<int>(j), n);
+      for (int j = 0; j < taps; ++j) {
+        const int source = source_of(it, j);
         const Span& src = scratch_spans_[source];
         if (src.empty() || src.first > first || src.last < last) continue;
         rows.push_back(scratch_.Row(source, first));
@@ -187,9 +213,40 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       kernels::WeightedSum(rows.data(), weights.data(), rows.size(), (last - first + 1) * stride,
                            belief_.Row(it, first));
     }
-    float* out = belief_.Row(it, span.first);
-    kernels::ApplyMask(out, free_mask_.data() + span.first * stride, span.rows() * stride);
-    slice_sums_[it] = kernels::Sum(out, span.rows() * stride);
+    return true;
+  };
+  // Groups of kMixGroup outputs: the rows every source of the group holds are
+  // mixed in one sliding-window pass, which reads each source row once per group
+  // instead of once per output (the same bits as WeightedSum); the rows outside
+  // (a few at the edges of the spans) go output by output.
+  const int groups = (n + kMixGroup - 1) / kMixGroup;
+  ForEachSlice(arena_, groups, [&](int group) {
+    const int first_out = group * kMixGroup;
+    const int outputs = std::min(kMixGroup, n - first_out);
+    // window[m], m = g + taps − 1 − j: the source of output first_out + g at tap j.
+    const int window_size = outputs + taps - 1;
+    Span common{0, ny - 1};
+    for (int m = 0; m < window_size; ++m) {
+      const Span& src = scratch_spans_[source_of(first_out + m, taps - 1)];
+      common.first = std::max(common.first, src.first);
+      common.last = std::min(common.last, src.last);
+    }
+    if (taps == 0) common = Span{};
+    bool any[kMixGroup] = {};
+    for (int g = 0; g < outputs; ++g) any[g] = mix_rows(first_out + g, common);
+    if (!common.empty()) {
+      std::vector<const float*> window(window_size);
+      for (int m = 0; m < window_size; ++m) {
+        window[m] = scratch_.Row(source_of(first_out + m, taps - 1), common.first);
+      }
+      std::vector<float*> dsts(outputs);
+      for (int g = 0; g < outputs; ++g) dsts[g] = belief_.Row(first_out + g, common.first);
+      kernels::SlidingWeightedSum(window.data(), plan.theta.weights.data(), taps, outputs,
+                                  common.rows() * stride, dsts.data());
+    }
+    for (int g = 0; g < outputs; ++g) {
+      if (any[g]) finish(first_out + g);
+    }
   });
   const double total = SumSlices();
   Renormalize(total > 0 ? total : 1.0);
@@ -200,31 +257,43 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
   if (beams.empty()) return UpdateResult{1.0};
   const int n = geometry_.ntheta();
   const std::size_t stride = geometry_.row_stride();
-  std::vector<float> slice_max(n, -std::numeric_limits<float>::infinity());
+  const std::size_t entries = static_cast<std::size_t>(tables_->binning.num_bins());
+  const bool wide = tables_->tables[beams.front().table].wide();
+  const float kNegInf = -std::numeric_limits<float>::infinity();
+  std::vector<float> slice_max(n, kNegInf);
   // Phase A: the scan's log-likelihood per cell, and its maximum where Bel > 0.
-  ForEachSlice(arena_, n, [&](int it) {
+  // A ring's beams share one table at offsets `step` apart: visiting slices in
+  // steps of `step` rereads all but one of the previous slice's table slices from
+  // cache.
+  const int step = beams.size() > 1 ? beams[1].offset - beams[0].offset : 1;
+  ForEachSliceInOrder(arena_, SliceOrder(n, step), [&](int it) {
     const Span& span = spans_[it];
     if (span.empty()) return;
     const std::size_t count = span.rows() * stride;
-    float* acc = scratch_.Row(it, span.first);
-    std::memset(acc, 0, count * sizeof(float));
-    // Beam by beam over chunks that stay in the L1 cache while every beam adds in.
-    for (std::size_t chunk = 0; chunk < count; chunk += kLookupChunk) {
-      const std::size_t length = std::min(kLookupChunk, count - chunk);
-      for (const BeamLikelihood& beam : beams) {
-        const RangeTable& table = tables_->tables[beam.table];
-        const std::size_t at = geometry_.Index((it + beam.offset) % n, span.first, 0) + chunk;
-        if (table.wide()) {
-          kernels::AddLookup(table.bins16.data() + at, beam.log_likelihood, length, acc + chunk);
-        } else {
-          kernels::AddLookup(table.bins8.data() + at, beam.log_likelihood, length, acc + chunk);
-        }
+    std::vector<const float*> rows(beams.size());
+    std::vector<const std::uint8_t*> bins8(beams.size());
+    std::vector<const std::uint16_t*> bins16(beams.size());
+    for (std::size_t k = 0; k < beams.size(); ++k) {
+      const RangeTable& table = tables_->tables[beams[k].table];
+      const std::size_t at = geometry_.Index((it + beams[k].offset) % n, span.first, 0);
+      rows[k] = beams[k].log_likelihood;
+      if (wide) {
+        bins16[k] = table.bins16.data() + at;
+      } else {
+        bins8[k] = table.bins8.data() + at;
       }
     }
-    slice_max[it] = kernels::MaxWherePositive(acc, belief_.Row(it, span.first), count);
+    // All beams at once: the kernel keeps a block of sums in registers while every
+    // beam adds in, and takes the maximum on the way out.
+    const float* bel = belief_.Row(it, span.first);
+    float* log_lik = scratch_.Row(it, span.first);
+    slice_max[it] = wide ? kernels::SumLookups(bins16.data(), rows.data(), beams.size(), entries,
+                                               count, bel, log_lik)
+                         : kernels::SumLookups(bins8.data(), rows.data(), beams.size(), entries,
+                                               count, bel, log_lik);
   });
   const float offset = *std::max_element(slice_max.begin(), slice_max.end());
-  if (!std::isfinite(offset)) return UpdateResult{0.0};
+  if (offset == kNegInf) return UpdateResult{0.0};  // no mass anywhere: unchanged
   // Phase B: Bel ← Bel · exp(log-likelihood − max), and each slice's sum.
   ForEachSlice(arena_, n, [&](int it) {
     const Span& span = spans_[it];
@@ -288,136 +357,6 @@ double CpuBackend::Entropy() {
   double entropy = 0;
   for (double t : terms) entropy += t;
   return entropy;
-}
-
-std::vector<double> CpuBackend::RangeHistogram(const RangeTable& table, int offset, int num_bins) {
-  const int n = geometry_.ntheta();
-  const std::size_t stride = geometry_.row_stride();
-  std::vector<std::vector<double>> per_slice(n);
-  ForEachSlice(arena_, n, [&](int it) {
-    const Span& span = spans_[it];
-    if (span.empty()) return;
-    per_slice[it].assign(num_bins, 0.0);
-    const std::size_t at = geometry_.Index((it + offset) % n, span.first, 0);
-    const float* bel = belief_.Row(it, span.first);
-    const std::size_t count = span.rows() * stride;
-    if (table.wide()) {
-      kernels::AccumulateHistogram(table.bins16.data() + at, bel, count, per_slice[it].data());
-    } else {
-      kernels::AccumulateHistogram(table.bins8.data() + at, bel, count, per_slice[it].data());
-    }
-  });
-  std::vector<double> histogram(num_bins, 0.0);
-  for (const std::vector<double>& h : per_slice) {
-    for (std::size_t d = 0; d < h.size(); ++d) histogram[d] += h[d];
-  }
-  return histogram;
-}
-
-const BinChanges& CpuBackend::BinChangesOf(const RangeTable& table, int num_bins) {
-  for (const auto& [of, changes] : bin_changes_) {
-    if (of == &table) return *changes;
-  }
-  auto changes = std::make_unique<BinChanges>();
-  arena_.execute(
-      [&] { *changes = FindBinChanges(table, geometry_, kHistogramBlockRows, num_bins); });
-  bin_changes_.emplace_back(&table, std::move(changes));
-  return *bin_changes_.back().second;
-}
-
-std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& table,
-                                                             const std::vector<int>& offsets,
-                                                             int num_bins) {
-  const int n = geometry_.ntheta();
-  std::size_t busy_rows = 0;
-  for (const Span& span : spans_) busy_rows += span.empty() ? 0 : span.rows();
-  // A concentrated belief: scattering its few rows beats a sweep over every cell.
-  if (busy_rows * 4 < static_cast<std::size_t>(n) * geometry_.ny()) {
-    std::vector<std::vector<double>> histograms;
-    for (int offset : offsets) histograms.push_back(RangeHistogram(table, offset, num_bins));
-    return histograms;
-  }
-  const BinChanges& changes = BinChangesOf(table, num_bins);
-  std::vector<int> wrapped(offsets.size());
-  for (std::size_t k = 0; k < offsets.size(); ++k) wrapped[k] = Wrap(offsets[k], n);
-  std::vector<SliceRows> rows(n);
-  for (int it = 0; it < n; ++it) rows[it] = {spans_[it].first, spans_[it].last};
-  const std::size_t sensors = offsets.size(), bins = static_cast<std::size_t>(num_bins);
-  // Per block: every sensor's histogram of that block's rows, summed in block order.
-  std::vector<double> partial(static_cast<std::size_t>(changes.blocks) * sensors * bins, 0.0);
-  tbb::enumerable_thread_specific<std::vector<double>> prefix(
-      [&] { return std::vector<double>(changes.block_stride); });
-  arena_.execute([&] {
-    tbb::parallel_for(0, changes.blocks, [&](int b) {
-      AddBlockHistograms(changes, b, table, geometry_, belief_.data(), rows, wrapped, num_bins,
-                         prefix.local().data(), partial.data() + b * sensors * bins);
-    });
-  });
-  std::vector<std::vector<double>> histograms(sensors, std::vector<double>(bins, 0.0));
-  for (int b = 0; b < changes.blocks; ++b) {
-    for (std::size_t k = 0; k < sensors; ++k) {
-      const double* in = partial.data() + (b * sensors + k) * bins;
-      for (std::size_t d = 0; d < bins; ++d) histograms[k][d] += in[d];
-    }
-  }
-  return histograms;
-}
-
-double CpuBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
-                                             const std::vector<double>& likelihood, int num_bins) {
-  const int n = geometry_.ntheta(), nx = geometry_.nx();
-  const std::size_t bins = static_cast<std::size_t>(num_bins);
-  // P(s | d) and ln P(s | d) by column, so the inner loop over s runs contiguously.
-  std::vector<double> column(bins * bins), log_column(bins * bins);
-  for (std::size_t s = 0; s < bins; ++s) {
-    for (std::size_t d = 0; d < bins; ++d) {
-      const double p = likelihood[s * bins + d];
-      column[d * bins + s] = p;
-      log_column[d * bins + s] = p > 0 ? std::log(p) : 0.0;
-    }
-  }
-  // Per slice and reading s: Σ_l q and Σ_l q ln q with q = P(s | d(l)) Bel(l),
-  // where ln q = ln P(s | d) + ln Bel(l) so each cell takes one logarithm.
-  std::vector<std::vector<double>> mass(n), q_log_q(n);
-  ForEachSlice(arena_, n, [&](int it) {
-    const Span& span = spans_[it];
-    if (span.empty()) return;
-    mass[it].assign(bins, 0.0);
-    q_log_q[it].assign(bins, 0.0);
-    double* m = mass[it].data();
-    double* h = q_log_q[it].data();
-    for (int iy = span.first; iy <= span.last; ++iy) {
-      const float* bel = belief_.Row(it, iy);
-      const std::size_t at = geometry_.Index((it + offset) % n, iy, 0);
-      for (int ix = 0; ix < nx; ++ix) {
-        const double b = bel[ix];
-        if (b == 0) continue;
-        const double log_b = std::log(b);
-        const std::size_t d = table.wide() ? table.bins16[at + ix] : table.bins8[at + ix];
-        const double* p = column.data() + d * bins;
-        const double* log_p = log_column.data() + d * bins;
-        for (std::size_t s = 0; s < bins; ++s) {
-          const double q = p[s] * b;
-          m[s] += q;
-          h[s] += q * (log_p[s] + log_b);
-        }
-      }
-    }
-  });
-  // Σ_s p(s) H(Bel_s) with p(s) H(Bel_s) = (m_s ln m_s − Σ_l q ln q) / T, where
-  // m_s = Σ_l q and T = Σ_s m_s = Σ Bel normalises the belief in double.
-  double expected = 0, total = 0;
-  for (std::size_t s = 0; s < bins; ++s) {
-    double m_s = 0, q_s = 0;
-    for (int it = 0; it < n; ++it) {
-      if (mass[it].empty()) continue;
-      m_s += mass[it][s];
-      q_s += q_log_q[it][s];
-    }
-    total += m_s;
-    if (m_s > 0) expected += m_s * std::log(m_s) - q_s;
-  }
-  return total > 0 ? expected / total : 0.0;
 }
 
 double CpuBackend::MixUniform(double epsilon) {

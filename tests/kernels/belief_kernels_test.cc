@@ -100,6 +100,105 @@ TEST_CASE("AddShiftedScaled with a delta source moves the delta") {
   });
 }
 
+TEST_CASE("SlidingWeightedSum equals WeightedSum per output, bit for bit") {
+  std::mt19937 rng(17);
+  ForEachTarget([&] {
+    for (const std::size_t taps : {1u, 3u, 12u}) {
+      for (const std::size_t outputs : {1u, 4u}) {
+        for (const std::size_t n : kSizes) {
+          INFO("taps " << taps << " outputs " << outputs << " n " << n);
+          std::vector<std::vector<float>> rows(outputs + taps - 1);
+          std::vector<const float*> sources;
+          for (auto& row : rows) {
+            row = RandomFloats(rng, n, 0.0f, 1.0f);
+            sources.push_back(row.data());
+          }
+          const std::vector<float> weights = RandomFloats(rng, taps, 0.0f, 1.0f);
+          std::vector<std::vector<float>> got(outputs, std::vector<float>(n, 5.0f));
+          std::vector<std::vector<float>> want = got;
+          std::vector<float*> dsts, want_dsts;
+          for (std::size_t g = 0; g < outputs; ++g) {
+            dsts.push_back(got[g].data());
+            want_dsts.push_back(want[g].data());
+          }
+          SlidingWeightedSum(sources.data(), weights.data(), taps, outputs, n, dsts.data());
+          ref::SlidingWeightedSum(sources.data(), weights.data(), taps, outputs, n,
+                                  want_dsts.data());
+          for (std::size_t g = 0; g < outputs; ++g) {
+            std::vector<const float*> window;
+            for (std::size_t j = 0; j < taps; ++j) window.push_back(sources[g + taps - 1 - j]);
+            std::vector<float> one(n, -2.0f);
+            WeightedSum(window.data(), weights.data(), taps, n, one.data());
+            for (std::size_t i = 0; i < n; ++i) {
+              INFO("g " << g << " i " << i);
+              REQUIRE(Bits(got[g][i]) == Bits(one[i]));
+              REQUIRE(std::fabs(double(got[g][i]) - double(want[g][i])) <=
+                      4 * kFloatEps * double(taps) * (std::fabs(want[g][i]) + 1e-30));
+            }
+          }
+        }
+      }
+    }
+  });
+}
+
+TEST_CASE("ShiftedWeightedSum equals zeroing and AddShiftedScaled per tap, bit for bit") {
+  std::mt19937 rng(15);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      const auto sn = static_cast<std::ptrdiff_t>(n);
+      const std::vector<float> src = RandomFloats(rng, n, 0.0f, 1.0f);
+      // Contiguous taps as the motion kernels have, and scattered ones past both ends.
+      const std::vector<std::vector<std::ptrdiff_t>> tap_sets = {
+          {-1, 0, 1}, {3, 4, 5, 6}, {-sn - 2, -7, 0, 2, 17, sn, sn + 3}, {}};
+      for (const auto& shifts : tap_sets) {
+        INFO("n " << n << " taps " << shifts.size());
+        const std::vector<float> weights = RandomFloats(rng, shifts.size(), 0.01f, 1.0f);
+        std::vector<float> got(n, 9.0f), chained(n, 0.0f), want(n, -1.0f);
+        ShiftedWeightedSum(src.data(), n, shifts.data(), weights.data(), shifts.size(), n,
+                           got.data());
+        for (std::size_t k = 0; k < shifts.size(); ++k) {
+          AddShiftedScaled(src.data(), chained.data(), n, shifts[k], weights[k]);
+        }
+        ref::ShiftedWeightedSum(src.data(), n, shifts.data(), weights.data(), shifts.size(), n,
+                                want.data());
+        for (std::size_t i = 0; i < n; ++i) {
+          INFO("i " << i);
+          REQUIRE(Bits(got[i]) == Bits(chained[i]));
+          // Fused multiply-adds round once per term, the reference twice.
+          REQUIRE(std::fabs(double(got[i]) - double(want[i])) <=
+                  4 * kFloatEps * double(shifts.size()) * (std::fabs(want[i]) + 1e-30));
+        }
+      }
+    }
+  });
+}
+
+TEST_CASE("ShiftedWeightedSum with a shorter source and many taps matches the reference") {
+  std::mt19937 rng(16);
+  ForEachTarget([&] {
+    for (const std::size_t n_src : {std::size_t{0}, std::size_t{5}, std::size_t{100}}) {
+      for (const std::size_t count : {std::size_t{1}, std::size_t{12}, std::size_t{70}}) {
+        const std::size_t n = n_src + 16;
+        INFO("n_src " << n_src << " taps " << count);
+        const std::vector<float> src = RandomFloats(rng, n_src, 0.0f, 1.0f);
+        std::vector<std::ptrdiff_t> shifts(count);
+        for (std::size_t k = 0; k < count; ++k) shifts[k] = std::ptrdiff_t(k) - 30;
+        const std::vector<float> weights = RandomFloats(rng, count, 0.01f, 1.0f);
+        std::vector<float> got(n, 9.0f), want(n, -1.0f);
+        ShiftedWeightedSum(src.data(), n_src, shifts.data(), weights.data(), count, n, got.data());
+        ref::ShiftedWeightedSum(src.data(), n_src, shifts.data(), weights.data(), count, n,
+                                want.data());
+        for (std::size_t i = 0; i < n; ++i) {
+          INFO("i " << i);
+          REQUIRE(std::fabs(double(got[i]) - double(want[i])) <=
+                  4 * kFloatEps * double(count) * (std::fabs(want[i]) + 1e-30));
+        }
+      }
+    }
+  });
+}
+
 TEST_CASE("WeightedSum matches the reference and overwrites dst") {
   std::mt19937 rng(11);
   ForEachTarget([&] {
@@ -403,6 +502,75 @@ TEST_CASE("MultiplyByExp with very negative log-likelihoods and at the flush thr
       }
       CheckMultiplyByExp(bel, log_lik, 0.0f);
     }
+  });
+}
+
+// Checks SumLookups over `count` random tables of `entries` floats against the
+// reference (bit for bit, sums and maximum) and against AddLookup table by table.
+template <typename Bin>
+void CheckSumLookups(std::mt19937& rng, std::size_t count, int entries, std::size_t n) {
+  INFO("count " << count << " entries " << entries << " n " << n << " bin bytes " << sizeof(Bin));
+  std::vector<std::vector<float>> tables(count);
+  std::vector<std::vector<Bin>> bins(count);
+  std::vector<const float*> table_ptrs;
+  std::vector<const Bin*> bin_ptrs;
+  for (std::size_t k = 0; k < count; ++k) {
+    // Exactly `entries` floats, so a read past the end would show in sanitizers.
+    tables[k] = RandomFloats(rng, std::size_t(entries), -30.0f, 0.0f);
+    bins[k] = RandomBins<Bin>(rng, n, entries);
+    if (n > 0) bins[k][(k * 7) % n] = static_cast<Bin>(entries - 1);
+    table_ptrs.push_back(tables[k].data());
+    bin_ptrs.push_back(bins[k].data());
+  }
+  std::vector<float> weights = RandomFloats(rng, n, -1.0f, 1.0f);
+  SprinkleZeros(rng, weights, 0.3);
+  std::vector<float> got(n, 7.0f), want(n, -3.0f), by_table(n, 0.0f);
+  const float got_max = SumLookups(bin_ptrs.data(), table_ptrs.data(), count, std::size_t(entries),
+                                   n, weights.data(), got.data());
+  const float want_max = ref::SumLookups(bin_ptrs.data(), table_ptrs.data(), count,
+                                         std::size_t(entries), n, weights.data(), want.data());
+  for (std::size_t k = 0; k < count; ++k) {
+    AddLookup(bin_ptrs[k], table_ptrs[k], n, by_table.data());
+  }
+  REQUIRE(Bits(got_max) == Bits(want_max));
+  for (std::size_t i = 0; i < n; ++i) {
+    INFO("i " << i);
+    REQUIRE(Bits(got[i]) == Bits(want[i]));
+    REQUIRE(Bits(got[i]) == Bits(by_table[i]));
+  }
+}
+
+TEST_CASE("SumLookups matches the reference bit for bit on every target") {
+  std::mt19937 rng(12);
+  ForEachTarget([&] {
+    // Counts around the table group (16), entries around every unit boundary.
+    for (const std::size_t count : {0u, 1u, 2u, 15u, 16u, 17u, 24u, 33u}) {
+      for (const int entries : {1, 16, 17, 32, 33, 64, 65, 100, 128, 129, 256}) {
+        for (const std::size_t n : {0u, 1u, 15u, 16u, 17u, 127u, 128u, 129u, 300u, 4099u}) {
+          CheckSumLookups<std::uint8_t>(rng, count, entries, n);
+        }
+      }
+    }
+    for (const std::size_t count : {1u, 24u}) {
+      for (const int entries : {64, 129, 1000}) {
+        for (const std::size_t n : {17u, 1000u})
+          CheckSumLookups<std::uint16_t>(rng, count, entries, n);
+      }
+    }
+  });
+}
+
+TEST_CASE("SumLookups returns −inf without positive weights") {
+  ForEachTarget([] {
+    const std::vector<float> table(64, -2.0f);
+    const std::vector<std::uint8_t> bins(300, 5);
+    const float* tables[] = {table.data(), table.data()};
+    const std::uint8_t* bin_rows[] = {bins.data(), bins.data()};
+    const std::vector<float> zeros(300, 0.0f);
+    std::vector<float> sums(300);
+    CHECK(SumLookups(bin_rows, tables, 2, 64, 300, zeros.data(), sums.data()) ==
+          -std::numeric_limits<float>::infinity());
+    CHECK(std::all_of(sums.begin(), sums.end(), [](float s) { return s == -4.0f; }));
   });
 }
 
