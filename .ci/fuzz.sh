@@ -25,6 +25,8 @@ start=$(date +%s)
 bash .ci/sanitized-build.sh $(printf 'fuzz_%s ' "${targets[@]}")
 built=$(date +%s)
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1
+# Leaks inside system libraries that keep caches for the process's life (.ci/lsan.supp).
+export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
 # Replays the regressions of target $1, then fuzzes it; the verdict goes to
 # $work/verdict (ok, regression or fuzz) and the log to $work/report.txt.

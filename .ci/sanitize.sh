@@ -20,6 +20,8 @@ built=$(date +%s)
 # Any report aborts the process (so the test fails) and prints its stack.
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
+# Leaks inside system libraries that keep caches for the process's life (.ci/lsan.supp).
+export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 ctest_args=(--test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 300)
 if [[ -n "${AMLOC_SANITIZE_TESTS:-}" ]]; then ctest_args+=(-R "$AMLOC_SANITIZE_TESTS"); fi
 if [[ -n "${AMLOC_SANITIZE_EXCLUDE:-}" ]]; then ctest_args+=(-E "$AMLOC_SANITIZE_EXCLUDE"); fi

@@ -25,6 +25,7 @@ std::string FlagForField(const std::string& field) {
       {"out_dir", "--out"},
       {"path_csv", "--path"},
       {"png_dir", "--figures"},
+      {"figures_theta", "--figures-theta"},
       {"poses_csv", "--poses"},
       {"prior_belief", "--belief"},
       {"range_bin", "--range-bin"},

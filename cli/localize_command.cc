@@ -175,6 +175,17 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
                                              "Write belief pictures (PNG) into this directory");
   command
       ->add_option_function<std::string>(
+          "--figures-theta",
+          [args](const std::string& how) {
+            args->options.outputs.picture_theta =
+                how == "sum" ? ThetaReduction::kSum : ThetaReduction::kMax;
+          },
+          "Pictures show, per cell, the belief's max over theta (sharp modes) or its sum "
+          "(the position marginal)")
+      ->check(CLI::IsMember({"max", "sum"}))
+      ->default_str("max");
+  command
+      ->add_option_function<std::string>(
           "--strip",
           [args](const std::string& text) { args->options.outputs.strip = ParseStrip(text); },
           "Also these updates side by side in strip.png, e.g. 1,5,10,last (Fig. 14)")

@@ -90,6 +90,7 @@ Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMa
   picture.truth = truth;
   picture.estimate = estimate;
   picture.caption = caption;
+  picture.reduction = outputs_.picture_theta;
   Result<RgbImage> image = RenderBeliefPicture(belief, grid_map, picture);
   if (!image.ok()) return image.error();
   char name[64];

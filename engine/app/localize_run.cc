@@ -128,6 +128,12 @@ Status LocalizeSession::Prepare(std::shared_ptr<const GridMap> grid_map,
         return MakeError("", 0, "belief_out",
                          fits.error().message + "; a .npy path keeps the tiles");
     }
+    if (!options_.outputs.png_dir.empty() &&
+        options_.outputs.picture_theta == ThetaReduction::kSum) {
+      // The adaptive picture is the largest value in each picture cell.
+      return MakeError("", 0, "figures_theta",
+                       "{figures_theta} sum needs the dense belief ({representation} dense)");
+    }
     if (!options_.outputs.png_dir.empty()) {
       Result<PictureGrid> picture = run_.adaptive->MakePictureGrid(kPictureCells);
       if (!picture.ok()) return picture.error();

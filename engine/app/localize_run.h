@@ -15,6 +15,7 @@
 #include "engine/common/status.h"
 #include "engine/entropy/beam_selector.h"
 #include "engine/eval/localization_metrics.h"
+#include "engine/io/belief_picture.h"
 #include "engine/log/log_reader.h"
 #include "engine/world/world.h"
 
@@ -27,6 +28,7 @@ struct LocalizeOutputs {
   std::string belief_out;    // the final belief (.npy and JSON sidecar)
   std::string png_dir;       // belief pictures
   int png_every = 25;        // pictures at updates 1–5, every png_every-th, and the last
+  ThetaReduction picture_theta = ThetaReduction::kMax;  // how pictures collapse θ
   // Updates side by side in png_dir/strip.png, in this order (0 = the last), as the
   // paper's Fig. 14; each is also pictured on its own.
   std::vector<int> strip;

@@ -23,10 +23,14 @@ Status WriteDecisionFigures(const std::string& dir, int index, const NavDecision
   if (!bel.ok()) return bel.error();
   for (const Status& s :
        {WritePng(stem + "belief.png", bel.value()),
-        WritePng(stem + "pocc.png", RenderTargetField(d, d.occupancy, false)),
-        WritePng(stem + "cost.png", RenderTargetField(d, d.cost, true)),
-        WritePng(stem + "entropy.png", RenderTargetField(d, d.expected_entropy, false)),
-        WritePng(stem + "objective.png", RenderTargetField(d, d.objective, true))}) {
+        WritePng(stem + "pocc.png",
+                 RenderTargetField(d, d.occupancy, false, "P_occ(a): the target is occupied")),
+        WritePng(stem + "cost.png",
+                 RenderTargetField(d, d.cost, true, "v(a): the cost to reach a")),
+        WritePng(stem + "entropy.png",
+                 RenderTargetField(d, d.expected_entropy, false, "E_a[H] (nats)")),
+        WritePng(stem + "objective.png",
+                 RenderTargetField(d, d.objective, true, "E_a[H] + α·v(a), minimised"))}) {
     if (!s.ok()) return s;
   }
   return {};

@@ -112,6 +112,30 @@ void MapFigure::DrawLogColorbar(double low, double high) {
   canvas_->TextUp(width_ - kPad - kLabel * 0.3, layout_.top + ph / 2.0, colorbar_label_, kLabel);
 }
 
+void MapFigure::DrawLinearColorbar(double low, double high) {
+  DrawLogColorbar(0, 0);  // the ramp and its frame, no decade ticks
+  if (!(high > low)) return;
+  cairo_t* cr = canvas_->cr();
+  const int ph = layout_.ny * layout_.scale;
+  const double x = layout_.left + map_.geometry.nx() * layout_.scale + 3 * kPad;
+  const double step = NiceStep((high - low) / 5);
+  canvas_->SetColor(kBlack);
+  for (double v = std::ceil(low / step) * step; v <= high + 1e-9 * step; v += step) {
+    const double y = std::round(layout_.top + (high - v) / (high - low) * ph) + 0.5;
+    cairo_move_to(cr, x + kBarWidth, y);
+    cairo_line_to(cr, x + kBarWidth + kTickLen, y);
+    cairo_stroke(cr);
+    char text[32];
+    std::snprintf(text, sizeof(text), "%g", std::fabs(v) < 1e-9 * step ? 0.0 : v);
+    canvas_->Text(x + kBarWidth + kTickLen + 2, y + kTick * 0.35, text, kTick);
+  }
+}
+
+void MapFigure::SetAxisLabels(const std::string& x_label, const std::string& y_label) {
+  x_label_ = x_label;
+  y_label_ = y_label;
+}
+
 RgbImage MapFigure::Finish() {
   const GridGeometry& g = map_.geometry;
   cairo_t* cr = canvas_->cr();
@@ -145,9 +169,9 @@ RgbImage MapFigure::Finish() {
     canvas_->Text(left - kTickLen - kPad / 2, y + kTick * 0.35, Metres(v), kTick, 1);
   }
   const std::string frame = world ? "" : " (grid frame)";
-  canvas_->Text(left + pw / 2.0, top + ph + kTickLen + kTick + 2 * kPad + kLabel, "x (m)" + frame,
+  canvas_->Text(left + pw / 2.0, top + ph + kTickLen + kTick + 2 * kPad + kLabel, x_label_ + frame,
                 kLabel, 0.5);
-  canvas_->TextUp(kPad + kLabel * 0.8, top + ph / 2.0, "y (m)" + frame, kLabel);
+  canvas_->TextUp(kPad + kLabel * 0.8, top + ph / 2.0, y_label_ + frame, kLabel);
 
   // Scale bar, bottom left inside the map, on a white ground.
   const double bar_m = NiceStep(width_m / 5);

@@ -50,6 +50,11 @@ class MapFigure {
   // Draws the colorbar: the ramp (colormap.h) from 10^low (bottom) to 10^high
   // (top), ticked at whole decades.
   void DrawLogColorbar(double low, double high);
+  // Draws the colorbar: the ramp from `low` (bottom) to `high` (top), ticked at
+  // round values.
+  void DrawLinearColorbar(double low, double high);
+  // Names the axes (default "x (m)" and "y (m)", in the map's world frame).
+  void SetAxisLabels(const std::string& x_label, const std::string& y_label);
   // Draws the scale bar and the legend; returns the figure's pixels.
   RgbImage Finish();
 
@@ -58,6 +63,7 @@ class MapFigure {
   MapLayout layout_;
   int width_ = 0, height_ = 0, right_ = 0;
   std::string colorbar_label_;
+  std::string x_label_ = "x (m)", y_label_ = "y (m)";
   std::vector<std::pair<std::string, std::pair<Rgb, LegendMark>>> legend_;
   std::unique_ptr<CairoCanvas> canvas_;
 };

@@ -3,29 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/io/colormap.h"
 #include "engine/io/map_figure.h"
 
 namespace amloc {
 namespace {
 
-constexpr Rgb kMissing{200, 225, 255};
+constexpr Rgb kMissing{215, 222, 232};  // no value: not a candidate, unreachable
 constexpr Rgb kRobot{220, 0, 0};
 constexpr Rgb kChoice{0, 170, 0};
 constexpr Rgb kMarker{0, 0, 220};
 
-// Pixel centre of target (ia, il): ahead is up, left is left.
-void TargetPixel(const TargetGrid& t, int ia, int il, int scale, int* px, int* py) {
-  *px = (t.n() - 1 - il) * scale + scale / 2;
-  *py = (t.n() - 1 - ia) * scale + scale / 2;
-}
-
 }  // namespace
 
 RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>& values,
-                           bool mark_choice, int scale) {
+                           bool mark_choice, const std::string& label) {
   const TargetGrid& t = decision.targets;
-  scale = std::max(1, scale);
-  RgbImage image(t.n() * scale, t.n() * scale, kWhite);
+  const int n = t.n(), scale = 4;
+  // A grid of the target points: cell (ix, iy) is the target right = (ix − centre)
+  // spacings, ahead = (iy − centre) spacings, so il = n − 1 − ix and ia = iy.
+  GridMap frame;
+  const double half = (t.center() + 0.5) * t.spacing();
+  frame.geometry = GridGeometry::Create(-half, -half, t.spacing(), n, n, 1).value();
   float lo = 0, hi = 0;
   bool any = false;
   for (float v : values) {
@@ -35,35 +34,40 @@ RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>
     any = true;
   }
   const float span = hi > lo ? hi - lo : 1.0f;
-  for (int il = 0; il < t.n(); ++il) {
-    for (int ia = 0; ia < t.n(); ++ia) {
-      const float v = values[t.Index(ia, il)];
-      Rgb c = kMissing;
-      if (std::isfinite(v)) {
-        const auto grey = static_cast<std::uint8_t>(std::lround(255.0 * (1.0 - (v - lo) / span)));
-        c = Rgb{grey, grey, grey};
-      }
-      int px, py;
-      TargetPixel(t, ia, il, scale, &px, &py);
-      image.FillRect(px - scale / 2, py - scale / 2, scale, scale, c);
+  RgbImage cells(n * scale, n * scale, kWhite);
+  for (int iy = 0; iy < n; ++iy) {
+    for (int ix = 0; ix < n; ++ix) {
+      const float v = values[t.Index(iy, n - 1 - ix)];
+      const Rgb c = std::isfinite(v) ? RampColor((v - lo) / span) : kMissing;
+      cells.FillRect(ix * scale, (n - 1 - iy) * scale, scale, scale, c);
     }
   }
-  int ox, oy;
-  TargetPixel(t, t.center(), t.center(), scale, &ox, &oy);
+  MapFigure figure(frame, scale, cells, "", label);
+  figure.SetAxisLabels("right of the robot (m)", "ahead (m)");
+  const auto point = [&](int ia, int il) { return Pose2{-t.Left(il), t.Ahead(ia), 0}; };
   if (mark_choice && decision.found) {
-    for (std::size_t i = 1; i < decision.path.size(); ++i) {
-      int x0, y0, x1, y1;
-      TargetPixel(t, decision.path[i - 1].ia, decision.path[i - 1].il, scale, &x0, &y0);
-      TargetPixel(t, decision.path[i].ia, decision.path[i].il, scale, &x1, &y1);
-      image.DrawLine(x0, y0, x1, y1, kChoice, 2);
+    cairo_t* cr = figure.canvas().cr();
+    figure.canvas().SetColor(kChoice);
+    cairo_set_line_width(cr, 2.5);
+    for (std::size_t i = 0; i < decision.path.size(); ++i) {
+      const Pose2 p = point(decision.path[i].ia, decision.path[i].il);
+      i == 0 ? cairo_move_to(cr, figure.PixelX(p.x), figure.PixelY(p.y))
+             : cairo_line_to(cr, figure.PixelX(p.x), figure.PixelY(p.y));
     }
-    int tx, ty;
-    TargetPixel(t, decision.best_ia, decision.best_il, scale, &tx, &ty);
-    image.DrawCircle(tx, ty, 2 * scale, kChoice, 2);
+    cairo_stroke(cr);
+    Pose2 target = point(decision.best_ia, decision.best_il);
+    target.theta = 1.5707963267948966;
+    figure.DrawPose(target, kChoice);
+    figure.AddLegend("chosen target and path", kChoice, LegendMark::kLine);
   }
-  image.DrawCircle(ox, oy, 2 * scale, kRobot, 2);
-  image.DrawLine(ox, oy, ox, oy - 4 * scale, kRobot, 2);
-  return image;
+  figure.DrawPose(Pose2{0, 0, 1.5707963267948966}, kRobot);
+  figure.AddLegend("robot", kRobot, LegendMark::kPose);
+  if (any) {
+    figure.DrawLinearColorbar(lo, hi);
+  } else {
+    figure.DrawLinearColorbar(0, 0);
+  }
+  return figure.Finish();
 }
 
 RgbImage RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,

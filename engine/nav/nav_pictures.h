@@ -1,7 +1,7 @@
-// Pictures of an active-navigation decision in the style of the paper's Figs.
+// Figures of an active-navigation decision in the style of the paper's Figs.
 // 3–13: a field over the robot-relative target grid (P_occ, v, E_a[H], E_a[H] +
-// α·v), the robot at the centre, "ahead" pointing up and "left" to the left;
-// and the robot's path over the map (Fig. 2).
+// α·v), the robot at the centre, "ahead" pointing up and "left" to the left; and
+// the robot's path over the map (Fig. 2). Both on map_figure.h's frame.
 #ifndef AMLOC_ENGINE_NAV_NAV_PICTURES_H_
 #define AMLOC_ENGINE_NAV_NAV_PICTURES_H_
 
@@ -16,12 +16,14 @@
 
 namespace amloc {
 
-// Returns the picture of `values` over the decision's target grid: grey levels
-// from white (the smallest finite value) to black (the largest), cells without a
-// finite value light blue; the robot (origin) as a red circle with a heading tick,
-// the chosen target and its path in green when `mark_choice`. `scale` pixels per point.
+// Returns the figure of `values` over the decision's target grid, in the robot's
+// frame with metres on the axes (ahead up, the robot's right to the right): the
+// values on the colour ramp (colormap.h) from the smallest finite one to the
+// largest with a colorbar named `label`, cells without a finite value light
+// grey-blue; the robot (origin) as a red ring with a heading tick, the chosen
+// target and its path in green when `mark_choice`. 4 pixels per target point.
 RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>& values,
-                           bool mark_choice, int scale = 3);
+                           bool mark_choice, const std::string& label);
 
 // A point of a path drawn over the map (grid frame).
 struct PathPoint {

@@ -3,8 +3,10 @@
 #include "engine/nav/nav_pictures.h"
 
 #include <catch2/catch.hpp>
+#include <limits>
 #include <vector>
 
+#include "engine/io/colormap.h"
 #include "tests/support/worlds.h"
 
 namespace amloc {
@@ -50,6 +52,34 @@ TEST_CASE("the path figure draws the estimate only from the scan it had localize
   CHECK(CountIn(localized, kEstimateRed, 0, six_m) > 100);
   CHECK(CountIn(localized, kEstimateRed, six_m, w) == 0);
   CHECK(CountIn(localized, kTargetBlue, 0, w) > 2 * 100);  // two numbered discs
+}
+
+TEST_CASE("a decision field is drawn in the robot frame on the ramp, ahead up") {
+  NavDecision d;
+  d.targets = TargetGrid(0.2, 2.0);  // 21 × 21 points
+  const TargetGrid& t = d.targets;
+  std::vector<float> values(t.size());
+  for (int il = 0; il < t.n(); ++il) {
+    for (int ia = 0; ia < t.n(); ++ia) values[t.Index(ia, il)] = static_cast<float>(ia);
+  }
+  values[t.Index(t.center(), t.n() - 1)] = std::numeric_limits<float>::quiet_NaN();
+  const RgbImage image = RenderTargetField(d, values, false, "ahead index");
+  // Find the field by its colours: the ramp's darkest where the targets lie
+  // farthest ahead (the top row), its palest nearest behind (the bottom row). The
+  // colorbar, ~80 px from the right edge and beyond, is left out.
+  int dark = 0, pale = 0, missing = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width() - 90; ++x) {
+      const Rgb c = image.Get(x, y);
+      if (c == RampColor(1)) dark = dark == 0 ? y : dark;  // the first row holding it
+      if (c == RampColor(0)) pale = y;                     // the last row holding it
+      missing += c == Rgb{215, 222, 232};
+    }
+  }
+  REQUIRE(dark > 0);
+  CHECK(pale > dark + 60);  // 21 rows of 4 px between them
+  CHECK(missing >= 16);     // the one target without a value, 4 × 4 px, left of the robot
+  CHECK(CountIn(image, kEstimateRed, 0, image.width()) > 30);  // the robot's ring
 }
 
 }  // namespace
