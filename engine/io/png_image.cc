@@ -42,40 +42,6 @@ void RgbImage::FillRect(int x, int y, int w, int h, Rgb c) {
   }
 }
 
-void RgbImage::DrawLine(int x0, int y0, int x1, int y1, Rgb c, int thickness) {
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  const int lo = (std::max(thickness, 1) - 1) / 2, side = std::max(thickness, 1);
-  int err = dx + dy;
-  while (true) {
-    FillRect(x0 - lo, y0 - lo, side, side, c);
-    if (x0 == x1 && y0 == y1) break;
-    const int e2 = 2 * err;
-    if (e2 >= dy) {
-      err += dy;
-      x0 += sx;
-    }
-    if (e2 <= dx) {
-      err += dx;
-      y0 += sy;
-    }
-  }
-}
-
-void RgbImage::DrawCircle(int cx, int cy, int radius, Rgb c, int thickness, bool filled) {
-  // A pixel belongs to the ring when its centre lies within thickness/2 of the circle.
-  const double half = std::max(thickness, 1) / 2.0;
-  const double outer = radius + half, inner = filled ? -1.0 : radius - half;
-  const int reach = static_cast<int>(outer) + 1;
-  for (int y = cy - reach; y <= cy + reach; ++y) {
-    for (int x = cx - reach; x <= cx + reach; ++x) {
-      const double d2 =
-          static_cast<double>(x - cx) * (x - cx) + static_cast<double>(y - cy) * (y - cy);
-      if (d2 <= outer * outer && (inner < 0 || d2 >= inner * inner)) SetPixel(x, y, c);
-    }
-  }
-}
-
 namespace {
 
 // libpng reports fatal errors through this callback; it must not return.

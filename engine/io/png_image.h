@@ -1,6 +1,6 @@
-// An 8-bit RGB raster with a few drawing helpers, written out as PNG. Pixel
-// (x, y) has x to the right and y downwards from the top-left corner, as in the
-// file; drawing outside the image is clipped.
+// An 8-bit RGB raster: a figure's pixels once drawn (cairo_canvas.h), written
+// out as PNG. Pixel (x, y) has x to the right and y downwards from the top-left
+// corner, as in the file; setting pixels outside the image does nothing.
 #ifndef AMLOC_ENGINE_IO_PNG_IMAGE_H_
 #define AMLOC_ENGINE_IO_PNG_IMAGE_H_
 
@@ -40,12 +40,6 @@ class RgbImage {
   void SetPixel(int x, int y, Rgb c);
   // Fills the rectangle of `w` × `h` pixels whose top-left corner is (x, y).
   void FillRect(int x, int y, int w, int h, Rgb c);
-  // Draws a straight segment from (x0, y0) to (x1, y1) (Bresenham), `thickness`
-  // pixels wide.
-  void DrawLine(int x0, int y0, int x1, int y1, Rgb c, int thickness = 1);
-  // Draws the circle of centre (cx, cy) and `radius` pixels: a ring `thickness`
-  // pixels wide, or a disc when `filled`.
-  void DrawCircle(int cx, int cy, int radius, Rgb c, int thickness = 1, bool filled = false);
 
  private:
   int width_ = 0, height_ = 0;

@@ -100,29 +100,6 @@ TEST_CASE("PNG writer errors name the file") {
   CHECK_FALSE(WritePng(dir.File("empty.png"), RgbImage()).ok());
 }
 
-TEST_CASE("lines and circles cover the expected pixels") {
-  RgbImage image(40, 40);
-  image.DrawLine(2, 3, 12, 3, kBlack);
-  for (int x = 2; x <= 12; ++x) CHECK(image.Get(x, 3) == kBlack);
-  CHECK(image.Get(13, 3) == kWhite);
-  CHECK(image.Get(7, 4) == kWhite);
-  image.DrawLine(20, 20, 30, 30, kBlack);
-  for (int i = 0; i <= 10; ++i) CHECK(image.Get(20 + i, 20 + i) == kBlack);
-  CHECK(image.Get(21, 20) == kWhite);
-
-  RgbImage ring(40, 40);
-  ring.DrawCircle(20, 20, 8, kBlack);
-  CHECK(ring.Get(28, 20) == kBlack);
-  CHECK(ring.Get(20, 12) == kBlack);
-  CHECK(ring.Get(20, 20) == kWhite);
-  CHECK(ring.Get(31, 20) == kWhite);
-  RgbImage disc(40, 40);
-  disc.DrawCircle(20, 20, 8, kBlack, 1, true);
-  CHECK(disc.Get(20, 20) == kBlack);
-  CHECK(disc.Get(26, 20) == kBlack);
-  CHECK(disc.Get(29, 20) == kWhite);
-}
-
 // Returns the colour at the centre of cell (ix, iy) of a belief picture.
 Rgb CellColour(const RgbImage& image, const MapLayout& layout, int ix, int iy) {
   int px = 0, py = 0;
