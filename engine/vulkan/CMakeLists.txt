@@ -12,6 +12,7 @@ add_library(amloc_vulkan
   pipelines.cc
   vk_status.cc
   vulkan_backend.cc
+  vulkan_backend_init.cc
   vulkan_entropy.cc
 )
 # It implements engine/backend's ComputeBackend; the registry above creates it.
