@@ -243,6 +243,48 @@ HWY_INLINE void SumLookupsTail(const Bin* const* HWY_RESTRICT bins,
   }
 }
 
+// Copies tables [0, group) of `tables` into `units` as kUnits register units each
+// (zero-padded past `entries`), so a block's loads of them come from L1.
+template <std::size_t kUnits, class DF>
+HWY_INLINE void StageTableUnits(DF df, const float* const* HWY_RESTRICT tables, std::size_t group,
+                                std::size_t entries, float* HWY_RESTRICT units) {
+  constexpr std::size_t kVectors = kUnits * kVectorsPerUnit;
+  const std::size_t N = hn::Lanes(df);
+  for (std::size_t k = 0; k < group; ++k) {
+    hn::Vec<DF> t[kVectors];
+    LoadTableUnits<kUnits>(df, tables[k], entries, t);
+    for (std::size_t v = 0; v < kVectors; ++v) hn::Store(t[v], df, units + (k * kVectors + v) * N);
+  }
+}
+
+// Adds tables [first, first + group), staged in `units`, to the sums of cells
+// [i, n): single vectors, then scalar elements. With `last`, folds the lanes of
+// `vmax` and the maximum where weights > 0 into `result`.
+template <std::size_t kUnits, class DF, typename Bin>
+HWY_INLINE void SumLookupsRest(DF df, const float* HWY_RESTRICT units,
+                               const Bin* const* HWY_RESTRICT bins,
+                               const float* const* HWY_RESTRICT tables, std::size_t first,
+                               std::size_t group, std::size_t i, std::size_t n,
+                               const float* HWY_RESTRICT weights, float* HWY_RESTRICT sums,
+                               bool last, hn::Vec<DF> vmax, float& result) {
+  using V = hn::Vec<DF>;
+  constexpr std::size_t kVectors = kUnits * kVectorsPerUnit;
+  const std::size_t N = hn::Lanes(df);
+  for (; i + N <= n; i += N) {
+    V acc = first == 0 ? hn::Zero(df) : hn::LoadU(df, sums + i);
+    for (std::size_t k = 0; k < group; ++k) {
+      V t[kVectors];
+      for (std::size_t v = 0; v < kVectors; ++v)
+        t[v] = hn::Load(df, units + (k * kVectors + v) * N);
+      acc = hn::Add(acc, LookupVector<kUnits>(df, t, bins[first + k] + i));
+    }
+    hn::StoreU(acc, df, sums + i);
+    if (last) vmax = MaxWhere(df, vmax, acc, hn::LoadU(df, weights + i));
+  }
+  if (last) result = MaxOfLanesAnd(df, vmax, result);
+  SumLookupsTail(bins, tables, first, group, i, n, weights, sums, last, result);
+}
+
 // SumLookups by gathers; any table size.
 template <typename Bin>
 HWY_INLINE float SumLookupsGather(const Bin* const* HWY_RESTRICT bins,
@@ -288,12 +330,7 @@ HWY_INLINE float SumLookupsPermute(const Bin* const* HWY_RESTRICT bins,
   do {
     const std::size_t group = count - first < kTableGroup ? count - first : kTableGroup;
     const bool last = first + group == count;
-    for (std::size_t k = 0; k < group; ++k) {
-      V t[kVectors];
-      LoadTableUnits<kUnits>(df, tables[first + k], entries, t);
-      for (std::size_t v = 0; v < kVectors; ++v)
-        hn::Store(t[v], df, units + (k * kVectors + v) * N);
-    }
+    StageTableUnits<kUnits>(df, tables + first, group, entries, units);
     auto vmax = hn::Set(df, -std::numeric_limits<float>::infinity());
     std::size_t i = begin;
     // Whole blocks: the sums stay in registers across the group's tables.
@@ -317,21 +354,8 @@ HWY_INLINE float SumLookupsPermute(const Bin* const* HWY_RESTRICT bins,
         if (last) vmax = MaxWhere(df, vmax, acc[b], hn::LoadU(df, weights + i + b * N));
       }
     }
-    // Single vectors, then scalar elements.
-    for (; i + N <= n; i += N) {
-      V acc = first == 0 ? hn::Zero(df) : hn::LoadU(df, sums + i);
-      for (std::size_t k = 0; k < group; ++k) {
-        V t[kVectors];
-        for (std::size_t v = 0; v < kVectors; ++v) {
-          t[v] = hn::Load(df, units + (k * kVectors + v) * N);
-        }
-        acc = hn::Add(acc, LookupVector<kUnits>(df, t, bins[first + k] + i));
-      }
-      hn::StoreU(acc, df, sums + i);
-      if (last) vmax = MaxWhere(df, vmax, acc, hn::LoadU(df, weights + i));
-    }
-    if (last) result = MaxOfLanesAnd(df, vmax, result);
-    SumLookupsTail(bins, tables, first, group, i, n, weights, sums, last, result);
+    SumLookupsRest<kUnits>(df, units, bins, tables, first, group, i, n, weights, sums, last, vmax,
+                           result);
     first += group;
   } while (first < count);
   return result;

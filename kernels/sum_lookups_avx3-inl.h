@@ -82,12 +82,7 @@ HWY_INLINE float SumLookupsPacked(const std::uint8_t* const* HWY_RESTRICT bins,
   do {
     const std::size_t group = count - first < kTableGroup ? count - first : kTableGroup;
     const bool last = first + group == count;
-    for (std::size_t k = 0; k < group; ++k) {
-      V t[kVectors];
-      LoadTableUnits<kUnits>(df, tables[first + k], entries, t);
-      for (std::size_t v = 0; v < kVectors; ++v)
-        hn::Store(t[v], df, units + (k * kVectors + v) * N);
-    }
+    StageTableUnits<kUnits>(df, tables + first, group, entries, units);
     auto vmax = hn::Set(df, -std::numeric_limits<float>::infinity());
     std::size_t i = 0;
     for (; i + kSumBlock * N <= n; i += kSumBlock * N) {
@@ -131,21 +126,8 @@ HWY_INLINE float SumLookupsPacked(const std::uint8_t* const* HWY_RESTRICT bins,
         }
       }
     }
-    // Single vectors, then scalar elements.
-    for (; i + N <= n; i += N) {
-      V acc = first == 0 ? hn::Zero(df) : hn::LoadU(df, sums + i);
-      for (std::size_t k = 0; k < group; ++k) {
-        V t[kVectors];
-        for (std::size_t v = 0; v < kVectors; ++v) {
-          t[v] = hn::Load(df, units + (k * kVectors + v) * N);
-        }
-        acc = hn::Add(acc, LookupVector<kUnits>(df, t, bins[first + k] + i));
-      }
-      hn::StoreU(acc, df, sums + i);
-      if (last) vmax = MaxWhere(df, vmax, acc, hn::LoadU(df, weights + i));
-    }
-    if (last) result = MaxOfLanesAnd(df, vmax, result);
-    SumLookupsTail(bins, tables, first, group, i, n, weights, sums, last, result);
+    SumLookupsRest<kUnits>(df, units, bins, tables, first, group, i, n, weights, sums, last, vmax,
+                           result);
     first += group;
   } while (first < count);
   return result;
