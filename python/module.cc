@@ -75,12 +75,14 @@ py::array BeliefView(PyFilter& filter, py::handle owner) {
 // Returns the scans of `kind` in the log at `path`; malformed lines are skipped.
 std::vector<ScanEvent> ReadLog(const std::string& path, const std::string& sensor,
                                const std::string& format) {
-  const LogFormat f =
-      format == "carmen" ? LogFormat::kCarmen
-      : format == "wean" ? LogFormat::kWean
-      : format == "auto"
-          ? LogFormat::kAuto
-          : (Raise(MakeError("", 0, "format", "expected auto, carmen or wean")), LogFormat::kAuto);
+  LogFormat f = LogFormat::kAuto;
+  if (format == "carmen") {
+    f = LogFormat::kCarmen;
+  } else if (format == "wean") {
+    f = LogFormat::kWean;
+  } else if (format != "auto") {
+    Raise(MakeError("", 0, "format", "expected auto, carmen or wean, got '" + format + "'"));
+  }
   ScanReader reader = ValueOrRaise(ScanReader::Open(path, f, SensorOf(sensor)));
   std::vector<ScanEvent> scans;
   for (;;) {

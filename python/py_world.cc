@@ -2,7 +2,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include <stdexcept>
+#include <cmath>
+#include <string>
 #include <utility>
 
 #include "engine/entropy/entropy_scheduler.h"
@@ -77,7 +78,7 @@ void PyFilter::SetBelief(const float* values, std::size_t count) {
     for (int iy = 0; iy < g.ny(); ++iy) {
       float* row = belief.Row(it, iy);
       for (int ix = 0; ix < g.nx(); ++ix, ++k) {
-        if (!(values[k] >= 0) || values[k] == std::numeric_limits<float>::infinity()) {
+        if (!std::isfinite(values[k]) || values[k] < 0) {
           Raise(MakeError("", 0, "belief",
                           "value at (theta " + std::to_string(it) + ", y " + std::to_string(iy) +
                               ", x " + std::to_string(ix) + ") is not a probability"));

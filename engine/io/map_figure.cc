@@ -88,6 +88,29 @@ void MapFigure::AddLegend(const std::string& name, Rgb c, LegendMark mark) {
 }
 
 void MapFigure::DrawLogColorbar(double low, double high) {
+  std::vector<std::pair<double, std::string>> ticks;
+  if (high > low) {
+    for (int k = static_cast<int>(std::ceil(low)); k <= static_cast<int>(std::floor(high)); ++k)
+      ticks.push_back({k, PowerOfTen(k)});
+  }
+  DrawColorbar(low, high, ticks);
+}
+
+void MapFigure::DrawLinearColorbar(double low, double high) {
+  std::vector<std::pair<double, std::string>> ticks;
+  if (high > low) {
+    const double step = NiceStep((high - low) / 5);
+    for (double v = std::ceil(low / step) * step; v <= high + 1e-9 * step; v += step) {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%g", std::fabs(v) < 1e-9 * step ? 0.0 : v);
+      ticks.push_back({v, text});
+    }
+  }
+  DrawColorbar(low, high, ticks);
+}
+
+void MapFigure::DrawColorbar(double low, double high,
+                             const std::vector<std::pair<double, std::string>>& ticks) {
   cairo_t* cr = canvas_->cr();
   const int ph = layout_.ny * layout_.scale;
   const double x = layout_.left + map_.geometry.nx() * layout_.scale + 3 * kPad;
@@ -100,35 +123,14 @@ void MapFigure::DrawLogColorbar(double low, double high) {
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, x - 0.5, layout_.top - 0.5, kBarWidth + 1, ph + 1);
   cairo_stroke(cr);
-  if (high > low) {
-    for (int k = static_cast<int>(std::ceil(low)); k <= static_cast<int>(std::floor(high)); ++k) {
-      const double y = std::round(layout_.top + (high - k) / (high - low) * ph) + 0.5;
-      cairo_move_to(cr, x + kBarWidth, y);
-      cairo_line_to(cr, x + kBarWidth + kTickLen, y);
-      cairo_stroke(cr);
-      canvas_->Text(x + kBarWidth + kTickLen + 2, y + kTick * 0.35, PowerOfTen(k), kTick);
-    }
-  }
-  canvas_->TextUp(width_ - kPad - kLabel * 0.3, layout_.top + ph / 2.0, colorbar_label_, kLabel);
-}
-
-void MapFigure::DrawLinearColorbar(double low, double high) {
-  DrawLogColorbar(0, 0);  // the ramp and its frame, no decade ticks
-  if (!(high > low)) return;
-  cairo_t* cr = canvas_->cr();
-  const int ph = layout_.ny * layout_.scale;
-  const double x = layout_.left + map_.geometry.nx() * layout_.scale + 3 * kPad;
-  const double step = NiceStep((high - low) / 5);
-  canvas_->SetColor(kBlack);
-  for (double v = std::ceil(low / step) * step; v <= high + 1e-9 * step; v += step) {
-    const double y = std::round(layout_.top + (high - v) / (high - low) * ph) + 0.5;
+  for (const auto& [value, text] : ticks) {
+    const double y = std::round(layout_.top + (high - value) / (high - low) * ph) + 0.5;
     cairo_move_to(cr, x + kBarWidth, y);
     cairo_line_to(cr, x + kBarWidth + kTickLen, y);
     cairo_stroke(cr);
-    char text[32];
-    std::snprintf(text, sizeof(text), "%g", std::fabs(v) < 1e-9 * step ? 0.0 : v);
     canvas_->Text(x + kBarWidth + kTickLen + 2, y + kTick * 0.35, text, kTick);
   }
+  canvas_->TextUp(width_ - kPad - kLabel * 0.3, layout_.top + ph / 2.0, colorbar_label_, kLabel);
 }
 
 void MapFigure::SetAxisLabels(const std::string& x_label, const std::string& y_label) {

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/common/pose.h"
@@ -59,6 +60,11 @@ class MapFigure {
   RgbImage Finish();
 
  private:
+  // Draws the ramp, its frame, `ticks` (value, label) on the scale low … high
+  // (bottom … top) and the colorbar's label.
+  void DrawColorbar(double low, double high,
+                    const std::vector<std::pair<double, std::string>>& ticks);
+
   const GridMap& map_;
   MapLayout layout_;
   int width_ = 0, height_ = 0, right_ = 0;
