@@ -10,6 +10,7 @@
 #include "engine/entropy/beam_selector.h"
 #include "engine/entropy/expected_entropy.h"
 #include "engine/eval/localization_metrics.h"
+#include "engine/io/figure.h"
 #include "engine/world/world.h"
 
 namespace amloc::cli {
@@ -51,6 +52,9 @@ CLI::Option* AddChoice(CLI::App& command, const std::string& flag, Enum& value,
       ->check(CLI::IsMember(choices))
       ->default_str(NameOf(value, names));
 }
+
+// Adds --figure-format (png, pdf or svg) bound to `format`.
+void AddFigureFormatOption(CLI::App& command, FigureFormat& format);
 
 // Adds --tolerance-xy and --tolerance-theta: what counts as localized.
 void AddToleranceOptions(CLI::App& command, Tolerance& tolerance);

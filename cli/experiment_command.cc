@@ -37,9 +37,9 @@ int RunSensingExperimentCommand(SensingExperimentArgs& args, const CLI::App& com
     return 0;
   }
   PrintSensingCurves(result.value(), o.steps, o.runs);
-  std::printf(
-      "wrote %s/{entropy,random}.csv, entropy.png, error_xy.png, error_theta.png, summary.json\n",
-      o.out_dir.c_str());
+  const char* extension = NameOf(o.figure_format, kFigureFormatNames);
+  std::printf("wrote %s/{entropy,random}.csv, {entropy,error_xy,error_theta}.%s, summary.json\n",
+              o.out_dir.c_str(), extension);
   return 0;
 }
 
@@ -61,6 +61,7 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
   AddChoice(*command, "--entropy-method", sensing->options.method, kEntropyMethodNames,
             "Expected entropy: exact, gaussian or exhaustive");
   command->add_option("--out", sensing->options.out_dir, "Output directory")->required();
+  AddFigureFormatOption(*command, sensing->options.figure_format);
   AddShardOption(*command, sensing->shard);
   CommandRunner navigation = AddNavigationExperimentCommand(*experiment);
   return [sensing, command, navigation]() -> int {

@@ -172,7 +172,8 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   // --figures as in navigate and the experiments; --png, its former name, still works.
   CLI::Option* figures = command->add_option("--figures,--png", args->options.outputs.png_dir,
-                                             "Write belief pictures (PNG) into this directory");
+                                             "Write belief pictures into this directory");
+  AddFigureFormatOption(*command, args->options.outputs.figure_format);
   command
       ->add_option_function<std::string>(
           "--figures-theta",
@@ -188,7 +189,8 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->add_option_function<std::string>(
           "--strip",
           [args](const std::string& text) { args->options.outputs.strip = ParseStrip(text); },
-          "Also these updates side by side in strip.png, e.g. 1,5,10,last (Fig. 14)")
+          "Also these updates side by side in strip.png (or .pdf, .svg), e.g. 1,5,10,last "
+          "(Fig. 14)")
       ->needs(figures);
   command
       ->add_option("--figures-every,--png-every", args->options.outputs.png_every,

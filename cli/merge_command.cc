@@ -31,11 +31,19 @@ int RunMerge(MergeArgs& args) {
                  ShardName(set.value().shards[k].shard).c_str(),
                  set.value().shards[k].run_indices.size(), set.value().dirs[k].c_str());
   }
+  // The figures are drawn as the shards were asked to draw them (every shard alike).
+  const Result<FigureFormat> figures =
+      ParseName(first.options.value("--figure-format", "png"), kFigureFormatNames, "options");
+  if (!figures.ok()) {
+    Error e = figures.error();
+    e.file = set.value().dirs.front() + "/" + kShardManifestName;
+    return ReportError(e);
+  }
   Status copied = CopyShardFiles(set.value(), args.out_dir);
   if (!copied.ok()) return ReportError(copied.error());
   if (first.command == kSensingExperimentCommand) {
     Result<SensingExperimentResult> result =
-        AssembleSensingExperiment(args.out_dir, first.runs, first.settings);
+        AssembleSensingExperiment(args.out_dir, first.runs, first.settings, figures.value());
     if (!result.ok()) return ReportError(result.error());
     PrintSensingCurves(result.value(), first.settings.value("steps", 0), first.runs);
   } else if (first.command == kNavigationExperimentCommand) {
@@ -45,7 +53,7 @@ int RunMerge(MergeArgs& args) {
     PrintPolicyTable(tallies.value());
   } else if (first.command == kActiveSensingStudyCommand) {
     Result<ActiveSensingStudyResult> result = AssembleActiveSensingStudy(
-        args.out_dir, first.runs, first.settings, [](const std::string& message) {
+        args.out_dir, first.runs, first.settings, figures.value(), [](const std::string& message) {
           std::fprintf(stderr, "amloc: warning: %s\n", message.c_str());
         });
     if (!result.ok()) return ReportError(result.error());

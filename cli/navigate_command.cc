@@ -44,6 +44,7 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
             "Belief: dense grid, or adaptive (coarse level + fine tiles on the CPU; each "
             "decision assembles it on the fine grid, which must fit); auto is dense here");
   command.add_option("--budget", o.budget_s, "Simulated seconds allowed to localize");
+  AddFigureFormatOption(command, o.figure_format);
   command.add_option("--alpha", nav.alpha, "Eq. 9: weight of the path cost v(a) against E_a[H]");
   command.add_option("--target-spacing", nav.target_spacing, "Metres between target points");
   command.add_option("--target-reach", nav.target_reach, "Targets out to +-reach metres");

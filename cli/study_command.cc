@@ -96,6 +96,7 @@ struct StudyArgs {
   int readings = 60;
   std::string starts;
   std::optional<ShardSpec> shard;
+  FigureFormat figure_format = FigureFormat::kPng;  // resolutions and active-sensing
   // kidnap
   std::string first = "0:25", second = "35:60";
   std::string recoveries = "0,0.05";
@@ -126,6 +127,7 @@ int RunResolutions(StudyArgs& args) {
   ResolutionStudyOptions study;
   study.base = args.options;
   study.out_dir = args.out_dir;
+  study.figure_format = args.figure_format;
   Result<std::vector<double>> res = ParseList<double>(args.xy_res, "--xy-res");
   if (!res.ok()) return ReportError(res.error());
   Result<std::vector<int>> angles = ParseList<int>(args.angles, "--angles");
@@ -177,6 +179,7 @@ int RunActiveSensing(StudyArgs& args, const CLI::App& command) {
   study.runs = args.runs;
   study.readings = args.readings;
   study.out_dir = args.out_dir;
+  study.figure_format = args.figure_format;
   if (!args.starts.empty()) {
     std::stringstream in(args.starts);
     std::string item;
@@ -224,8 +227,9 @@ int RunActiveSensing(StudyArgs& args, const CLI::App& command) {
     std::printf("  within %.1f m at the end: %d/%d\n", args.options.tolerance.xy_m,
                 policy.runs_within_xy_at_end, policy.runs_with_truth);
   }
-  std::printf("wrote %s/active_sensing.csv, entropy.png, error_xy.png, summary.json\n",
-              args.out_dir.c_str());
+  const char* extension = NameOf(args.figure_format, kFigureFormatNames);
+  std::printf("wrote %s/active_sensing.csv, entropy.%s, error_xy.%s, summary.json\n",
+              args.out_dir.c_str(), extension, extension);
   return 0;
 }
 
@@ -332,6 +336,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   resolutions->add_option("--angles", res->angles, "Comma-separated angle counts");
   resolutions->add_option("--max-steps", res->options.input.max_steps,
                           "Updates per grid (0 = the whole log)");
+  AddFigureFormatOption(*resolutions, res->figure_format);
   AddChoice(*resolutions, "--representation", res->options.world.representation,
             kRepresentationNames,
             "Belief: dense (grids over --memory-limit-gb refused), adaptive, or auto (dense "
@@ -354,6 +359,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
                      "Comma-separated 0-based start scans (instead of --runs)");
   AddChoice(*active, "--entropy-method", sensing->options.sensing_method, kEntropyMethodNames,
             "Expected entropy: exact, gaussian or exhaustive");
+  AddFigureFormatOption(*active, sensing->figure_format);
   AddShardOption(*active, sensing->shard);
 
   CLI::App* kid = study->add_subcommand("kidnap",

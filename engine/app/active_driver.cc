@@ -52,7 +52,7 @@ Status ActiveDriver::AfterScan(double now, const Belief& belief, double entropy,
   }
   if (!options_.figures_dir.empty() && decisions_ <= options_.figure_decisions) {
     Status written = WriteDecisionFigures(options_.figures_dir, decisions_, d, belief, grid_map,
-                                          truth_grid, estimate);
+                                          truth_grid, estimate, options_.figure_format);
     if (!written.ok()) return written;
   }
   Follow(d);

@@ -85,7 +85,7 @@ Status WriteReplayRecord(const std::string& dir, const ReplayRecord& record) {
 }
 
 Result<ActiveSensingStudyResult> AssembleActiveSensingStudy(
-    const std::string& dir, int runs, const Json& settings,
+    const std::string& dir, int runs, const Json& settings, FigureFormat format,
     const std::function<void(const std::string&)>& warn) {
   ActiveSensingStudyResult result;
   Json& summary = result.summary;
@@ -161,16 +161,18 @@ Result<ActiveSensingStudyResult> AssembleActiveSensingStudy(
   plot_options.band_note = "shaded: ± 1 std over " + std::to_string(runs) + " runs";
   plot_options.title = "Entropy of the belief (mean)";
   plot_options.y_label = "entropy (nats)";
-  Status ok = WritePlotPng(dir + "/entropy.png", entropy_series, plot_options);
+  const std::string entropy_plot = FigureFileName("entropy", format);
+  Status ok = WritePlot(dir + "/" + entropy_plot, entropy_series, plot_options, format);
   if (!ok.ok()) return ok.error();
-  plots.push_back("entropy.png");
+  plots.push_back(entropy_plot);
   plot_options.title = "Position error of the estimate (mean)";
   plot_options.y_label = "error (m)";
-  ok = WritePlotPng(dir + "/error_xy.png", error_series, plot_options);
+  const std::string error_plot = FigureFileName("error_xy", format);
+  ok = WritePlot(dir + "/" + error_plot, error_series, plot_options, format);
   if (ok.ok()) {
-    plots.push_back("error_xy.png");
+    plots.push_back(error_plot);
   } else if (warn) {
-    warn("error_xy.png: " + ok.error().message);
+    warn(error_plot + ": " + ok.error().message);
   }
   summary["plots"] = plots;
   written = WriteTextFileAtomically(dir + "/summary.json", summary.dump(2) + "\n");

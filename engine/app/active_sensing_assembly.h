@@ -12,6 +12,7 @@
 
 #include "engine/common/status.h"
 #include "engine/eval/statistics.h"
+#include "engine/io/figure.h"
 
 namespace amloc {
 
@@ -51,12 +52,12 @@ struct ActiveSensingStudyResult {
 Status WriteReplayRecord(const std::string& dir, const ReplayRecord& record);
 
 // Reads the records of runs 1..`runs` in `dir` and writes there active_sensing.csv
-// (policy, run, start_scan, reading, entropy, error_xy_m), entropy.png and
-// error_xy.png and summary.json: `settings` (which hold `readings`,
+// (policy, run, start_scan, reading, entropy, error_xy_m), the plots entropy and
+// error_xy as `format`, and summary.json: `settings` (which hold `readings`,
 // `start_scans` and `tolerance`), per policy the runs and the mean and std curves. A plot that
 // cannot be written is told to `warn` (the study goes on). Returns the curves.
 Result<ActiveSensingStudyResult> AssembleActiveSensingStudy(
-    const std::string& dir, int runs, const nlohmann::json& settings,
+    const std::string& dir, int runs, const nlohmann::json& settings, FigureFormat format,
     const std::function<void(const std::string&)>& warn);
 
 }  // namespace amloc

@@ -113,9 +113,11 @@ Result<ActiveSensingStudyResult> RunActiveSensingStudy(const ActiveSensingStudyO
     result.summary = settings;
     return result;
   }
-  return AssembleActiveSensingStudy(options.out_dir, runs, settings, [&](const std::string& m) {
-    if (progress) progress(StudyProgress{runs, runs, "", length, length, m});
-  });
+  return AssembleActiveSensingStudy(options.out_dir, runs, settings, options.figure_format,
+                                    [&](const std::string& m) {
+                                      if (progress)
+                                        progress(StudyProgress{runs, runs, "", length, length, m});
+                                    });
 }
 
 }  // namespace amloc

@@ -22,13 +22,14 @@ struct ActiveSensingStudyOptions {
   int readings = 60;             // updates (one beam each) per replay
   std::vector<int> start_scans;  // 0-based; empty = `runs` starts spread over the log
   std::string out_dir;
+  FigureFormat figure_format = FigureFormat::kPng;  // of the plots
   std::optional<ShardRequest> shard;  // set: replay this shard's start scans only (shard.h)
 };
 
 // Replays the log with each policy from every start scan (a fresh uniform prior
 // at each; run r starts at the r-th) and writes into out_dir a record per run
 // (run_NN.json), then, unsharded, active_sensing.csv (policy, run, start_scan,
-// reading, entropy, error_xy_m), entropy.png and error_xy.png (mean ± std over
+// reading, entropy, error_xy_m), the plots entropy and error_xy (mean ± std over
 // the runs against the number of readings, like the paper's Figs. 15–16) and
 // summary.json (per policy the mean and std curves, per-run first fixes),
 // returning the curves; sharded, only its records and manifest, returning none.

@@ -91,18 +91,21 @@ Status LocalizeWriter::WritePicture(int step, const Belief& belief, const GridMa
   picture.estimate = estimate;
   picture.caption = caption;
   picture.reduction = outputs_.picture_theta;
-  Result<RgbImage> image = RenderBeliefPicture(belief, grid_map, picture);
-  if (!image.ok()) return image.error();
-  char name[64];
-  std::snprintf(name, sizeof(name), "/belief_%05d.png", step);
-  KeepForStrip(step, image.value());
-  return WritePng(outputs_.png_dir + name, image.value());
+  Result<Figure> figure = RenderBeliefPicture(belief, grid_map, picture);
+  if (!figure.ok()) return figure.error();
+  char stem[64];
+  std::snprintf(stem, sizeof(stem), "/belief_%05d", step);
+  KeepForStrip(step, figure.value());
+  return figure.value().Write(FigureFileName(outputs_.png_dir + stem, outputs_.figure_format),
+                              outputs_.figure_format);
 }
 
-void LocalizeWriter::KeepForStrip(int step, const RgbImage& image) {
+void LocalizeWriter::KeepForStrip(int step, const Figure& figure) {
   const std::vector<int>& strip = outputs_.strip;
-  if (std::find(strip.begin(), strip.end(), step) != strip.end()) strip_images_[step] = image;
-  if (std::find(strip.begin(), strip.end(), 0) != strip.end()) strip_images_[0] = image;
+  if (std::find(strip.begin(), strip.end(), step) != strip.end())
+    strip_figures_.insert_or_assign(step, figure);
+  if (std::find(strip.begin(), strip.end(), 0) != strip.end())
+    strip_figures_.insert_or_assign(0, figure);
 }
 
 Status LocalizeWriter::Finish(const LocalizeSummary& summary, LocalizeFilter& run,
@@ -124,12 +127,16 @@ Status LocalizeWriter::Finish(const LocalizeSummary& summary, LocalizeFilter& ru
   }
   if (!outputs_.strip.empty()) {
     // Updates the run never reached (a short log, or before a resume) are left out.
-    std::vector<RgbImage> shown;
+    std::vector<Figure> shown;
     for (int step : outputs_.strip) {
-      const auto kept = strip_images_.find(step);
-      if (kept != strip_images_.end()) shown.push_back(kept->second);
+      const auto kept = strip_figures_.find(step);
+      if (kept != strip_figures_.end()) shown.push_back(kept->second);
     }
-    if (!shown.empty()) note(WritePng(outputs_.png_dir + "/strip.png", RenderPictureStrip(shown)));
+    if (!shown.empty()) {
+      note(ComposeStrip(shown).Write(
+          FigureFileName(outputs_.png_dir + "/strip", outputs_.figure_format),
+          outputs_.figure_format));
+    }
   }
   return first_failure;
 }

@@ -16,7 +16,7 @@
 #include "engine/common/status.h"
 #include "engine/eval/localization_metrics.h"
 #include "engine/grid/belief.h"
-#include "engine/io/png_image.h"
+#include "engine/io/figure.h"
 #include "engine/map/grid_map.h"
 
 namespace amloc {
@@ -63,12 +63,12 @@ class LocalizeWriter {
   Status Finish(const LocalizeSummary& summary, LocalizeFilter& run, const GridMap& grid_map);
 
  private:
-  // Keeps `image` of update `step` when the strip shows it.
-  void KeepForStrip(int step, const RgbImage& image);
+  // Keeps `figure` of update `step` when the strip shows it.
+  void KeepForStrip(int step, const Figure& figure);
 
   const LocalizeOutputs& outputs_;
   std::string map_path_, log_path_;
-  std::map<int, RgbImage> strip_images_;  // by update; the last picture under 0
+  std::map<int, Figure> strip_figures_;  // by update; the last picture under 0
   std::ofstream poses_;
   std::uint64_t poses_bytes_ = 0;
 };

@@ -23,13 +23,14 @@ namespace amloc {
 
 // What a run writes; empty = not written.
 struct LocalizeOutputs {
-  std::string poses_csv;     // a row per update, streamed
-  std::string summary_json;  // LocalizeSummary::ToJson
-  std::string belief_out;    // the final belief (.npy and JSON sidecar)
-  std::string png_dir;       // belief pictures
-  int png_every = 25;        // pictures at updates 1–5, every png_every-th, and the last
+  std::string poses_csv;                            // a row per update, streamed
+  std::string summary_json;                         // LocalizeSummary::ToJson
+  std::string belief_out;                           // the final belief (.npy and JSON sidecar)
+  std::string png_dir;                              // belief pictures
+  FigureFormat figure_format = FigureFormat::kPng;  // of the pictures and the strip
+  int png_every = 25;  // pictures at updates 1–5, every png_every-th, and the last
   ThetaReduction picture_theta = ThetaReduction::kMax;  // how pictures collapse θ
-  // Updates side by side in png_dir/strip.png, in this order (0 = the last), as the
+  // Updates side by side in png_dir/strip.<format>, in this order (0 = the last), as the
   // paper's Fig. 14; each is also pictured on its own.
   std::vector<int> strip;
   // Checkpoints of the run (localize_checkpoint.h), every checkpoint_every updates.

@@ -52,7 +52,8 @@ Status WriteOutputs(const NavigateOptions& options, const GridMap& grid_map,
                     const NavigateRecords& records, const NavigateSummary& summary) {
   Status written = records.WriteCsvs(options.path_csv, options.belief_csv, options.decisions_csv);
   if (written.ok() && !options.figures_dir.empty()) {
-    written = WritePathFigure(options.figures_dir, grid_map, records, options.success_mass);
+    written = WritePathFigure(options.figures_dir, grid_map, records, options.success_mass,
+                              options.figure_format);
   }
   if (written.ok() && !options.summary_json.empty()) {
     written = WriteTextFileAtomically(options.summary_json, summary.ToJson().dump(2) + "\n");

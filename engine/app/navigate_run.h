@@ -21,6 +21,7 @@
 #include "engine/app/navigate_summary.h"
 #include "engine/eval/localization_metrics.h"
 #include "engine/filter/markov_filter.h"
+#include "engine/io/figure.h"
 #include "engine/nav/active_navigator.h"
 #include "engine/nav/decision_validation.h"
 #include "engine/nav/replan_rule.h"
@@ -60,6 +61,7 @@ struct NavigateOptions {
   std::string summary_json;
   std::string figures_dir;  // pictures of the first `figure_decisions` decisions and the path
   int figure_decisions = 3;
+  FigureFormat figure_format = FigureFormat::kPng;
 };
 
 // What every run over one map shares: the map, its grid, the sensor model, P_occ.

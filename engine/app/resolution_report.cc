@@ -130,7 +130,7 @@ nlohmann::json ResolutionFitsJson(const ResolutionFits& fits) {
 }
 
 nlohmann::json WriteResolutionPlots(const std::string& out_dir,
-                                    const std::vector<ResolutionRow>& rows,
+                                    const std::vector<ResolutionRow>& rows, FigureFormat format,
                                     const std::function<void(const std::string&)>& warn) {
   const RunColumns columns = ColumnsOf(rows);
   const std::vector<double>& cells = columns.cells;
@@ -140,9 +140,10 @@ nlohmann::json WriteResolutionPlots(const std::string& out_dir,
   const std::vector<double>& peak = columns.peak;
   // A plot without a plottable point is left out and noted.
   nlohmann::json plots = nlohmann::json::array();
-  const auto plot = [&](const std::string& name, const std::vector<PlotSeries>& series,
+  const auto plot = [&](const std::string& stem, const std::vector<PlotSeries>& series,
                         const PlotOptions& plot_options) {
-    Status ok = WritePlotPng(out_dir + "/" + name, series, plot_options);
+    const std::string name = FigureFileName(stem, format);
+    Status ok = WritePlot(out_dir + "/" + name, series, plot_options, format);
     if (ok.ok())
       plots.push_back(name);
     else if (warn)
@@ -157,7 +158,7 @@ nlohmann::json WriteResolutionPlots(const std::string& out_dir,
     // A slope-1 guide through the first point of the whole-run series.
     std::vector<double> guide;
     for (double c : cells) guide.push_back(per_update.front() * c / cells.front());
-    plot("time_vs_cells.png",
+    plot("time_vs_cells",
          {PlotSeries{"mean over the run", cells, per_update, {}, {}},
           PlotSeries{"updates 2-6 (belief spread)", cells, first_updates, {}, {}},
           PlotSeries{"linear (slope 1)", cells, guide, {}, Rgb{120, 120, 120}, true}},
@@ -165,7 +166,7 @@ nlohmann::json WriteResolutionPlots(const std::string& out_dir,
     PlotOptions memory_options = time_options;
     memory_options.title = "Memory against grid size";
     memory_options.y_label = "MiB";
-    plot("memory_vs_cells.png",
+    plot("memory_vs_cells",
          {PlotSeries{"filter estimate", cells, memory, {}, {}},
           PlotSeries{"peak RSS", cells, peak, {}, {}}},
          memory_options);
@@ -201,14 +202,14 @@ nlohmann::json WriteResolutionPlots(const std::string& out_dir,
     if (has_truth) {
       accuracy.title = "Median position error (from the first fix on)";
       accuracy.y_label = "median error (m)";
-      plot("accuracy_vs_resolution.png", error_series, accuracy);
+      plot("accuracy_vs_resolution", error_series, accuracy);
       accuracy.title = "First update within tolerance";
       accuracy.y_label = "update";
-      plot("first_fix_vs_resolution.png", fix_series, accuracy);
+      plot("first_fix_vs_resolution", fix_series, accuracy);
     } else {
       accuracy.title = "First update with the belief in one mode (no truth)";
       accuracy.y_label = "update";
-      plot("accuracy_vs_resolution.png", mode_series, accuracy);
+      plot("accuracy_vs_resolution", mode_series, accuracy);
     }
   }
   return plots;

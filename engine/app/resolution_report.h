@@ -10,6 +10,7 @@
 
 #include "engine/app/resolution_study.h"
 #include "engine/common/status.h"
+#include "engine/io/figure.h"
 
 namespace amloc {
 
@@ -25,11 +26,11 @@ ResolutionFits FitResolutionRows(const std::vector<ResolutionRow>& rows);
 // Returns the fits as the summary's `fit` object.
 nlohmann::json ResolutionFitsJson(const ResolutionFits& fits);
 
-// Writes time_vs_cells.png, memory_vs_cells.png and accuracy_vs_resolution.png
-// (with first_fix_vs_resolution.png where the log has truth) into `out_dir`;
-// returns the names written. A plot that cannot be drawn is told to `warn`.
+// Writes time_vs_cells, memory_vs_cells and accuracy_vs_resolution (with
+// first_fix_vs_resolution where the log has truth) into `out_dir` as `format`;
+// returns the file names written. A plot that cannot be drawn is told to `warn`.
 nlohmann::json WriteResolutionPlots(const std::string& out_dir,
-                                    const std::vector<ResolutionRow>& rows,
+                                    const std::vector<ResolutionRow>& rows, FigureFormat format,
                                     const std::function<void(const std::string&)>& warn);
 
 }  // namespace amloc

@@ -154,9 +154,10 @@ Result<ResolutionStudyResult> RunResolutionStudy(const ResolutionStudyOptions& o
   summary["memory_limit_gb"] = limit / 1073741824.0;
   summary["fit"] = ResolutionFitsJson(result.fits);
   summary["grids"] = ResolutionRowsJson(rows);
-  summary["plots"] = WriteResolutionPlots(options.out_dir, rows, [&](const std::string& message) {
-    if (progress) progress(StudyProgress{runs, runs, "", steps, steps, message});
-  });
+  summary["plots"] = WriteResolutionPlots(
+      options.out_dir, rows, options.figure_format, [&](const std::string& message) {
+        if (progress) progress(StudyProgress{runs, runs, "", steps, steps, message});
+      });
   written = WriteTextFileAtomically(options.out_dir + "/summary.json", summary.dump(2) + "\n");
   if (!written.ok()) return written.error();
   result.rows = std::move(rows);

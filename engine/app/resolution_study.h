@@ -11,6 +11,7 @@
 #include "engine/app/localize_run.h"
 #include "engine/app/study_progress.h"
 #include "engine/common/status.h"
+#include "engine/io/figure.h"
 
 namespace amloc {
 
@@ -19,6 +20,7 @@ struct ResolutionStudyOptions {
   std::vector<double> xy_res;
   std::vector<int> angles;
   std::string out_dir;  // resolutions.csv, summary.json and the plots go here
+  FigureFormat figure_format = FigureFormat::kPng;  // of the plots
 };
 
 // One grid of the study: a row of resolutions.csv.

@@ -79,8 +79,9 @@ MeanCurve Aggregate(const PolicyRuns& runs, Field field) {
   return series;
 }
 
-Status PlotBoth(const std::string& path, const std::string& title, const std::string& y_label,
-                const MeanCurve& active, const MeanCurve& random) {
+Status PlotBoth(const std::string& dir, const std::string& stem, FigureFormat format,
+                const std::string& title, const std::string& y_label, const MeanCurve& active,
+                const MeanCurve& random) {
   std::vector<double> x(active.mean.size());
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i);
   PlotOptions options;
@@ -88,11 +89,10 @@ Status PlotBoth(const std::string& path, const std::string& title, const std::st
   options.x_label = "number of sonar readings";
   options.y_label = y_label;
   options.band_note = "shaded: ± 1 std over the runs";
-  return WritePlotPng(
-      path,
-      {PlotSeries{"active (min expected entropy)", x, active.mean, active.stddev, {}},
-       PlotSeries{"random", x, random.mean, random.stddev, {}}},
-      options);
+  return WritePlot(dir + "/" + FigureFileName(stem, format),
+                   {PlotSeries{"active (min expected entropy)", x, active.mean, active.stddev, {}},
+                    PlotSeries{"random", x, random.mean, random.stddev, {}}},
+                   options, format);
 }
 
 // Reads the record of run `run` from `dir`.
@@ -126,7 +126,8 @@ Status WriteSensingRecord(const std::string& dir, const SensingRunRecord& record
 }
 
 Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir, int runs,
-                                                          const Json& settings) {
+                                                          const Json& settings,
+                                                          FigureFormat format) {
   std::array<PolicyRuns, 2> records;
   for (int run = 1; run <= runs; ++run) {
     Result<SensingRunRecord> record = ReadSensingRecord(dir, run);
@@ -154,11 +155,11 @@ Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir
                             {"l1_theta_mean", theta[p].mean},  {"l1_theta_std", theta[p].stddev}};
     result.policies.push_back(SensingPolicyCurves{name, entropy[p], xy[p], theta[p]});
   }
-  for (const Status& s : {PlotBoth(dir + "/entropy.png", "Entropy of the belief", "entropy (nats)",
-                                   entropy[0], entropy[1]),
-                          PlotBoth(dir + "/error_xy.png", "Belief-weighted position error",
+  for (const Status& s : {PlotBoth(dir, "entropy", format, "Entropy of the belief",
+                                   "entropy (nats)", entropy[0], entropy[1]),
+                          PlotBoth(dir, "error_xy", format, "Belief-weighted position error",
                                    "L1 error (m)", xy[0], xy[1]),
-                          PlotBoth(dir + "/error_theta.png", "Belief-weighted heading error",
+                          PlotBoth(dir, "error_theta", format, "Belief-weighted heading error",
                                    "L1 error (deg)", theta[0], theta[1])}) {
     if (!s.ok()) return s.error();
   }

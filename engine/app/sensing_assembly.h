@@ -12,6 +12,7 @@
 #include "engine/app/shard.h"
 #include "engine/common/status.h"
 #include "engine/eval/statistics.h"
+#include "engine/io/figure.h"
 
 namespace amloc {
 
@@ -48,11 +49,13 @@ struct SensingExperimentResult {
 Status WriteSensingRecord(const std::string& dir, const SensingRunRecord& record);
 
 // Reads the records of runs 1..`runs` in `dir` and writes there entropy.csv and
-// random.csv (run, step, sensor, entropy, l1_xy_m, l1_theta_deg), the PNG plots
-// of the mean ± std against the number of readings and summary.json: `settings`
-// and per policy `entropy_mean`, `entropy_std`, `l1_xy_mean`, … Returns the curves.
+// random.csv (run, step, sensor, entropy, l1_xy_m, l1_theta_deg), the plots of
+// the mean ± std against the number of readings (entropy, error_xy, error_theta
+// as `format`) and summary.json: `settings` and per policy `entropy_mean`,
+// `entropy_std`, `l1_xy_mean`, … Returns the curves.
 Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir, int runs,
-                                                          const nlohmann::json& settings);
+                                                          const nlohmann::json& settings,
+                                                          FigureFormat format);
 
 }  // namespace amloc
 

@@ -156,7 +156,9 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
                                      {"ny", grid_map->geometry.ny()},
                                      {"ntheta", grid_map->geometry.ntheta()},
                                      {"xy_res_m", grid_map->geometry.xy_res()}}}};
-  if (!manifest) return AssembleSensingExperiment(options.out_dir, options.runs, settings);
+  if (!manifest)
+    return AssembleSensingExperiment(options.out_dir, options.runs, settings,
+                                     options.figure_format);
   manifest->settings = settings;
   manifest->done = true;
   Status finished = WriteShardManifest(options.out_dir, *manifest);

@@ -25,7 +25,8 @@ struct SensingExperimentOptions {
   std::uint64_t seed = 1;
   double step_period_s = 0.5;  // simulated time between readings
   std::string out_dir;
-  std::optional<ShardRequest> shard;  // set: run this shard's runs only (shard.h)
+  FigureFormat figure_format = FigureFormat::kPng;  // of the plots
+  std::optional<ShardRequest> shard;                // set: run this shard's runs only (shard.h)
 };
 
 // Progress: run (1-based), policy name, step.
@@ -33,7 +34,7 @@ using ExperimentProgress = std::function<void(int run, const std::string& policy
 
 // Runs the experiment and writes into out_dir a record per run (run_NN.json),
 // then, unsharded, entropy.csv and random.csv (run, step, sensor, entropy,
-// l1_xy_m, l1_theta_deg), PNG plots of the mean ± std against the number of
+// l1_xy_m, l1_theta_deg), plots (figure_format) of the mean ± std against the number of
 // readings, and summary.json (`runs`, `steps`, per policy `entropy_mean`,
 // `entropy_std`, `l1_xy_mean`, `l1_theta_mean`, … indexed by the number of
 // readings, index 0 the uniform prior), returning the curves; sharded, only the

@@ -10,6 +10,7 @@ add_library(amloc_io
   sparse_belief_io.cc
   png_image.cc
   cairo_canvas.cc
+  figure.cc
   colormap.cc
   map_figure.cc
   belief_picture.cc

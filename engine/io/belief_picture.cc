@@ -10,8 +10,8 @@
 
 namespace amloc {
 
-Result<RgbImage> RenderBeliefPicture(const Belief& belief, const GridMap& map,
-                                     const BeliefPictureOptions& options, MapLayout* layout_out) {
+Result<Figure> RenderBeliefPicture(const Belief& belief, const GridMap& map,
+                                   const BeliefPictureOptions& options, MapLayout* layout_out) {
   const GridGeometry& g = belief.geometry();
   const int nx = g.nx(), ny = g.ny();
   if (map.geometry.nx() != nx || map.geometry.ny() != ny ||
@@ -50,7 +50,7 @@ Result<RgbImage> RenderBeliefPicture(const Belief& belief, const GridMap& map,
         peak = std::max(peak, marginal[static_cast<std::size_t>(iy) * nx + ix]);
     }
   }
-  RgbImage cells(nx * scale, ny * scale, kWhite);
+  RgbImage cells(nx, ny, kWhite);
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
       Rgb c = kPictureObstacle;
@@ -59,7 +59,7 @@ Result<RgbImage> RenderBeliefPicture(const Belief& belief, const GridMap& map,
         const double t = peak > 0 && v > 0 ? 1.0 + std::log10(v / peak) / options.decades : -1;
         c = t > 0 ? RampColor(t) : kWhite;
       }
-      cells.FillRect(ix * scale, (ny - 1 - iy) * scale, scale, scale, c);
+      cells.SetPixel(ix, ny - 1 - iy, c);
     }
   }
 

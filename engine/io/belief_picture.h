@@ -11,8 +11,8 @@
 #include "engine/common/pose.h"
 #include "engine/common/status.h"
 #include "engine/grid/belief.h"
+#include "engine/io/figure.h"
 #include "engine/io/map_figure.h"
-#include "engine/io/png_image.h"
 #include "engine/map/grid_map.h"
 
 namespace amloc {
@@ -49,9 +49,9 @@ inline constexpr Rgb kPictureEstimate{220, 0, 0};
 // `scale` × `scale` block per cell inside margins for the axes, colorbar, legend
 // and caption. Cells the map marks not free are grey whatever their belief.
 // Errors: belief and map grids of different sizes, a non-positive scale or decade count.
-Result<RgbImage> RenderBeliefPicture(const Belief& belief, const GridMap& map,
-                                     const BeliefPictureOptions& options = {},
-                                     MapLayout* layout = nullptr);
+Result<Figure> RenderBeliefPicture(const Belief& belief, const GridMap& map,
+                                   const BeliefPictureOptions& options = {},
+                                   MapLayout* layout = nullptr);
 
 }  // namespace amloc
 

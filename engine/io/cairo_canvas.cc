@@ -6,9 +6,10 @@
 namespace amloc {
 
 CairoCanvas::CairoCanvas(int width, int height)
-    : surface_(
-          cairo_image_surface_create(CAIRO_FORMAT_RGB24, std::max(1, width), std::max(1, height))),
-      cr_(cairo_create(surface_)) {
+    : width_(std::max(1, width)), height_(std::max(1, height)) {
+  const cairo_rectangle_t extents{0, 0, static_cast<double>(width_), static_cast<double>(height_)};
+  surface_ = cairo_recording_surface_create(CAIRO_CONTENT_COLOR, &extents);
+  cr_ = cairo_create(surface_);
   cairo_set_source_rgb(cr_, 1, 1, 1);
   cairo_paint(cr_);
 }
@@ -50,43 +51,36 @@ void CairoCanvas::TextUp(double x, double y, const std::string& text, double siz
   cairo_restore(cr_);
 }
 
-void CairoCanvas::Blit(const RgbImage& image, int x, int y) {
-  cairo_surface_flush(surface_);
-  const int width = cairo_image_surface_get_width(surface_);
-  const int height = cairo_image_surface_get_height(surface_);
-  const int stride = cairo_image_surface_get_stride(surface_);
-  unsigned char* data = cairo_image_surface_get_data(surface_);
-  for (int row = 0; row < image.height(); ++row) {
-    if (y + row < 0 || y + row >= height) continue;
-    auto* out = reinterpret_cast<std::uint32_t*>(data + static_cast<long>(y + row) * stride);
-    for (int col = 0; col < image.width(); ++col) {
-      if (x + col < 0 || x + col >= width) continue;
-      const Rgb c = image.Get(col, row);
-      out[x + col] =
+void CairoCanvas::DrawCells(const RgbImage& cells, double x, double y, int scale) {
+  if (cells.width() <= 0 || cells.height() <= 0) return;
+  cairo_surface_t* image =
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, cells.width(), cells.height());
+  cairo_surface_flush(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  unsigned char* data = cairo_image_surface_get_data(image);
+  for (int row = 0; row < cells.height(); ++row) {
+    // RGB24 pixels are native-endian 32-bit words 0x00RRGGBB.
+    auto* out = reinterpret_cast<std::uint32_t*>(data + static_cast<long>(row) * stride);
+    for (int col = 0; col < cells.width(); ++col) {
+      const Rgb c = cells.Get(col, row);
+      out[col] =
           (static_cast<std::uint32_t>(c.r) << 16) | (static_cast<std::uint32_t>(c.g) << 8) | c.b;
     }
   }
-  cairo_surface_mark_dirty(surface_);
+  cairo_surface_mark_dirty(image);
+  cairo_save(cr_);
+  cairo_translate(cr_, x, y);
+  cairo_scale(cr_, scale, scale);
+  cairo_set_source_surface(cr_, image, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr_), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr_);
+  cairo_restore(cr_);
+  cairo_surface_destroy(image);
 }
 
-RgbImage CairoCanvas::ToImage() {
+Figure CairoCanvas::ToFigure() {
   cairo_surface_flush(surface_);
-  const int width = cairo_image_surface_get_width(surface_);
-  const int height = cairo_image_surface_get_height(surface_);
-  const int stride = cairo_image_surface_get_stride(surface_);
-  const unsigned char* data = cairo_image_surface_get_data(surface_);
-  RgbImage image(width, height);
-  for (int y = 0; y < height; ++y) {
-    // RGB24 pixels are native-endian 32-bit words 0x00RRGGBB.
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<long>(y) * stride);
-    for (int x = 0; x < width; ++x) {
-      const std::uint32_t p = row[x];
-      image.SetPixel(x, y,
-                     Rgb{static_cast<std::uint8_t>(p >> 16), static_cast<std::uint8_t>(p >> 8),
-                         static_cast<std::uint8_t>(p)});
-    }
-  }
-  return image;
+  return Figure(cairo_surface_reference(surface_), width_, height_);
 }
 
 std::string PowerOfTen(int exponent) {

@@ -1,5 +1,6 @@
-// A cairo image surface to draw figures on, with text in DejaVu Sans (the
-// packaged font, fonts-dejavu-core), converted to an RgbImage when done.
+// A canvas to draw figures on, with text in DejaVu Sans (the packaged font,
+// fonts-dejavu-core): a cairo recording surface, so the finished Figure can be
+// rasterised or written as vectors (figure.h).
 #ifndef AMLOC_ENGINE_IO_CAIRO_CANVAS_H_
 #define AMLOC_ENGINE_IO_CAIRO_CANVAS_H_
 
@@ -7,6 +8,7 @@
 
 #include <string>
 
+#include "engine/io/figure.h"
 #include "engine/io/png_image.h"
 
 namespace amloc {
@@ -30,10 +32,11 @@ class CairoCanvas {
             bool bold = false);
   // Draws `text` turned 90° counter-clockwise, centred on (x, y), reading upwards.
   void TextUp(double x, double y, const std::string& text, double size);
-  // Copies `image` onto the canvas with its top-left corner at pixel (x, y).
-  void Blit(const RgbImage& image, int x, int y);
-  // Returns the pixels drawn so far.
-  RgbImage ToImage();
+  // Draws `cells`, each pixel a `scale` × `scale` square with sharp edges, with
+  // the top-left corner at (x, y).
+  void DrawCells(const RgbImage& cells, double x, double y, int scale);
+  // Returns what was drawn so far as a figure (the canvas draws on into it).
+  Figure ToFigure();
 
  private:
   // Selects the font at `size` pixels.
@@ -41,6 +44,7 @@ class CairoCanvas {
 
   cairo_surface_t* surface_;
   cairo_t* cr_;
+  int width_, height_;
 };
 
 // Returns "10" with `exponent` in superscript digits ("10⁻³").

@@ -65,7 +65,7 @@ MapFigure::MapFigure(const GridMap& map, int scale, const RgbImage& cells,
   width_ = layout_.left + g.nx() * scale + right_;
   height_ = layout_.top + g.ny() * scale + bottom;
   canvas_ = std::make_unique<CairoCanvas>(width_, height_);
-  canvas_->Blit(cells, layout_.left, layout_.top);
+  canvas_->DrawCells(cells, layout_.left, layout_.top, scale);
   if (!caption.empty()) canvas_->Text(layout_.left, 2 * kPad + kLabel * 0.8, caption, kLabel);
 }
 
@@ -114,11 +114,18 @@ void MapFigure::DrawColorbar(double low, double high,
   cairo_t* cr = canvas_->cr();
   const int ph = layout_.ny * layout_.scale;
   const double x = layout_.left + map_.geometry.nx() * layout_.scale + 3 * kPad;
-  for (int row = 0; row < ph; ++row) {
-    canvas_->SetColor(RampColor(1.0 - (row + 0.5) / ph));
-    cairo_rectangle(cr, x, layout_.top + row, kBarWidth, 1);
-    cairo_fill(cr);
+  // One gradient through the ramp, bottom to top: seamless in PDF and SVG too.
+  constexpr int kStops = 32;
+  cairo_pattern_t* ramp = cairo_pattern_create_linear(0, layout_.top + ph, 0, layout_.top);
+  for (int k = 0; k <= kStops; ++k) {
+    const Rgb c = RampColor(static_cast<double>(k) / kStops);
+    cairo_pattern_add_color_stop_rgb(ramp, static_cast<double>(k) / kStops, c.r / 255.0,
+                                     c.g / 255.0, c.b / 255.0);
   }
+  cairo_set_source(cr, ramp);
+  cairo_rectangle(cr, x, layout_.top, kBarWidth, ph);
+  cairo_fill(cr);
+  cairo_pattern_destroy(ramp);
   canvas_->SetColor(kBlack);
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, x - 0.5, layout_.top - 0.5, kBarWidth + 1, ph + 1);
@@ -138,7 +145,7 @@ void MapFigure::SetAxisLabels(const std::string& x_label, const std::string& y_l
   y_label_ = y_label;
 }
 
-RgbImage MapFigure::Finish() {
+Figure MapFigure::Finish() {
   const GridGeometry& g = map_.geometry;
   cairo_t* cr = canvas_->cr();
   const int pw = g.nx() * layout_.scale, ph = g.ny() * layout_.scale;
@@ -214,7 +221,7 @@ RgbImage MapFigure::Finish() {
       lx -= 3 * kPad;
     }
   }
-  return canvas_->ToImage();
+  return canvas_->ToFigure();
 }
 
 }  // namespace amloc

@@ -12,6 +12,7 @@
 
 #include "engine/common/pose.h"
 #include "engine/io/cairo_canvas.h"
+#include "engine/io/figure.h"
 #include "engine/io/png_image.h"
 #include "engine/map/grid_map.h"
 
@@ -33,9 +34,9 @@ enum class LegendMark { kPose, kLine };
 
 class MapFigure {
  public:
-  // A figure of `map` with `cells` (nx·scale × ny·scale pixels, top row the
-  // highest y) as its map area, `caption` above it, and a colorbar's room when
-  // `colorbar_label` is not empty.
+  // A figure of `map` with `cells` (nx × ny pixels, one per cell, top row the
+  // highest y) drawn `scale` pixels to a cell as its map area, `caption` above it, and a colorbar's
+  // room when `colorbar_label` is not empty.
   MapFigure(const GridMap& map, int scale, const RgbImage& cells, const std::string& caption,
             const std::string& colorbar_label);
 
@@ -56,8 +57,8 @@ class MapFigure {
   void DrawLinearColorbar(double low, double high);
   // Names the axes (default "x (m)" and "y (m)", in the map's world frame).
   void SetAxisLabels(const std::string& x_label, const std::string& y_label);
-  // Draws the scale bar and the legend; returns the figure's pixels.
-  RgbImage Finish();
+  // Draws the scale bar and the legend; returns the figure.
+  Figure Finish();
 
  private:
   // Draws the ramp, its frame, `ticks` (value, label) on the scale low … high

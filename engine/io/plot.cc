@@ -78,7 +78,7 @@ Rgb Tint(Rgb c, double share) {
 
 }  // namespace
 
-Result<RgbImage> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptions& options) {
+Result<Figure> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptions& options) {
   Axis ax, ay;
   ax.log = options.log_x;
   ay.log = options.log_y;
@@ -267,18 +267,18 @@ Result<RgbImage> RenderPlot(const std::vector<PlotSeries>& series, const PlotOpt
       canvas.Text(lx, y + tick_size * 0.35, options.band_note, tick_size);
     }
   }
-  return canvas.ToImage();
+  return canvas.ToFigure();
 }
 
-Status WritePlotPng(const std::string& path, const std::vector<PlotSeries>& series,
-                    const PlotOptions& options) {
-  Result<RgbImage> image = RenderPlot(series, options);
-  if (!image.ok()) {
-    Error e = image.error();
+Status WritePlot(const std::string& path, const std::vector<PlotSeries>& series,
+                 const PlotOptions& options, FigureFormat format) {
+  Result<Figure> figure = RenderPlot(series, options);
+  if (!figure.ok()) {
+    Error e = figure.error();
     e.file = path;
     return e;
   }
-  return WritePng(path, image.value());
+  return figure.value().Write(path, format);
 }
 
 }  // namespace amloc

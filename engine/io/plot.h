@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/common/status.h"
+#include "engine/io/figure.h"
 #include "engine/io/png_image.h"
 
 namespace amloc {
@@ -31,13 +32,13 @@ struct PlotOptions {
   std::string band_note;
 };
 
-// Returns the plot of `series` as an image. Errors: no plottable point, series
+// Returns the plot of `series` as a figure. Errors: no plottable point, series
 // whose x, y (and band) lengths differ, an image too small for its margins.
-Result<RgbImage> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptions& options);
+Result<Figure> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptions& options);
 
-// Renders the plot and writes it to `path` as PNG (atomically).
-Status WritePlotPng(const std::string& path, const std::vector<PlotSeries>& series,
-                    const PlotOptions& options);
+// Renders the plot and writes it to `path` in `format` (atomically).
+Status WritePlot(const std::string& path, const std::vector<PlotSeries>& series,
+                 const PlotOptions& options, FigureFormat format);
 
 }  // namespace amloc
 

@@ -34,14 +34,6 @@ void RgbImage::SetPixel(int x, int y, Rgb c) {
   p[2] = c.b;
 }
 
-void RgbImage::FillRect(int x, int y, int w, int h, Rgb c) {
-  const int x0 = std::max(x, 0), x1 = std::min(x + w, width_);
-  const int y0 = std::max(y, 0), y1 = std::min(y + h, height_);
-  for (int yy = y0; yy < y1; ++yy) {
-    for (int xx = x0; xx < x1; ++xx) SetPixel(xx, yy, c);
-  }
-}
-
 namespace {
 
 // libpng reports fatal errors through this callback; it must not return.
@@ -87,28 +79,6 @@ bool EncodePng(std::FILE* f, const RgbImage& image, char* message) {
 }
 
 }  // namespace
-
-RgbImage RenderPictureStrip(const std::vector<RgbImage>& images, int per_row) {
-  constexpr int kGap = 12;
-  per_row = std::max(1, per_row);
-  int cell_w = 0, cell_h = 0;
-  for (const RgbImage& image : images) {
-    cell_w = std::max(cell_w, image.width());
-    cell_h = std::max(cell_h, image.height());
-  }
-  const int count = static_cast<int>(images.size());
-  const int columns = std::min(count, per_row), rows = (count + per_row - 1) / per_row;
-  RgbImage strip(columns * cell_w + (columns + 1) * kGap, rows * cell_h + (rows + 1) * kGap);
-  for (int i = 0; i < count; ++i) {
-    const int x0 = kGap + (i % per_row) * (cell_w + kGap);
-    const int y0 = kGap + (i / per_row) * (cell_h + kGap);
-    for (int y = 0; y < images[i].height(); ++y) {
-      for (int x = 0; x < images[i].width(); ++x)
-        strip.SetPixel(x0 + x, y0 + y, images[i].Get(x, y));
-    }
-  }
-  return strip;
-}
 
 Status WritePng(const std::string& path, const RgbImage& image) {
   if (image.width() <= 0 || image.height() <= 0) {

@@ -1,4 +1,4 @@
-// An 8-bit RGB raster: a figure's pixels once drawn (cairo_canvas.h), written
+// An 8-bit RGB raster: map cells to draw, or a figure's pixels once drawn (figure.h), written
 // out as PNG. Pixel (x, y) has x to the right and y downwards from the top-left
 // corner, as in the file; setting pixels outside the image does nothing.
 #ifndef AMLOC_ENGINE_IO_PNG_IMAGE_H_
@@ -38,17 +38,11 @@ class RgbImage {
   Rgb Get(int x, int y) const;
   // Sets pixel (x, y) when it lies inside the image.
   void SetPixel(int x, int y, Rgb c);
-  // Fills the rectangle of `w` × `h` pixels whose top-left corner is (x, y).
-  void FillRect(int x, int y, int w, int h, Rgb c);
 
  private:
   int width_ = 0, height_ = 0;
   std::vector<std::uint8_t> pixels_;
 };
-
-// Returns `images` side by side, at most `per_row` to a row, 12 white pixels
-// apart (each in a cell as large as the largest).
-RgbImage RenderPictureStrip(const std::vector<RgbImage>& images, int per_row = 4);
 
 // Writes `image` to `path` as an 8-bit RGB PNG, atomically; errors name the file.
 Status WritePng(const std::string& path, const RgbImage& image);

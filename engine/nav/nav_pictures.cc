@@ -16,8 +16,8 @@ constexpr Rgb kMarker{0, 0, 220};
 
 }  // namespace
 
-RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>& values,
-                           bool mark_choice, const std::string& label) {
+Figure RenderTargetField(const NavDecision& decision, const std::vector<float>& values,
+                         bool mark_choice, const std::string& label) {
   const TargetGrid& t = decision.targets;
   const int n = t.n(), scale = 4;
   // A grid of the target points: cell (ix, iy) is the target right = (ix − centre)
@@ -34,12 +34,12 @@ RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>
     any = true;
   }
   const float span = hi > lo ? hi - lo : 1.0f;
-  RgbImage cells(n * scale, n * scale, kWhite);
+  RgbImage cells(n, n, kWhite);
   for (int iy = 0; iy < n; ++iy) {
     for (int ix = 0; ix < n; ++ix) {
       const float v = values[t.Index(iy, n - 1 - ix)];
       const Rgb c = std::isfinite(v) ? RampColor((v - lo) / span) : kMissing;
-      cells.FillRect(ix * scale, (n - 1 - iy) * scale, scale, scale, c);
+      cells.SetPixel(ix, n - 1 - iy, c);
     }
   }
   MapFigure figure(frame, scale, cells, "", label);
@@ -70,17 +70,16 @@ RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>
   return figure.Finish();
 }
 
-RgbImage RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,
-                         const std::vector<PathPoint>& estimate,
-                         std::optional<std::size_t> localized_from,
-                         const std::vector<NavTargetMark>& targets) {
+Figure RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,
+                       const std::vector<PathPoint>& estimate,
+                       std::optional<std::size_t> localized_from,
+                       const std::vector<NavTargetMark>& targets) {
   const GridGeometry& g = grid_map.geometry;
   const int scale = std::max(1, 800 / std::max(g.nx(), g.ny()));
-  RgbImage cells(g.nx() * scale, g.ny() * scale, kWhite);
+  RgbImage cells(g.nx(), g.ny(), kWhite);
   for (int iy = 0; iy < g.ny(); ++iy) {
     for (int ix = 0; ix < g.nx(); ++ix) {
-      if (!grid_map.IsFree(ix, iy))
-        cells.FillRect(ix * scale, (g.ny() - 1 - iy) * scale, scale, scale, Rgb{96, 96, 96});
+      if (!grid_map.IsFree(ix, iy)) cells.SetPixel(ix, g.ny() - 1 - iy, Rgb{96, 96, 96});
     }
   }
   MapFigure figure(grid_map, scale, cells, "", "");

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/common/status.h"
-#include "engine/io/png_image.h"
+#include "engine/io/figure.h"
 #include "engine/map/grid_map.h"
 #include "engine/nav/active_navigator.h"
 
@@ -22,8 +22,8 @@ namespace amloc {
 // largest with a colorbar named `label`, cells without a finite value light
 // grey-blue; the robot (origin) as a red ring with a heading tick, the chosen
 // target and its path in green when `mark_choice`. 4 pixels per target point.
-RgbImage RenderTargetField(const NavDecision& decision, const std::vector<float>& values,
-                           bool mark_choice, const std::string& label);
+Figure RenderTargetField(const NavDecision& decision, const std::vector<float>& values,
+                         bool mark_choice, const std::string& label);
 
 // A point of a path drawn over the map (grid frame).
 struct PathPoint {
@@ -40,10 +40,10 @@ struct NavTargetMark {
 // `localized_from` on (where the belief had localized; none when it never did),
 // and each decision's target, numbered in order, joined to where it was chosen.
 // The map's longer side is near 800 pixels.
-RgbImage RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,
-                         const std::vector<PathPoint>& estimate,
-                         std::optional<std::size_t> localized_from,
-                         const std::vector<NavTargetMark>& targets);
+Figure RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& truth,
+                       const std::vector<PathPoint>& estimate,
+                       std::optional<std::size_t> localized_from,
+                       const std::vector<NavTargetMark>& targets);
 
 }  // namespace amloc
 

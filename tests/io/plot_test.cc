@@ -32,7 +32,7 @@ TEST_CASE("text is set in DejaVu Sans as typed, upper and lower case") {
   CHECK(canvas.TextWidth("ms", 26) == Approx(2 * canvas.TextWidth("ms", 13)).epsilon(0.05));
   canvas.SetColor(kBlack);
   canvas.Text(10, 30, "amloc", 20);
-  const RgbImage image = canvas.ToImage();
+  const RgbImage image = canvas.ToFigure().Rasterize();
   CHECK(CountColour(image, kBlack) > 20);
   CHECK(image.Get(150, 10) == kWhite);
 }
@@ -48,20 +48,21 @@ TEST_CASE("line plot with bands and log axes renders and writes a PNG") {
   options.y_label = "entropy (nats)";
   options.log_x = true;
   options.log_y = true;
-  Result<RgbImage> r = RenderPlot({a, b}, options);
-  REQUIRE(r.ok());
-  CHECK(r.value().width() == 800);
-  CHECK(r.value().height() == 500);
-  CHECK(CountColour(r.value(), Rgb{200, 0, 0}) > 100);      // the passive line
-  CHECK(CountColour(r.value(), Rgb{31, 119, 180}) > 100);   // the active line, palette colour 0
-  CHECK(CountColour(r.value(), Rgb{199, 221, 236}) > 500);  // its band, a light tint
+  Result<Figure> figure = RenderPlot({a, b}, options);
+  REQUIRE(figure.ok());
+  const RgbImage image = figure.value().Rasterize();
+  CHECK(image.width() == 800);
+  CHECK(image.height() == 500);
+  CHECK(CountColour(image, Rgb{200, 0, 0}) > 100);      // the passive line
+  CHECK(CountColour(image, Rgb{31, 119, 180}) > 100);   // the active line, palette colour 0
+  CHECK(CountColour(image, Rgb{199, 221, 236}) > 500);  // its band, a light tint
   const std::string path = dir.File("plot.png");
-  REQUIRE(WritePlotPng(path, {a, b}, options).ok());
+  REQUIRE(WritePlot(path, {a, b}, options, FigureFormat::kPng).ok());
   CHECK(ReadBytes(path).compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
   if (const char* out = std::getenv("AMLOC_IO_TEST_OUT")) {
-    WritePng(std::string(out) + "/plot_log.png", r.value());
+    WritePng(std::string(out) + "/plot_log.png", image);
     options.log_x = options.log_y = false;
-    WritePng(std::string(out) + "/plot_lin.png", RenderPlot({a, b}, options).value());
+    WritePng(std::string(out) + "/plot_lin.png", RenderPlot({a, b}, options).value().Rasterize());
   }
 }
 
@@ -70,7 +71,7 @@ TEST_CASE("the legend stands beside the plot, not over the data") {
   PlotSeries flat{"flat", {0, 1, 2, 3, 4}, {1, 1, 1, 1, 1}, {0.5, 0.5, 0.5, 0.5, 0.5}, {}};
   PlotOptions options;
   options.band_note = "shaded: ± 1 std";
-  const RgbImage image = RenderPlot({flat}, options).value();
+  const RgbImage image = RenderPlot({flat}, options).value().Rasterize();
   // The frame's right edge: the rightmost column that is black over half the image's height.
   int frame_right = -1;
   for (int x = image.width() - 1; x >= 0 && frame_right < 0; --x) {

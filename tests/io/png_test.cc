@@ -66,7 +66,8 @@ GridMap BorderMap(int nx, int ny, int ntheta) {
 TEST_CASE("PNG written and re-read with libpng has the size and pixel colours drawn") {
   TempDir dir;
   RgbImage image(37, 21, {10, 20, 30});
-  image.FillRect(5, 4, 3, 2, {255, 0, 0});
+  image.SetPixel(5, 4, {255, 0, 0});
+  image.SetPixel(7, 5, {255, 0, 0});
   image.SetPixel(36, 20, {0, 255, 0});
   image.SetPixel(40, 40, {1, 2, 3});  // clipped, no effect
   const std::string path = dir.File("x.png");
@@ -115,9 +116,9 @@ TEST_CASE("belief picture puts a delta belief's darkest block at its cell, top r
   BeliefPictureOptions options;
   options.scale = scale;
   MapLayout layout;
-  Result<RgbImage> r = RenderBeliefPicture(b, map, options, &layout);
+  Result<Figure> r = RenderBeliefPicture(b, map, options, &layout);
   REQUIRE(r.ok());
-  const RgbImage& image = r.value();
+  const RgbImage image = r.value().Rasterize();
   REQUIRE(layout.scale == scale);
   REQUIRE(image.width() > nx * scale + layout.left);  // margins for the axes and colorbar
   MaybeKeep(image, "delta.png");
@@ -151,12 +152,12 @@ TEST_CASE("belief picture colours on a log scale and reduces θ by max or sum") 
   BeliefPictureOptions options;
   options.scale = 4;
   MapLayout layout;
-  const RgbImage max_image = RenderBeliefPicture(b, map, options, &layout).value();
+  const RgbImage max_image = RenderBeliefPicture(b, map, options, &layout).value().Rasterize();
   CHECK(CellColour(max_image, layout, 8, 5) == RampColor(1));
   CHECK(CellColour(max_image, layout, 2, 2) == RampColor(1 + std::log10(0.1 / 0.3) / 4));
   CHECK(CellColour(max_image, layout, 5, 4) == RampColor(0.5));  // 2 of 4 decades below
   options.reduction = ThetaReduction::kSum;
-  const RgbImage sum_image = RenderBeliefPicture(b, map, options, &layout).value();
+  const RgbImage sum_image = RenderBeliefPicture(b, map, options, &layout).value().Rasterize();
   CHECK(CellColour(sum_image, layout, 2, 2) == RampColor(1));
   CHECK(CellColour(sum_image, layout, 8, 5) == RampColor(1 + std::log10(0.3 / 0.4) / 4));
   CHECK(CellColour(sum_image, layout, 6, 6) == kWhite);
@@ -184,7 +185,7 @@ TEST_CASE("belief picture draws truth and estimate markers in the grid frame") {
   options.estimate = Pose2{1.45, 0.85, kPi / 2};  // centre of cell (14, 8), heading +y
   options.caption = "update 1";
   MapLayout layout;
-  const RgbImage image = RenderBeliefPicture(b, map, options, &layout).value();
+  const RgbImage image = RenderBeliefPicture(b, map, options, &layout).value().Rasterize();
   MaybeKeep(image, "markers.png");
   const int radius = 15;  // max(6, 1.5·scale)
   // Truth centre at (55, (12 − 3.5)·10 = 85) in the map area; its tick runs to the right.
@@ -203,7 +204,7 @@ TEST_CASE("belief picture draws truth and estimate markers in the grid frame") {
 TEST_CASE("belief picture refuses a map of another size") {
   const GridMap map = BorderMap(10, 6, 4);
   const GridGeometry other = GridGeometry::Create(0, 0, 0.1, 11, 6, 4).value();
-  Result<RgbImage> r = RenderBeliefPicture(Belief(other), map);
+  Result<Figure> r = RenderBeliefPicture(Belief(other), map);
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().field == "map");
 }

@@ -39,8 +39,8 @@ TEST_CASE("the path figure draws the estimate only from the scan it had localize
     estimate.push_back(i < 10 ? PathPoint{9.0 - 0.2 * i, 3.0} : PathPoint{1.0 + 0.2 * i, 1.2});
   }
   const std::vector<NavTargetMark> targets = {{{1.0, 1.0}, {3.0, 2.0}}, {{3.0, 1.0}, {5.0, 2.0}}};
-  const RgbImage localized = RenderPathOnMap(map, truth, estimate, 10, targets);
-  const RgbImage never = RenderPathOnMap(map, truth, estimate, std::nullopt, targets);
+  const RgbImage localized = RenderPathOnMap(map, truth, estimate, 10, targets).Rasterize();
+  const RgbImage never = RenderPathOnMap(map, truth, estimate, std::nullopt, targets).Rasterize();
   CHECK(localized.width() > 800);  // the 10 m side near 800 px, plus the axes
   const int w = localized.width();
   // The map area starts ~50 px from the left at 8 px per cell: x = 6 m is beyond 530 px.
@@ -63,7 +63,7 @@ TEST_CASE("a decision field is drawn in the robot frame on the ramp, ahead up") 
     for (int ia = 0; ia < t.n(); ++ia) values[t.Index(ia, il)] = static_cast<float>(ia);
   }
   values[t.Index(t.center(), t.n() - 1)] = std::numeric_limits<float>::quiet_NaN();
-  const RgbImage image = RenderTargetField(d, values, false, "ahead index");
+  const RgbImage image = RenderTargetField(d, values, false, "ahead index").Rasterize();
   // Find the field by its colours: the ramp's darkest where the targets lie
   // farthest ahead (the top row), its palest nearest behind (the bottom row). The
   // colorbar, ~80 px from the right edge and beyond, is left out.

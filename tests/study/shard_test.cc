@@ -84,8 +84,8 @@ TEST_CASE("merged shards are byte for byte the unsharded sensing experiment") {
   Result<ShardSet> set = ReadShardSet(dirs);
   REQUIRE(set.ok());
   REQUIRE(CopyShardFiles(set.value(), merged).ok());
-  Result<SensingExperimentResult> assembled =
-      AssembleSensingExperiment(merged, set.value().shards[0].runs, set.value().shards[0].settings);
+  Result<SensingExperimentResult> assembled = AssembleSensingExperiment(
+      merged, set.value().shards[0].runs, set.value().shards[0].settings, FigureFormat::kPng);
   REQUIRE(assembled.ok());
   CHECK(assembled.value().summary == unsharded.value().summary);
   const std::set<std::string> files = FilesIn(full);
