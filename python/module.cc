@@ -1,6 +1,6 @@
 // The Python module `amloc` (pybind11): load a map and build the world, step a
-// filter by hand from a log or from arrays, read its belief as a NumPy array
-// without copying, compute expected entropies by each method, and run
+// filter by hand from a log or from arrays, read and write its belief as a
+// NumPy array without copying, compute expected entropies by each method, and run
 // `localize` as a function returning its summary. See python/README.md.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -59,18 +59,42 @@ WorldOptions WorldOptionsOf(const std::string& map, const std::string& sensor, d
   return o;
 }
 
-// Returns a read-only NumPy view (nθ, ny, nx) of `filter`'s belief, kept alive by `owner`.
-py::array BeliefView(PyFilter& filter, py::handle owner) {
-  const Belief& b = filter.filter().belief();
-  const GridGeometry& g = b.geometry();
+// Returns a NumPy view (nθ, ny, nx) of `belief`, no copy, kept alive by `owner`.
+py::array BeliefView(const Belief& belief, py::handle owner, bool writable) {
+  const GridGeometry& g = belief.geometry();
   const py::ssize_t f = sizeof(float);
   py::array view(py::dtype::of<float>(), {g.ntheta(), g.ny(), g.nx()},
                  {static_cast<py::ssize_t>(g.slice_stride()) * f,
                   static_cast<py::ssize_t>(g.row_stride()) * f, f},
-                 b.data(), owner);
-  view.attr("setflags")(py::arg("write") = false);
+                 belief.data(), owner);
+  if (!writable) view.attr("setflags")(py::arg("write") = false);
   return view;
 }
+
+// `with filter.edit_belief() as b:` a writable view of the belief for the
+// block; leaving it, the filter normalises the belief and takes it up, and the
+// view turns read-only.
+class BeliefEdit {
+ public:
+  explicit BeliefEdit(py::object filter) : filter_(std::move(filter)) {}
+
+  // Starts the edit; returns the writable view.
+  py::object Enter() {
+    view_ = BeliefView(filter_.cast<PyFilter&>().BeginBeliefEdit(), filter_, true);
+    return view_;
+  }
+  // Ends the edit (whether the block raised or not).
+  void Exit() {
+    if (!view_) return;
+    view_.attr("setflags")(py::arg("write") = false);
+    view_ = py::object();
+    filter_.cast<PyFilter&>().EndBeliefEdit();
+  }
+
+ private:
+  py::object filter_;
+  py::object view_;  // null outside the block
+};
 
 // Returns the scans of `kind` in the log at `path`; malformed lines are skipped.
 std::vector<ScanEvent> ReadLog(const std::string& path, const std::string& sensor,
@@ -101,7 +125,7 @@ py::object Localize(const std::string& map, const std::string& log, const std::s
                     double xy_res, int angles, const std::string& backend, int threads,
                     const std::string& representation, int max_steps, const std::string& poses,
                     const std::string& summary, const std::string& belief_out,
-                    const std::string& figures) {
+                    const std::string& figures, const std::string& figure_format) {
   LocalizeOptions options;
   const bool from_log = sensor == "auto";
   options.world = WorldOptionsOf(map, from_log ? "laser" : sensor, xy_res, angles, backend, threads,
@@ -113,6 +137,8 @@ py::object Localize(const std::string& map, const std::string& log, const std::s
   options.outputs.summary_json = summary;
   options.outputs.belief_out = belief_out;
   options.outputs.png_dir = figures;
+  options.outputs.figure_format =
+      ValueOrRaise(ParseName(figure_format, kFigureFormatNames, "figure_format"));
   Result<LocalizeSummary> result = [&] {
     py::gil_scoped_release unlocked;
     return RunLocalize(options, {});
@@ -212,6 +238,10 @@ PYBIND11_MODULE(amloc, m) {
           "filter", [](std::shared_ptr<PyWorld> w) { return PyFilter(w); },
           "Returns a dense filter in this world, uniform over the free cells");
 
+  py::class_<BeliefEdit>(m, "BeliefEdit", "The context of Filter.edit_belief()")
+      .def("__enter__", &BeliefEdit::Enter)
+      .def("__exit__", [](BeliefEdit& edit, const py::args&) { edit.Exit(); });
+
   py::class_<PyFilter>(m, "Filter", "The dense Markov filter, stepped by hand")
       .def(
           "predict",
@@ -244,8 +274,15 @@ PYBIND11_MODULE(amloc, m) {
           },
           "The estimate of the tracked frame: grid and world pose, mass of its mode")
       .def_property_readonly(
-          "belief", [](py::object self) { return BeliefView(self.cast<PyFilter&>(), self); },
+          "belief",
+          [](py::object self) {
+            return BeliefView(self.cast<PyFilter&>().filter().belief(), self, false);
+          },
           "A read-only view (ntheta, ny, nx) of the belief, no copy; take it anew after an update")
+      .def(
+          "edit_belief", [](py::object self) { return BeliefEdit(self); },
+          "`with f.edit_belief() as b:` writes the belief in place, no copy; leaving the block "
+          "normalises it (a value that is not a probability resets it to uniform and raises)")
       .def(
           "set_belief",
           [](PyFilter& f, py::array_t<float, py::array::c_style | py::array::forcecast> values) {
@@ -265,6 +302,6 @@ PYBIND11_MODULE(amloc, m) {
         py::arg("xy_res") = 0.1, py::arg("angles") = 360, py::arg("backend") = "auto",
         py::arg("threads") = 0, py::arg("representation") = "auto", py::arg("max_steps") = 0,
         py::arg("poses") = "", py::arg("summary") = "", py::arg("belief_out") = "",
-        py::arg("figures") = "",
+        py::arg("figures") = "", py::arg("figure_format") = "png",
         "Runs `amloc localize` over a log and returns its summary (the --summary JSON) as a dict");
 }

@@ -11,6 +11,37 @@
 #include "engine/sensor/sensor_rig.h"
 
 namespace amloc::python {
+namespace {
+
+// Scales `belief` to a total of 1. Errors: a cell that is not a finite,
+// non-negative number (named by its indices), or no mass at all.
+Status NormaliseInPlace(Belief& belief) {
+  const GridGeometry& g = belief.geometry();
+  double total = 0;
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      const float* row = belief.Row(it, iy);
+      for (int ix = 0; ix < g.nx(); ++ix) {
+        if (!std::isfinite(row[ix]) || row[ix] < 0) {
+          return MakeError("", 0, "belief",
+                           "value at (theta " + std::to_string(it) + ", y " + std::to_string(iy) +
+                               ", x " + std::to_string(ix) + ") is not a probability");
+        }
+        total += row[ix];
+      }
+    }
+  }
+  if (!(total > 0)) return MakeError("", 0, "belief", "holds no mass");
+  for (int it = 0; it < g.ntheta(); ++it) {
+    for (int iy = 0; iy < g.ny(); ++iy) {
+      float* row = belief.Row(it, iy);
+      for (int ix = 0; ix < g.nx(); ++ix) row[ix] = static_cast<float>(row[ix] / total);
+    }
+  }
+  return Status();
+}
+
+}  // namespace
 
 void Raise(const Error& error) { throw pybind11::value_error(error.ToString()); }
 
@@ -27,7 +58,7 @@ PyFilter::PyFilter(std::shared_ptr<const PyWorld> world)
     : world_(std::move(world)), filter_(MakeFilter(world_->world(), world_->options(), {})) {}
 
 void PyFilter::Predict(const Pose2& from, const Pose2& to) {
-  filter_->Predict(IncrementBetween(from, to));
+  filter().Predict(IncrementBetween(from, to));
 }
 
 ReadingCounts PyFilter::Correct(const std::vector<double>& ranges) {
@@ -36,7 +67,7 @@ ReadingCounts PyFilter::Correct(const std::vector<double>& ranges) {
                     "expected " + std::to_string(world_->world().model->rig.beams.size()) +
                         " readings (one per sensor), got " + std::to_string(ranges.size())));
   }
-  return filter_->Correct(ranges);
+  return filter().Correct(ranges);
 }
 
 ReadingCounts PyFilter::CorrectBeam(int k, double range) {
@@ -44,7 +75,7 @@ ReadingCounts PyFilter::CorrectBeam(int k, double range) {
   if (k < 0 || k >= sensors) {
     Raise(MakeError("", 0, "k", "sensor " + std::to_string(k) + " of " + std::to_string(sensors)));
   }
-  return filter_->CorrectBeam(k, range);
+  return filter().CorrectBeam(k, range);
 }
 
 std::vector<double> PyFilter::ExpectedEntropy(EntropyMethod method,
@@ -59,7 +90,7 @@ std::vector<double> PyFilter::ExpectedEntropy(EntropyMethod method,
                       "sensor " + std::to_string(k) + " of " + std::to_string(count)));
   }
   const World& w = world_->world();
-  return ComputeExpectedEntropies(filter_->backend(), *w.grid_map, *w.model, request)
+  return ComputeExpectedEntropies(filter().backend(), *w.grid_map, *w.model, request)
       .expected_entropy;
 }
 
@@ -72,26 +103,39 @@ void PyFilter::SetBelief(const float* values, std::size_t count) {
                         std::to_string(g.nx()) + "), got " + std::to_string(count)));
   }
   Belief belief(g);
-  double total = 0;
   std::size_t k = 0;
   for (int it = 0; it < g.ntheta(); ++it) {
     for (int iy = 0; iy < g.ny(); ++iy) {
       float* row = belief.Row(it, iy);
-      for (int ix = 0; ix < g.nx(); ++ix, ++k) {
-        if (!std::isfinite(values[k]) || values[k] < 0) {
-          Raise(MakeError("", 0, "belief",
-                          "value at (theta " + std::to_string(it) + ", y " + std::to_string(iy) +
-                              ", x " + std::to_string(ix) + ") is not a probability"));
-        }
-        row[ix] = values[k];
-        total += values[k];
-      }
+      for (int ix = 0; ix < g.nx(); ++ix) row[ix] = values[k++];
     }
   }
-  if (!(total > 0)) Raise(MakeError("", 0, "belief", "holds no mass"));
-  for (std::size_t i = 0; i < g.padded_size(); ++i)
-    belief.data()[i] = static_cast<float>(belief.data()[i] / total);
-  filter_->SetBelief(belief);
+  const Status normalised = NormaliseInPlace(belief);
+  if (!normalised.ok()) Raise(normalised.error());
+  filter().SetBelief(belief);
+}
+
+Belief& PyFilter::BeginBeliefEdit() {
+  Belief& belief = filter().EditableBelief();
+  editing_ = true;
+  return belief;
+}
+
+void PyFilter::EndBeliefEdit() {
+  editing_ = false;
+  const Status normalised = NormaliseInPlace(filter_->EditableBelief());
+  if (!normalised.ok()) {
+    filter_->ResetUniform();
+    Error e = normalised.error();
+    e.message += "; the belief was reset to uniform";
+    Raise(e);
+  }
+  filter_->CommitEditedBelief();
+}
+
+MarkovFilter& PyFilter::filter() {
+  if (editing_) Raise(MakeError("", 0, "belief", "is being edited: leave edit_belief() first"));
+  return *filter_;
 }
 
 }  // namespace amloc::python

@@ -60,13 +60,22 @@ class PyFilter {
   std::vector<double> ExpectedEntropy(EntropyMethod method, const std::vector<int>& sensors);
   // Replaces the belief by `values`, (nθ, ny, nx) in C order, normalised.
   void SetBelief(const float* values, std::size_t count);
+  // Returns the belief to write in place; EndBeliefEdit() must follow, and
+  // every other call is refused until it does.
+  Belief& BeginBeliefEdit();
+  // Normalises the edited belief in place and has the filter take it up. A
+  // value that is not a probability, or no mass at all, resets the belief to
+  // uniform and raises, naming the cell.
+  void EndBeliefEdit();
 
-  MarkovFilter& filter() { return *filter_; }
+  // Returns the filter; refused while the belief is being edited.
+  MarkovFilter& filter();
   const std::shared_ptr<const PyWorld>& world() const { return world_; }
 
  private:
   std::shared_ptr<const PyWorld> world_;
   std::unique_ptr<MarkovFilter> filter_;
+  bool editing_ = false;
 };
 
 }  // namespace amloc::python

@@ -60,7 +60,8 @@ std::string CpuBackend::Describe() const {
 }
 
 void CpuBackend::SetBelief(const Belief& belief) {
-  std::memcpy(belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
+  if (&belief != &belief_)
+    std::memcpy(belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
   for (int it = 0; it < geometry_.ntheta(); ++it) {
     Span span{0, geometry_.ny() - 1};
     while (!span.empty() && RowIsZero(belief_.Row(it, span.first), geometry_.nx())) ++span.first;

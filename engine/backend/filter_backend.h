@@ -38,7 +38,8 @@ class FilterBackend {
  public:
   virtual ~FilterBackend() = default;
 
-  // Replaces the belief (its geometry must be the backend's).
+  // Replaces the belief (its geometry must be the backend's). `belief` may be
+  // the one GetBelief returned, changed in place: the backend takes the change up.
   virtual void SetBelief(const Belief& belief) = 0;
   // Returns the current belief (copied back from the device where there is one).
   virtual const Belief& GetBelief() = 0;

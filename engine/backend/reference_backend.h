@@ -21,7 +21,9 @@ class ReferenceBackend : public ComputeBackend {
 
   bool Supports(BackendOp) const override { return true; }
   std::string Describe() const override { return "reference (scalar, 1 thread)"; }
-  void SetBelief(const Belief& belief) override { belief_ = belief; }
+  void SetBelief(const Belief& belief) override {
+    if (&belief != &belief_) belief_ = belief;
+  }
   const Belief& GetBelief() override { return belief_; }
   UpdateResult ApplyMotion(const MotionPlan& plan) override;
   UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;

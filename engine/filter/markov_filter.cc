@@ -28,6 +28,12 @@ void MarkovFilter::ResetUniform() {
 
 void MarkovFilter::SetBelief(const Belief& belief) { backend_->SetBelief(belief); }
 
+Belief& MarkovFilter::EditableBelief() {
+  // Every backend's belief is a member it owns and changes (FilterBackend::SetBelief
+  // takes it back), so writing through it is sound.
+  return const_cast<Belief&>(backend_->GetBelief());
+}
+
 double MarkovFilter::Predict(const OdometryIncrement& increment) {
   const UpdateResult result =
       backend_->ApplyMotion(PlanMotion(increment, noise_, grid_map_->geometry));

@@ -64,6 +64,11 @@ class MarkovFilter : public BeliefFilter {
   int resets() const override { return resets_; }
   // Returns the belief (downloaded from the backend when needed).
   const Belief& belief() { return backend_->GetBelief(); }
+  // Returns the belief to change in place (the backend's, or its host copy);
+  // CommitEditedBelief() must follow before any other call on the filter.
+  Belief& EditableBelief();
+  // Has the backend take up the belief changed through EditableBelief().
+  void CommitEditedBelief() { backend_->SetBelief(backend_->GetBelief()); }
 
   // Returns the backend holding the belief, for further operations on it.
   ComputeBackend& backend() { return *backend_; }

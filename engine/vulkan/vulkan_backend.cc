@@ -185,7 +185,8 @@ void VulkanBackend::SetBelief(const Belief& belief) {
   }
   // A failed backend keeps its recovery point.
   if (!status_.ok()) return;
-  std::memcpy(host_belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
+  if (&belief != &host_belief_)
+    std::memcpy(host_belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
   host_valid_ = true;
   journal_.Clear();
   Note(Upload(host_belief_.data(), geometry_.padded_size() * sizeof(float), belief_buffer_));

@@ -76,6 +76,53 @@ def test_belief_round_trip_and_expected_entropy(world):
     assert f.expected_entropy("exact", sensors=[0, 5]).shape == (2,)
 
 
+def test_belief_edited_in_place_without_a_copy(world):
+    f = world.filter()
+    free = np.argwhere(world.free)
+    iy, ix = free[len(free) // 3]
+    before = f.belief
+    with f.edit_belief() as b:
+        assert b.flags.writeable and not b.flags.owndata
+        assert np.shares_memory(b, before)  # the filter's own memory, no copy
+        b[:] = 0
+        b[:, iy, ix] = 3.0  # normalised on leaving the block
+    assert not b.flags.writeable
+    assert float(f.belief[:, iy, ix].sum()) == pytest.approx(1.0, abs=1e-6)
+    assert f.entropy() == pytest.approx(math.log(world.shape[0]), rel=1e-5)
+    x, y, _ = f.estimate()["pose_world"]
+    _, ys, xs = world.axes("world")
+    assert (x, y) == pytest.approx((xs[ix], ys[iy]), abs=1e-6)
+    # The next update starts from the edited belief.
+    f.predict((0.0, 0.0, 0.0), (0.4, 0.0, 0.0))
+    assert 0 < f.entropy() < math.log(world.shape[0]) + 3
+
+
+def test_a_bad_in_place_edit_is_refused_and_resets(world):
+    f = world.filter()
+    uniform_entropy = f.entropy()
+    with pytest.raises(ValueError, match=r"belief.*theta 2, y \d+, x \d+.*reset to uniform"):
+        with f.edit_belief() as b:
+            b[:] = 0
+            b[2, 10, 10] = np.nan
+            with pytest.raises(ValueError, match="being edited"):
+                f.entropy()  # no update reads a half-written belief
+    assert f.entropy() == pytest.approx(uniform_entropy, rel=1e-6)
+    with pytest.raises(ValueError, match="no mass"):
+        with f.edit_belief() as b:
+            b[:] = 0
+
+
+def test_localize_writes_vector_figures(tmp_path):
+    figures = tmp_path / "figures"
+    amloc.localize(MAP, LOG, xy_res=0.4, angles=36, backend="cpu", max_steps=3,
+                   figures=str(figures), figure_format="pdf")
+    pdfs = sorted(p.name for p in figures.iterdir())
+    assert pdfs == ["belief_00001.pdf", "belief_00002.pdf", "belief_00003.pdf"]
+    assert (figures / pdfs[0]).read_bytes()[:5] == b"%PDF-"
+    with pytest.raises(ValueError, match="figure_format"):
+        amloc.localize(MAP, LOG, figures=str(figures), figure_format="eps")
+
+
 def test_errors_name_the_field(world):
     f = world.filter()
     with pytest.raises(ValueError, match="ranges"):
