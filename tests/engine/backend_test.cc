@@ -146,6 +146,43 @@ TEST_CASE("CpuBackend on a belief with no mass: nothing is kept") {
   }
 }
 
+TEST_CASE("a backend's own belief, changed in place and handed back, is taken up") {
+  const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
+  const auto mask = test::RandomMask(g, 0.85, 31);
+  auto tables = test::RandomTables(g, mask, RangeBinning{0.1, 6.5}, 1, 1, 32);
+  const LikelihoodTable lt(tables->binning, BeamModelParams());
+  CpuBackend cpu(tables, mask, 2), fresh(tables, mask, 2);
+  ReferenceBackend reference(tables, mask);
+  // Slice 3 holds mass in rows 5-7 only; the edit moves it to rows 15-16, outside
+  // the span the CPU backend kept for the slice: the hand-back must renew it.
+  const Belief start = SparseBelief(g, mask);
+  Belief edited = start;
+  for (int iy = 5; iy <= 7; ++iy) {
+    for (int ix = 0; ix < g.nx(); ++ix) {
+      const float v = edited.At(3, iy, ix);
+      edited.At(3, iy, ix) = 0;
+      edited.At(3, iy + 10, ix) += mask[(iy + 10) * g.row_stride() + ix] ? v : 0;
+    }
+  }
+  fresh.SetBelief(edited);
+  for (FilterBackend* b :
+       {static_cast<FilterBackend*>(&cpu), static_cast<FilterBackend*>(&reference)}) {
+    b->SetBelief(start);
+    Belief& own = const_cast<Belief&>(b->GetBelief());
+    std::memcpy(own.data(), edited.data(), g.padded_size() * sizeof(float));
+    b->SetBelief(own);
+    CHECK(b->GetBelief().data() == own.data());
+  }
+  const MotionPlan plan = Plans(g)[1];
+  const double kept = fresh.ApplyMotion(plan).mass_kept;
+  CHECK(cpu.ApplyMotion(plan).mass_kept == kept);
+  CHECK(reference.ApplyMotion(plan).mass_kept == Approx(kept).epsilon(1e-5));
+  CHECK(test::MaxRelativeDifference(cpu.GetBelief(), fresh.GetBelief()) == 0);
+  const auto beams = Beams(*tables, lt, 1, 33);
+  CHECK(cpu.ApplyBeams(beams).mass_kept == fresh.ApplyBeams(beams).mass_kept);
+  CHECK(cpu.Entropy() == fresh.Entropy());
+}
+
 struct Trace {
   Belief belief;
   std::vector<double> numbers;  // mass kept and entropies, in order

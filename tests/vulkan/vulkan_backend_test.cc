@@ -10,8 +10,8 @@
 #include <random>
 
 #include "engine/backend/cpu_backend.h"
-#include "engine/filter/motion_model.h"
 #include "engine/backend/reference_backend.h"
+#include "engine/filter/motion_model.h"
 #include "engine/registry/backend_registry.h"
 #include "tests/vulkan/vulkan_test_util.h"
 
@@ -79,6 +79,23 @@ TEST_CASE("Vulkan: the belief round-trips exactly and stays resident") {
   vk->Normalize();
   const Belief& back = vk->GetBelief();
   CHECK(Nmse(back, belief) < 1e-12);
+  REQUIRE(vk->status().ok());
+}
+
+TEST_CASE("Vulkan: its belief, changed in place and handed back, is uploaded") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const SyntheticGrid grid = MakeSyntheticGrid(37, 23, 12, 64, 1, 1);
+  auto vk = MakeVulkan(grid, false);
+  vk->SetBelief(RandomBelief(grid, 3));
+  vk->Normalize();  // the belief now lives on the device; GetBelief downloads it
+  const Belief edited = BlobBelief(grid, 10, 8, 2.0);
+  Belief& own = const_cast<Belief&>(vk->GetBelief());
+  std::memcpy(own.data(), edited.data(), grid.geometry.padded_size() * sizeof(float));
+  vk->SetBelief(own);
+  ReferenceBackend reference(grid.tables, grid.free_mask);
+  reference.SetBelief(edited);
+  CheckClose(vk->Entropy(), reference.Entropy(), 1e-6, "entropy after the hand-back");
+  CHECK(vk->ArgMax() == reference.ArgMax());
   REQUIRE(vk->status().ok());
 }
 
