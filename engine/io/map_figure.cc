@@ -66,6 +66,7 @@ MapFigure::MapFigure(const GridMap& map, int scale, const RgbImage& cells,
   height_ = layout_.top + g.ny() * scale + bottom;
   canvas_ = std::make_unique<CairoCanvas>(width_, height_);
   canvas_->DrawCells(cells, layout_.left, layout_.top, scale);
+  canvas_->SetColor(kBlack);
   if (!caption.empty()) canvas_->Text(layout_.left, 2 * kPad + kLabel * 0.8, caption, kLabel);
 }
 

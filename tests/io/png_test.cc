@@ -201,6 +201,29 @@ TEST_CASE("belief picture draws truth and estimate markers in the grid frame") {
   CHECK(image.Get(ex, ey + radius + 5) != kPictureEstimate);
 }
 
+TEST_CASE("belief picture writes its caption in black above the map") {
+  const GridMap map = BorderMap(30, 12, 4);
+  Belief b(map.geometry);
+  b.At(0, 6, 10) = 1.0f;
+  BeliefPictureOptions options;
+  options.scale = 10;
+  MapLayout layout;
+  // Dark pixels above the map's left half, where the caption stands (the legend is right).
+  const auto dark_above = [&](const RgbImage& image) {
+    int n = 0;
+    for (int y = 0; y + 3 < layout.top; ++y) {  // above the frame's top line
+      for (int x = layout.left; x < layout.left + 150; ++x) {
+        const Rgb c = image.Get(x, y);
+        n += c.r < 80 && c.g < 80 && c.b < 80;
+      }
+    }
+    return n;
+  };
+  CHECK(dark_above(RenderBeliefPicture(b, map, options, &layout).value().Rasterize()) == 0);
+  options.caption = "update 7  ·  H = 3.21 nats";
+  CHECK(dark_above(RenderBeliefPicture(b, map, options, &layout).value().Rasterize()) > 100);
+}
+
 TEST_CASE("belief picture refuses a map of another size") {
   const GridMap map = BorderMap(10, 6, 4);
   const GridGeometry other = GridGeometry::Create(0, 0, 0.1, 11, 6, 4).value();
