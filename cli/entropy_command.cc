@@ -22,6 +22,11 @@ int RunEntropyCommand(EntropyArgs& args) {
   const EntropyReport& r = result.value().report;
   std::printf("%s expected entropy, prior entropy %.6f nats, %.2f ms on %s\n",
               EntropyMethodName(r.method).c_str(), r.prior_entropy, r.time_ms, r.ran_on.c_str());
+  if (r.gaussian) {
+    std::printf("mixture: %d cells holding %.1f%% of the belief, shape gap %.4f nats\n",
+                r.gaussian->cells, 100 * r.gaussian->coverage, r.gaussian->shape_gap);
+  }
+  if (!r.fallback.empty()) std::printf("fell back to exact: %s\n", r.fallback.c_str());
   std::printf("sensor  E[H] (nats)%s\n", r.validation ? "   exhaustive" : "");
   for (std::size_t i = 0; i < r.sensors.size(); ++i) {
     std::printf("%6d  %11.6f", r.sensors[i], r.expected_entropy[i]);
@@ -59,6 +64,10 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
                       "gaussian: maxima above this fraction of the peak");
   command->add_option("--gaussian-components", args->options.request.mixture.components,
                       "gaussian: at most this many Gaussians");
+  command->add_flag_function(
+      "--no-fallback",
+      [args](std::int64_t) { args->options.request.gaussian_fallback = false; },
+      "gaussian: the mixture's values even where its check distrusts them (else exact's)");
   command
       ->add_option("--log", args->options.log_path, "Laser beam angles from this log's first scan")
       ->check(CLI::ExistingFile);

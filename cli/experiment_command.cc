@@ -60,6 +60,9 @@ CommandRunner AddExperimentCommand(CLI::App& app) {
   command->add_option("--seed", sensing->options.seed, "Seed of the start poses, motion and noise");
   AddChoice(*command, "--entropy-method", sensing->options.method, kEntropyMethodNames,
             "Expected entropy: exact, gaussian or exhaustive");
+  command->add_flag("--validate", sensing->options.validate,
+                    "Run exhaustive beside each ranking of the entropy policy (summary: "
+                    "entropy.validation; gaussian falls back to exact where it cannot be trusted)");
   command->add_option("--out", sensing->options.out_dir, "Output directory")->required();
   AddFigureFormatOption(*command, sensing->options.figure_format);
   AddShardOption(*command, sensing->shard);

@@ -291,12 +291,15 @@ PYBIND11_MODULE(amloc, m) {
           py::arg("values"), "Replaces the belief by an (ntheta, ny, nx) array, normalised")
       .def(
           "expected_entropy",
-          [](PyFilter& f, const std::string& method, const std::vector<int>& sensors) {
+          [](PyFilter& f, const std::string& method, const std::vector<int>& sensors,
+             bool fallback) {
             const EntropyMethod m = ValueOrRaise(ParseName(method, kEntropyMethodNames, "method"));
-            return py::array(py::cast(f.ExpectedEntropy(m, sensors)));
+            return py::array(py::cast(f.ExpectedEntropy(m, sensors, fallback)));
           },
           py::arg("method") = "exact", py::arg("sensors") = std::vector<int>(),
-          "E_k[H] of reading each sensor once (all by default), in nats");
+          py::arg("fallback") = true,
+          "E_k[H] of reading each sensor once (all by default), in nats; gaussian gives "
+          "exact's values where its check distrusts the mixture, unless fallback=False");
 
   m.def("localize", &Localize, py::arg("map"), py::arg("log"), py::arg("sensor") = "auto",
         py::arg("xy_res") = 0.1, py::arg("angles") = 360, py::arg("backend") = "auto",

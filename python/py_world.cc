@@ -78,11 +78,12 @@ ReadingCounts PyFilter::CorrectBeam(int k, double range) {
   return filter().CorrectBeam(k, range);
 }
 
-std::vector<double> PyFilter::ExpectedEntropy(EntropyMethod method,
-                                              const std::vector<int>& sensors) {
+std::vector<double> PyFilter::ExpectedEntropy(EntropyMethod method, const std::vector<int>& sensors,
+                                              bool fallback) {
   EntropyRequest request;
   request.method = method;
   request.sensors = sensors;
+  request.gaussian_fallback = fallback;
   const int count = static_cast<int>(world_->world().model->rig.beams.size());
   for (int k : sensors) {
     if (k < 0 || k >= count)

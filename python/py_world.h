@@ -56,8 +56,10 @@ class PyFilter {
   ReadingCounts Correct(const std::vector<double>& ranges);
   // The sensor update by sensor `k` alone.
   ReadingCounts CorrectBeam(int k, double range);
-  // Returns E_k[H] for `sensors` (empty: all) by `method`.
-  std::vector<double> ExpectedEntropy(EntropyMethod method, const std::vector<int>& sensors);
+  // Returns E_k[H] for `sensors` (empty: all) by `method`; gaussian gives exact's
+  // values where its check distrusts the mixture, unless `fallback` is false.
+  std::vector<double> ExpectedEntropy(EntropyMethod method, const std::vector<int>& sensors,
+                                      bool fallback);
   // Replaces the belief by `values`, (nθ, ny, nx) in C order, normalised.
   void SetBelief(const float* values, std::size_t count);
   // Returns the belief to write in place; EndBeliefEdit() must follow, and

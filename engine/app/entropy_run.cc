@@ -27,6 +27,13 @@ nlohmann::json EntropyReportJson(const EntropyReport& report) {
                          {"best", report.best},
                          {"time_ms", report.time_ms},
                          {"backend", report.ran_on}};
+  if (report.gaussian) {
+    json["gaussian"] = {{"cells", report.gaussian->cells},
+                        {"coverage", report.gaussian->coverage},
+                        {"shape_gap_nats", report.gaussian->shape_gap},
+                        {"expected_entropy", report.gaussian->expected_entropy}};
+  }
+  if (!report.fallback.empty()) json["fell_back_to_exact"] = report.fallback;
   if (report.validation) {
     const EntropyValidation& v = *report.validation;
     json["validation"] = {{"reference", "exhaustive"},

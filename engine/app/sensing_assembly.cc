@@ -25,6 +25,47 @@ Json StepsJson(const std::vector<SensingStep>& steps) {
   return {{"sensor", sensor}, {"entropy", entropy}, {"l1_xy_m", xy}, {"l1_theta_deg", theta}};
 }
 
+// Returns the validation columns of a run.
+Json ValidationJson(const RankingValidation& v) {
+  return {{"deviation_nats", v.deviation_nats}, {"fell_back", v.fell_back}};
+}
+
+// Reads a run's validation columns (none where the run was not validated).
+Result<RankingValidation> ValidationOf(const Json& record, const std::string& path) {
+  RankingValidation v;
+  if (!record.contains("validation")) return v;
+  Json j;
+  for (const Status& s : {ReadField(record, "validation", path, j),
+                          ReadField(j, "deviation_nats", path, v.deviation_nats),
+                          ReadField(j, "fell_back", path, v.fell_back)}) {
+    if (!s.ok()) return s.error();
+  }
+  if (v.fell_back.size() != v.deviation_nats.size())
+    return MakeError(path, 0, "fell_back", "not as long as deviation_nats");
+  return v;
+}
+
+// Returns summary.json's `validation` over every run's readings, or null when
+// no run was validated.
+Json ValidationSummary(const std::vector<RankingValidation>& runs) {
+  int readings = 0, fallbacks = 0;
+  double worst = 0, sum = 0;
+  for (const RankingValidation& v : runs) {
+    for (std::size_t i = 0; i < v.deviation_nats.size(); ++i) {
+      ++readings;
+      fallbacks += v.fell_back[i];
+      worst = std::max(worst, v.deviation_nats[i]);
+      sum += v.deviation_nats[i];
+    }
+  }
+  if (readings == 0) return nullptr;
+  return {{"reference", "exhaustive"},
+          {"readings", readings},
+          {"max_abs_deviation_nats", worst},
+          {"mean_abs_deviation_nats", sum / readings},
+          {"gaussian_fallbacks", fallbacks}};
+}
+
 // Reads one policy's columns; an error names the file and the policy.
 Result<std::vector<SensingStep>> StepsOf(const Json& j, const std::string& path) {
   std::vector<int> sensor;
@@ -112,6 +153,9 @@ Result<SensingRunRecord> ReadSensingRecord(const std::string& dir, int run) {
     if (!steps.ok()) return steps.error();
     record.policies[p] = std::move(steps).value();
   }
+  Result<RankingValidation> validation = ValidationOf(read.value(), path);
+  if (!validation.ok()) return validation.error();
+  record.validation = std::move(validation).value();
   return record;
 }
 
@@ -122,6 +166,7 @@ Status WriteSensingRecord(const std::string& dir, const SensingRunRecord& record
   for (std::size_t p = 0; p < kSensingExperimentPolicies.size(); ++p) {
     j[kSensingExperimentPolicies[p]] = StepsJson(record.policies[p]);
   }
+  if (!record.validation.deviation_nats.empty()) j["validation"] = ValidationJson(record.validation);
   return WriteTextFileAtomically(dir + "/" + RunRecordName(record.run), j.dump() + "\n");
 }
 
@@ -129,9 +174,11 @@ Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir
                                                           const Json& settings,
                                                           FigureFormat format) {
   std::array<PolicyRuns, 2> records;
+  std::vector<RankingValidation> validations;
   for (int run = 1; run <= runs; ++run) {
     Result<SensingRunRecord> record = ReadSensingRecord(dir, run);
     if (!record.ok()) return record.error();
+    validations.push_back(std::move(record.value().validation));
     for (std::size_t p = 0; p < records.size(); ++p) {
       if (run > 1 && record.value().policies[p].size() != records[p].front().size()) {
         return MakeError(dir + "/" + RunRecordName(run), 0, kSensingExperimentPolicies[p],
@@ -153,6 +200,8 @@ Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir
     result.summary[name] = {{"entropy_mean", entropy[p].mean}, {"entropy_std", entropy[p].stddev},
                             {"l1_xy_mean", xy[p].mean},        {"l1_xy_std", xy[p].stddev},
                             {"l1_theta_mean", theta[p].mean},  {"l1_theta_std", theta[p].stddev}};
+    const Json validation = ValidationSummary(validations);
+    if (name == "entropy" && !validation.is_null()) result.summary[name]["validation"] = validation;
     result.policies.push_back(SensingPolicyCurves{name, entropy[p], xy[p], theta[p]});
   }
   for (const Status& s : {PlotBoth(dir, "entropy", format, "Entropy of the belief",

@@ -27,10 +27,18 @@ struct SensingStep {
 // The policies of the experiment, in the order of their records and outputs.
 inline constexpr std::array<const char*, 2> kSensingExperimentPolicies{"entropy", "random"};
 
+// How the `entropy` policy's ranking compared with exhaustive at each reading
+// (SensingExperimentOptions::validate).
+struct RankingValidation {
+  std::vector<double> deviation_nats;  // max over the sonars of |method − exhaustive|
+  std::vector<bool> fell_back;         // gaussian gave exact's values (EntropyReport::fallback)
+};
+
 // One run: per policy (kSensingExperimentPolicies), its steps; index 0 the uniform prior.
 struct SensingRunRecord {
   int run = 0;  // 1-based
   std::array<std::vector<SensingStep>, 2> policies;
+  RankingValidation validation;  // empty unless validated
 };
 
 // One policy's curves, indexed by the number of readings (0: the uniform prior).
@@ -52,7 +60,9 @@ Status WriteSensingRecord(const std::string& dir, const SensingRunRecord& record
 // random.csv (run, step, sensor, entropy, l1_xy_m, l1_theta_deg), the plots of
 // the mean ± std against the number of readings (entropy, error_xy, error_theta
 // as `format`) and summary.json: `settings` and per policy `entropy_mean`,
-// `entropy_std`, `l1_xy_mean`, … Returns the curves.
+// `entropy_std`, `l1_xy_mean`, …, and for validated runs `validation` (the
+// largest and mean deviation from exhaustive, the gaussian fallbacks). Returns
+// the curves.
 Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir, int runs,
                                                           const nlohmann::json& settings,
                                                           FigureFormat format);

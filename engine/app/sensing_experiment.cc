@@ -120,6 +120,7 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
       backend_name = backend.name;
       MarkovFilter filter(grid_map, model, std::move(backend.backend), options.world.noise);
       BeamSelector selector(policies[p], options.method, options.seed + run);
+      selector.Validate(options.validate);
       std::vector<SensingStep>& steps = record.policies[p];
       // Index 0: the uniform prior, before any reading.
       const Pose2 start = grid_map->WorldToGrid(trajectory.value().front().truth);
@@ -129,6 +130,10 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
         const TrajectoryPoint& point = trajectory.value()[i];
         if (i > 0) filter.Predict(IncrementBetween(trajectory.value()[i - 1].odom, point.odom));
         const int k = selector.Choose(filter, all_sensors);
+        if (const auto& ranked = selector.last_report(); ranked && ranked->validation) {
+          record.validation.deviation_nats.push_back(ranked->validation->max_abs_deviation);
+          record.validation.fell_back.push_back(!ranked->fallback.empty());
+        }
         SimRandom reading_rng(ReadingSeed(options.seed, run, i, k));
         const BeamMount& beam = rig.beams[k];
         const double truth_range = TrueSonarRange(*map, Compose(point.truth, beam.mount),
@@ -149,6 +154,7 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
                                    {"map", options.world.map_path},
                                    {"seed", options.seed},
                                    {"method", EntropyMethodName(options.method)},
+                                   {"validate", options.validate},
                                    {"backend", backend_name},
                                    {"index", "number of readings; 0 is the uniform prior"},
                                    {"grid",

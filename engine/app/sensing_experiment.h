@@ -24,6 +24,9 @@ struct SensingExperimentOptions {
   int steps = 60;  // readings per run
   std::uint64_t seed = 1;
   double step_period_s = 0.5;  // simulated time between readings
+  // Each ranking of the `entropy` policy also runs exhaustive beside it; the records
+  // and summary say how far `method` deviated and where gaussian fell back to exact.
+  bool validate = false;
   std::string out_dir;
   FigureFormat figure_format = FigureFormat::kPng;  // of the plots
   std::optional<ShardRequest> shard;                // set: run this shard's runs only (shard.h)

@@ -30,13 +30,16 @@ bool BeamSelector::Drawn(const std::vector<int>& candidates, int& chosen) {
 }
 
 int BeamSelector::Choose(MarkovFilter& filter, const std::vector<int>& candidates) {
+  last_report_.reset();
   int chosen = -1;
   if (Drawn(candidates, chosen)) return chosen;
   EntropyRequest request;
   request.method = method_;
   request.sensors = candidates;
-  return ComputeExpectedEntropies(filter.backend(), filter.grid_map(), filter.model(), request)
-      .best;
+  request.validate = validate_;
+  last_report_ =
+      ComputeExpectedEntropies(filter.backend(), filter.grid_map(), filter.model(), request);
+  return last_report_->best;
 }
 
 int BeamSelector::ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,

@@ -5,6 +5,7 @@
 #define AMLOC_ENGINE_ENTROPY_BEAM_SELECTOR_H_
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ class BeamSelector {
   int ChooseByHistograms(BeliefFilter& filter, const LikelihoodTable& likelihood,
                          const std::vector<int>& candidates);
   SensingPolicy policy() const { return policy_; }
+  // With `validate`, each ranking by Choose also runs exhaustive beside it.
+  void Validate(bool validate) { validate_ = validate; }
+  // Returns the report of Choose's last ranking (none when it drew or took the only candidate).
+  const std::optional<EntropyReport>& last_report() const { return last_report_; }
   // Returns the random engine's state as text, and sets it back from such text
   // (false when `state` is not one): what a checkpoint keeps.
   std::string EngineState() const;
@@ -59,6 +64,8 @@ class BeamSelector {
   SensingPolicy policy_;
   EntropyMethod method_;
   std::mt19937_64 random_;
+  bool validate_ = false;
+  std::optional<EntropyReport> last_report_;
 };
 
 }  // namespace amloc

@@ -14,67 +14,47 @@ int ArgMin(const std::vector<int>& sensors, const std::vector<double>& values) {
   return sensors[std::min_element(values.begin(), values.end()) - values.begin()];
 }
 
-// E_k[H] for each sensor by one method (the prior entropy already known).
-std::vector<double> RunMethod(EntropyMethod method, ComputeBackend& backend,
-                              const GridMap& grid_map, const SensorModel& model,
-                              const std::vector<int>& sensors, double prior_entropy,
-                              const MixtureParams& mixture_params) {
+// Returns E_k[H] for each sensor by the literal double sum.
+std::vector<double> ExhaustiveEntropies(ComputeBackend& backend, const SensorModel& model,
+                                        const std::vector<int>& sensors) {
   const RangeTableSet& tables = *model.tables;
   const LikelihoodTable& likelihood = model.likelihood;
-  const int bins = likelihood.num_bins();
   std::vector<double> expected;
-  switch (method) {
-    case EntropyMethod::kExhaustive:
-      for (int k : sensors) {
-        expected.push_back(backend.ExhaustiveExpectedEntropy(tables.tables[tables.beam_table[k]],
-                                                             tables.beam_offset[k],
-                                                             likelihood.probabilities(), bins));
-      }
-      break;
-    case EntropyMethod::kExact: {
-      // Sensors that share a range table (a ring) have their histograms built together.
-      expected.assign(sensors.size(), prior_entropy);
-      for (std::size_t t = 0; t < tables.tables.size(); ++t) {
-        std::vector<std::size_t> members;
-        std::vector<int> offsets;
-        for (std::size_t i = 0; i < sensors.size(); ++i) {
-          if (tables.beam_table[sensors[i]] != static_cast<int>(t)) continue;
-          members.push_back(i);
-          offsets.push_back(tables.beam_offset[sensors[i]]);
-        }
-        if (members.empty()) continue;
-        std::vector<std::vector<double>> masses =
-            backend.RangeHistograms(tables.tables[t], offsets, bins);
-        for (std::size_t m = 0; m < members.size(); ++m) {
-          std::vector<double>& mass = masses[m];
-          const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
-          if (total > 0) {
-            for (double& value : mass) value /= total;
-          }
-          expected[members[m]] = prior_entropy - MutualInformation(mass, likelihood);
-        }
-      }
-      break;
+  for (int k : sensors) {
+    expected.push_back(backend.ExhaustiveExpectedEntropy(tables.tables[tables.beam_table[k]],
+                                                         tables.beam_offset[k],
+                                                         likelihood.probabilities(),
+                                                         likelihood.num_bins()));
+  }
+  return expected;
+}
+
+// Returns E_k[H] = H − I_k for each sensor by the exact method, from the belief's
+// mass per expected-range bin; sensors that share a range table (a ring) have
+// their histograms built together.
+std::vector<double> ExactEntropies(ComputeBackend& backend, const SensorModel& model,
+                                   const std::vector<int>& sensors, double prior_entropy) {
+  const RangeTableSet& tables = *model.tables;
+  const LikelihoodTable& likelihood = model.likelihood;
+  std::vector<double> expected(sensors.size(), prior_entropy);
+  for (std::size_t t = 0; t < tables.tables.size(); ++t) {
+    std::vector<std::size_t> members;
+    std::vector<int> offsets;
+    for (std::size_t i = 0; i < sensors.size(); ++i) {
+      if (tables.beam_table[sensors[i]] != static_cast<int>(t)) continue;
+      members.push_back(i);
+      offsets.push_back(tables.beam_offset[sensors[i]]);
     }
-    case EntropyMethod::kGaussian: {
-      // I(D; S) evaluated on the sampled mixture, E[H] = H(Bel) − I.
-      const std::vector<GaussianComponent> mixture =
-          FitGaussianMixture(backend.GetBelief(), mixture_params);
-      std::vector<WeightedCell> cells = SampleMixture(mixture, grid_map.geometry, mixture_params);
-      cells.erase(
-          std::remove_if(cells.begin(), cells.end(),
-                         [&](const WeightedCell& c) { return !grid_map.IsFree(c.ix, c.iy); }),
-          cells.end());
-      double total = 0;
-      for (const WeightedCell& c : cells) total += c.weight;
-      for (int k : sensors) {
-        std::vector<double> mass(bins, 0.0);
-        for (const WeightedCell& c : cells)
-          mass[tables.ExpectedBin(k, c.it, c.iy, c.ix)] += c.weight / total;
-        expected.push_back(cells.empty() ? prior_entropy
-                                         : prior_entropy - MutualInformation(mass, likelihood));
+    if (members.empty()) continue;
+    std::vector<std::vector<double>> masses =
+        backend.RangeHistograms(tables.tables[t], offsets, likelihood.num_bins());
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      std::vector<double>& mass = masses[m];
+      const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
+      if (total > 0) {
+        for (double& value : mass) value /= total;
       }
-      break;
+      expected[members[m]] = prior_entropy - MutualInformation(mass, likelihood);
     }
   }
   return expected;
@@ -91,26 +71,43 @@ EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& g
     report.sensors.resize(model.rig.beams.size());
     std::iota(report.sensors.begin(), report.sensors.end(), 0);
   }
-  const BackendOp op = request.method == EntropyMethod::kExhaustive ? BackendOp::kExhaustiveEntropy
-                                                                    : BackendOp::kRangeHistogram;
-  report.ran_on = request.method == EntropyMethod::kGaussian || !backend.Supports(op)
-                      ? "host"
-                      : backend.Describe();
   const Stopwatch stopwatch;
   // H of the belief normalised in double: H = H_raw / T + ln T with T = Σ Bel, so
   // that float rounding of the stored belief's sum does not reach the result.
   const double total = backend.TotalMass();
   report.prior_entropy = total > 0 ? backend.Entropy() / total + std::log(total) : 0.0;
-  report.expected_entropy = RunMethod(request.method, backend, grid_map, model, report.sensors,
-                                      report.prior_entropy, request.mixture);
+  bool on_host = false;
+  switch (request.method) {
+    case EntropyMethod::kExhaustive:
+      report.expected_entropy = ExhaustiveEntropies(backend, model, report.sensors);
+      on_host = !backend.Supports(BackendOp::kExhaustiveEntropy);
+      break;
+    case EntropyMethod::kExact:
+      report.expected_entropy =
+          ExactEntropies(backend, model, report.sensors, report.prior_entropy);
+      on_host = !backend.Supports(BackendOp::kRangeHistogram);
+      break;
+    case EntropyMethod::kGaussian:
+      report.gaussian = GaussianExpectedEntropies(backend.GetBelief(), total, grid_map, model,
+                                                  report.sensors, report.prior_entropy,
+                                                  request.mixture);
+      report.expected_entropy = report.gaussian->expected_entropy;
+      on_host = true;
+      if (request.gaussian_fallback) report.fallback = report.gaussian->Distrust(request.trust);
+      if (!report.fallback.empty()) {
+        report.expected_entropy =
+            ExactEntropies(backend, model, report.sensors, report.prior_entropy);
+        on_host = !backend.Supports(BackendOp::kRangeHistogram);
+      }
+      break;
+  }
+  report.ran_on = on_host ? "host" : backend.Describe();
   report.time_ms = stopwatch.Milliseconds();
   report.best = ArgMin(report.sensors, report.expected_entropy);
 
   if (request.validate) {
     const Stopwatch reference_stopwatch;
-    const std::vector<double> exhaustive =
-        RunMethod(EntropyMethod::kExhaustive, backend, grid_map, model, report.sensors,
-                  report.prior_entropy, request.mixture);
+    const std::vector<double> exhaustive = ExhaustiveEntropies(backend, model, report.sensors);
     report.validation =
         CompareWithExhaustive(report, exhaustive, reference_stopwatch.Milliseconds());
   }

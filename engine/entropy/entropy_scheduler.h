@@ -2,7 +2,8 @@
 // asked sensor on the backend that holds the belief (its own fast path where it
 // Supports() the operation, the host default otherwise), times it, and with
 // `validate` runs `exhaustive` beside it on the same belief and reports how far
-// the chosen method deviates.
+// the chosen method deviates. The §3.4 Gaussian method checks itself on its own
+// cells (gaussian_entropy.h) and falls back to exact where it cannot be trusted.
 #ifndef AMLOC_ENGINE_ENTROPY_ENTROPY_SCHEDULER_H_
 #define AMLOC_ENGINE_ENTROPY_ENTROPY_SCHEDULER_H_
 
@@ -12,6 +13,7 @@
 
 #include "engine/backend/filter_backend.h"
 #include "engine/entropy/expected_entropy.h"
+#include "engine/entropy/gaussian_entropy.h"
 #include "engine/entropy/gaussian_mixture.h"
 #include "engine/filter/belief_filter.h"
 #include "engine/filter/markov_filter.h"
@@ -23,6 +25,9 @@ struct EntropyRequest {
   bool validate = false;
   MixtureParams mixture;
   std::vector<int> sensors;  // empty = every sensor of the rig
+  // gaussian: where the estimate is not trusted, give the exact method's instead.
+  bool gaussian_fallback = true;
+  GaussianTrust trust;
 };
 
 // How the chosen method compares with `exhaustive` on the same belief.
@@ -43,6 +48,8 @@ struct EntropyReport {
   std::vector<double> expected_entropy;  // E_k[H] per sensor in `sensors`
   int best = -1;                         // the sensor with the lowest E_k[H]
   double time_ms = 0;
+  std::optional<GaussianEstimate> gaussian;  // gaussian: the mixture's estimate and its check
+  std::string fallback;  // why gaussian fell back to exact (expected_entropy is exact's); "" if not
   std::optional<EntropyValidation> validation;
 };
 

@@ -74,6 +74,11 @@ def test_belief_round_trip_and_expected_entropy(world):
     assert np.max(np.abs(exact - exhaustive)) < 1e-3
     assert np.all(exact <= f.entropy() + 1e-9)
     assert f.expected_entropy("exact", sensors=[0, 5]).shape == (2,)
+    # A uniform belief: six Gaussians cannot stand for it; the scheduler gives exact's.
+    f.set_belief(np.ones(world.shape, np.float32))
+    exact = f.expected_entropy("exact")
+    assert np.max(np.abs(f.expected_entropy("gaussian") - exact)) < 1e-9
+    assert np.max(np.abs(f.expected_entropy("gaussian", fallback=False) - exact)) > 0.05
 
 
 def test_belief_edited_in_place_without_a_copy(world):

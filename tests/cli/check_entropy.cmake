@@ -96,15 +96,31 @@ if(NOT exhaustive_best EQUAL exact_best)
   message(FATAL_ERROR "best: exhaustive ${exhaustive_best}, exact ${exact_best}")
 endif()
 
-# gaussian: the same report, computed on the host; validation is reported.
+# gaussian: the same report with the mixture's check; where it distrusts the
+# mixture the values are exact's, from the backend, and the report says why.
 run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --method gaussian
           --gaussian-threshold 0.05 --gaussian-components 4 --validate --threads 2
           --json "${WORK_DIR}/gaussian.json")
 check_report("${WORK_DIR}/gaussian.json" gaussian laser 24 gaussian)
 string(JSON backend GET "${gaussian_json}" backend)
 string(JSON abs GET "${gaussian_json}" validation max_abs_deviation)
-if(NOT backend STREQUAL "host" OR abs LESS 0)
-  message(FATAL_ERROR "gaussian.json: backend ${backend}, max_abs_deviation ${abs}")
+string(JSON coverage GET "${gaussian_json}" gaussian coverage)
+string(JSON reason ERROR_VARIABLE trusted GET "${gaussian_json}" fell_back_to_exact)
+if(trusted AND (NOT backend STREQUAL "host" OR abs GREATER 0.05))
+  message(FATAL_ERROR "gaussian.json: trusted, backend ${backend}, max_abs_deviation ${abs}")
+endif()
+if(NOT trusted AND (backend STREQUAL "host" OR abs GREATER 1e-9))
+  message(FATAL_ERROR "gaussian.json: fell back (${reason}), backend ${backend}, deviation ${abs}")
+endif()
+# --no-fallback: the paper's mixture as it is, on the host, whatever its check says.
+run_amloc(entropy --map "${MAP}" --belief "${WORK_DIR}/b.npy" --method gaussian
+          --gaussian-threshold 0.05 --gaussian-components 4 --validate --no-fallback
+          --threads 2 --json "${WORK_DIR}/gaussian_raw.json")
+file(READ "${WORK_DIR}/gaussian_raw.json" raw_json)
+string(JSON backend GET "${raw_json}" backend)
+string(JSON reason ERROR_VARIABLE trusted GET "${raw_json}" fell_back_to_exact)
+if(NOT backend STREQUAL "host" OR NOT trusted)
+  message(FATAL_ERROR "gaussian_raw.json: backend ${backend}, fell back: ${reason}")
 endif()
 
 # The laser rig from the log's first scan: 24 beams.

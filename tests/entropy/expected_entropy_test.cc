@@ -229,8 +229,12 @@ TEST_CASE("validate reports the deviation from exhaustive and whether the best a
       CHECK(v.max_rel_deviation < 1e-9);
       CHECK(v.best_agrees);
     } else {
-      // The mixture is an approximation of a spread belief: it deviates visibly.
-      CHECK(v.max_abs_deviation > 0.1);
+      // Six Gaussians cannot stand for this spread belief: the mixture's cells hold
+      // little of its mass, so the scheduler gave exact's values and says why.
+      REQUIRE(report.gaussian.has_value());
+      CHECK(report.gaussian->coverage < 0.7);
+      CHECK(report.fallback.find("of the belief") != std::string::npos);
+      CHECK(v.max_rel_deviation < 1e-9);
     }
   }
   // Without validate there is no validation.

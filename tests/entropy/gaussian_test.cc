@@ -32,6 +32,7 @@ Pair GaussianAndExact(const GridMap& grid_map, const SensorModel& model, const B
   backend->SetBelief(belief);
   EntropyRequest request;
   request.method = EntropyMethod::kGaussian;
+  request.gaussian_fallback = false;  // the paper's method as it is
   Pair p;
   p.gaussian = ComputeExpectedEntropies(*backend, grid_map, model, request);
   request.method = EntropyMethod::kExact;
@@ -144,6 +145,37 @@ TEST_CASE("gaussian is within 0.03 nats of exact on concentrated beliefs") {
         p.exact.expected_entropy[p.gaussian.best] - p.exact.expected_entropy[p.exact.best];
     CHECK(regret < 2 * kTolerance);
   }
+}
+
+TEST_CASE("the scheduler keeps the mixture where its check trusts it, and exact elsewhere") {
+  const auto grid_map = test::SmallRoom(0.1, 72);
+  const auto model = test::SonarModel(*grid_map);
+  auto backend = test::MakeBackend("cpu2", model->tables, grid_map->free);
+  EntropyRequest request;
+  request.method = EntropyMethod::kGaussian;
+  request.validate = true;
+  // One tight pose: the mixture's cells hold nearly all the mass and agree with it.
+  backend->SetBelief(test::BlobBelief(
+      *grid_map, {{1.05, 0.55, DegreesToRadians(30), 0.1, DegreesToRadians(5), 1.0}}));
+  const EntropyReport tight = ComputeExpectedEntropies(*backend, *grid_map, *model, request);
+  REQUIRE(tight.gaussian.has_value());
+  INFO("tight: coverage " << tight.gaussian->coverage << ", gap " << tight.gaussian->shape_gap);
+  CHECK(tight.fallback.empty());
+  CHECK(tight.expected_entropy == tight.gaussian->expected_entropy);
+  CHECK(tight.gaussian->coverage >= request.trust.min_coverage);
+  CHECK(tight.validation->max_abs_deviation < 0.05);
+  CHECK(tight.ran_on == "host");
+  // A uniform belief: the check distrusts the mixture, exact's values are given.
+  backend->SetBelief(test::Uniform(*grid_map));
+  const EntropyReport spread = ComputeExpectedEntropies(*backend, *grid_map, *model, request);
+  CHECK(spread.fallback.find("of the belief") != std::string::npos);
+  CHECK(spread.validation->max_abs_deviation < 1e-9);
+  CHECK(spread.ran_on != "host");
+  // Asked for the paper's method as it is, the scheduler gives the mixture's values.
+  request.gaussian_fallback = false;
+  const EntropyReport raw = ComputeExpectedEntropies(*backend, *grid_map, *model, request);
+  CHECK(raw.fallback.empty());
+  CHECK(raw.validation->max_abs_deviation > 0.3);
 }
 
 TEST_CASE("gaussian fails on spread beliefs (documented): far from exact on a uniform belief") {
