@@ -65,8 +65,7 @@ CommandRunner AddEntropyCommand(CLI::App& app) {
   command->add_option("--gaussian-components", args->options.request.mixture.components,
                       "gaussian: at most this many Gaussians");
   command->add_flag_function(
-      "--no-fallback",
-      [args](std::int64_t) { args->options.request.gaussian_fallback = false; },
+      "--no-fallback", [args](std::int64_t) { args->options.request.gaussian_fallback = false; },
       "gaussian: the mixture's values even where its check distrusts them (else exact's)");
   command
       ->add_option("--log", args->options.log_path, "Laser beam angles from this log's first scan")

@@ -166,7 +166,8 @@ Status WriteSensingRecord(const std::string& dir, const SensingRunRecord& record
   for (std::size_t p = 0; p < kSensingExperimentPolicies.size(); ++p) {
     j[kSensingExperimentPolicies[p]] = StepsJson(record.policies[p]);
   }
-  if (!record.validation.deviation_nats.empty()) j["validation"] = ValidationJson(record.validation);
+  if (!record.validation.deviation_nats.empty())
+    j["validation"] = ValidationJson(record.validation);
   return WriteTextFileAtomically(dir + "/" + RunRecordName(record.run), j.dump() + "\n");
 }
 

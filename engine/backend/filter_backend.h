@@ -79,8 +79,7 @@ class EntropyBackend {
   // normalised in double: the reference the fast methods are checked against.
   // O(|L|·|S|).
   virtual double ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
-                                           const std::vector<double>& likelihood,
-                                           int num_bins) = 0;
+                                           const std::vector<double>& likelihood, int num_bins) = 0;
 };
 
 // The operations a backend may run on its own fast path; the scheduling layer

@@ -21,10 +21,9 @@ std::vector<double> ExhaustiveEntropies(ComputeBackend& backend, const SensorMod
   const LikelihoodTable& likelihood = model.likelihood;
   std::vector<double> expected;
   for (int k : sensors) {
-    expected.push_back(backend.ExhaustiveExpectedEntropy(tables.tables[tables.beam_table[k]],
-                                                         tables.beam_offset[k],
-                                                         likelihood.probabilities(),
-                                                         likelihood.num_bins()));
+    expected.push_back(backend.ExhaustiveExpectedEntropy(
+        tables.tables[tables.beam_table[k]], tables.beam_offset[k], likelihood.probabilities(),
+        likelihood.num_bins()));
   }
   return expected;
 }
@@ -88,9 +87,9 @@ EntropyReport ComputeExpectedEntropies(ComputeBackend& backend, const GridMap& g
       on_host = !backend.Supports(BackendOp::kRangeHistogram);
       break;
     case EntropyMethod::kGaussian:
-      report.gaussian = GaussianExpectedEntropies(backend.GetBelief(), total, grid_map, model,
-                                                  report.sensors, report.prior_entropy,
-                                                  request.mixture);
+      report.gaussian =
+          GaussianExpectedEntropies(backend.GetBelief(), total, grid_map, model, report.sensors,
+                                    report.prior_entropy, request.mixture);
       report.expected_entropy = report.gaussian->expected_entropy;
       on_host = true;
       if (request.gaussian_fallback) report.fallback = report.gaussian->Distrust(request.trust);

@@ -18,7 +18,7 @@ namespace amloc {
 
 // When the §3.4 estimate is taken as it is.
 struct GaussianTrust {
-  double min_coverage = 0.98;    // the mixture's cells hold at least this share of the mass
+  double min_coverage = 0.98;   // the mixture's cells hold at least this share of the mass
   double max_shape_gap = 0.03;  // nats: mixture vs belief on those cells, every sensor
 };
 

@@ -144,7 +144,8 @@ TEST_CASE("RangeHistogram: CPU and reference backends agree, sparse beliefs incl
       INFO("sensor " << k);
       const RangeTable& table = tables.tables[tables.beam_table[k]];
       const std::vector<double> want = DirectHistogram(tables, beliefs[b], k);
-      const std::vector<double> r = reference->RangeHistograms(table, {tables.beam_offset[k]}, bins)[0];
+      const std::vector<double> r =
+          reference->RangeHistograms(table, {tables.beam_offset[k]}, bins)[0];
       const std::vector<double> c = cpu->RangeHistograms(table, {tables.beam_offset[k]}, bins)[0];
       REQUIRE(r.size() == static_cast<std::size_t>(bins));
       REQUIRE(c.size() == static_cast<std::size_t>(bins));
