@@ -26,6 +26,7 @@ add_library(amloc_app
   sensing_assembly.cc
   sensing_experiment.cc
   shard.cc
+  shard_recorder.cc
   simulate_run.cc
   validation_tally.cc
 )

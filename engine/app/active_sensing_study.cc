@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/app/shard_recorder.h"
 #include "engine/io/directory.h"
 #include "engine/io/json_optional.h"
 #include "engine/log/log_surgery.h"
@@ -32,10 +33,6 @@ Result<ActiveSensingStudyResult> RunActiveSensingStudy(const ActiveSensingStudyO
     }
   }
   const int runs = static_cast<int>(starts.size());
-  const ShardSpec spec = options.shard ? options.shard->spec : ShardSpec{};
-  if (spec.count > runs) {
-    return MakeError("", 0, "shard", "more shards than start scans (" + std::to_string(runs) + ")");
-  }
   const int length = options.readings;
   nlohmann::json settings = {
       {"map", options.base.world.map_path},
@@ -45,16 +42,13 @@ Result<ActiveSensingStudyResult> RunActiveSensingStudy(const ActiveSensingStudyO
       {"grid", {{"xy_res_m", options.base.world.xy_res}, {"angles", options.base.world.angles}}},
       {"tolerance",
        {{"xy_m", options.base.tolerance.xy_m}, {"theta_deg", options.base.tolerance.theta_deg}}}};
-  std::optional<ShardManifest> manifest;
-  if (options.shard) {
-    manifest = StartManifest(*options.shard, options.base.world.map_path, options.base.seed, runs);
-    manifest->settings = settings;
-    Status started = WriteShardManifest(options.out_dir, *manifest);
-    if (!started.ok()) return started.error();
-  }
+  Result<ShardRecorder> shard =
+      ShardRecorder::Begin(options.shard, options.out_dir, options.base.world.map_path,
+                           options.base.seed, runs, "start scans");
+  if (!shard.ok()) return shard.error();
   const SensingPolicy policies[] = {SensingPolicy::kEntropy, SensingPolicy::kRandom};
   const std::string slice_path = options.out_dir + "/.slice.log";
-  for (int run_number : RunsOfShard(spec, runs)) {
+  for (int run_number : shard.value().runs()) {
     const int r = run_number - 1;
     Status sliced =
         WriteLogSlice(input.log_path, options.base.world.sensor, starts[r], length, slice_path);
@@ -100,12 +94,11 @@ Result<ActiveSensingStudyResult> RunActiveSensingStudy(const ActiveSensingStudyO
     }
     Status written = WriteReplayRecord(options.out_dir, record);
     if (!written.ok()) return written.error();
-    if (manifest) manifest->files.push_back(RunRecordName(run_number));
+    shard.value().AddFile(RunRecordName(run_number));
   }
   std::remove(slice_path.c_str());
-  if (manifest) {
-    manifest->done = true;
-    Status finished = WriteShardManifest(options.out_dir, *manifest);
+  if (shard.value().sharded()) {
+    Status finished = shard.value().Finish(settings);
     if (!finished.ok()) return finished.error();
     ActiveSensingStudyResult result;
     result.start_scans = starts;

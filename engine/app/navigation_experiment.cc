@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "engine/app/shard_recorder.h"
 #include "engine/control/clearance_map.h"
 #include "engine/io/directory.h"
 #include "engine/sim/sim_random.h"
@@ -63,11 +64,6 @@ std::optional<std::array<double, 4>> CorridorOfMap(const std::string& map_path) 
 Result<NavigationExperimentSummary> RunNavigationExperiment(
     const NavigationExperimentOptions& options, const NavigationExperimentProgress& progress) {
   if (options.runs <= 0) return MakeError("", 0, "runs", "must be positive");
-  const ShardSpec spec = options.shard ? options.shard->spec : ShardSpec{};
-  if (spec.count > options.runs) {
-    return MakeError("", 0, "shard",
-                     "more shards than {runs} (" + std::to_string(options.runs) + ")");
-  }
   Status made = EnsureDirectory(options.out_dir, "out_dir");
   if (!made.ok()) return made.error();
   Result<NavWorld> world = BuildNavWorld(options.base.world, options.base.nav);
@@ -103,14 +99,10 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
   summary.grid = world.value().grid_map->geometry;
   summary.alpha = options.base.nav.alpha;
   const nlohmann::json settings = summary.ToJson();
-  std::optional<ShardManifest> manifest;
-  if (options.shard) {
-    manifest = StartManifest(*options.shard, summary.map, summary.seed, options.runs);
-    manifest->settings = settings;
-    Status started = WriteShardManifest(options.out_dir, *manifest);
-    if (!started.ok()) return started.error();
-  }
-  for (int run : RunsOfShard(spec, options.runs)) {
+  Result<ShardRecorder> shard = ShardRecorder::Begin(options.shard, options.out_dir, summary.map,
+                                                     summary.seed, options.runs, "{runs}");
+  if (!shard.ok()) return shard.error();
+  for (int run : shard.value().runs()) {
     SimRandom rng(options.seed * 1000003ull + static_cast<std::uint64_t>(run));
     Result<Pose2> start = RandomStart(clearance, region, robot_radius + 0.1, rng);
     if (!start.ok()) return start.error();
@@ -135,21 +127,18 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
       record.rows.push_back(NavRunRow{
           NavPolicyName(policy), start.value(), r.success ? r.time_s : std::nullopt, r.distance_m,
           r.scans, r.decisions, r.final_state.entropy, r.final_state.mass_near_truth});
-      if (manifest) {
-        for (const std::string* path :
-             {&o.belief_csv, &o.path_csv, &o.summary_json, &o.decisions_csv, &o.figures_dir}) {
-          if (!path->empty()) manifest->files.push_back(path->substr(options.out_dir.size() + 1));
-        }
+      for (const std::string* path :
+           {&o.belief_csv, &o.path_csv, &o.summary_json, &o.decisions_csv, &o.figures_dir}) {
+        if (!path->empty()) shard.value().AddFile(path->substr(options.out_dir.size() + 1));
       }
       if (progress) progress(run, policy, r);
     }
     Status written = WriteNavRecord(options.out_dir, record);
     if (!written.ok()) return written.error();
-    if (manifest) manifest->files.push_back(RunRecordName(run));
+    shard.value().AddFile(RunRecordName(run));
   }
-  if (manifest) {
-    manifest->done = true;
-    Status finished = WriteShardManifest(options.out_dir, *manifest);
+  if (shard.value().sharded()) {
+    Status finished = shard.value().Finish(settings);
     if (!finished.ok()) return finished.error();
     return summary;
   }

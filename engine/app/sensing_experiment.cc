@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/app/shard_recorder.h"
 #include "engine/entropy/beam_selector.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/io/directory.h"
@@ -85,19 +86,11 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
   if (options.runs <= 0 || options.steps <= 0) {
     return MakeError("", 0, options.runs <= 0 ? "runs" : "steps", "must be positive");
   }
-  const ShardSpec spec = options.shard ? options.shard->spec : ShardSpec{};
-  if (spec.count > options.runs) {
-    return MakeError("", 0, "shard",
-                     "more shards than {runs} (" + std::to_string(options.runs) + ")");
-  }
   Status made = EnsureDirectory(options.out_dir, "out_dir");
   if (!made.ok()) return made.error();
-  std::optional<ShardManifest> manifest;
-  if (options.shard) {
-    manifest = StartManifest(*options.shard, options.world.map_path, options.seed, options.runs);
-    Status started = WriteShardManifest(options.out_dir, *manifest);
-    if (!started.ok()) return started.error();
-  }
+  Result<ShardRecorder> shard = ShardRecorder::Begin(
+      options.shard, options.out_dir, options.world.map_path, options.seed, options.runs, "{runs}");
+  if (!shard.ok()) return shard.error();
   const SensorRig rig = MakeSonarRing(options.world.sonar);
   Result<World> world = BuildWorld(options.world, rig);
   if (!world.ok()) return world.error();
@@ -110,7 +103,7 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
   std::vector<int> all_sensors(rig.beams.size());
   for (std::size_t k = 0; k < all_sensors.size(); ++k) all_sensors[k] = static_cast<int>(k);
   std::string backend_name;
-  for (int run : RunsOfShard(spec, options.runs)) {
+  for (int run : shard.value().runs()) {
     Result<std::vector<TrajectoryPoint>> trajectory = Wander(map, options, run);
     if (!trajectory.ok()) return trajectory.error();
     SensingRunRecord record;
@@ -146,7 +139,7 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
     }
     Status written = WriteSensingRecord(options.out_dir, record);
     if (!written.ok()) return written.error();
-    if (manifest) manifest->files.push_back(RunRecordName(run));
+    shard.value().AddFile(RunRecordName(run));
   }
 
   const nlohmann::json settings = {{"runs", options.runs},
@@ -162,12 +155,11 @@ Result<SensingExperimentResult> RunSensingExperiment(const SensingExperimentOpti
                                      {"ny", grid_map->geometry.ny()},
                                      {"ntheta", grid_map->geometry.ntheta()},
                                      {"xy_res_m", grid_map->geometry.xy_res()}}}};
-  if (!manifest)
+  if (!shard.value().sharded()) {
     return AssembleSensingExperiment(options.out_dir, options.runs, settings,
                                      options.figure_format);
-  manifest->settings = settings;
-  manifest->done = true;
-  Status finished = WriteShardManifest(options.out_dir, *manifest);
+  }
+  Status finished = shard.value().Finish(settings);
   if (!finished.ok()) return finished.error();
   SensingExperimentResult result;
   result.summary = settings;
