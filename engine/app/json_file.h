@@ -4,6 +4,7 @@
 #define AMLOC_ENGINE_APP_JSON_FILE_H_
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "engine/common/status.h"
@@ -25,6 +26,22 @@ Status ReadField(const nlohmann::json& j, const std::string& key, const std::str
   } catch (const nlohmann::json::exception&) {
     return MakeError(file, 0, key, "has the wrong type");
   }
+  return Status();
+}
+
+// Reads field `key` of `j`, a T or null, into `value` (empty for null); an error
+// names `file` and `key` when it is missing or neither.
+template <typename T>
+Status ReadOptionalField(const nlohmann::json& j, const std::string& key, const std::string& file,
+                         std::optional<T>& value) {
+  if (j.contains(key) && j[key].is_null()) {
+    value.reset();
+    return Status();
+  }
+  T present{};
+  Status read = ReadField(j, key, file, present);
+  if (!read.ok()) return read;
+  value = present;
   return Status();
 }
 

@@ -33,18 +33,17 @@ Json RowJson(const NavRunRow& r) {
 Result<NavRunRow> RowOf(const Json& j, const std::string& path) {
   NavRunRow r;
   std::vector<double> start;
-  Json time;
   for (const Status& s :
        {ReadField(j, "policy", path, r.policy), ReadField(j, "start", path, start),
-        ReadField(j, "time_s", path, time), ReadField(j, "distance_m", path, r.distance_m),
-        ReadField(j, "scans", path, r.scans), ReadField(j, "decisions", path, r.decisions),
+        ReadOptionalField(j, "time_s", path, r.time_s),
+        ReadField(j, "distance_m", path, r.distance_m), ReadField(j, "scans", path, r.scans),
+        ReadField(j, "decisions", path, r.decisions),
         ReadField(j, "final_entropy", path, r.final_entropy),
         ReadField(j, "final_mass_near_truth", path, r.final_mass_near_truth)}) {
     if (!s.ok()) return s.error();
   }
   if (start.size() != 3) return MakeError(path, 0, "start", "must hold x, y, theta");
   r.start = {start[0], start[1], start[2]};
-  if (time.is_number()) r.time_s = time.get<double>();
   return r;
 }
 
