@@ -14,5 +14,6 @@ add_executable(amloc
   shard_options.cc
   simulate_command.cc
   study_command.cc
+  study_reports.cc
 )
 target_link_libraries(amloc PRIVATE amloc_app amloc_sim CLI11::CLI11)

@@ -15,6 +15,7 @@ namespace amloc::cli {
 inline constexpr const char* kSensingExperimentCommand = "experiment active-sensing";
 inline constexpr const char* kNavigationExperimentCommand = "experiment active-navigation";
 inline constexpr const char* kActiveSensingStudyCommand = "study active-sensing";
+inline constexpr const char* kResolutionStudyCommand = "study resolutions";
 
 // Returns the shard in `text` ("K/N", 0 <= K < N), or an error message.
 Result<ShardSpec> ParseShard(const std::string& text);

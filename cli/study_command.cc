@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/common_options.h"
 #include "cli/shard_options.h"
+#include "cli/study_reports.h"
 #include "cli/validators.h"
 #include "engine/app/active_sensing_study.h"
 #include "engine/app/resolution_study.h"
@@ -95,7 +96,7 @@ struct StudyArgs {
   int runs = 4;
   int readings = 60;
   std::string starts;
-  std::optional<ShardSpec> shard;
+  std::optional<ShardSpec> shard;                   // of active-sensing and resolutions
   FigureFormat figure_format = FigureFormat::kPng;  // resolutions and active-sensing
   // kidnap
   std::string first = "0:25", second = "35:60";
@@ -111,20 +112,23 @@ Status ResolveStudy(StudyArgs& args) {
   return Status();
 }
 
-// Prints `value` in `format`, or a dash when it is absent.
-template <typename T>
-void PrintOptional(const char* format, const std::optional<T>& value) {
-  if (!value) {
-    std::printf("%8s", "-");
-  } else {
-    std::printf(format, static_cast<double>(*value));
-  }
+// Returns the progress callback of a study: `bar` draws it, each run's label led
+// by "shard K/N: " in a shard.
+StudyProgressCallback ShardProgress(const std::shared_ptr<ProgressBar>& bar,
+                                    const std::optional<ShardRequest>& shard) {
+  const std::string prefix = shard ? "shard " + ShardName(shard->spec) + ": " : "";
+  return [bar, prefix](StudyProgress p) {
+    p.label = prefix + p.label;
+    (*bar)(p);
+  };
 }
 
-int RunResolutions(StudyArgs& args) {
+int RunResolutions(StudyArgs& args, const CLI::App& command) {
+  ResolutionStudyOptions study;
+  study.shard = ShardRequestOf(command, kResolutionStudyCommand, args.shard);
+  if (SayIfShardComplete(study.shard, args.out_dir)) return 0;
   Status resolved = ResolveStudy(args);
   if (!resolved.ok()) return ReportError(resolved.error());
-  ResolutionStudyOptions study;
   study.base = args.options;
   study.out_dir = args.out_dir;
   study.figure_format = args.figure_format;
@@ -135,36 +139,14 @@ int RunResolutions(StudyArgs& args) {
   study.xy_res = res.value();
   study.angles = angles.value();
   auto bar = std::make_shared<ProgressBar>();
-  Result<ResolutionStudyResult> result =
-      RunResolutionStudy(study, [bar](const StudyProgress& p) { (*bar)(p); });
+  Result<ResolutionStudyResult> result = RunResolutionStudy(study, ShardProgress(bar, study.shard));
   bar->EndLine();
   if (!result.ok()) return ReportError(result.error());
-  std::printf("%6s %6s %12s %9s %9s %9s %8s %8s %8s %8s %8s\n", "xy_res", "angles", "cells",
-              "mem_MB", "rss_MB", "ms/upd", "fix", "within", "median", "1-mode", "after");
-  for (const ResolutionRow& g : result.value().rows) {
-    std::printf("%6.3g %6d %12.0f %9.1f ", g.xy_res, g.angles, g.cells, g.memory_mb);
-    if (g.refused) {
-      std::printf("refused: %s\n", g.note.c_str());
-      continue;
-    }
-    PrintOptional("%9.1f ", g.peak_rss_mb);
-    PrintOptional("%9.2f ", g.per_update_ms());
-    PrintOptional("%8.0f ", g.metrics.first_within_step);
-    PrintOptional("%8.3f ", g.metrics.fraction_within_after_first);
-    PrintOptional("%8.3f ", g.metrics.median_error_xy_m);
-    PrintOptional("%8.0f ", g.mode.first_collapsed_step);
-    PrintOptional("%8.3f", g.mode.fraction_collapsed_after_first);
-    std::printf("\n");
+  if (study.shard) {
+    SayShardDone(*study.shard, args.out_dir);
+    return 0;
   }
-  const ResolutionFits& fits = result.value().fits;
-  std::printf("log-log slope of time per update against cells: ");
-  PrintOptional("%.2f", fits.per_update_ms);
-  std::printf(" (updates 2-6: ");
-  PrintOptional("%.2f", fits.first_updates_ms);
-  std::printf(
-      ")\n(fix: first update within tolerance; within: share of updates within after it;\n"
-      " median: median error in m; 1-mode: first update with >= 0.9 of the mass in one\n"
-      " mode; after: share of updates in one mode after it)\n");
+  PrintResolutionTable(result.value());
   std::printf("wrote %s/resolutions.csv, summary.json and plots\n", args.out_dir.c_str());
   return 0;
 }
@@ -193,12 +175,8 @@ int RunActiveSensing(StudyArgs& args, const CLI::App& command) {
     }
   }
   auto bar = std::make_shared<ProgressBar>();
-  const std::string shard_label = study.shard ? "shard " + ShardName(study.shard->spec) + ": " : "";
   Result<ActiveSensingStudyResult> result =
-      RunActiveSensingStudy(study, [bar, shard_label](StudyProgress p) {
-        p.label = shard_label + p.label;
-        (*bar)(p);
-      });
+      RunActiveSensingStudy(study, ShardProgress(bar, study.shard));
   bar->EndLine();
   if (!result.ok()) return ReportError(result.error());
   if (study.shard) {
@@ -341,6 +319,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
             kRepresentationNames,
             "Belief: dense (grids over --memory-limit-gb refused), adaptive, or auto (dense "
             "where it fits)");
+  AddShardOption(*resolutions, res->shard);
 
   CLI::App* active = study->add_subcommand(
       "active-sensing",
@@ -377,7 +356,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
 
   return [=]() -> int {
     if (!*study) return -1;
-    if (*resolutions) return RunResolutions(*res);
+    if (*resolutions) return RunResolutions(*res, *resolutions);
     const int compared = representations();
     if (compared >= 0) return compared;
     if (*active) return RunActiveSensing(*sensing, *active);

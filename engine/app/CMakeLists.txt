@@ -21,6 +21,7 @@ add_library(amloc_app
   navigation_assembly.cc
   navigation_experiment.cc
   representation_comparison.cc
+  resolution_assembly.cc
   resolution_report.cc
   resolution_study.cc
   sensing_assembly.cc

@@ -83,36 +83,37 @@ Status WriteResolutionCsv(const std::string& path, const std::vector<ResolutionR
   return WriteTextFileAtomically(path, csv);
 }
 
+nlohmann::json ResolutionRowJson(const ResolutionRow& r) {
+  return {{"xy_res_m", r.xy_res},
+          {"angles", r.angles},
+          {"nx", r.nx},
+          {"ny", r.ny},
+          {"cells", r.cells},
+          {"status", r.status()},
+          {"representation", r.representation},
+          {"note", r.note},
+          {"memory_mb", r.memory_mb},
+          {"peak_rss_mb", OrNull(r.peak_rss_mb)},
+          {"per_update_ms", OrNull(r.per_update_ms())},
+          {"first_updates_ms", OrNull(r.first_updates_ms)},
+          {"model_s", OrNull(TimingOf(r, &LocalizeSummary::Timing::model_s))},
+          {"total_s", OrNull(TimingOf(r, &LocalizeSummary::Timing::total_s))},
+          {"steps", r.steps},
+          {"first_within_step", OrNull(r.metrics.first_within_step)},
+          {"converged_step", OrNull(r.metrics.converged_step)},
+          {"fraction_within_after_first", OrNull(r.metrics.fraction_within_after_first)},
+          {"median_error_xy_m", OrNull(r.metrics.median_error_xy_m)},
+          {"final",
+           {{"x_m", OrNull(FinalOf(r, &Pose2::x))},
+            {"y_m", OrNull(FinalOf(r, &Pose2::y))},
+            {"theta_rad", OrNull(FinalOf(r, &Pose2::theta))}}},
+          {"mode_first_collapsed_step", OrNull(r.mode.first_collapsed_step)},
+          {"mode_fraction_collapsed_after_first", OrNull(r.mode.fraction_collapsed_after_first)}};
+}
+
 nlohmann::json ResolutionRowsJson(const std::vector<ResolutionRow>& rows) {
   nlohmann::json grid_rows = nlohmann::json::array();
-  for (const ResolutionRow& r : rows) {
-    grid_rows.push_back(
-        {{"xy_res_m", r.xy_res},
-         {"angles", r.angles},
-         {"nx", r.nx},
-         {"ny", r.ny},
-         {"cells", r.cells},
-         {"status", r.status()},
-         {"representation", r.representation},
-         {"note", r.note},
-         {"memory_mb", r.memory_mb},
-         {"peak_rss_mb", OrNull(r.peak_rss_mb)},
-         {"per_update_ms", OrNull(r.per_update_ms())},
-         {"first_updates_ms", OrNull(r.first_updates_ms)},
-         {"model_s", OrNull(TimingOf(r, &LocalizeSummary::Timing::model_s))},
-         {"total_s", OrNull(TimingOf(r, &LocalizeSummary::Timing::total_s))},
-         {"steps", r.steps},
-         {"first_within_step", OrNull(r.metrics.first_within_step)},
-         {"converged_step", OrNull(r.metrics.converged_step)},
-         {"fraction_within_after_first", OrNull(r.metrics.fraction_within_after_first)},
-         {"median_error_xy_m", OrNull(r.metrics.median_error_xy_m)},
-         {"final",
-          {{"x_m", OrNull(FinalOf(r, &Pose2::x))},
-           {"y_m", OrNull(FinalOf(r, &Pose2::y))},
-           {"theta_rad", OrNull(FinalOf(r, &Pose2::theta))}}},
-         {"mode_first_collapsed_step", OrNull(r.mode.first_collapsed_step)},
-         {"mode_fraction_collapsed_after_first", OrNull(r.mode.fraction_collapsed_after_first)}});
-  }
+  for (const ResolutionRow& r : rows) grid_rows.push_back(ResolutionRowJson(r));
   return grid_rows;
 }
 

@@ -17,6 +17,10 @@ namespace amloc {
 // Writes the rows to `path` as resolutions.csv (one row per grid, notes quoted).
 Status WriteResolutionCsv(const std::string& path, const std::vector<ResolutionRow>& rows);
 
+// Returns the row as an entry of the summary's `grids`: every figure of the row's
+// outputs, exact (what a grid's record holds).
+nlohmann::json ResolutionRowJson(const ResolutionRow& row);
+
 // Returns the rows as the summary's `grids` array.
 nlohmann::json ResolutionRowsJson(const std::vector<ResolutionRow>& rows);
 

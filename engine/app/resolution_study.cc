@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <vector>
 
-#include "engine/app/resolution_report.h"
+#include "engine/app/resolution_assembly.h"
+#include "engine/app/shard_recorder.h"
 #include "engine/common/stopwatch.h"
-#include "engine/io/atomic_file.h"
 #include "engine/io/directory.h"
 #include "engine/log/scan_reader.h"
 #include "engine/world/memory_budget.h"
@@ -74,6 +75,47 @@ void RecordRun(const LocalizeSummary& s, ResolutionRow& row) {
   row.final_pose = s.final_pose;
 }
 
+// Runs global localization on `row`'s grid (`steps` updates, under the memory
+// `limit`) and fills the row with what it found and measured, or marks it refused
+// when the run is refused for memory; `tell` hears each update and warning.
+Status RunGrid(const LocalizeOptions& base, std::uint64_t limit,
+               const std::function<void(int step, const std::string& message)>& tell,
+               ResolutionRow& row) {
+  LocalizeOptions run = base;
+  run.world.xy_res = row.xy_res;
+  run.world.angles = row.angles;
+  run.world.memory_limit_bytes = limit;
+  run.outputs = LocalizeOutputs();
+  // Updates 2–6 are timed from the progress events: the belief is still spread.
+  std::vector<double> step_times;
+  const Stopwatch run_time;
+  const ProgressCallback on_step = [&](const LocalizeProgress& p) {
+    if (p.stage == LocalizeProgress::Stage::kStep) {
+      if (p.step <= 6) step_times.push_back(run_time.Seconds());
+      tell(p.step, "");
+    } else if (p.stage == LocalizeProgress::Stage::kWarning) {
+      tell(p.step, p.message);
+    }
+  };
+  ResetPeakResident();
+  const std::uint64_t rss_before = PeakResidentSinceReset();
+  Result<LocalizeSummary> summary = RunLocalize(run, on_step);
+  if (!summary.ok()) {
+    if (summary.error().code != ErrorCode::kRefusedMemory) return summary.error();
+    row.refused = true;
+    row.note = summary.error().Message();
+    return Status();
+  }
+  const std::uint64_t peak = PeakResidentSinceReset();
+  row.peak_rss_mb = peak > 0 && rss_before > 0 ? peak / 1048576.0 : summary.value().peak_rss_mb;
+  RecordRun(summary.value(), row);
+  if (step_times.size() >= 2) {
+    row.first_updates_ms =
+        1000.0 * (step_times.back() - step_times.front()) / (step_times.size() - 1);
+  }
+  return Status();
+}
+
 }  // namespace
 
 Result<ResolutionStudyResult> RunResolutionStudy(const ResolutionStudyOptions& options,
@@ -95,73 +137,46 @@ Result<ResolutionStudyResult> RunResolutionStudy(const ResolutionStudyOptions& o
 
   std::vector<ResolutionRow> rows = PlanGrids(options, map.value(), rig.value());
   const int runs = static_cast<int>(rows.size());
-  for (int index = 0; index < runs; ++index) {
-    ResolutionRow& row = rows[index];
+  Result<ShardRecorder> shard =
+      ShardRecorder::Begin(options.shard, options.out_dir, options.base.world.map_path,
+                           options.base.seed, runs, "grids ({xy_res} x {angles})");
+  if (!shard.ok()) return shard.error();
+  for (int grid : shard.value().runs()) {
+    ResolutionRow& row = rows[grid - 1];
     const std::string label = GridLabel(row.xy_res, row.angles);
     const auto tell = [&](int step, const std::string& message) {
-      if (progress) progress(StudyProgress{index + 1, runs, label, step, steps, message});
+      if (progress) progress(StudyProgress{grid, runs, label, step, steps, message});
     };
-    if (row.refused) {
-      tell(steps, "refused: " + row.note);
-      continue;
+    if (!row.refused) {
+      Status ran = RunGrid(options.base, limit, tell, row);
+      if (!ran.ok()) return ran.error();
     }
-    LocalizeOptions run = options.base;
-    run.world.xy_res = row.xy_res;
-    run.world.angles = row.angles;
-    run.world.memory_limit_bytes = limit;
-    run.outputs = LocalizeOutputs();
-    // Updates 2–6 are timed from the progress events: the belief is still spread.
-    std::vector<double> step_times;
-    const Stopwatch run_time;
-    const ProgressCallback on_step = [&](const LocalizeProgress& p) {
-      if (p.stage == LocalizeProgress::Stage::kStep) {
-        if (p.step <= 6) step_times.push_back(run_time.Seconds());
-        tell(p.step, "");
-      } else if (p.stage == LocalizeProgress::Stage::kWarning) {
-        tell(p.step, p.message);
-      }
-    };
-    ResetPeakResident();
-    const std::uint64_t rss_before = PeakResidentSinceReset();
-    Result<LocalizeSummary> summary = RunLocalize(run, on_step);
-    if (!summary.ok()) {
-      if (summary.error().code != ErrorCode::kRefusedMemory) return summary.error();
-      row.refused = true;
-      row.note = summary.error().Message();
-      tell(steps, "refused: " + row.note);
-      continue;
-    }
-    const std::uint64_t peak = PeakResidentSinceReset();
-    row.peak_rss_mb = peak > 0 && rss_before > 0 ? peak / 1048576.0 : summary.value().peak_rss_mb;
-    RecordRun(summary.value(), row);
-    if (step_times.size() >= 2) {
-      row.first_updates_ms =
-          1000.0 * (step_times.back() - step_times.front()) / (step_times.size() - 1);
-    }
+    if (row.refused) tell(steps, "refused: " + row.note);
+    Status written = WriteResolutionRecord(options.out_dir, grid, row);
+    if (!written.ok()) return written.error();
+    shard.value().AddFile(RunRecordName(grid));
   }
 
-  Status written = WriteResolutionCsv(options.out_dir + "/resolutions.csv", rows);
-  if (!written.ok()) return written.error();
-  ResolutionStudyResult result;
-  result.fits = FitResolutionRows(rows);
-  result.updates_per_grid = steps;
-  nlohmann::json& summary = result.summary;
-  summary["map"] = options.base.world.map_path;
-  summary["log"] = input.log_path;
-  summary["sensor"] = SensorKindName(options.base.world.sensor);
-  summary["beams"] = rig.value().beams.size();
-  summary["updates_per_grid"] = steps;
-  summary["memory_limit_gb"] = limit / 1073741824.0;
-  summary["fit"] = ResolutionFitsJson(result.fits);
-  summary["grids"] = ResolutionRowsJson(rows);
-  summary["plots"] = WriteResolutionPlots(
-      options.out_dir, rows, options.figure_format, [&](const std::string& message) {
-        if (progress) progress(StudyProgress{runs, runs, "", steps, steps, message});
-      });
-  written = WriteTextFileAtomically(options.out_dir + "/summary.json", summary.dump(2) + "\n");
-  if (!written.ok()) return written.error();
-  result.rows = std::move(rows);
-  return result;
+  const nlohmann::json settings = {{"map", options.base.world.map_path},
+                                   {"log", input.log_path},
+                                   {"sensor", SensorKindName(options.base.world.sensor)},
+                                   {"beams", rig.value().beams.size()},
+                                   {"updates_per_grid", steps},
+                                   {"memory_limit_gb", limit / 1073741824.0}};
+  if (shard.value().sharded()) {
+    Status finished = shard.value().Finish(settings);
+    if (!finished.ok()) return finished.error();
+    ResolutionStudyResult result;
+    result.updates_per_grid = steps;
+    result.summary = settings;
+    return result;
+  }
+  return AssembleResolutionStudy(options.out_dir, runs, settings, options.figure_format,
+                                 [&](const std::string& message) {
+                                   if (progress) {
+                                     progress(StudyProgress{runs, runs, "", steps, steps, message});
+                                   }
+                                 });
 }
 
 }  // namespace amloc

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/app/localize_run.h"
+#include "engine/app/shard.h"
 #include "engine/app/study_progress.h"
 #include "engine/common/status.h"
 #include "engine/io/figure.h"
@@ -21,6 +22,7 @@ struct ResolutionStudyOptions {
   std::vector<int> angles;
   std::string out_dir;  // resolutions.csv, summary.json and the plots go here
   FigureFormat figure_format = FigureFormat::kPng;  // of the plots
+  std::optional<ShardRequest> shard;                // set: run this shard's grids only (shard.h)
 };
 
 // One grid of the study: a row of resolutions.csv.
@@ -66,12 +68,15 @@ struct ResolutionStudyResult {
 };
 
 // Runs global localization (RunLocalize, in this process) on every grid of
-// xy_res × angles, smallest first; a grid over the memory limit becomes a row
-// marked "refused" with the figure it needs. Writes into out_dir
-// resolutions.csv, summary.json (the rows and the fitted log–log slopes of time
-// and memory against cells), time_vs_cells.png, memory_vs_cells.png and
-// accuracy_vs_resolution.png (mode collapse when the log has no truth). Returns
-// the rows and fits. Errors: an unreadable map or log, an output that cannot be written.
+// xy_res × angles, smallest first (grid g is the g-th); a grid over the memory
+// limit becomes a row marked "refused" with the figure it needs. Writes into
+// out_dir a record per grid (run_NN.json), then, unsharded, resolutions.csv,
+// summary.json (the rows and the fitted log–log slopes of time and memory
+// against cells), time_vs_cells.png, memory_vs_cells.png and
+// accuracy_vs_resolution.png (mode collapse when the log has no truth),
+// returning the rows and fits; sharded, only its grids' records and its
+// manifest, returning no rows. Errors: an unreadable map or log, an output that
+// cannot be written, more shards than grids.
 Result<ResolutionStudyResult> RunResolutionStudy(const ResolutionStudyOptions& options,
                                                  const StudyProgressCallback& progress);
 

@@ -1,7 +1,10 @@
 #!/bin/bash
 # `--shard K/N` and `amloc merge`: three shards of a small active-sensing
-# experiment, two of an active-navigation one and two of an active-sensing
-# study over the Intel log, merged, give the unsharded run's files byte for byte (apart from the per-run timings of navigation); a
+# experiment, two of an active-navigation one, two of an active-sensing study,
+# and two and three of a resolution study over the Intel log, merged, give the
+# unsharded run's files byte for byte, apart from what each run measured of its
+# machine (the per-run timings of navigation; the times and peak RSS of each
+# grid, with the plots drawn from them); a
 # complete shard rerun does nothing; bad --shard values and shards that do not
 # fit together are refused, naming what is wrong.
 #
@@ -23,6 +26,16 @@ expect_fail() {
   if [[ $got != "$code" ]] || ! grep -q -e "$pattern" err.txt; then
     echo "expected exit $code and '$pattern' from: $*"; cat err.txt; exit 1
   fi
+}
+
+# What a run measures of its machine, as the JSON files name it: times and peak RSS.
+measured='"(peak_rss_mb|per_update_ms|first_updates_ms|model_s|total_s)(_vs_cells_slope)?":'
+# Compares the JSON files $1 and $2 (written with one field a line) but for measured fields.
+cmp_unmeasured_json() { cmp <(grep -Ev "$measured" "$1") <(grep -Ev "$measured" "$2"); }
+# Compares the resolutions.csv files $1 and $2 but for their measured columns, 9-13.
+cmp_resolutions_csv() {
+  [[ $(head -1 "$1" | cut -d, -f9-13) == peak_rss_mb,per_update_ms,first_updates_ms,model_s,total_s ]]
+  cmp <(cut -d, -f1-8,14- "$1") <(cut -d, -f1-8,14- "$2")
 }
 
 sensing=(experiment active-sensing --map "$maps/corridor.yaml" --runs 5 --steps 6 --xy-res 0.4
@@ -66,4 +79,36 @@ grep -q "shard 1/2: random from scan" t1.txt
 "$amloc" merge --out study_merged t1 t0 > /dev/null
 diff <(ls study_full) <(ls study_merged)
 for f in study_full/*; do cmp "$f" "study_merged/${f#study_full/}"; done
+
+# Four grids, smallest first; 0.25 m x 36 is over the memory limit (a refused row).
+resolutions=(study resolutions --map "$maps/intel/intel.yaml" --log "$log" --xy-res 0.5,0.25
+             --angles 12,36 --max-steps 8 --memory-limit-gb 0.004)
+"$amloc" "${resolutions[@]}" --out res_full > /dev/null 2>&1
+grep -q ",refused," res_full/resolutions.csv
+for n in 2 3; do
+  dirs=()
+  for ((k = 0; k < n; ++k)); do
+    "$amloc" "${resolutions[@]}" --shard "$k/$n" --out "r${n}_$k" > "r${n}_$k.txt" 2>&1
+    dirs+=("r${n}_$k")
+  done
+  "$amloc" merge --out "res_merged$n" "${dirs[@]}" > /dev/null
+  diff <(ls res_full) <(ls "res_merged$n")
+  for f in res_full/*; do
+    case $f in
+      *_vs_cells.png) ;;  # drawn from the measured times and peak RSS
+      *.csv) cmp_resolutions_csv "$f" "res_merged$n/${f#res_full/}" ;;
+      *.json) cmp_unmeasured_json "$f" "res_merged$n/${f#res_full/}" ;;
+      *) cmp "$f" "res_merged$n/${f#res_full/}" ;;
+    esac
+  done
+done
+grep -q "shard 1/3 done" r3_1.txt
+"$amloc" "${resolutions[@]}" --shard 1/3 --out r3_1 2> again.txt
+grep -q "shard 1/3 in r3_1 is complete: nothing to do" again.txt
+expect_fail 3 "missing shard(s) 1/3 of study resolutions" "$amloc" merge --out m r3_0 r3_2
+expect_fail 3 "shard 1/3 in s1 does not fit shard 0/2 in r2_0: the command differs" \
+  "$amloc" merge --out m r2_0 s1
+expect_fail 3 "more shards (5) than grids (--xy-res x --angles) (4)" \
+  "$amloc" "${resolutions[@]}" --shard 0/5 --out x
+
 echo "shards merged byte for byte"

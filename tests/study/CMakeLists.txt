@@ -6,6 +6,7 @@ amloc_add_test(study_test
     recovery_test.cc
     shard_test.cc
     gaussian_run_test.cc
+    study_shard_test.cc
     study_test.cc
   LIBS amloc_test_support)
 target_compile_definitions(study_test PRIVATE AMLOC_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
