@@ -31,6 +31,7 @@ std::string FlagForField(const std::string& field) {
       {"range_bin", "--range-bin"},
       {"readings", "--readings"},
       {"reconnect", "--reconnect"},
+      {"recoveries", "--recovery"},
       {"representation", "--representation"},
       {"resume", "--resume"},
       {"runs", "--runs"},

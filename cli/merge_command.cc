@@ -13,6 +13,7 @@
 #include "cli/shard_options.h"
 #include "cli/study_reports.h"
 #include "engine/app/active_sensing_assembly.h"
+#include "engine/app/kidnap_assembly.h"
 #include "engine/app/navigation_assembly.h"
 #include "engine/app/resolution_assembly.h"
 #include "engine/app/sensing_assembly.h"
@@ -68,6 +69,13 @@ const std::map<std::string, Assembler>& Assemblers() {
              AssembleResolutionStudy(dir, m.runs, m.settings, format, Warn);
          if (!result.ok()) return result.error();
          PrintResolutionTable(result.value());
+         return Status();
+       }},
+      {kKidnapStudyCommand,  // draws no figures
+       [](const ShardManifest& m, const std::string& dir, FigureFormat) -> Status {
+         Result<KidnapStudyResult> result = AssembleKidnapStudy(dir, m.runs, m.settings);
+         if (!result.ok()) return result.error();
+         PrintKidnapRuns(result.value());
          return Status();
        }},
   };

@@ -16,6 +16,7 @@ inline constexpr const char* kSensingExperimentCommand = "experiment active-sens
 inline constexpr const char* kNavigationExperimentCommand = "experiment active-navigation";
 inline constexpr const char* kActiveSensingStudyCommand = "study active-sensing";
 inline constexpr const char* kResolutionStudyCommand = "study resolutions";
+inline constexpr const char* kKidnapStudyCommand = "study kidnap";
 
 // Returns the shard in `text` ("K/N", 0 <= K < N), or an error message.
 Result<ShardSpec> ParseShard(const std::string& text);

@@ -14,9 +14,8 @@
 #include "cli/study_reports.h"
 #include "cli/validators.h"
 #include "engine/app/active_sensing_study.h"
+#include "engine/app/kidnap_study.h"
 #include "engine/app/resolution_study.h"
-#include "engine/io/directory.h"
-#include "engine/log/log_surgery.h"
 #include "engine/net/interrupt.h"
 
 namespace amloc::cli {
@@ -65,9 +64,11 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_{};
 };
 
-// Parses "0.4,0.2,0.1" into numbers; an error names `field`.
+// Parses "0.4,0.2,0.1" into numbers, each `what` (its test `is`); an error names
+// `field` and the item at fault.
 template <typename T>
-Result<std::vector<T>> ParseList(const std::string& text, const std::string& field) {
+Result<std::vector<T>> ParseList(const std::string& text, const std::string& field,
+                                 const std::string& what, bool (*is)(T)) {
   std::vector<T> values;
   std::stringstream in(text);
   std::string item;
@@ -75,13 +76,19 @@ Result<std::vector<T>> ParseList(const std::string& text, const std::string& fie
     if (item.empty()) continue;
     std::istringstream number(item);
     T value{};
-    if (!(number >> value) || !number.eof() || !(value > T(0))) {
-      return MakeError("", 0, field, "not a positive number: '" + item + "'");
+    if (!(number >> value) || !number.eof() || !is(value)) {
+      return MakeError("", 0, field, "not " + what + ": '" + item + "'");
     }
     values.push_back(value);
   }
   if (values.empty()) return MakeError("", 0, field, "empty list");
   return values;
+}
+
+// Returns whether `value` is above zero.
+template <typename T>
+bool IsPositive(T value) {
+  return value > T(0);
 }
 
 struct StudyArgs {
@@ -96,7 +103,7 @@ struct StudyArgs {
   int runs = 4;
   int readings = 60;
   std::string starts;
-  std::optional<ShardSpec> shard;                   // of active-sensing and resolutions
+  std::optional<ShardSpec> shard;                   // of every study but representations
   FigureFormat figure_format = FigureFormat::kPng;  // resolutions and active-sensing
   // kidnap
   std::string first = "0:25", second = "35:60";
@@ -132,9 +139,11 @@ int RunResolutions(StudyArgs& args, const CLI::App& command) {
   study.base = args.options;
   study.out_dir = args.out_dir;
   study.figure_format = args.figure_format;
-  Result<std::vector<double>> res = ParseList<double>(args.xy_res, "--xy-res");
+  Result<std::vector<double>> res =
+      ParseList<double>(args.xy_res, "--xy-res", "a positive number", IsPositive);
   if (!res.ok()) return ReportError(res.error());
-  Result<std::vector<int>> angles = ParseList<int>(args.angles, "--angles");
+  Result<std::vector<int>> angles =
+      ParseList<int>(args.angles, "--angles", "a positive number", IsPositive);
   if (!angles.ok()) return ReportError(angles.error());
   study.xy_res = res.value();
   study.angles = angles.value();
@@ -163,16 +172,10 @@ int RunActiveSensing(StudyArgs& args, const CLI::App& command) {
   study.out_dir = args.out_dir;
   study.figure_format = args.figure_format;
   if (!args.starts.empty()) {
-    std::stringstream in(args.starts);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-      std::istringstream number(item);
-      int start = -1;
-      if (!(number >> start) || !number.eof() || start < 0) {
-        return ReportError(MakeError("", 0, "--starts", "not a scan number: '" + item + "'"));
-      }
-      study.start_scans.push_back(start);
-    }
+    Result<std::vector<int>> starts = ParseList<int>(args.starts, "--starts", "a scan number",
+                                                     [](int start) { return start >= 0; });
+    if (!starts.ok()) return ReportError(starts.error());
+    study.start_scans = starts.value();
   }
   auto bar = std::make_shared<ProgressBar>();
   Result<ActiveSensingStudyResult> result =
@@ -222,63 +225,35 @@ Result<SpliceSpec> ParseSplice(const std::string& first, const std::string& seco
   return spec;
 }
 
-int RunKidnap(StudyArgs& args) {
+int RunKidnap(StudyArgs& args, const CLI::App& command) {
+  KidnapStudyOptions study;
+  study.shard = ShardRequestOf(command, kKidnapStudyCommand, args.shard);
+  if (SayIfShardComplete(study.shard, args.out_dir)) return 0;
   Status resolved = ResolveStudy(args);
   if (!resolved.ok()) return ReportError(resolved.error());
   Result<SpliceSpec> spec = ParseSplice(args.first, args.second);
   if (!spec.ok()) return ReportError(spec.error());
-  Status made = EnsureDirectory(args.out_dir, "out_dir");
-  if (!made.ok()) return ReportError(made.error());
-  const std::string log = args.out_dir + "/kidnapped.log";
-  Status written = WriteSplicedLog(args.options.input.log_path, spec.value(), log);
-  if (!written.ok()) return ReportError(written.error());
-  std::vector<double> recoveries;
-  std::stringstream in(args.recoveries);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::istringstream number(item);
-    double epsilon = -1;
-    if (!(number >> epsilon) || !number.eof() || !(epsilon >= 0 && epsilon <= 1)) {
-      return ReportError(MakeError("", 0, "--recoveries", "not a share in [0, 1]: '" + item + "'"));
-    }
-    recoveries.push_back(epsilon);
+  study.base = args.options;
+  study.splice = spec.value();
+  study.out_dir = args.out_dir;
+  Result<std::vector<double>> recoveries =
+      ParseList<double>(args.recoveries, "--recovery", "a number", [](double) { return true; });
+  if (!recoveries.ok()) return ReportError(recoveries.error());
+  study.recoveries = recoveries.value();
+  auto bar = std::make_shared<ProgressBar>();
+  Result<KidnapStudyResult> result = RunKidnapStudy(study, ShardProgress(bar, study.shard));
+  bar->EndLine();
+  if (!result.ok()) return ReportError(result.error());
+  if (study.shard) {
+    SayShardDone(*study.shard, args.out_dir);
+    return 0;
   }
-  const int splice_step = spec.value().first_end - spec.value().first_begin + 1;
-  std::printf("wrote %s: scans %d-%d, then %d-%d carried away (kidnap before update %d)\n",
-              log.c_str(), spec.value().first_begin, spec.value().first_end - 1,
-              spec.value().second_begin, spec.value().second_end - 1, splice_step);
-  for (double epsilon : recoveries) {
-    LocalizeOptions run = args.options;
-    run.input.log_path = log;
-    run.recovery = epsilon;
-    char name[64];
-    std::snprintf(name, sizeof(name), "/recovery_%g", epsilon);
-    run.outputs.poses_csv = args.out_dir + name + ".csv";
-    run.outputs.summary_json = args.out_dir + name + ".json";
-    std::vector<double> errors;
-    Result<LocalizeSummary> summary = RunLocalize(run, [&](const LocalizeProgress& p) {
-      if (p.stage == LocalizeProgress::Stage::kStep)
-        errors.push_back(p.error_xy_m.value_or(std::nan("")));
-    });
-    if (!summary.ok()) return ReportError(summary.error());
-    // The first update from the splice on after which the estimate stays within xy tolerance.
-    int back = -1;
-    for (int i = static_cast<int>(errors.size()) - 1; i >= splice_step - 1; --i) {
-      if (!(errors[i] <= args.options.tolerance.xy_m)) break;
-      back = i + 1;
-    }
-    std::printf("recovery %-5g: error before the kidnap %.2f m, ", epsilon,
-                splice_step >= 2 ? errors[splice_step - 2] : std::nan(""));
-    if (back > 0) {
-      std::printf("back within %.1f m from update %d (%d updates after it)",
-                  args.options.tolerance.xy_m, back, back - splice_step);
-    } else {
-      std::printf("not back within %.1f m by the end", args.options.tolerance.xy_m);
-    }
-    std::printf(", final error %.2f m, %.1f s (%.1f ms per update, %s belief)\n",
-                errors.empty() ? std::nan("") : errors.back(), summary.value().timing.total_s,
-                summary.value().timing.per_update_ms, summary.value().representation.name.c_str());
-  }
+  std::printf(
+      "wrote %s/kidnapped.log: scans %d-%d, then %d-%d carried away (kidnap before update "
+      "%d)\n",
+      args.out_dir.c_str(), study.splice.first_begin, study.splice.first_end - 1,
+      study.splice.second_begin, study.splice.second_end - 1, result.value().splice_step);
+  PrintKidnapRuns(result.value());
   return 0;
 }
 
@@ -347,10 +322,12 @@ CommandRunner AddStudyCommand(CLI::App& app) {
   common(kid, *kidnap);
   kid->add_option("--first", kidnap->first, "First piece: scans BEGIN:END (0-based, END excluded)");
   kid->add_option("--second", kidnap->second, "Second piece, where the robot is carried to");
-  kid->add_option("--recovery", kidnap->recoveries, "Comma-separated recovery shares to compare");
+  kid->add_option("--recovery", kidnap->recoveries,
+                  "Comma-separated recovery shares to compare, a run each");
   kidnap->options.world.representation = Representation::kAuto;
   AddChoice(*kid, "--representation", kidnap->options.world.representation, kRepresentationNames,
             "Belief: dense, adaptive or auto (dense when it fits --memory-limit-gb)");
+  AddShardOption(*kid, kidnap->shard);
 
   CommandRunner representations = AddRepresentationsStudy(*study);
 
@@ -360,7 +337,7 @@ CommandRunner AddStudyCommand(CLI::App& app) {
     const int compared = representations();
     if (compared >= 0) return compared;
     if (*active) return RunActiveSensing(*sensing, *active);
-    return RunKidnap(*kidnap);
+    return RunKidnap(*kidnap, *kid);
   };
 }
 

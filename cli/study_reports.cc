@@ -1,5 +1,7 @@
 #include "cli/study_reports.h"
 
+#include <cmath>
+
 namespace amloc::cli {
 
 void PrintResolutionTable(const ResolutionStudyResult& result) {
@@ -29,6 +31,22 @@ void PrintResolutionTable(const ResolutionStudyResult& result) {
       ")\n(fix: first update within tolerance; within: share of updates within after it;\n"
       " median: median error in m; 1-mode: first update with >= 0.9 of the mass in one\n"
       " mode; after: share of updates in one mode after it)\n");
+}
+
+void PrintKidnapRuns(const KidnapStudyResult& result) {
+  for (const KidnapRun& run : result.runs) {
+    std::printf("recovery %-5g: error before the kidnap %.2f m, ", run.recovery,
+                run.error_before_m.value_or(std::nan("")));
+    if (run.back_step) {
+      std::printf("back within %.1f m from update %d (%d updates after it)", result.tolerance_xy_m,
+                  *run.back_step, *run.back_step - result.splice_step);
+    } else {
+      std::printf("not back within %.1f m by the end", result.tolerance_xy_m);
+    }
+    std::printf(", final error %.2f m, %.1f s (%.1f ms per update, %s belief)\n",
+                run.final_error_m.value_or(std::nan("")), run.total_s, run.per_update_ms,
+                run.representation.c_str());
+  }
 }
 
 }  // namespace amloc::cli

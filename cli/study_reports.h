@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "engine/app/kidnap_assembly.h"
 #include "engine/app/resolution_study.h"
 
 namespace amloc::cli {
@@ -23,6 +24,10 @@ void PrintOptional(const char* format, const std::optional<T>& value) {
 // Prints a row per grid (size, memory, time, accuracy; refusals with their
 // reason) and the log–log slopes of time against cells.
 void PrintResolutionTable(const ResolutionStudyResult& result);
+
+// Prints a line per recovery share: the error before the kidnap, whether and when
+// the estimate came back within the tolerance, the final error and the time.
+void PrintKidnapRuns(const KidnapStudyResult& result);
 
 }  // namespace amloc::cli
 

@@ -6,6 +6,8 @@ add_library(amloc_app
   belief_model.cc
   entropy_run.cc
   json_file.cc
+  kidnap_assembly.cc
+  kidnap_study.cc
   localize_checkpoint.cc
   localize_filter.cc
   localize_outputs.cc

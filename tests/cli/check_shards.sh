@@ -1,10 +1,10 @@
 #!/bin/bash
 # `--shard K/N` and `amloc merge`: three shards of a small active-sensing
 # experiment, two of an active-navigation one, two of an active-sensing study,
-# and two and three of a resolution study over the Intel log, merged, give the
-# unsharded run's files byte for byte, apart from what each run measured of its
-# machine (the per-run timings of navigation; the times and peak RSS of each
-# grid, with the plots drawn from them); a
+# two and three of a resolution study and two of a kidnap study over the Intel
+# log, merged, give the unsharded run's files byte for byte, apart from what
+# each run measured of its machine (the per-run timings of navigation; the times
+# and peak RSS of each grid or recovery share, with the plots drawn from them); a
 # complete shard rerun does nothing; bad --shard values and shards that do not
 # fit together are refused, naming what is wrong.
 #
@@ -111,4 +111,20 @@ expect_fail 3 "shard 1/3 in s1 does not fit shard 0/2 in r2_0: the command diffe
 expect_fail 3 "more shards (5) than grids (--xy-res x --angles) (4)" \
   "$amloc" "${resolutions[@]}" --shard 0/5 --out x
 
+kidnap=(study kidnap --map "$maps/intel/intel.yaml" --log "$log" --first 0:12 --second 35:47
+        --xy-res 0.4 --angles 36 --recovery 0,0.05)
+"$amloc" "${kidnap[@]}" --out kid_full > kid_full.txt 2>&1
+for k in 0 1; do "$amloc" "${kidnap[@]}" --shard "$k/2" --out "k$k" > /dev/null 2>&1; done
+"$amloc" merge --out kid_merged k1 k0 > kid_merged.txt
+diff <(ls kid_full) <(ls kid_merged)
+for f in kid_full/*; do
+  case $f in
+    *.json) cmp_unmeasured_json "$f" "kid_merged/${f#kid_full/}" ;;
+    *) cmp "$f" "kid_merged/${f#kid_full/}" ;;
+  esac
+done
+# merge prints the unsharded study's line per share (the times apart).
+untimed() { grep "^recovery" "$1" | sed 's/, [0-9.]* s (.*//'; }
+[[ $(untimed kid_full.txt | wc -l) == 2 ]]
+diff <(untimed kid_full.txt) <(untimed kid_merged.txt)
 echo "shards merged byte for byte"

@@ -1,12 +1,14 @@
 // Sharded studies: shards of the resolution study, split in 2 and in 3, merge
 // into the unsharded study but for what each grid measured of its machine (times
-// and peak RSS, kept per grid); a missing shard is refused by name.
+// and peak RSS, kept per grid); a missing shard is refused by name; the kidnap
+// study refuses a recovery share it cannot run.
 #include <catch2/catch.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "engine/app/kidnap_study.h"
 #include "engine/app/resolution_assembly.h"
 #include "engine/app/resolution_study.h"
 #include "tests/support/files.h"
@@ -148,6 +150,24 @@ TEST_CASE("a resolution study refuses more shards than grids") {
   REQUIRE_FALSE(result.ok());
   CHECK(result.error().field == "shard");
   CHECK_THAT(result.error().Message(), Catch::Contains("more shards (5) than grids"));
+}
+
+TEST_CASE("the kidnap study refuses a share outside [0, 1] or given twice") {
+  TempDir tmp("amloc_study_shard");
+  KidnapStudyOptions study;
+  study.base = test::IntelLaserOptions(test::IntelLogPath(), 0.4, 36);
+  study.splice = SpliceSpec{0, 10, 35, 45};
+  study.out_dir = tmp.path();
+  for (const auto& [shares, message] :
+       {std::pair<std::vector<double>, std::string>{{0, 1.5}, "not a share in [0, 1]: 1.5"},
+        {{0.05, 0, 0.05}, "0.05 given twice"},
+        {{}, "no recovery share"}}) {
+    study.recoveries = shares;
+    Result<KidnapStudyResult> result = RunKidnapStudy(study, {});
+    REQUIRE_FALSE(result.ok());
+    CHECK(result.error().field == "recoveries");
+    CHECK_THAT(result.error().message, Catch::Contains(message));
+  }
 }
 
 }  // namespace
