@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
+#include "cli/shard_options.h"
 #include "cli/validators.h"
 #include "engine/app/representation_comparison.h"
 #include "engine/io/atomic_file.h"
@@ -123,6 +124,9 @@ CommandRunner AddRepresentationsStudy(CLI::App& study) {
                    "Uniform share mixed into both beliefs each update (0 = off)")
       ->check(CLI::Range(0.0, 1.0));
   AddToleranceOptions(*command, args->options.tolerance);
+  AddShardRefusal(*command,
+                  "the study is one run: the dense and the adaptive belief step through the "
+                  "log together, compared at every update");
   return RunWhenChosen(command, args, &RunRepresentations);
 }
 

@@ -37,6 +37,14 @@ void AddShardOption(CLI::App& command, std::optional<ShardSpec>& shard) {
           ""));
 }
 
+void AddShardRefusal(CLI::App& command, const std::string& why) {
+  command.add_option("--shard")
+      ->description("Not offered: " + why)
+      ->type_name("K/N")
+      ->check(CLI::Validator(
+          [why](std::string&) -> std::string { return "cannot be sharded: " + why; }, ""));
+}
+
 std::optional<ShardRequest> ShardRequestOf(const CLI::App& command, const std::string& name,
                                            const std::optional<ShardSpec>& shard) {
   if (!shard) return std::nullopt;

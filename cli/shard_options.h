@@ -24,6 +24,9 @@ Result<ShardSpec> ParseShard(const std::string& text);
 // Adds --shard K/N to `command`, storing the parsed shard in `shard`.
 void AddShardOption(CLI::App& command, std::optional<ShardSpec>& shard);
 
+// Adds --shard K/N to `command`, which cannot be sharded: it is refused with `why`.
+void AddShardRefusal(CLI::App& command, const std::string& why);
+
 // Returns the request of a sharded run of `command` (named `name`): the shard and
 // every option's value but --out, --shard, --threads and --help; nullopt without
 // `shard`.

@@ -154,10 +154,15 @@ add_test(NAME "cli: navigate_adaptive"
                  -DWORK_DIR=${AMLOC_CLI_WORK}/navigate_adaptive
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_navigate_adaptive.cmake)
 
-# `--shard K/N` and `amloc merge`: merged shards are the unsharded run byte for byte;
-# bad shards and shards that do not fit together are refused by name.
+# `--shard K/N` and `amloc merge`: merged shards are the unsharded run byte for byte
+# (what each run measured apart); bad shards and shards that do not fit together are
+# refused by name.
 amloc_cli_test(merge_help EXPECT zero ARGS merge --help
   STDOUT "--out" "shards")
+# The representations study is one run: --shard is refused, saying why.
+amloc_cli_test(representations_shard_refused EXPECT nonzero
+  ARGS study representations --map ${AMLOC_CLI_MAP} --log ${AMLOC_CLI_LOG} --out out --shard 0/2
+  STDERR "--shard: cannot be sharded: the study is one run")
 add_test(NAME "cli: shards_merged"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_shards.sh $<TARGET_FILE:amloc>
                  ${PROJECT_SOURCE_DIR}/maps ${AMLOC_CLI_LOG} ${AMLOC_CLI_WORK}/shards_merged)
