@@ -1,12 +1,16 @@
 #!/bin/bash
-# Submits a sharded amloc experiment to Slurm: a job array of N shards
+# Submits a sharded amloc experiment or study to Slurm: a job array of N shards
 # (experiment.sbatch) and a merge job that runs once every shard succeeded,
 # writing the outputs of one unsharded run into OUT_DIR (the shards go to
-# OUT_DIR/shards/shard_K). Prints the two job ids.
+# OUT_DIR/shards/shard_K). Prints the two job ids. The commands that take
+# --shard: experiment active-sensing|active-navigation and study
+# active-sensing|resolutions|kidnap.
 #
 #   scripts/slurm/submit.sh N OUT_DIR AMLOC AMLOC_ARGS…
 #   e.g. scripts/slurm/submit.sh 8 results/sensing build/cli/amloc \
 #          experiment active-sensing --map maps/corridor.yaml --runs 48
+#        scripts/slurm/submit.sh 3 results/grids build/cli/amloc \
+#          study resolutions --map M.yaml --log L --xy-res 0.4,0.2,0.1 --angles 72
 #
 # Extra sbatch options (partition, time, account) go in SBATCH_OPTIONS.
 set -euo pipefail
