@@ -8,9 +8,14 @@ doors). World coordinates are metres; the YAML origin places the map so that
 
 Run from anywhere: `python3 maps/make_maps.py [OUT_DIR]` (default: this folder).
 The output is deterministic, so regenerating gives byte-identical files.
+`python3 maps/make_maps.py --office-variant N [OUT_DIR]` writes only office_vN
+(and office_vN.rooms.yaml): the office floor with its doors, screens and furniture
+drawn from seed N, under the same rules (every office alike from the corridor, the
+bare floor point-symmetric, the furniture hidden behind the screen).
 The 1 km campus (0.1 m per pixel, 10^8 pixels) has its own generator, make_campus.py.
 """
 import os
+import random
 import struct
 import sys
 import zlib
@@ -169,6 +174,9 @@ def corridor(out):
 # "the robot must move into one of the offices"); tests/sim/office_map_test.cc
 # checks that no corridor pose sees any furniture. Room-local metres: x right along
 # the corridor, y away from it; the interior is 3.8 x 4.0, its door at x 1.45-2.35.
+# A south room is the point image of a north one, so its local x is mirrored.
+ROOM_W, ROOM_D, DOOR_W = 3.8, 4.0, 0.9
+DOOR_LEFT = 1.45
 SCREEN = (0.9, 0.9, 2.9, 1.05)
 
 # Furniture per office, in the same local metres, all at y >= 2.5: beyond what the
@@ -189,8 +197,77 @@ ROOM_FURNITURE = {
 }
 
 
-def office(out):
+def on_grid(v):
+    """Rounds metres to the pixel grid, so a floor and its point image match pixel for pixel."""
+    return round(round(v / RES) * RES, 4)
+
+
+def hidden_from_door(px, py, door_left, screen):
+    """Whether no straight line from room-local point (px, py) through the doorway misses
+    the screen. Every viewpoint (the door's 0.15 m channel, the ring of a robot standing in
+    it, reaching 0.2 m into the room) lies in a convex hull; the lines through (px, py) and
+    the hull cross the screen's far face in an interval spanned by the hull's corners, so
+    the point is hidden when every corner's line crosses that face on the screen (taken a
+    pixel narrower each side: pixels, not the box, block)."""
+    sx0, sy0, sx1, sy1 = screen
+    if py <= sy1:
+        return False
+    d = door_left
+    corners = [(d, -0.15), (d + DOOR_W, -0.15), (d + DOOR_W, 0.0), (d + DOOR_W - 0.05, 0.2),
+               (d + 0.05, 0.2), (d, 0.0)]
+    for cx, cy in corners:
+        x = px + (cx - px) * (py - sy1) / (py - cy)
+        if not sx0 + RES <= x <= sx1 - RES:
+            return False
+    return True
+
+
+def random_furniture(rng, door_left, screen):
+    """One or two boxes against the back or a side wall, each wholly hidden from the door,
+    with 0.7 m of passage behind the screen and 0.5 m between boxes."""
+    boxes = []
+    for _ in range(rng.choice((1, 2))):
+        for _ in range(500):
+            w, depth = on_grid(rng.uniform(0.4, 1.6)), on_grid(rng.uniform(0.25, 0.6))
+            wall = rng.choice(("back", "left", "right"))
+            if wall == "back":
+                x0 = on_grid(rng.uniform(0, ROOM_W - w))
+                box = (x0, ROOM_D - depth, x0 + w, ROOM_D)
+            else:
+                y0 = on_grid(rng.uniform(screen[3] + 0.7, ROOM_D - w))
+                x0 = 0.0 if wall == "left" else ROOM_W - depth
+                box = (x0, y0, x0 + depth, y0 + w)
+            if box[1] < screen[3] + 0.7 or box[3] > ROOM_D or box[2] > ROOM_W:
+                continue
+            if any(box[0] < b[2] + 0.5 and b[0] < box[2] + 0.5 and
+                   box[1] < b[3] + 0.5 and b[1] < box[3] + 0.5 for b in boxes):
+                continue
+            points = [(box[0] - RES + i * RES, box[1] - RES + j * RES)
+                      for i in range(int(round((box[2] - box[0]) / RES)) + 3)
+                      for j in range(int(round((box[3] - box[1]) / RES)) + 3)]
+            if all(hidden_from_door(x, y, door_left, screen) for x, y in points):
+                boxes.append(tuple(round(v, 4) for v in box))
+                break
+    return boxes
+
+
+def office_variant_layout(variant):
+    """The door, screen and furniture of office variant `variant`, drawn from its seed."""
+    rng = random.Random(variant)
+    door_left = on_grid(rng.uniform(0.9, ROOM_W - DOOR_W - 0.9))
+    # The screen overhangs the door by 0.3-0.6 m each side, leaving >= 0.6 m to the walls.
+    left = on_grid(rng.uniform(0.3, min(0.6, door_left - 0.6)))
+    right = on_grid(rng.uniform(0.3, min(0.6, ROOM_W - 0.6 - door_left - DOOR_W)))
+    depth = on_grid(rng.uniform(0.7, 1.2))
+    screen = (on_grid(door_left - left), depth, on_grid(door_left + DOOR_W + right),
+              on_grid(depth + 0.15))
+    furniture = {name: random_furniture(rng, door_left, screen) for name in ROOM_FURNITURE}
+    return door_left, screen, furniture
+
+
+def office(out, map_name="office", door_left=DOOR_LEFT, screen=SCREEN, furniture=None):
     """A 23.8 m corridor between two rows of six offices with 0.9 m doors (paper Fig. 2)."""
+    furniture = ROOM_FURNITURE if furniture is None else furniture
     wall = 0.15
     length, rooms = 24.0, 6
     south_top = 4.0
@@ -204,36 +281,40 @@ def office(out):
             x0, x1 = 4 * i + 0.1, 4 * i + 3.9
             y0, y1 = (north_lo, north_lo + 4.0) if side == "north" else (0.0, south_top)
             c.free(x0, y0, x1, y1)
-            dx0, dx1 = 4 * i + 1.55, 4 * i + 2.45  # 0.9 m door, centred on the room
+            left = door_left if side == "north" else ROOM_W - DOOR_W - door_left
+            dx0, dx1 = x0 + left, x0 + left + DOOR_W  # the 0.9 m door
             if side == "north":
                 c.free(dx0, corr_hi, dx1, north_lo)
                 door_y = corr_hi + wall / 2
             else:
                 c.free(dx0, south_top, dx1, corr_lo)
                 door_y = south_top + wall / 2
-            records.append((name, side, (x0, y0, x1, y1), (4 * i + 2.0, door_y)))
+            records.append((name, side, (x0, y0, x1, y1), ((dx0 + dx1) / 2, door_y)))
     c.walls(0.2)
     screens = []
     for name, side, (x0, y0, x1, y1), _ in records:
 
-        def to_world(lx0, ly0, lx1, ly1):
+        def to_world(lx0, ly0, lx1, ly1, mirrored=False):
+            if mirrored:  # the point image of a north room's box: local x from the east
+                lx0, lx1 = ROOM_W - lx1, ROOM_W - lx0
             if side == "north":  # local y grows away from the corridor: upwards
                 return (x0 + lx0, y0 + ly0, x0 + lx1, y0 + ly1)
             return (x0 + lx0, y1 - ly1, x0 + lx1, y1 - ly0)  # downwards; x still left to right
 
-        screens.append(to_world(*SCREEN))
+        screens.append(to_world(*screen, mirrored=side == "south"))
         c.block(*screens[-1])
-        for box in ROOM_FURNITURE[name]:
+        for box in furniture[name]:
             c.block(*to_world(*box))
     labels = [((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, name, 6) for name, _, b, _ in records]
-    save(out, "office", c, "amloc office: corridor 23.8 x 2 m, offices A-F north, G-L south",
-         labels)
-    with open(os.path.join(out, "office.rooms.yaml"), "w") as f:
-        f.write("# Offices of office.yaml, world frame, metres. box: [x_min, y_min, x_max, y_max]\n")
+    save(out, map_name, c,
+         "amloc %s: corridor 23.8 x 2 m, offices A-F north, G-L south" % map_name, labels)
+    with open(os.path.join(out, map_name + ".rooms.yaml"), "w") as f:
+        f.write("# Offices of %s.yaml, world frame, metres. box: [x_min, y_min, x_max, y_max]\n"
+                % map_name)
         f.write("# of the room's free interior; door: centre of the 0.9 m doorway in the\n")
         f.write("# corridor wall; screen: the partition inside the door. corridor: the free\n")
         f.write("# box of the corridor.\n")
-        f.write("map: office.yaml\n")
+        f.write("map: %s.yaml\n" % map_name)
         f.write("corridor: [0.100, %.3f, %.3f, %.3f]\n" % (corr_lo, length - 0.1, corr_hi))
         f.write("door_width: 0.9\nrooms:\n")
         for (name, side, (x0, y0, x1, y1), (dx, dy)), screen in zip(records, screens):
@@ -288,8 +369,18 @@ def hallway_tee(out):
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
+    args = sys.argv[1:]
+    variant = None
+    if args[:1] == ["--office-variant"]:
+        if len(args) < 2 or not args[1].isdigit():
+            sys.exit("usage: make_maps.py [--office-variant N] [OUT_DIR]")
+        variant, args = int(args[1]), args[2:]
+    out = args[0] if args else os.path.dirname(os.path.abspath(__file__))
     os.makedirs(out, exist_ok=True)
+    if variant is not None:
+        door_left, screen, furniture = office_variant_layout(variant)
+        office(out, "office_v%d" % variant, door_left, screen, furniture)
+        return
     corridor(out)
     office(out)
     hallway_loop(out)

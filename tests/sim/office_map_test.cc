@@ -1,10 +1,13 @@
 // The office reproduces the paper's ambiguity (§4.1): from the corridor and the
 // doorways every office looks the same, and without its furniture the floor is
 // point-symmetric, so only a robot that enters an office can tell where it is.
+// With AMLOC_OFFICE_MAP=DIR/office_vN (a map without its .yaml) the same checks
+// run on a generated variant (maps/make_maps.py --office-variant N).
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -26,13 +29,25 @@ struct Room {
   double door_x = 0, door_y = 0;
 };
 
+// Returns the office map's path without ".yaml": the bundled one, or AMLOC_OFFICE_MAP.
+std::string OfficeStem() {
+  const char* variant = std::getenv("AMLOC_OFFICE_MAP");
+  return variant != nullptr ? variant : std::string(AMLOC_MAPS_DIR) + "/office";
+}
+
+std::shared_ptr<const OccupancyMap> OfficeMap() {
+  Result<OccupancyMap> map = LoadMap(OfficeStem() + ".yaml");
+  REQUIRE(map.ok());
+  return std::make_shared<OccupancyMap>(std::move(map).value());
+}
+
 Box ReadBox(const YAML::Node& node) {
   return Box{node[0].as<double>(), node[1].as<double>(), node[2].as<double>(),
              node[3].as<double>()};
 }
 
 std::vector<Room> OfficeRooms(Box* corridor) {
-  const YAML::Node doc = YAML::LoadFile(std::string(AMLOC_MAPS_DIR) + "/office.rooms.yaml");
+  const YAML::Node doc = YAML::LoadFile(OfficeStem() + ".rooms.yaml");
   *corridor = ReadBox(doc["corridor"]);
   std::vector<Room> rooms;
   for (const YAML::Node& node : doc["rooms"]) {
@@ -73,7 +88,7 @@ int DifferingReadings(const OccupancyMap& a, const OccupancyMap& b, const Sensor
 }
 
 TEST_CASE("No pose in the corridor or a doorway sees an office's furniture") {
-  const auto map = test::RepoMap("office");
+  const auto map = OfficeMap();
   Box corridor;
   const std::vector<Room> rooms = OfficeRooms(&corridor);
   REQUIRE(rooms.size() == 12);
@@ -115,7 +130,7 @@ TEST_CASE("No pose in the corridor or a doorway sees an office's furniture") {
 }
 
 TEST_CASE("Without its furniture the office floor is point-symmetric") {
-  const auto map = test::RepoMap("office");
+  const auto map = OfficeMap();
   Box corridor;
   const OccupancyMap empty = WithoutFurniture(*map, OfficeRooms(&corridor));
   int asymmetric = 0;
