@@ -24,6 +24,10 @@ using cpu::Wrap;
 // 4 + taps − 1 sources (15 for the bench's 12 taps) instead of 4 · taps.
 constexpr int kMixGroup = 4;
 
+// Chunks of θ per thread in the motion update: more than one, so a thread slowed
+// by other work hands chunks to the others.
+constexpr int kChunksPerThread = 2;
+
 // Returns the slices 0 … n − 1 in steps of `step` (mod n): r, r + step, r + 2·step,
 // … for each residue r below gcd(step, n). Beams whose table offsets differ by
 // `step` then read, at slice it + step, the table slices read at it, one beam along.
@@ -103,7 +107,7 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   const std::ptrdiff_t padding = static_cast<std::ptrdiff_t>(stride) - nx;
 
   // Phase 1, per source slice: the separable shift-and-blur, y first, then x.
-  ForEachSlice(arena_, n, [&](int it) {
+  const auto shift_slice = [&](int it) {
     const Span in = spans_[it];
     const ShiftKernel& ky = plan.y_kernels[it];
     const ShiftKernel& kx = plan.x_kernels[it];
@@ -139,11 +143,9 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       }
     }
     scratch_spans_[it] = out;
-  });
+  };
   // Phase 2, per output slice: mix the shifted slices over θ, drop the mass on
-  // non-free cells (and in the row padding), and sum the slice. Output slices are
-  // handed out in contiguous runs, so neighbouring outputs reuse their sources
-  // from cache.
+  // non-free cells (and in the row padding), and sum the slice.
   const int taps = static_cast<int>(plan.theta.weights.size());
   const auto source_of = [&](int it, int j) { return Wrap(it - plan.theta.first - j, n); };
   // Drops the mass on non-free cells and sums output slice `it`.
@@ -220,8 +222,7 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   // mixed in one sliding-window pass, which reads each source row once per group
   // instead of once per output (the same bits as WeightedSum); the rows outside
   // (a few at the edges of the spans) go output by output.
-  const int groups = (n + kMixGroup - 1) / kMixGroup;
-  ForEachSlice(arena_, groups, [&](int group) {
+  const auto mix_group = [&](int group) {
     const int first_out = group * kMixGroup;
     const int outputs = std::min(kMixGroup, n - first_out);
     // window[m], m = g + taps − 1 − j: the source of output first_out + g at tap j.
@@ -247,6 +248,39 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
     }
     for (int g = 0; g < outputs; ++g) {
       if (any[g]) finish(first_out + g);
+    }
+  };
+  // The outputs in contiguous chunks of whole mix groups, one task each. A chunk
+  // shifts its own slices just before its groups read them, so they are read back
+  // from cache; the slices it reads outside its own outputs (the θ halo) are
+  // shifted first, before any chunk overwrites a belief slice.
+  const int groups = (n + kMixGroup - 1) / kMixGroup;
+  const int chunks = std::min(groups, kChunksPerThread * arena_.max_concurrency());
+  const auto first_group = [&](int c) { return c * groups / chunks; };
+  const auto first_output = [&](int c) { return std::min(n, first_group(c) * kMixGroup); };
+  std::vector<char> shifted(n, 0);
+  std::vector<int> halo;
+  for (int c = 0; c < chunks; ++c) {
+    const int begin = first_output(c), end = first_output(c + 1);
+    for (int s = begin - plan.theta.first - taps + 1; s < end - plan.theta.first; ++s) {
+      const int source = Wrap(s, n);
+      if ((s >= begin && s < end) || shifted[source]) continue;
+      shifted[source] = 1;
+      halo.push_back(source);
+    }
+  }
+  ForEachSlice(arena_, static_cast<int>(halo.size()), [&](int k) { shift_slice(halo[k]); });
+  ForEachSlice(arena_, chunks, [&](int c) {
+    const int end = first_output(c + 1);
+    int next = first_output(c);  // own slices below `next` are shifted
+    for (int group = first_group(c); group < first_group(c + 1); ++group) {
+      // The group overwrites slices up to `last` and reads sources up to last − first.
+      const int last = std::min(n, (group + 1) * kMixGroup) - 1;
+      const int needed = std::min(end - 1, std::max(last, last - plan.theta.first));
+      for (; next <= needed; ++next) {
+        if (!shifted[next]) shift_slice(next);
+      }
+      mix_group(group);
     }
   });
   const double total = SumSlices();

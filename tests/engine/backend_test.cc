@@ -20,6 +20,9 @@ namespace {
 
 // nx = 37: rows padded to 48 floats, 11 floats of padding.
 constexpr int kNx = 37, kNy = 23, kNt = 24;
+// Slices for the motion update's chunks of θ: several mix groups per chunk, the
+// last group partial (90 = 22 · 4 + 2), and θ shifts that reach past a chunk.
+constexpr int kManyNt = 90;
 
 // Hand-built plans whose shifts exceed the row padding both ways, and large turns.
 std::vector<MotionPlan> Plans(const GridGeometry& g) {
@@ -84,7 +87,8 @@ void CheckSame(FilterBackend& reference, FilterBackend& cpu) {
 }
 
 TEST_CASE("CpuBackend agrees with ReferenceBackend") {
-  const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
+  const int nt = GENERATE(kNt, kManyNt);
+  const GridGeometry g = test::MakeGeometry(kNx, kNy, nt, 0.1);
   const auto mask = test::RandomMask(g, 0.85, 21);
   const bool wide_bins = GENERATE(false, true);
   const RangeBinning binning = wide_bins ? RangeBinning{0.1, 30.0} : RangeBinning{0.1, 6.5};
@@ -93,7 +97,8 @@ TEST_CASE("CpuBackend agrees with ReferenceBackend") {
   const LikelihoodTable lt(binning, BeamModelParams());
   const int sparse = GENERATE(0, 1);
   const Belief start = sparse ? SparseBelief(g, mask) : test::RandomBelief(g, mask, 23);
-  INFO((sparse ? "sparse" : "random") << " belief, " << binning.num_bins() << " bins");
+  INFO((sparse ? "sparse" : "random")
+       << " belief, " << binning.num_bins() << " bins, " << nt << " slices");
   ReferenceBackend reference(tables, mask);
   CpuBackend cpu(tables, mask, 2);
   reference.SetBelief(start);
@@ -188,9 +193,10 @@ struct Trace {
   std::vector<double> numbers;  // mass kept and entropies, in order
 };
 
-// Runs a fixed sequence of updates on a CPU backend with `threads` threads.
-Trace RunSequence(int threads, bool sparse) {
-  const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
+// Runs a fixed sequence of updates on a CPU backend with `threads` threads over
+// `nt` slices.
+Trace RunSequence(int threads, bool sparse, int nt) {
+  const GridGeometry g = test::MakeGeometry(kNx, kNy, nt, 0.1);
   const auto mask = test::RandomMask(g, 0.85, 41);
   auto tables = test::RandomTables(g, mask, RangeBinning{0.1, 6.5}, 3, 24, 42);
   const LikelihoodTable lt(tables->binning, BeamModelParams());
@@ -211,18 +217,22 @@ Trace RunSequence(int threads, bool sparse) {
 
 TEST_CASE("CpuBackend is deterministic across thread counts and runs") {
   const bool sparse = GENERATE(false, true);
-  INFO((sparse ? "sparse" : "random") << " belief");
-  const Trace one = RunSequence(1, sparse);
-  const Trace two = RunSequence(2, sparse);
-  const Trace again = RunSequence(2, sparse);
+  const int nt = GENERATE(kNt, kManyNt);
+  INFO((sparse ? "sparse" : "random") << " belief, " << nt << " slices");
+  const Trace one = RunSequence(1, sparse, nt);
+  const Trace two = RunSequence(2, sparse, nt);
+  const Trace again = RunSequence(2, sparse, nt);
+  const Trace three = RunSequence(3, sparse, nt);
   const std::size_t bytes = one.belief.geometry().padded_size() * sizeof(float);
   CHECK(std::memcmp(one.belief.data(), two.belief.data(), bytes) == 0);
   CHECK(std::memcmp(two.belief.data(), again.belief.data(), bytes) == 0);
+  CHECK(std::memcmp(one.belief.data(), three.belief.data(), bytes) == 0);
   REQUIRE(one.numbers.size() == two.numbers.size());
   for (std::size_t i = 0; i < one.numbers.size(); ++i) {
     INFO("number " << i);
     CHECK(one.numbers[i] == two.numbers[i]);
     CHECK(two.numbers[i] == again.numbers[i]);
+    CHECK(one.numbers[i] == three.numbers[i]);
   }
 }
 
