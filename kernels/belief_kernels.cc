@@ -266,12 +266,14 @@ void Scale(float* HWY_RESTRICT row, std::size_t n, float factor) {
 // ---------------------------------------------------------------------------
 // EntropySum
 
-// p·ln p per lane, 0 where p <= 0 (log is evaluated on 1 there).
+// p·ln p per lane, 0 where p <= 0 (log is evaluated on 1 there). p is a float
+// widened to double, never subnormal, so hn::Log's subnormal scaling is left out
+// (the same bits).
 template <class D>
 HWY_INLINE hn::Vec<D> PLogP(D d, hn::Vec<D> p) {
   const auto positive = hn::Gt(p, hn::Zero(d));
   const auto safe = hn::IfThenElse(positive, p, hn::Set(d, 1.0));
-  return hn::Mul(safe, hn::Log(d, safe));
+  return hn::Mul(safe, hn::impl::Log<D, hn::Vec<D>, /*kAllowSubnormals=*/false>(d, safe));
 }
 
 // Adds p·ln p of the float lanes of v, widened to double, to lo (lower half) and

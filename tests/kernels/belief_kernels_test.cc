@@ -315,7 +315,7 @@ TEST_CASE("EntropySum matches the reference within 1e-6 per term") {
   });
 }
 
-TEST_CASE("EntropySum edge cases: zeros; ones; tiny values; uniform") {
+TEST_CASE("EntropySum edge cases: zeros; ones; tiny and subnormal values; uniform") {
   ForEachTarget([] {
     for (const std::size_t n : kSizes) {
       INFO("n " << n);
@@ -329,11 +329,12 @@ TEST_CASE("EntropySum edge cases: zeros; ones; tiny values; uniform") {
       const double u = double(1.0f / float(n));
       CHECK(std::fabs(EntropySum(uniform.data(), n) - (-double(n) * u * std::log(u))) <=
             1e-6 * double(n) * std::fabs(u * std::log(u)) + 1e-300);
-      // Tiny but normal values, and values around kFlushToZero, with zeros between.
+      // Tiny values (a subnormal float too: a normal double once widened), values
+      // around kFlushToZero, with zeros between.
       std::vector<float> tiny(n);
       for (std::size_t i = 0; i < n; ++i) {
-        const float vals[] = {0.0f, kFlushToZero, 1.2e-38f, 3e-31f, 0.999999f, 0.5f};
-        tiny[i] = vals[i % 6];
+        const float vals[] = {0.0f, kFlushToZero, 1.2e-38f, 3e-31f, 0.999999f, 0.5f, 1e-40f};
+        tiny[i] = vals[i % 7];
       }
       const double want = ref::EntropySum(tiny.data(), n);
       CHECK(std::fabs(EntropySum(tiny.data(), n) - want) <= 1e-6 * std::fabs(want) + 1e-300);
