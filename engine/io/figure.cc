@@ -1,7 +1,6 @@
 #include "engine/io/figure.h"
 
 #include <cairo-pdf.h>
-#include <cairo-svg.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -20,18 +19,13 @@ cairo_status_t WriteToFile(void* closure, const unsigned char* data, unsigned in
              : CAIRO_STATUS_WRITE_ERROR;
 }
 
-// Returns a vector surface of `format` writing to `file`.
-cairo_surface_t* VectorSurface(FigureFormat format, std::FILE* file, int width, int height) {
-  if (format == FigureFormat::kPdf) {
-    cairo_surface_t* pdf = cairo_pdf_surface_create_for_stream(WriteToFile, file, width, height);
-    // No creation date: the same figure gives the same bytes, as merge promises.
-    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, "");
-    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "amloc");
-    return pdf;
-  }
-  cairo_surface_t* svg = cairo_svg_surface_create_for_stream(WriteToFile, file, width, height);
-  cairo_svg_surface_set_document_unit(svg, CAIRO_SVG_UNIT_PT);
-  return svg;
+// Returns a PDF surface writing to `file`.
+cairo_surface_t* PdfSurface(std::FILE* file, int width, int height) {
+  cairo_surface_t* pdf = cairo_pdf_surface_create_for_stream(WriteToFile, file, width, height);
+  // No creation date: the same figure gives the same bytes, as merge promises.
+  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "amloc");
+  return pdf;
 }
 
 }  // namespace
@@ -78,7 +72,7 @@ RgbImage Figure::Rasterize() const {
 Status Figure::Write(const std::string& path, FigureFormat format) const {
   if (format == FigureFormat::kPng) return WritePng(path, Rasterize());
   return WriteFileAtomically(path, [&](std::FILE* file) -> Status {
-    cairo_surface_t* surface = VectorSurface(format, file, width_, height_);
+    cairo_surface_t* surface = PdfSurface(file, width_, height_);
     cairo_t* cr = cairo_create(surface);
     DrawOnto(cr, 0, 0);
     cairo_show_page(cr);

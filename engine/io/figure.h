@@ -1,7 +1,9 @@
 // A finished figure, kept as the drawing operations that made it (a cairo
 // recording surface) rather than as pixels: it is rasterised for PNG and for
-// tests, and written as vectors to PDF or SVG, so plots go into LaTeX sharp at
-// any size. Raster content (a map's cells) stays raster, one image per figure.
+// tests, and written as vectors to PDF, so plots go into LaTeX sharp at any
+// size. Raster content (a map's cells) stays raster, one image per figure. (SVG
+// is not offered: Debian 12's cairo 1.16 SVG backend leaks the recordings it is
+// given as sources from a process's second document on.)
 #ifndef AMLOC_ENGINE_IO_FIGURE_H_
 #define AMLOC_ENGINE_IO_FIGURE_H_
 
@@ -18,12 +20,11 @@
 namespace amloc {
 
 // The file format figures are written in (--figure-format).
-enum class FigureFormat { kPng, kPdf, kSvg };
+enum class FigureFormat { kPng, kPdf };
 
 inline constexpr EnumName<FigureFormat> kFigureFormatNames[] = {
     {FigureFormat::kPng, "png"},
     {FigureFormat::kPdf, "pdf"},
-    {FigureFormat::kSvg, "svg"},
 };
 
 // Returns `stem` with the format's extension: FigureFileName("entropy", kPdf) = "entropy.pdf".
@@ -38,7 +39,7 @@ class Figure {
   int height() const { return height_; }
   // Returns the figure's pixels (one pixel per unit).
   RgbImage Rasterize() const;
-  // Writes the figure to `path` in `format`, atomically; PDF and SVG measure one
+  // Writes the figure to `path` in `format`, atomically; a PDF measures one
   // point per pixel. Errors name the file.
   Status Write(const std::string& path, FigureFormat format) const;
   // Replays the figure onto `cr` with its top-left corner at (x, y).

@@ -115,7 +115,7 @@ void MapFigure::DrawColorbar(double low, double high,
   cairo_t* cr = canvas_->cr();
   const int ph = layout_.ny * layout_.scale;
   const double x = layout_.left + map_.geometry.nx() * layout_.scale + 3 * kPad;
-  // One gradient through the ramp, bottom to top: seamless in PDF and SVG too.
+  // One gradient through the ramp, bottom to top: seamless in a PDF too.
   constexpr int kStops = 32;
   cairo_pattern_t* ramp = cairo_pattern_create_linear(0, layout_.top + ph, 0, layout_.top);
   for (int k = 0; k <= kStops; ++k) {

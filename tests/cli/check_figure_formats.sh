@@ -1,6 +1,6 @@
 #!/bin/bash
 # --figure-format: belief pictures, the strip, navigation pictures and plots as
-# SVG or PDF (vectors for LaTeX) instead of PNG; a sharded experiment merged
+# PDF (vectors for LaTeX) instead of PNG; a sharded experiment merged
 # draws the same PDF bytes as the unsharded run; an unknown format is refused.
 #
 #   check_figure_formats.sh AMLOC MAPS_DIR MAP LOG WORK_DIR
@@ -10,14 +10,13 @@ rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 
-# Fail unless every file named is a PDF, an SVG document; or unless a folder holds no PNG.
+# Fail unless every file named is a PDF, or unless a folder holds no PNG.
 is_pdf() { for f in "$@"; do [ "$(head -c 5 "$f")" = "%PDF-" ] || { echo "$f: not a PDF"; exit 1; }; done; }
-is_svg() { for f in "$@"; do grep -q "<svg" "$f" || { echo "$f: not an SVG"; exit 1; }; done; }
 no_png() { if compgen -G "$1/*.png" > /dev/null; then echo "$1 holds PNGs"; exit 1; fi; }
 
 "$amloc" localize --map "$map" --log "$log" --xy-res 0.4 --angles 36 --max-steps 4 --quiet \
-  --figures pictures --figure-format svg --strip 1,last > /dev/null
-is_svg pictures/belief_00001.svg pictures/belief_00004.svg pictures/strip.svg
+  --figures pictures --figure-format pdf --strip 1,last > /dev/null
+is_pdf pictures/belief_00001.pdf pictures/belief_00004.pdf pictures/strip.pdf
 no_png pictures
 
 "$amloc" navigate --map "$maps/office.yaml" --seed 1 --budget 20 --figure-decisions 1 \
@@ -36,9 +35,9 @@ for k in 0 1; do "$amloc" "${sensing[@]}" --shard "$k/2" --out "s$k" > /dev/null
 for f in entropy.pdf error_xy.pdf error_theta.pdf; do cmp "full/$f" "merged/$f"; done
 
 set +e
-"$amloc" localize --map "$map" --log "$log" --figures x --figure-format eps > out.txt 2> err.txt
+"$amloc" localize --map "$map" --log "$log" --figures x --figure-format svg > out.txt 2> err.txt
 code=$?
 set -e
 [ "$code" = 2 ] && grep -q -e "--figure-format" err.txt ||
-  { echo "--figure-format eps: exit $code"; cat err.txt; exit 1; }
+  { echo "--figure-format svg: exit $code"; cat err.txt; exit 1; }
 echo "figure formats: ok"

@@ -55,26 +55,19 @@ Figure SmallBeliefPicture() {
 TEST_CASE("figure file names carry the format's extension") {
   CHECK(FigureFileName("out/entropy", FigureFormat::kPng) == "out/entropy.png");
   CHECK(FigureFileName("out/entropy", FigureFormat::kPdf) == "out/entropy.pdf");
-  CHECK(FigureFileName("out/entropy", FigureFormat::kSvg) == "out/entropy.svg");
-  CHECK(ParseName("svg", kFigureFormatNames, "figure_format").value() == FigureFormat::kSvg);
-  CHECK_FALSE(ParseName("eps", kFigureFormatNames, "figure_format").ok());
+  CHECK(ParseName("pdf", kFigureFormatNames, "figure_format").value() == FigureFormat::kPdf);
+  CHECK_FALSE(ParseName("svg", kFigureFormatNames, "figure_format").ok());
 }
 
-TEST_CASE("a plot is written as vectors to PDF and SVG, with no raster in them") {
+TEST_CASE("a plot is written as vectors to PDF, with no raster in it") {
   TempDir dir;
   const Figure plot = SmallPlot();
   REQUIRE(plot.Write(dir.File("plot.pdf"), FigureFormat::kPdf).ok());
-  REQUIRE(plot.Write(dir.File("plot.svg"), FigureFormat::kSvg).ok());
   const std::string pdf = ReadBytes(dir.File("plot.pdf"));
-  const std::string svg = ReadBytes(dir.File("plot.svg"));
   CHECK(pdf.compare(0, 5, "%PDF-") == 0);
   CHECK(pdf.find("/MediaBox [ 0 0 800 500 ]") != std::string::npos);  // one point per pixel
   CHECK(Occurrences(pdf, "/Subtype /Image") == 0);
   CHECK(pdf.find("DejaVu") != std::string::npos);  // the text is text, in an embedded font
-  CHECK(svg.find("<svg") != std::string::npos);
-  CHECK(svg.find("width=\"800pt\" height=\"500pt\"") != std::string::npos);
-  CHECK(Occurrences(svg, "<image") == 0);
-  CHECK(Occurrences(svg, "<path") > 10);
 }
 
 TEST_CASE("the same figure gives the same bytes: no creation date in the PDF") {
@@ -90,14 +83,12 @@ TEST_CASE("a belief picture keeps its cells as one raster among the vectors") {
   TempDir dir;
   const Figure picture = SmallBeliefPicture();
   REQUIRE(picture.Write(dir.File("belief.pdf"), FigureFormat::kPdf).ok());
-  REQUIRE(picture.Write(dir.File("belief.svg"), FigureFormat::kSvg).ok());
   const std::string pdf = ReadBytes(dir.File("belief.pdf"));
   // The cells, 12 × 8 pixels, drawn unsmoothed at 10 points a cell.
   CHECK(Occurrences(pdf, "/Subtype /Image") == 1);
   CHECK(pdf.find("/Width 12") != std::string::npos);
   CHECK(pdf.find("/Height 8") != std::string::npos);
   CHECK(pdf.find("/Interpolate true") == std::string::npos);
-  CHECK(Occurrences(ReadBytes(dir.File("belief.svg")), "<image") == 1);
 }
 
 TEST_CASE("PNG is the figure rasterised, and a failed write names the file") {
@@ -108,7 +99,7 @@ TEST_CASE("PNG is the figure rasterised, and a failed write names the file") {
   CHECK(pixels.height() == picture.height());
   REQUIRE(picture.Write(dir.File("belief.png"), FigureFormat::kPng).ok());
   CHECK(ReadBytes(dir.File("belief.png")).compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
-  for (FigureFormat format : {FigureFormat::kPng, FigureFormat::kPdf, FigureFormat::kSvg}) {
+  for (FigureFormat format : {FigureFormat::kPng, FigureFormat::kPdf}) {
     const std::string path =
         dir.File("missing/belief." + std::string(NameOf(format, kFigureFormatNames)));
     const Status written = picture.Write(path, format);
