@@ -15,6 +15,8 @@ for v in 1 2 3; do
   AMLOC_OFFICE_MAP="$work/office_v$v" "$sim_test" --warn NoTests \
     "No pose in the corridor or a doorway sees*,Without its furniture the office floor*"
 done
-! cmp -s "$work/office_v1.pgm" "$work/office_v2.pgm"
-! cmp -s "$work/office_v1.pgm" "$(dirname "$make_maps")/office.pgm"
+# (`! cmp` would not stop the script under set -e: test and exit instead.)
+for other in "$work/office_v2.pgm" "$(dirname "$make_maps")/office.pgm"; do
+  if cmp -s "$work/office_v1.pgm" "$other"; then echo "office_v1 is $other"; exit 1; fi
+done
 echo "office variants: ok"
