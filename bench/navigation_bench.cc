@@ -3,7 +3,9 @@
 // candidate targets, and the choice of eq. 9. The belief is 12 separated
 // Gaussian blobs (σ 1.5 cells, 2 bins) at fixed pseudo-random free poses of the
 // synthetic room: a multi-modal belief with as many modes as the mixture keeps.
-// The exact P_occ over the significant cells runs beside it as the reference.
+// The exact P_occ over the significant cells runs beside it as the reference, and
+// the lookahead policy's decision (the information rate: the same steps plus
+// B_0 and each candidate's travel time) beside eq. 9's.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -65,10 +67,12 @@ const DecisionWorld& GetDecisionWorld(const benchmark::State& state) {
   return cache.emplace(key, std::move(d)).first->second;
 }
 
-void Decision(benchmark::State& state, OccupancyMethod method) {
+void Decision(benchmark::State& state, OccupancyMethod method,
+              TargetCriterion criterion = TargetCriterion::kEntropyPlusCost) {
   const DecisionWorld& d = GetDecisionWorld(state);
   NavParams params;
   params.occupancy_method = method;
+  params.criterion = criterion;
   double components = 0, evaluated = 0, fit = 0, occ = 0, cost = 0, entropy = 0;
   for (auto _ : state) {
     const NavDecision decision = DecideTarget(d.belief, *d.world->grid_map, *d.field,
@@ -97,6 +101,9 @@ void BM_ActiveNavigationDecision(benchmark::State& state) {
 void BM_ActiveNavigationDecision_ExactOccupancy(benchmark::State& state) {
   Decision(state, OccupancyMethod::kExact);
 }
+void BM_ActiveNavigationDecision_Lookahead(benchmark::State& state) {
+  Decision(state, OccupancyMethod::kMixture, TargetCriterion::kInformationRate);
+}
 
 void Sizes(benchmark::internal::Benchmark* b) {
   b->Args({100, 100, 360})->ArgNames({"nx", "ny", "ntheta"});
@@ -105,6 +112,7 @@ void Sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_ActiveNavigationDecision)->Apply(Sizes);
 BENCHMARK(BM_ActiveNavigationDecision_ExactOccupancy)->Apply(Sizes);
+BENCHMARK(BM_ActiveNavigationDecision_Lookahead)->Apply(Sizes);
 
 }  // namespace
 }  // namespace amloc::bench

@@ -1,10 +1,12 @@
 // `amloc navigate` (one closed-loop active-navigation run against the in-process
 // simulator) and `amloc experiment active-navigation` (the paper's §4.1).
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/common_options.h"
@@ -28,6 +30,7 @@ struct NavArgs {
   CommonOptions raw;
   std::string start;
   std::string start_region;
+  std::string policies;            // of `experiment active-navigation`: comma-separated names
   std::optional<ShardSpec> shard;  // of `experiment active-navigation`
   double scan_sigma_theta_deg = RadiansToDegrees(ScanEntropyParams{}.scan_sigma_theta);
 };
@@ -67,6 +70,24 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
                      "Eq. 8: cost per metre of travel");
   command.add_option("--success-mass", o.success_mass,
                      "Success: this share of Bel within 0.5 m and 15 deg of the truth");
+}
+
+// Returns the policies of `--policies a,b,...`, each named once, in the order given.
+Result<std::vector<NavPolicy>> ParsePolicyList(const std::string& list) {
+  std::vector<NavPolicy> policies;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string name = list.substr(begin, end - begin);
+    Result<NavPolicy> policy = ParseName(name, kNavPolicyNames, "--policies");
+    if (!policy.ok()) return policy.error();
+    if (std::find(policies.begin(), policies.end(), policy.value()) != policies.end()) {
+      return MakeError("", 0, "--policies", "names '" + name + "' twice");
+    }
+    policies.push_back(policy.value());
+    begin = end + 1;
+  }
+  return policies;
 }
 
 Status ResolveNav(NavArgs& args) {
@@ -140,6 +161,11 @@ int RunExperimentCommand(NavArgs& args, NavigationExperimentOptions& experiment,
     }
     experiment.start_region = box;
   }
+  if (!args.policies.empty()) {
+    Result<std::vector<NavPolicy>> policies = ParsePolicyList(args.policies);
+    if (!policies.ok()) return ReportError(policies.error());
+    experiment.policies = policies.value();
+  }
   experiment.base = args.options;
   Result<NavigationExperimentSummary> summary =
       RunNavigationExperiment(experiment, [&](int run, NavPolicy policy, const NavigateSummary& r) {
@@ -166,7 +192,9 @@ CommandRunner AddNavigateCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "navigate", "One closed-loop active-navigation run against the in-process simulator");
   AddNavOptions(*command, *args);
-  AddChoice(*command, "--policy", args->options.policy, kNavPolicyNames, "active, wander or wall");
+  AddChoice(*command, "--policy", args->options.policy, kNavPolicyNames,
+            "active (eq. 9, greedy), lookahead (information per second of travel), "
+            "wander or wall");
   command->add_option("--start", args->start,
                       "True start pose x,y,theta (world, metres, degrees); default: random");
   command->add_option("--seed", args->options.seed, "Seed of the simulator and the random start");
@@ -209,6 +237,9 @@ CommandRunner AddNavigationExperimentCommand(CLI::App& experiment) {
       "--start-region", args->start_region,
       "World box x0,y0,x1,y1 of start poses (default: the map's corridor, else the whole map)");
   command->add_option("--seed", options->seed, "Seed of the start poses and simulators");
+  command->add_option("--policies", args->policies,
+                      "Comma-separated policies to run from each start (default: "
+                      "active,wander,wall; also lookahead)");
   command->add_option("--out", options->out_dir, "Output directory")->required();
   command->add_flag("--figures", options->figures, "Decision pictures and the path of every run");
   AddShardOption(*command, args->shard);

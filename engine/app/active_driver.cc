@@ -13,6 +13,7 @@ ActiveDriver::ActiveDriver(const NavigateOptions& options, const NavWorld& world
                            RobotSimulator& sim)
     : options_(options),
       world_(world),
+      nav_(options.nav),
       sim_(sim),
       obstacles_(std::make_shared<SonarObstacleMemory>(
           sim.sonar_rig(), options.world.sonar.max_range, options.local.scans_kept,
@@ -20,6 +21,8 @@ ActiveDriver::ActiveDriver(const NavigateOptions& options, const NavWorld& world
       follower_(options.local.follower),
       rule_(options.replan, sim.odom()) {
   follower_.window.step_s = sim.config().step_s;
+  nav_.criterion = options.policy == NavPolicy::kLookahead ? TargetCriterion::kInformationRate
+                                                           : TargetCriterion::kEntropyPlusCost;
   validation_.samples_per_target = options.validation.samples;
 }
 
@@ -34,9 +37,8 @@ Status ActiveDriver::AfterScan(double now, const Belief& belief, double entropy,
       rule_.Check(now, sim_.odom(), entropy, sim_.controller_finished());
   if (!reason) return {};
   const GridMap& grid_map = *world_.grid_map;
-  const NavDecision d =
-      DecideTarget(belief, grid_map, *world_.field, *world_.model, options_.world.noise,
-                   options_.nav, rule_.Stalls(now, sim_.odom()));
+  const NavDecision d = DecideTarget(belief, grid_map, *world_.field, *world_.model,
+                                     options_.world.noise, nav_, rule_.Stalls(now, sim_.odom()));
   ++decisions_;
   decision_ms_sum_ += d.total_ms;
   decision_ms_max_ = std::max(decision_ms_max_, d.total_ms);

@@ -43,6 +43,7 @@ class ActiveDriver {
 
   const NavigateOptions& options_;
   const NavWorld& world_;
+  NavParams nav_;  // options_.nav with the policy's criterion
   RobotSimulator& sim_;
   std::shared_ptr<SonarObstacleMemory> obstacles_;  // the dynamic window's view
   WindowFollowerParams follower_;

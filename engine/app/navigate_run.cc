@@ -140,7 +140,7 @@ Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWor
   summary.representation = filter.Representation();
 
   std::optional<ActiveDriver> active;
-  if (options.policy == NavPolicy::kActive) active.emplace(options, world, sim);
+  if (DecidesTargets(options.policy)) active.emplace(options, world, sim);
   NavigateRecords records;
   Pose2 last_odom = sim.odom();
   ScanRecord scan;

@@ -118,7 +118,7 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
       const std::string base = options.out_dir + "/" + stem;
       o.belief_csv = base + "_belief.csv";
       o.path_csv = base + "_path.csv";
-      o.decisions_csv = policy == NavPolicy::kActive ? base + "_decisions.csv" : "";
+      o.decisions_csv = DecidesTargets(policy) ? base + "_decisions.csv" : "";
       o.summary_json = base + "_summary.json";
       o.figures_dir = options.figures ? base + "_figures" : "";
       Result<NavigateSummary> result = RunNavigate(o, world.value(), nullptr);

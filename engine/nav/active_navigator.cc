@@ -21,7 +21,58 @@ bool NearStalledTarget(const std::vector<NavStall>& stalls, double ahead, double
   return false;
 }
 
+// Returns the seconds to reach target (ia, il) of `d`: its cost-optimal path's
+// length at the cruise speed and the turn toward it at the turn rate.
+double TravelSeconds(const NavDecision& d, const NavParams& params, int ia, int il) {
+  const TargetGrid& t = d.targets;
+  const std::vector<TargetIndex> path = HillClimbPath(d.cost, d.occupancy, t, params.cost, ia, il);
+  double length = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    length += t.spacing() * std::hypot(path[k].ia - path[k - 1].ia, path[k].il - path[k - 1].il);
+  }
+  const double turn = std::abs(std::atan2(t.Left(il), t.Ahead(ia)));
+  const double occupancy_cost =
+      std::max(0.0, d.cost[t.Index(ia, il)] - params.cost.travel_cost_per_m * length);
+  return length / params.rate.cruise_speed + turn / params.rate.turn_rate +
+         params.rate.seconds_per_occupancy_cost * occupancy_cost;
+}
+
+// Replaces eq. 9's choice in `d` by the candidate of the highest information
+// rate, when one gains at least min_gain over a scan where the robot stands;
+// `between` holds each candidate's expected entropy over the components.
+void ChooseByInformationRate(const MixtureScanEntropy& estimator,
+                             const std::vector<std::size_t>& candidates,
+                             const std::vector<float>& between, const NavParams& params,
+                             NavDecision& d) {
+  const TargetGrid& t = d.targets;
+  estimator.EvaluateParts(0, 0, &d.stay_expected_entropy, nullptr);
+  d.rate.assign(t.size(), std::nanf(""));
+  std::vector<double> travel(candidates.size(), 0);
+  tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t c) {
+    const std::size_t i = candidates[c];
+    const double gain = d.stay_expected_entropy - between[i];
+    if (!(gain >= params.rate.min_gain)) return;
+    travel[c] = TravelSeconds(d, params, static_cast<int>(i % t.n()), static_cast<int>(i / t.n()));
+    d.rate[i] = static_cast<float>(gain / (params.rate.overhead_s + travel[c]));
+  });
+  bool chosen = false;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::size_t i = candidates[c];
+    if (!std::isfinite(d.rate[i]) || (chosen && d.rate[i] <= d.best_rate)) continue;
+    chosen = true;
+    d.best_rate = d.rate[i];
+    d.best_travel_s = travel[c];
+    d.best_ia = static_cast<int>(i % t.n());
+    d.best_il = static_cast<int>(i / t.n());
+  }
+  if (chosen) d.chosen_by = TargetCriterion::kInformationRate;
+}
+
 }  // namespace
+
+std::string TargetCriterionName(TargetCriterion criterion) {
+  return NameOf(criterion, kTargetCriterionNames);
+}
 
 std::string OccupancyMethodName(OccupancyMethod method) {
   return NameOf(method, kOccupancyMethodNames);
@@ -69,10 +120,15 @@ NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const Oc
       candidates.push_back(i);
     }
   }
+  // The expected entropy over the components (which hypothesis), for the information rate.
+  std::vector<float> between(t.size(), std::nanf(""));
   tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t c) {
     const std::size_t i = candidates[c];
     const int ia = static_cast<int>(i % t.n()), il = static_cast<int>(i / t.n());
-    d.expected_entropy[i] = static_cast<float>(estimator.Evaluate(t.Ahead(ia), t.Left(il)));
+    double between_i = 0;
+    d.expected_entropy[i] =
+        static_cast<float>(estimator.EvaluateParts(t.Ahead(ia), t.Left(il), &between_i, nullptr));
+    between[i] = static_cast<float>(between_i);
   });
   d.entropy_ms = stage.Milliseconds();
   d.evaluated = static_cast<int>(candidates.size());
@@ -88,12 +144,16 @@ NavDecision DecideTarget(const Belief& belief, const GridMap& grid_map, const Oc
       d.best_il = static_cast<int>(i / t.n());
     }
   }
+  if (d.found && params.criterion == TargetCriterion::kInformationRate) {
+    ChooseByInformationRate(estimator, candidates, between, params, d);
+  }
   if (d.found) {
     const std::size_t i = t.Index(d.best_ia, d.best_il);
     d.ahead = t.Ahead(d.best_ia);
     d.left = t.Left(d.best_il);
     d.best_expected_entropy = d.expected_entropy[i];
     d.best_cost = d.cost[i];
+    d.best_objective = d.objective[i];
     d.path = HillClimbPath(d.cost, d.occupancy, t, params.cost, d.best_ia, d.best_il);
   }
   d.total_ms = total.Milliseconds();

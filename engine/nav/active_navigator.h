@@ -1,7 +1,21 @@
 // One active-navigation decision (paper eq. 9): fit the belief's mixture, compute
 // P_occ(a) over the robot-relative target grid (eq. 7), the costs v(a) (eq. 8),
-// E_a[H] at the reachable targets, and pick a* = argmin E_a[H] + α·v(a) with its
-// cost-optimal path.
+// E_a[H] at the reachable targets, and pick a* with its cost-optimal path: the
+// paper's greedy a* = argmin E_a[H] + α·v(a), or the information rate (below).
+//
+// The information rate: a* = argmax (B_0 − B_a) / (τ + T(a)). B_a is the
+// expected entropy over the mixture's components after a scan at a (the
+// estimator's `between` term: which hypothesis is true, what success needs),
+// B_0 the same for a scan where the robot stands, so B_0 − B_a is the nats a
+// target gains over staying; T(a) = the cost-optimal path's length / cruise
+// speed + the turn toward a / turn rate + the occupancy part of v(a) times
+// seconds_per_occupancy_cost, and τ the seconds a decision costs beyond the
+// travel. (The components' own entropy is left out: it grows with
+// the distance driven for every target alike.) Eq. 9 adds nats to a cost that
+// grows slowly with distance, so it drives far for a small gain and turns round
+// for a target behind the robot; the rate weighs what a target gives against
+// the time it takes, and where no target gains min_gain
+// the choice falls back to eq. 9.
 //
 // Stalls: a path planned on P_occ averaged over an uncertain belief can cut a door
 // jamb or an alcove corner that the dynamic window then (rightly) refuses to pass.
@@ -42,6 +56,28 @@ inline MixtureParams NavigationMixture() {
   return mixture;
 }
 
+// How a decision picks its target among the candidates (see the top of this file).
+enum class TargetCriterion { kEntropyPlusCost, kInformationRate };
+
+// The names of each TargetCriterion, as outputs spell them.
+inline constexpr EnumName<TargetCriterion> kTargetCriterionNames[] = {
+    {TargetCriterion::kEntropyPlusCost, "entropy_plus_cost"},
+    {TargetCriterion::kInformationRate, "information_rate"}};
+
+// Returns "entropy_plus_cost" or "information_rate".
+std::string TargetCriterionName(TargetCriterion criterion);
+
+// The time model of the information rate.
+struct InformationRateParams {
+  double cruise_speed = 0.3;                  // m/s along the path (the window brakes near walls)
+  double turn_rate = DegreesToRadians(90.0);  // rad/s
+  double overhead_s = 5.0;                    // τ: seconds a decision costs beyond the travel
+  // Seconds per unit of v(a)'s occupancy part: the window crawls past walls and
+  // stalls at jambs, so a path near obstacles takes longer than its length says.
+  double seconds_per_occupancy_cost = 30.0;
+  double min_gain = 0.05;  // nats: less counts as no gain
+};
+
 struct NavParams {
   double target_spacing = 0.2;  // metres between target points
   double target_reach = 12.0;   // targets out to ±reach metres ahead and to the left
@@ -53,6 +89,8 @@ struct NavParams {
   double max_target_occupancy = 0.5;  // targets more likely blocked are not chosen
   double stall_target_radius = 1.5;   // metres: targets this near a stalled one are not chosen
   OccupancyMethod occupancy_method = OccupancyMethod::kMixture;
+  TargetCriterion criterion = TargetCriterion::kEntropyPlusCost;
+  InformationRateParams rate;
   OccupancyFieldParams field;
   PathCostParams cost;
   MixtureParams mixture = NavigationMixture();
@@ -74,13 +112,17 @@ struct NavDecision {
   std::vector<float> cost;              // v(a); kUnreachable where no path exists
   std::vector<float> expected_entropy;  // E_a[H]; NaN where not evaluated
   std::vector<float> objective;         // E_a[H] + α·v(a); NaN where not a candidate
+  std::vector<float> rate;              // information rate, nats/s; empty for eq. 9
   bool found = false;                   // a candidate target exists
+  TargetCriterion chosen_by = TargetCriterion::kEntropyPlusCost;  // eq. 9 also as the fallback
   int best_ia = 0, best_il = 0;
   double ahead = 0, left = 0;  // the chosen target a*, metres
   double best_expected_entropy = 0, best_cost = 0, best_objective = 0;
-  double prior_entropy = 0;       // the mixture's entropy estimate before moving
-  std::vector<TargetIndex> path;  // origin … a*
-  int evaluated = 0;              // targets whose E_a[H] was computed
+  double stay_expected_entropy = 0;         // B_0: a scan where the robot stands (information rate)
+  double best_rate = 0, best_travel_s = 0;  // the chosen target's (information rate)
+  double prior_entropy = 0;                 // the mixture's entropy estimate before moving
+  std::vector<TargetIndex> path;            // origin … a*
+  int evaluated = 0;                        // targets whose E_a[H] was computed
   double fit_ms = 0, occupancy_ms = 0, cost_ms = 0, entropy_ms = 0, total_ms = 0;
 };
 

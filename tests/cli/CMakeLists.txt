@@ -142,6 +142,20 @@ amloc_cli_test(navigate_help EXPECT zero ARGS navigate --help
 amloc_cli_test(navigate_sonar_only EXPECT nonzero
   ARGS navigate --map ${PROJECT_SOURCE_DIR}/maps/office.yaml --sensor laser
   STDERR "--sensor")
+# `experiment active-navigation --policies`: the policies named run, in their table …
+amloc_cli_test(navigation_policies EXPECT zero
+  ARGS experiment active-navigation --map ${PROJECT_SOURCE_DIR}/maps/hallway_tee.yaml --runs 2
+       --xy-res 0.2 --angles 36 --threads 2 --policies lookahead,wander --out out
+  STDOUT "median distance m[^a-z]*lookahead +2 +[0-9][^a-z]*wander +2 +[0-9][^a-z]*wrote")
+# … and unknown and repeated names are refused.
+amloc_cli_test(navigation_policies_unknown EXPECT nonzero
+  ARGS experiment active-navigation --map ${PROJECT_SOURCE_DIR}/maps/hallway_tee.yaml --runs 1
+       --policies active,greedy --out out
+  STDERR "--policies: expected active, lookahead, wander or wall, got 'greedy'")
+amloc_cli_test(navigation_policies_twice EXPECT nonzero
+  ARGS experiment active-navigation --map ${PROJECT_SOURCE_DIR}/maps/hallway_tee.yaml --runs 1
+       --policies lookahead,wander,lookahead --out out
+  STDERR "--policies: names 'lookahead' twice")
 add_test(NAME "cli: navigate_validate"
          COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc>
                  -DMAP=${PROJECT_SOURCE_DIR}/maps/office.yaml

@@ -1,8 +1,10 @@
 // The choice of eq. 9 in a corridor that is symmetric under a half turn about its
 // centre except for one niche: with the belief split between a pose and its
 // twin, the chosen target is the one that brings the niche into sonar range.
-// After a stall the next decision picks a target away from the stalled one. Also the mixture E_a[H]
-// against the sampled full-grid reference.
+// After a stall the next decision picks a target away from the stalled one. The
+// information rate picks a target that tells the twins apart too, and falls back
+// to eq. 9 where no target gains anything. Also the mixture E_a[H] against the
+// sampled full-grid reference.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
@@ -72,6 +74,53 @@ TEST_CASE("after a stall the next decision picks a target away from the stalled 
   const TargetIndex end = next.path.back();
   CHECK(next.targets.Ahead(end.ia) == next.ahead);
   CHECK(next.targets.Left(end.il) == next.left);
+}
+
+TEST_CASE(
+    "the information rate picks the best nats per second, a target that tells the twins apart") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  NavParams params = DecisionParams();
+  params.criterion = TargetCriterion::kInformationRate;
+  const NavDecision d = Decide(w, test::TwinBelief(w), params);
+  REQUIRE(d.found);
+  CHECK(d.chosen_by == TargetCriterion::kInformationRate);
+  // A scan where the robot stands leaves the twins apart by log 2 (the niche is 2 m behind).
+  CHECK(d.stay_expected_entropy == Approx(std::log(2.0)).margin(0.05));
+  INFO("chosen target " << d.ahead << " ahead, " << d.left << " left; rate " << d.best_rate
+                        << " nats/s over " << d.best_travel_s << " s");
+  CHECK(d.ahead < -1.0);  // back toward the niche
+  CHECK(d.best_travel_s > 0);
+  CHECK(d.best_rate > 0);
+  // The chosen rate is the largest, and gains at most the log 2 there is to gain.
+  const TargetGrid& t = d.targets;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (std::isfinite(d.rate[i])) CHECK(d.rate[i] <= d.best_rate);
+  }
+  CHECK(d.best_rate * (params.rate.overhead_s + d.best_travel_s) <= std::log(2.0) + 0.05);
+  // The eq. 9 objective of the chosen target is still reported.
+  CHECK(d.best_objective ==
+        Approx(d.best_expected_entropy + params.alpha * d.best_cost).margin(1e-4));
+}
+
+TEST_CASE("the information rate falls back to eq. 9 where no target gains anything") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  // One pose, no twin: there is no hypothesis left to tell apart.
+  Belief belief = test::TwinBelief(w);
+  bool kept = false;
+  for (std::size_t i = 0; i < belief.geometry().padded_size(); ++i) {
+    if (belief.data()[i] == 0) continue;
+    belief.data()[i] = kept ? 0.0f : 1.0f;
+    kept = true;
+  }
+  REQUIRE(kept);
+  NavParams params = DecisionParams();
+  const NavDecision greedy = Decide(w, belief, params);
+  params.criterion = TargetCriterion::kInformationRate;
+  const NavDecision d = Decide(w, belief, params);
+  REQUIRE(d.found);
+  CHECK(d.chosen_by == TargetCriterion::kEntropyPlusCost);
+  CHECK(d.ahead == greedy.ahead);
+  CHECK(d.left == greedy.left);
 }
 
 TEST_CASE("mixture E_a[H] tracks the sampled full-grid estimate") {

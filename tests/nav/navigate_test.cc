@@ -1,6 +1,6 @@
-// A short closed loop: the active robot in the niche corridor, from a uniform
-// belief, drives and scans for 30 simulated seconds and ends with less entropy
-// than after its first scan.
+// A short closed loop: the active robot (greedy or by information rate) in the
+// niche corridor, from a uniform belief, drives and scans for 30 simulated seconds and ends with
+// less entropy than after its first scan.
 #include <catch2/catch.hpp>
 
 #include "engine/app/navigate_run.h"
@@ -11,6 +11,8 @@ namespace amloc {
 namespace {
 
 TEST_CASE("a short closed-loop active run reduces the entropy") {
+  const NavPolicy policy = GENERATE(NavPolicy::kActive, NavPolicy::kLookahead);
+  INFO("policy " << NavPolicyName(policy));
   const test::NicheWorld w = test::MakeNicheWorld();
   NavigateOptions options;
   options.world.map_path = "niche corridor";
@@ -20,7 +22,7 @@ TEST_CASE("a short closed-loop active run reduces the entropy") {
   options.world.backend.kind = BackendKind::kCpu;
   options.world.backend.threads = 2;
   options.nav.target_reach = 6.0;
-  options.policy = NavPolicy::kActive;
+  options.policy = policy;
   options.start = Pose2{6.25, 1.15, kPi};
   options.budget_s = 30;
   options.seed = 4;
