@@ -14,8 +14,9 @@ namespace amloc::cli {
 // Prints each policy's entropy and L1 errors after `steps` readings, mean over `runs`.
 void PrintSensingCurves(const SensingExperimentResult& result, int steps, int runs);
 
-// Prints each navigation policy's runs, successes and median time and distance.
-void PrintPolicyTable(const std::map<std::string, PolicyTally>& policies);
+// Prints each navigation policy's runs, successes and median time and distance,
+// then every pair's comparison from the same starts.
+void PrintNavigationTallies(const NavigationTallies& tallies);
 
 }  // namespace amloc::cli
 

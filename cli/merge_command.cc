@@ -51,10 +51,9 @@ const std::map<std::string, Assembler>& Assemblers() {
        }},
       {kNavigationExperimentCommand,  // each run drew its own figures
        [](const ShardManifest& m, const std::string& dir, FigureFormat) -> Status {
-         Result<std::map<std::string, PolicyTally>> tallies =
-             AssembleNavigationExperiment(dir, m.runs, m.settings);
+         Result<NavigationTallies> tallies = AssembleNavigationExperiment(dir, m.runs, m.settings);
          if (!tallies.ok()) return tallies.error();
-         PrintPolicyTable(tallies.value());
+         PrintNavigationTallies(tallies.value());
          return Status();
        }},
       {kActiveSensingStudyCommand,

@@ -180,7 +180,7 @@ int RunExperimentCommand(NavArgs& args, NavigationExperimentOptions& experiment,
     SayShardDone(*experiment.shard, experiment.out_dir);
     return 0;
   }
-  PrintPolicyTable(summary.value().policies);
+  PrintNavigationTallies({summary.value().policies, summary.value().paired});
   std::printf("wrote %s/summary.json, runs.csv and a CSV per run\n", experiment.out_dir.c_str());
   return 0;
 }

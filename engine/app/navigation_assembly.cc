@@ -19,6 +19,45 @@ std::optional<double> Median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+// Returns the q-quantile of `values` (0 ≤ q ≤ 1), interpolating between order statistics.
+double Quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const double at = q * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(at);
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
+}
+
+// Returns the comparison of policies `a` and `b` over `times`: per run, each policy's
+// time to success (unset where it failed or did not run).
+PairedComparison Compare(const std::string& a, const std::string& b,
+                         const std::vector<std::map<std::string, std::optional<double>>>& times) {
+  PairedComparison c;
+  c.a = a;
+  c.b = b;
+  std::vector<double> differences;
+  for (const auto& run : times) {
+    const auto ta = run.find(a), tb = run.find(b);
+    if (ta == run.end() || tb == run.end()) continue;
+    if (ta->second && tb->second) {
+      ++c.both;
+      const double d = *ta->second - *tb->second;
+      differences.push_back(d);
+      (d < 0 ? c.a_faster : d > 0 ? c.b_faster : c.equal) += 1;
+    } else if (ta->second) {
+      ++c.only_a;
+    } else if (tb->second) {
+      ++c.only_b;
+    }
+  }
+  if (!differences.empty()) {
+    c.difference_q25 = Quantile(differences, 0.25);
+    c.difference_median = Quantile(differences, 0.5);
+    c.difference_q75 = Quantile(differences, 0.75);
+  }
+  return c;
+}
+
 Json RowJson(const NavRunRow& r) {
   return {{"policy", r.policy},
           {"start", {r.start.x, r.start.y, r.start.theta}},
@@ -89,6 +128,27 @@ Json PoliciesJson(const std::map<std::string, PolicyTally>& policies) {
   return by_policy;
 }
 
+Json PairedJson(const std::vector<PairedComparison>& paired) {
+  Json list = Json::array();
+  for (const PairedComparison& c : paired) {
+    Json difference = nullptr;
+    if (c.difference_median) {
+      difference = {
+          {"q25", *c.difference_q25}, {"median", *c.difference_median}, {"q75", *c.difference_q75}};
+    }
+    list.push_back({{"a", c.a},
+                    {"b", c.b},
+                    {"both_succeeded", c.both},
+                    {"a_faster", c.a_faster},
+                    {"b_faster", c.b_faster},
+                    {"equal", c.equal},
+                    {"only_a", c.only_a},
+                    {"only_b", c.only_b},
+                    {"time_difference_s", difference}});
+  }
+  return list;
+}
+
 Status WriteNavRecord(const std::string& dir, const NavRunRecord& record) {
   Json rows = Json::array();
   for (const NavRunRow& r : record.rows) rows.push_back(RowJson(r));
@@ -96,17 +156,22 @@ Status WriteNavRecord(const std::string& dir, const NavRunRecord& record) {
   return WriteTextFileAtomically(dir + "/" + RunRecordName(record.run), j.dump(2) + "\n");
 }
 
-Result<std::map<std::string, PolicyTally>> AssembleNavigationExperiment(const std::string& dir,
-                                                                        int runs,
-                                                                        const Json& settings) {
-  std::map<std::string, PolicyTally> tallies;
+Result<NavigationTallies> AssembleNavigationExperiment(const std::string& dir, int runs,
+                                                       const Json& settings) {
+  NavigationTallies result;
+  std::map<std::string, PolicyTally>& tallies = result.policies;
+  std::vector<std::string> order;  // the policies in the order they ran
+  std::vector<std::map<std::string, std::optional<double>>> times;
   std::string csv =
       "run,policy,start_x,start_y,start_theta_deg,success,time_s,distance_m,scans,decisions,final_"
       "entropy,final_mass_near_truth\n";
   for (int run = 1; run <= runs; ++run) {
     Result<NavRunRecord> record = ReadNavRecord(dir, run);
     if (!record.ok()) return record.error();
+    times.emplace_back();
     for (const NavRunRow& r : record.value().rows) {
+      if (std::find(order.begin(), order.end(), r.policy) == order.end()) order.push_back(r.policy);
+      times.back()[r.policy] = r.time_s;
       PolicyTally& t = tallies[r.policy];
       ++t.runs;
       if (r.time_s) {
@@ -122,14 +187,20 @@ Result<std::map<std::string, PolicyTally>> AssembleNavigationExperiment(const st
       csv += row;
     }
   }
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      result.paired.push_back(Compare(order[i], order[j], times));
+    }
+  }
   Json summary = settings;
   summary["policies"] = PoliciesJson(tallies);
+  summary["paired"] = PairedJson(result.paired);
   for (const auto& [path, text] : {std::pair<std::string, std::string>{dir + "/runs.csv", csv},
                                    {dir + "/summary.json", summary.dump(2) + "\n"}}) {
     Status written = WriteTextFileAtomically(path, text);
     if (!written.ok()) return written.error();
   }
-  return tallies;
+  return result;
 }
 
 }  // namespace amloc

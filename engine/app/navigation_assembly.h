@@ -16,6 +16,17 @@
 
 namespace amloc {
 
+// Two policies from the same starts: how their times to success compare run by run.
+struct PairedComparison {
+  std::string a, b;                           // the policies, in the order they ran
+  int both = 0;                               // runs both succeeded in
+  int a_faster = 0, b_faster = 0, equal = 0;  // of those
+  int only_a = 0, only_b = 0;                 // runs only one of them succeeded in
+  // Quartiles of t_a − t_b over the runs both succeeded in (seconds); unset
+  // when there are none.
+  std::optional<double> difference_q25, difference_median, difference_q75;
+};
+
 // One policy's runs.
 struct PolicyTally {
   int runs = 0;
@@ -28,6 +39,12 @@ struct PolicyTally {
   std::optional<double> TimeMedian() const;
   // Returns the median distance to success, or nullopt when none succeeded.
   std::optional<double> DistanceMedian() const;
+};
+
+// The assembled experiment: each policy's tally, and every pair compared.
+struct NavigationTallies {
+  std::map<std::string, PolicyTally> policies;  // by name
+  std::vector<PairedComparison> paired;         // every pair, in run order
 };
 
 // What one policy did from one start: a row of runs.csv, with exact numbers.
@@ -52,14 +69,19 @@ struct NavRunRecord {
 // `success_rate`, `time_s_median`, `distance_m_median`} (null when none succeeded).
 nlohmann::json PoliciesJson(const std::map<std::string, PolicyTally>& policies);
 
+// Returns `paired` as summary.json's `paired`: a list of {`a`, `b`, `both_succeeded`,
+// `a_faster`, `b_faster`, `equal`, `only_a`, `only_b`, `time_difference_s`:
+// {`q25`, `median`, `q75`}} (null without runs both succeeded in).
+nlohmann::json PairedJson(const std::vector<PairedComparison>& paired);
+
 // Writes `record` to `dir`/RunRecordName(record.run) with exact numbers.
 Status WriteNavRecord(const std::string& dir, const NavRunRecord& record);
 
 // Reads the records of runs 1..`runs` in `dir` and writes there runs.csv (one
-// row per run and policy) and summary.json (`settings` with `policies` set to
-// PoliciesJson of the tallies). Returns the tallies by policy name.
-Result<std::map<std::string, PolicyTally>> AssembleNavigationExperiment(
-    const std::string& dir, int runs, const nlohmann::json& settings);
+// row per run and policy) and summary.json (`settings` with `policies` and
+// `paired` set from the tallies). Returns the tallies.
+Result<NavigationTallies> AssembleNavigationExperiment(const std::string& dir, int runs,
+                                                       const nlohmann::json& settings);
 
 }  // namespace amloc
 

@@ -42,7 +42,8 @@ nlohmann::json NavigationExperimentSummary::ToJson() const {
             {"ntheta", grid.ntheta()},
             {"xy_res_m", grid.xy_res()}}},
           {"alpha", alpha},
-          {"policies", PoliciesJson(policies)}};
+          {"policies", PoliciesJson(policies)},
+          {"paired", PairedJson(paired)}};
 }
 
 std::optional<std::array<double, 4>> CorridorOfMap(const std::string& map_path) {
@@ -142,10 +143,11 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
     if (!finished.ok()) return finished.error();
     return summary;
   }
-  Result<std::map<std::string, PolicyTally>> tallies =
+  Result<NavigationTallies> tallies =
       AssembleNavigationExperiment(options.out_dir, options.runs, settings);
   if (!tallies.ok()) return tallies.error();
-  summary.policies = std::move(tallies).value();
+  summary.policies = std::move(tallies.value().policies);
+  summary.paired = std::move(tallies.value().paired);
   return summary;
 }
 

@@ -46,10 +46,11 @@ struct NavigationExperimentSummary {
   GridGeometry grid;
   double alpha = 0;
   std::map<std::string, PolicyTally> policies;  // by NavPolicyName
+  std::vector<PairedComparison> paired;         // every pair of policies, same starts
 
-  // Returns summary.json: the settings and `policies` → name → {`runs`,
+  // Returns summary.json: the settings, `policies` → name → {`runs`,
   // `success`, `success_rate`, `time_s_median`, `distance_m_median`} (null when
-  // none succeeded).
+  // none succeeded) and `paired` (PairedJson).
   nlohmann::json ToJson() const;
 };
 

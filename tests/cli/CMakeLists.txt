@@ -146,7 +146,8 @@ amloc_cli_test(navigate_sonar_only EXPECT nonzero
 amloc_cli_test(navigation_policies EXPECT zero
   ARGS experiment active-navigation --map ${PROJECT_SOURCE_DIR}/maps/hallway_tee.yaml --runs 2
        --xy-res 0.2 --angles 36 --threads 2 --policies lookahead,wander --out out
-  STDOUT "median distance m[^a-z]*lookahead +2 +[0-9][^a-z]*wander +2 +[0-9][^a-z]*wrote")
+  STDOUT "median distance m[^a-z]*lookahead +2 +[0-9][^a-z]*wander +2 +[0-9][^a-z]*paired"
+         "lookahead vs wander: both localized in [0-9]")
 # … and unknown and repeated names are refused.
 amloc_cli_test(navigation_policies_unknown EXPECT nonzero
   ARGS experiment active-navigation --map ${PROJECT_SOURCE_DIR}/maps/hallway_tee.yaml --runs 1
