@@ -191,6 +191,7 @@ Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir
   SensingExperimentResult result;
   result.summary = settings;
   MeanCurve entropy[2], xy[2], theta[2];
+  const Json validation = ValidationSummary(validations);  // of the entropy policy's rankings
   for (std::size_t p = 0; p < records.size(); ++p) {
     const std::string name = kSensingExperimentPolicies[p];
     Status written = WritePolicyCsv(dir + "/" + name + ".csv", records[p]);
@@ -201,7 +202,6 @@ Result<SensingExperimentResult> AssembleSensingExperiment(const std::string& dir
     result.summary[name] = {{"entropy_mean", entropy[p].mean}, {"entropy_std", entropy[p].stddev},
                             {"l1_xy_mean", xy[p].mean},        {"l1_xy_std", xy[p].stddev},
                             {"l1_theta_mean", theta[p].mean},  {"l1_theta_std", theta[p].stddev}};
-    const Json validation = ValidationSummary(validations);
     if (name == "entropy" && !validation.is_null()) result.summary[name]["validation"] = validation;
     result.policies.push_back(SensingPolicyCurves{name, entropy[p], xy[p], theta[p]});
   }
