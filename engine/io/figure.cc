@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <utility>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/cairo_canvas.h"
@@ -34,13 +35,18 @@ std::string FigureFileName(const std::string& stem, FigureFormat format) {
   return stem + "." + NameOf(format, kFigureFormatNames);
 }
 
-Figure::Figure(cairo_surface_t* recording, int width, int height)
-    : recording_(recording, cairo_surface_destroy), width_(width), height_(height) {}
+Figure::Figure(std::function<void(cairo_t*)> draw, int width, int height)
+    : draw_(std::make_shared<const std::function<void(cairo_t*)>>(std::move(draw))),
+      width_(width),
+      height_(height) {}
 
 void Figure::DrawOnto(cairo_t* cr, double x, double y) const {
   cairo_save(cr);
-  cairo_set_source_surface(cr, recording_.get(), x, y);
-  cairo_paint(cr);  // a bounded recording surface paints only its own extents
+  cairo_translate(cr, x, y);
+  cairo_rectangle(cr, 0, 0, width_, height_);
+  cairo_clip(cr);
+  SetFigureFontOptions(cr);
+  (*draw_)(cr);
   cairo_restore(cr);
 }
 
@@ -98,8 +104,9 @@ Figure ComposeStrip(const std::vector<Figure>& figures, int per_row) {
   const int columns = std::min(count, per_row), rows = (count + per_row - 1) / per_row;
   CairoCanvas strip(columns * cell_w + (columns + 1) * kGap, rows * cell_h + (rows + 1) * kGap);
   for (int i = 0; i < count; ++i) {
-    figures[i].DrawOnto(strip.cr(), kGap + (i % per_row) * (cell_w + kGap),
-                        kGap + (i / per_row) * (cell_h + kGap));
+    const double x = kGap + (i % per_row) * (cell_w + kGap),
+                 y = kGap + (i / per_row) * (cell_h + kGap);
+    strip.Draw([figure = figures[i], x, y](cairo_t* cr) { figure.DrawOnto(cr, x, y); });
   }
   return strip.ToFigure();
 }

@@ -1,14 +1,14 @@
-// A finished figure, kept as the drawing operations that made it (a cairo
-// recording surface) rather than as pixels: it is rasterised for PNG and for
-// tests, and written as vectors to PDF, so plots go into LaTeX sharp at any
-// size. Raster content (a map's cells) stays raster, one image per figure. (SVG
-// is not offered: Debian 12's cairo 1.16 SVG backend leaks the recordings it is
-// given as sources from a process's second document on.)
+// A finished figure, kept as a function that draws it rather than as pixels: it
+// is replayed onto an image for PNG and for tests, and onto a PDF surface as
+// vectors, so plots go into LaTeX sharp at any size. Raster content (a map's
+// cells) stays raster, one image per figure. (No cairo recording surface is kept:
+// Debian 12's cairo 1.16 SVG backend leaks recordings it is given as sources.)
 #ifndef AMLOC_ENGINE_IO_FIGURE_H_
 #define AMLOC_ENGINE_IO_FIGURE_H_
 
 #include <cairo.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,8 +32,9 @@ std::string FigureFileName(const std::string& stem, FigureFormat format);
 
 class Figure {
  public:
-  // Takes over `recording`, a recording surface of `width` × `height` pixels.
-  Figure(cairo_surface_t* recording, int width, int height);
+  // A figure of `width` × `height` pixels that `draw` draws onto a context with
+  // its top-left corner at the origin; `draw` may run any number of times.
+  Figure(std::function<void(cairo_t*)> draw, int width, int height);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -42,11 +43,12 @@ class Figure {
   // Writes the figure to `path` in `format`, atomically; a PDF measures one
   // point per pixel. Errors name the file.
   Status Write(const std::string& path, FigureFormat format) const;
-  // Replays the figure onto `cr` with its top-left corner at (x, y).
+  // Draws the figure onto `cr` with its top-left corner at (x, y), clipped to
+  // its own extents.
   void DrawOnto(cairo_t* cr, double x, double y) const;
 
  private:
-  std::shared_ptr<cairo_surface_t> recording_;
+  std::shared_ptr<const std::function<void(cairo_t*)>> draw_;
   int width_ = 0, height_ = 0;
 };
 

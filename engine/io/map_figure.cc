@@ -31,15 +31,16 @@ bool WorldAxes(const GridMap& map) { return map.map_to_world.theta == 0; }
 }  // namespace
 
 void StrokePose(CairoCanvas& canvas, double cx, double cy, double radius, double heading, Rgb c) {
-  cairo_t* cr = canvas.cr();
   canvas.SetColor(c);
-  cairo_set_line_width(cr, std::max(3.0, radius / 4));
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, cx, cy, radius, 0, kFullTurn);
-  cairo_stroke(cr);
-  cairo_move_to(cr, cx, cy);  // image y points down, so the heading's sin flips
-  cairo_line_to(cr, cx + 2 * radius * std::cos(heading), cy - 2 * radius * std::sin(heading));
-  cairo_stroke(cr);
+  canvas.Draw([cx, cy, radius, heading](cairo_t* cr) {
+    cairo_set_line_width(cr, std::max(3.0, radius / 4));
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, cx, cy, radius, 0, kFullTurn);
+    cairo_stroke(cr);
+    cairo_move_to(cr, cx, cy);  // image y points down, so the heading's sin flips
+    cairo_line_to(cr, cx + 2 * radius * std::cos(heading), cy - 2 * radius * std::sin(heading));
+    cairo_stroke(cr);
+  });
 }
 
 MapFigure::MapFigure(const GridMap& map, int scale, const RgbImage& cells,
@@ -112,30 +113,35 @@ void MapFigure::DrawLinearColorbar(double low, double high) {
 
 void MapFigure::DrawColorbar(double low, double high,
                              const std::vector<std::pair<double, std::string>>& ticks) {
-  cairo_t* cr = canvas_->cr();
-  const int ph = layout_.ny * layout_.scale;
+  const int ph = layout_.ny * layout_.scale, top = layout_.top;
   const double x = layout_.left + map_.geometry.nx() * layout_.scale + 3 * kPad;
-  // One gradient through the ramp, bottom to top: seamless in a PDF too.
-  constexpr int kStops = 32;
-  cairo_pattern_t* ramp = cairo_pattern_create_linear(0, layout_.top + ph, 0, layout_.top);
-  for (int k = 0; k <= kStops; ++k) {
-    const Rgb c = RampColor(static_cast<double>(k) / kStops);
-    cairo_pattern_add_color_stop_rgb(ramp, static_cast<double>(k) / kStops, c.r / 255.0,
-                                     c.g / 255.0, c.b / 255.0);
-  }
-  cairo_set_source(cr, ramp);
-  cairo_rectangle(cr, x, layout_.top, kBarWidth, ph);
-  cairo_fill(cr);
-  cairo_pattern_destroy(ramp);
+  canvas_->Draw([x, top, ph](cairo_t* cr) {
+    // One gradient through the ramp, bottom to top: seamless in a PDF too.
+    constexpr int kStops = 32;
+    cairo_pattern_t* ramp = cairo_pattern_create_linear(0, top + ph, 0, top);
+    for (int k = 0; k <= kStops; ++k) {
+      const Rgb c = RampColor(static_cast<double>(k) / kStops);
+      cairo_pattern_add_color_stop_rgb(ramp, static_cast<double>(k) / kStops, c.r / 255.0,
+                                       c.g / 255.0, c.b / 255.0);
+    }
+    cairo_set_source(cr, ramp);
+    cairo_rectangle(cr, x, top, kBarWidth, ph);
+    cairo_fill(cr);
+    cairo_pattern_destroy(ramp);
+  });
   canvas_->SetColor(kBlack);
-  cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, x - 0.5, layout_.top - 0.5, kBarWidth + 1, ph + 1);
-  cairo_stroke(cr);
-  for (const auto& [value, text] : ticks) {
-    const double y = std::round(layout_.top + (high - value) / (high - low) * ph) + 0.5;
-    cairo_move_to(cr, x + kBarWidth, y);
-    cairo_line_to(cr, x + kBarWidth + kTickLen, y);
+  canvas_->Draw([x, top, ph](cairo_t* cr) {
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, x - 0.5, top - 0.5, kBarWidth + 1, ph + 1);
     cairo_stroke(cr);
+  });
+  for (const auto& [value, text] : ticks) {
+    const double y = std::round(top + (high - value) / (high - low) * ph) + 0.5;
+    canvas_->Draw([x, y](cairo_t* cr) {
+      cairo_move_to(cr, x + kBarWidth, y);
+      cairo_line_to(cr, x + kBarWidth + kTickLen, y);
+      cairo_stroke(cr);
+    });
     canvas_->Text(x + kBarWidth + kTickLen + 2, y + kTick * 0.35, text, kTick);
   }
   canvas_->TextUp(width_ - kPad - kLabel * 0.3, layout_.top + ph / 2.0, colorbar_label_, kLabel);
@@ -148,7 +154,6 @@ void MapFigure::SetAxisLabels(const std::string& x_label, const std::string& y_l
 
 Figure MapFigure::Finish() {
   const GridGeometry& g = map_.geometry;
-  cairo_t* cr = canvas_->cr();
   const int pw = g.nx() * layout_.scale, ph = g.ny() * layout_.scale;
   const int left = layout_.left, top = layout_.top;
   const bool world = WorldAxes(map_);
@@ -161,21 +166,27 @@ Figure MapFigure::Finish() {
 
   // Frame and ticks in metres.
   canvas_->SetColor(kBlack);
-  cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, left - 0.5, top - 0.5, pw + 1, ph + 1);
-  cairo_stroke(cr);
+  canvas_->Draw([left, top, pw, ph](cairo_t* cr) {
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, left - 0.5, top - 0.5, pw + 1, ph + 1);
+    cairo_stroke(cr);
+  });
   for (double v = std::ceil(x0 / step) * step; v <= x0 + width_m + 1e-9; v += step) {
     const double x = std::round(px(v)) + 0.5;
-    cairo_move_to(cr, x, top + ph);
-    cairo_line_to(cr, x, top + ph + kTickLen);
-    cairo_stroke(cr);
+    canvas_->Draw([x, y = top + ph](cairo_t* cr) {
+      cairo_move_to(cr, x, y);
+      cairo_line_to(cr, x, y + kTickLen);
+      cairo_stroke(cr);
+    });
     canvas_->Text(x, top + ph + kTickLen + kPad / 2 + kTick, Metres(v), kTick, 0.5);
   }
   for (double v = std::ceil(y0 / step) * step; v <= y0 + height_m + 1e-9; v += step) {
     const double y = std::round(py(v)) + 0.5;
-    cairo_move_to(cr, left - kTickLen, y);
-    cairo_line_to(cr, left, y);
-    cairo_stroke(cr);
+    canvas_->Draw([left, y](cairo_t* cr) {
+      cairo_move_to(cr, left - kTickLen, y);
+      cairo_line_to(cr, left, y);
+      cairo_stroke(cr);
+    });
     canvas_->Text(left - kTickLen - kPad / 2, y + kTick * 0.35, Metres(v), kTick, 1);
   }
   const std::string frame = world ? "" : " (grid frame)";
@@ -192,11 +203,15 @@ Figure MapFigure::Finish() {
     const double box_h = kTick + 3 * kPad + 4;
     const double bx = left + kPad, by = top + ph - kPad - box_h;
     canvas_->SetColor(kWhite, 0.85);
-    cairo_rectangle(cr, bx, by, box_w, box_h);
-    cairo_fill(cr);
+    canvas_->Draw([bx, by, box_w, box_h](cairo_t* cr) {
+      cairo_rectangle(cr, bx, by, box_w, box_h);
+      cairo_fill(cr);
+    });
     canvas_->SetColor(kBlack);
-    cairo_rectangle(cr, bx + kPad, by + kTick + 2 * kPad, bar_px, 4);
-    cairo_fill(cr);
+    canvas_->Draw([bx, by, bar_px](cairo_t* cr) {
+      cairo_rectangle(cr, bx + kPad, by + kTick + 2 * kPad, bar_px, 4);
+      cairo_fill(cr);
+    });
     canvas_->Text(bx + kPad + bar_px / 2, by + kPad + kTick * 0.8, text, kTick, 0.5);
   }
 
@@ -215,10 +230,12 @@ Figure MapFigure::Finish() {
     } else {
       lx -= kPad + 20;
       canvas_->SetColor(style.first);
-      cairo_set_line_width(cr, 2.5);
-      cairo_move_to(cr, lx, ly);
-      cairo_line_to(cr, lx + 20, ly);
-      cairo_stroke(cr);
+      canvas_->Draw([lx, ly](cairo_t* cr) {
+        cairo_set_line_width(cr, 2.5);
+        cairo_move_to(cr, lx, ly);
+        cairo_line_to(cr, lx + 20, ly);
+        cairo_stroke(cr);
+      });
       lx -= 3 * kPad;
     }
   }

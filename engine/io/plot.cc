@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "engine/io/cairo_canvas.h"
 
@@ -68,6 +69,15 @@ struct Axis {
   }
 };
 
+// Strokes the segment from (x0, y0) to (x1, y1) on `canvas`.
+void Segment(CairoCanvas& canvas, double x0, double y0, double x1, double y1) {
+  canvas.Draw([x0, y0, x1, y1](cairo_t* cr) {
+    cairo_move_to(cr, x0, y0);
+    cairo_line_to(cr, x1, y1);
+    cairo_stroke(cr);
+  });
+}
+
 // Returns `c` mixed with white, `share` of `c` kept: an opaque tint for bands.
 Rgb Tint(Rgb c, double share) {
   const auto mix = [share](std::uint8_t v) {
@@ -104,7 +114,6 @@ Result<Figure> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptio
   ay.MakeTicks();
 
   CairoCanvas canvas(options.width, options.height);
-  cairo_t* cr = canvas.cr();
   // Sizes follow the image: 13 px tick labels on an 800 × 500 plot.
   const double unit = std::max(0.5, std::min(options.width / 800.0, options.height / 500.0));
   const double tick_size = 13 * unit, label_size = 14 * unit, title_size = 15 * unit;
@@ -144,36 +153,30 @@ Result<Figure> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptio
   };
 
   // Grid lines, tick marks and tick labels.
-  cairo_set_line_width(cr, 1);
+  canvas.Draw([](cairo_t* cr) { cairo_set_line_width(cr, 1); });
   for (double t : ax.ticks) {
     const double x = std::round(px(t)) + 0.5;
     canvas.SetColor(kGridColor);
-    cairo_move_to(cr, x, top);
-    cairo_line_to(cr, x, top + ph);
-    cairo_stroke(cr);
+    Segment(canvas, x, top, x, top + ph);
     canvas.SetColor(kBlack);
-    cairo_move_to(cr, x, top + ph);
-    cairo_line_to(cr, x, top + ph + tick_len);
-    cairo_stroke(cr);
+    Segment(canvas, x, top + ph, x, top + ph + tick_len);
     canvas.Text(x, top + ph + tick_len + pad / 2 + tick_size, ax.Label(t), tick_size, 0.5);
   }
   for (double t : ay.ticks) {
     const double y = std::round(py(t)) + 0.5;
     canvas.SetColor(kGridColor);
-    cairo_move_to(cr, left, y);
-    cairo_line_to(cr, left + pw, y);
-    cairo_stroke(cr);
+    Segment(canvas, left, y, left + pw, y);
     canvas.SetColor(kBlack);
-    cairo_move_to(cr, left - tick_len, y);
-    cairo_line_to(cr, left, y);
-    cairo_stroke(cr);
+    Segment(canvas, left - tick_len, y, left, y);
     canvas.Text(left - tick_len - pad / 2, y + tick_size * 0.35, ay.Label(t), tick_size, 1);
   }
 
   // Inside the frame: bands first (under every line), then the lines and markers.
-  cairo_save(cr);
-  cairo_rectangle(cr, left, top, pw, ph);
-  cairo_clip(cr);
+  canvas.Draw([left, top, pw, ph](cairo_t* cr) {
+    cairo_save(cr);
+    cairo_rectangle(cr, left, top, pw, ph);
+    cairo_clip(cr);
+  });
   for (std::size_t s = 0; s < series.size(); ++s) {
     const PlotSeries& p = series[s];
     if (p.band.empty()) continue;
@@ -191,47 +194,62 @@ Result<Figure> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptio
       }
       std::size_t last = first;
       while (last + 1 < p.x.size() && valid(last + 1)) ++last;
-      for (std::size_t i = first; i <= last; ++i) cairo_line_to(cr, px(ax.Map(p.x[i])), edge(i, 1));
+      std::vector<std::pair<double, double>> polygon;
+      for (std::size_t i = first; i <= last; ++i)
+        polygon.push_back({px(ax.Map(p.x[i])), edge(i, 1)});
       for (std::size_t i = last + 1; i-- > first;)
-        cairo_line_to(cr, px(ax.Map(p.x[i])), edge(i, -1));
-      cairo_close_path(cr);
-      cairo_fill(cr);
+        polygon.push_back({px(ax.Map(p.x[i])), edge(i, -1)});
+      canvas.Draw([polygon = std::move(polygon)](cairo_t* cr) {
+        for (const auto& [x, y] : polygon) cairo_line_to(cr, x, y);
+        cairo_close_path(cr);
+        cairo_fill(cr);
+      });
       first = last + 1;
     }
   }
   for (std::size_t s = 0; s < series.size(); ++s) {
     const PlotSeries& p = series[s];
     canvas.SetColor(colour(s));
-    cairo_set_line_width(cr, 2.5 * unit);
-    const double dash = 6 * unit;
-    cairo_set_dash(cr, &dash, p.dashed ? 1 : 0, 0);
+    // The points in pixels, each with whether it starts a run (a gap breaks the line).
+    struct Vertex {
+      double x, y;
+      bool starts_run;
+    };
+    std::vector<Vertex> line;
     bool drawing = false;
     for (std::size_t i = 0; i < p.x.size(); ++i) {
       if (!ax.Valid(p.x[i]) || !ay.Valid(p.y[i])) {
-        drawing = false;  // a gap breaks the line
+        drawing = false;
         continue;
       }
-      const double x = px(ax.Map(p.x[i])), y = py(ay.Map(p.y[i]));
-      drawing ? cairo_line_to(cr, x, y) : cairo_move_to(cr, x, y);
+      line.push_back({px(ax.Map(p.x[i])), py(ay.Map(p.y[i])), !drawing});
       drawing = true;
     }
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
-    if (p.dashed) continue;
-    for (std::size_t i = 0; i < p.x.size(); ++i) {
-      if (!ax.Valid(p.x[i]) || !ay.Valid(p.y[i])) continue;
-      cairo_arc(cr, px(ax.Map(p.x[i])), py(ay.Map(p.y[i])), 3 * unit, 0, 6.283185307179586);
-      cairo_fill(cr);
-    }
+    canvas.Draw([line, width = 2.5 * unit, dash = 6 * unit, dashed = p.dashed,
+                 radius = 3 * unit](cairo_t* cr) {
+      cairo_set_line_width(cr, width);
+      cairo_set_dash(cr, &dash, dashed ? 1 : 0, 0);
+      for (const Vertex& v : line)
+        v.starts_run ? cairo_move_to(cr, v.x, v.y) : cairo_line_to(cr, v.x, v.y);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      if (dashed) return;
+      for (const Vertex& v : line) {
+        cairo_arc(cr, v.x, v.y, radius, 0, 6.283185307179586);
+        cairo_fill(cr);
+      }
+    });
   }
-  cairo_restore(cr);
+  canvas.Draw(cairo_restore);
 
   // Frame, labels, title, legend.
   canvas.SetColor(kBlack);
-  cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, std::round(left) + 0.5, std::round(top) + 0.5, std::round(pw),
-                  std::round(ph));
-  cairo_stroke(cr);
+  canvas.Draw([left, top, pw, ph](cairo_t* cr) {
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, std::round(left) + 0.5, std::round(top) + 0.5, std::round(pw),
+                    std::round(ph));
+    cairo_stroke(cr);
+  });
   if (!options.title.empty())
     canvas.Text(left + pw / 2, 2 * pad + title_size * 0.8, options.title, title_size, 0.5, true);
   if (!options.x_label.empty())
@@ -247,17 +265,21 @@ Result<Figure> RenderPlot(const std::vector<PlotSeries>& series, const PlotOptio
       if (p.label.empty()) continue;
       if (!p.band.empty()) {
         canvas.SetColor(Tint(colour(s), 0.25));
-        cairo_rectangle(cr, lx, y - tick_size * 0.5, swatch, tick_size);
-        cairo_fill(cr);
+        canvas.Draw([lx, y, swatch, tick_size](cairo_t* cr) {
+          cairo_rectangle(cr, lx, y - tick_size * 0.5, swatch, tick_size);
+          cairo_fill(cr);
+        });
       }
       canvas.SetColor(colour(s));
-      cairo_set_line_width(cr, 2.5 * unit);
-      const double dash = 6 * unit;
-      cairo_set_dash(cr, &dash, p.dashed ? 1 : 0, 0);
-      cairo_move_to(cr, lx, y);
-      cairo_line_to(cr, lx + swatch, y);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
+      canvas.Draw(
+          [lx, y, swatch, width = 2.5 * unit, dash = 6 * unit, dashed = p.dashed](cairo_t* cr) {
+            cairo_set_line_width(cr, width);
+            cairo_set_dash(cr, &dash, dashed ? 1 : 0, 0);
+            cairo_move_to(cr, lx, y);
+            cairo_line_to(cr, lx + swatch, y);
+            cairo_stroke(cr);
+            cairo_set_dash(cr, nullptr, 0, 0);
+          });
       canvas.SetColor(kBlack);
       canvas.Text(lx + swatch + pad, y + tick_size * 0.35, p.label, tick_size);
       y += row_h;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "engine/io/colormap.h"
 #include "engine/io/map_figure.h"
@@ -13,6 +14,27 @@ constexpr Rgb kMissing{215, 222, 232};  // no value: not a candidate, unreachabl
 constexpr Rgb kRobot{220, 0, 0};
 constexpr Rgb kChoice{0, 170, 0};
 constexpr Rgb kMarker{0, 0, 220};
+constexpr double kFullTurn = 6.283185307179586;
+
+// Strokes the polyline through `points` (pixels) on `canvas`, 2.5 pixels wide.
+void StrokePolyline(CairoCanvas& canvas, std::vector<std::pair<double, double>> points) {
+  canvas.Draw([points = std::move(points)](cairo_t* cr) {
+    cairo_set_line_width(cr, 2.5);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      i == 0 ? cairo_move_to(cr, points[i].first, points[i].second)
+             : cairo_line_to(cr, points[i].first, points[i].second);
+    }
+    cairo_stroke(cr);
+  });
+}
+
+// Fills a disc of `radius` pixels at pixel (x, y) on `canvas`.
+void FillDisc(CairoCanvas& canvas, double x, double y, double radius) {
+  canvas.Draw([x, y, radius](cairo_t* cr) {
+    cairo_arc(cr, x, y, radius, 0, kFullTurn);
+    cairo_fill(cr);
+  });
+}
 
 }  // namespace
 
@@ -46,15 +68,13 @@ Figure RenderTargetField(const NavDecision& decision, const std::vector<float>& 
   figure.SetAxisLabels("right of the robot (m)", "ahead (m)");
   const auto point = [&](int ia, int il) { return Pose2{-t.Left(il), t.Ahead(ia), 0}; };
   if (mark_choice && decision.found) {
-    cairo_t* cr = figure.canvas().cr();
     figure.canvas().SetColor(kChoice);
-    cairo_set_line_width(cr, 2.5);
-    for (std::size_t i = 0; i < decision.path.size(); ++i) {
-      const Pose2 p = point(decision.path[i].ia, decision.path[i].il);
-      i == 0 ? cairo_move_to(cr, figure.PixelX(p.x), figure.PixelY(p.y))
-             : cairo_line_to(cr, figure.PixelX(p.x), figure.PixelY(p.y));
+    std::vector<std::pair<double, double>> path;
+    for (const auto& step : decision.path) {
+      const Pose2 p = point(step.ia, step.il);
+      path.push_back({figure.PixelX(p.x), figure.PixelY(p.y)});
     }
-    cairo_stroke(cr);
+    StrokePolyline(figure.canvas(), std::move(path));
     Pose2 target = point(decision.best_ia, decision.best_il);
     target.theta = 1.5707963267948966;
     figure.DrawPose(target, kChoice);
@@ -84,29 +104,27 @@ Figure RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& tr
   }
   MapFigure figure(grid_map, scale, cells, "", "");
   CairoCanvas& canvas = figure.canvas();
-  cairo_t* cr = canvas.cr();
   const auto stroke = [&](const std::vector<PathPoint>& path, std::size_t first, Rgb c) {
     canvas.SetColor(c);
-    cairo_set_line_width(cr, 2.5);
-    for (std::size_t i = first; i < path.size(); ++i) {
-      const double x = figure.PixelX(path[i].x), y = figure.PixelY(path[i].y);
-      i == first ? cairo_move_to(cr, x, y) : cairo_line_to(cr, x, y);
-    }
-    cairo_stroke(cr);
+    std::vector<std::pair<double, double>> pixels;
+    for (std::size_t i = first; i < path.size(); ++i)
+      pixels.push_back({figure.PixelX(path[i].x), figure.PixelY(path[i].y)});
+    StrokePolyline(canvas, std::move(pixels));
   };
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const double fx = figure.PixelX(targets[k].from.x), fy = figure.PixelY(targets[k].from.y);
     const double tx = figure.PixelX(targets[k].target.x), ty = figure.PixelY(targets[k].target.y);
     canvas.SetColor(kMarker);
-    cairo_set_line_width(cr, 1.2);
-    const double dash = 4;
-    cairo_set_dash(cr, &dash, 1, 0);
-    cairo_move_to(cr, fx, fy);
-    cairo_line_to(cr, tx, ty);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
-    cairo_arc(cr, tx, ty, 8, 0, 6.283185307179586);
-    cairo_fill(cr);
+    canvas.Draw([fx, fy, tx, ty](cairo_t* cr) {
+      cairo_set_line_width(cr, 1.2);
+      const double dash = 4;
+      cairo_set_dash(cr, &dash, 1, 0);
+      cairo_move_to(cr, fx, fy);
+      cairo_line_to(cr, tx, ty);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+    });
+    FillDisc(canvas, tx, ty, 8);
     canvas.SetColor(kWhite);
     canvas.Text(tx, ty + 4, std::to_string(k + 1), 11, 0.5, true);
   }
@@ -115,9 +133,7 @@ Figure RenderPathOnMap(const GridMap& grid_map, const std::vector<PathPoint>& tr
   stroke(truth, 0, kChoice);
   if (!truth.empty()) {
     canvas.SetColor(kChoice);
-    cairo_arc(cr, figure.PixelX(truth.front().x), figure.PixelY(truth.front().y), 6, 0,
-              6.283185307179586);
-    cairo_fill(cr);
+    FillDisc(canvas, figure.PixelX(truth.front().x), figure.PixelY(truth.front().y), 6);
   }
   figure.AddLegend("true path (dot: start)", kChoice, LegendMark::kLine);
   figure.AddLegend("estimate, once localized", kRobot, LegendMark::kLine);
