@@ -119,7 +119,7 @@ void AddCommonOptions(CLI::App& command, WorldOptions& options, CommonOptions& r
 
 void AddFigureFormatOption(CLI::App& command, FigureFormat& format) {
   AddChoice(command, "--figure-format", format, kFigureFormatNames,
-            "Figures as png, or as vectors for LaTeX: pdf");
+            "Figures as png, or as vectors for LaTeX: pdf or svg");
 }
 
 void AddToleranceOptions(CLI::App& command, Tolerance& tolerance) {

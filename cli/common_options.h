@@ -53,7 +53,7 @@ CLI::Option* AddChoice(CLI::App& command, const std::string& flag, Enum& value,
       ->default_str(NameOf(value, names));
 }
 
-// Adds --figure-format (png or pdf) bound to `format`.
+// Adds --figure-format (png, pdf or svg) bound to `format`.
 void AddFigureFormatOption(CLI::App& command, FigureFormat& format);
 
 // Adds --tolerance-xy and --tolerance-theta: what counts as localized.

@@ -189,7 +189,7 @@ CommandRunner AddLocalizeCommand(CLI::App& app) {
       ->add_option_function<std::string>(
           "--strip",
           [args](const std::string& text) { args->options.outputs.strip = ParseStrip(text); },
-          "Also these updates side by side in strip.png (or .pdf), e.g. 1,5,10,last "
+          "Also these updates side by side in strip.png (or .pdf, .svg), e.g. 1,5,10,last "
           "(Fig. 14)")
       ->needs(figures);
   command

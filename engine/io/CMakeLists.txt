@@ -11,6 +11,7 @@ add_library(amloc_io
   png_image.cc
   cairo_canvas.cc
   figure.cc
+  svg_tidy.cc
   colormap.cc
   map_figure.cc
   belief_picture.cc

@@ -1,32 +1,39 @@
 #include "engine/io/figure.h"
 
 #include <cairo-pdf.h>
+#include <cairo-svg.h>
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
 #include <utility>
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/cairo_canvas.h"
+#include "engine/io/svg_tidy.h"
 
 namespace amloc {
 namespace {
 
-// cairo's stream callback: appends to the FILE* in `closure`.
-cairo_status_t WriteToFile(void* closure, const unsigned char* data, unsigned int length) {
-  return std::fwrite(data, 1, length, static_cast<std::FILE*>(closure)) == length
-             ? CAIRO_STATUS_SUCCESS
-             : CAIRO_STATUS_WRITE_ERROR;
+// cairo's stream callback: appends to the std::string in `closure`.
+cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
 }
 
-// Returns a PDF surface writing to `file`.
-cairo_surface_t* PdfSurface(std::FILE* file, int width, int height) {
-  cairo_surface_t* pdf = cairo_pdf_surface_create_for_stream(WriteToFile, file, width, height);
-  // No creation date: the same figure gives the same bytes, as merge promises.
-  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, "");
-  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "amloc");
-  return pdf;
+// Returns a vector surface of `format` writing to `document`.
+cairo_surface_t* VectorSurface(FigureFormat format, std::string* document, int width, int height) {
+  if (format == FigureFormat::kPdf) {
+    cairo_surface_t* pdf =
+        cairo_pdf_surface_create_for_stream(AppendToString, document, width, height);
+    // No creation date: the same figure gives the same bytes, as merge promises.
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, "");
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "amloc");
+    return pdf;
+  }
+  cairo_surface_t* svg =
+      cairo_svg_surface_create_for_stream(AppendToString, document, width, height);
+  cairo_svg_surface_set_document_unit(svg, CAIRO_SVG_UNIT_PT);
+  return svg;
 }
 
 }  // namespace
@@ -77,19 +84,18 @@ RgbImage Figure::Rasterize() const {
 
 Status Figure::Write(const std::string& path, FigureFormat format) const {
   if (format == FigureFormat::kPng) return WritePng(path, Rasterize());
-  return WriteFileAtomically(path, [&](std::FILE* file) -> Status {
-    cairo_surface_t* surface = PdfSurface(file, width_, height_);
-    cairo_t* cr = cairo_create(surface);
-    DrawOnto(cr, 0, 0);
-    cairo_show_page(cr);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    const cairo_status_t status = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS)
-      return MakeError(path, 0, "", std::string("cairo: ") + cairo_status_to_string(status));
-    return Status();
-  });
+  std::string document;
+  cairo_surface_t* surface = VectorSurface(format, &document, width_, height_);
+  cairo_t* cr = cairo_create(surface);
+  DrawOnto(cr, 0, 0);
+  cairo_show_page(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS)
+    return MakeError(path, 0, "", std::string("cairo: ") + cairo_status_to_string(status));
+  return WriteTextFileAtomically(path, format == FigureFormat::kSvg ? TidySvg(document) : document);
 }
 
 Figure ComposeStrip(const std::vector<Figure>& figures, int per_row) {

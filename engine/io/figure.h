@@ -1,6 +1,6 @@
 // A finished figure, kept as a function that draws it rather than as pixels: it
-// is replayed onto an image for PNG and for tests, and onto a PDF surface as
-// vectors, so plots go into LaTeX sharp at any size. Raster content (a map's
+// is replayed onto an image for PNG and for tests, and onto a PDF or SVG surface
+// as vectors, so plots go into LaTeX sharp at any size. Raster content (a map's
 // cells) stays raster, one image per figure. (No cairo recording surface is kept:
 // Debian 12's cairo 1.16 SVG backend leaks recordings it is given as sources.)
 #ifndef AMLOC_ENGINE_IO_FIGURE_H_
@@ -20,11 +20,12 @@
 namespace amloc {
 
 // The file format figures are written in (--figure-format).
-enum class FigureFormat { kPng, kPdf };
+enum class FigureFormat { kPng, kPdf, kSvg };
 
 inline constexpr EnumName<FigureFormat> kFigureFormatNames[] = {
     {FigureFormat::kPng, "png"},
     {FigureFormat::kPdf, "pdf"},
+    {FigureFormat::kSvg, "svg"},
 };
 
 // Returns `stem` with the format's extension: FigureFileName("entropy", kPdf) = "entropy.pdf".
@@ -40,7 +41,7 @@ class Figure {
   int height() const { return height_; }
   // Returns the figure's pixels (one pixel per unit).
   RgbImage Rasterize() const;
-  // Writes the figure to `path` in `format`, atomically; a PDF measures one
+  // Writes the figure to `path` in `format`, atomically; PDF and SVG measure one
   // point per pixel. Errors name the file.
   Status Write(const std::string& path, FigureFormat format) const;
   // Draws the figure onto `cr` with its top-left corner at (x, y), clipped to

@@ -116,7 +116,7 @@ void MapFigure::DrawColorbar(double low, double high,
   const int ph = layout_.ny * layout_.scale, top = layout_.top;
   const double x = layout_.left + map_.geometry.nx() * layout_.scale + 3 * kPad;
   canvas_->Draw([x, top, ph](cairo_t* cr) {
-    // One gradient through the ramp, bottom to top: seamless in a PDF too.
+    // One gradient through the ramp, bottom to top: seamless in PDF and SVG too.
     constexpr int kStops = 32;
     cairo_pattern_t* ramp = cairo_pattern_create_linear(0, top + ph, 0, top);
     for (int k = 0; k <= kStops; ++k) {

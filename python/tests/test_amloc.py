@@ -124,6 +124,11 @@ def test_localize_writes_vector_figures(tmp_path):
     pdfs = sorted(p.name for p in figures.iterdir())
     assert pdfs == ["belief_00001.pdf", "belief_00002.pdf", "belief_00003.pdf"]
     assert (figures / pdfs[0]).read_bytes()[:5] == b"%PDF-"
+    svgs = tmp_path / "svgs"
+    amloc.localize(MAP, LOG, xy_res=0.4, angles=36, backend="cpu", max_steps=2,
+                   figures=str(svgs), figure_format="svg")
+    assert sorted(p.name for p in svgs.iterdir()) == ["belief_00001.svg", "belief_00002.svg"]
+    assert b"<svg" in (svgs / "belief_00001.svg").read_bytes()
     with pytest.raises(ValueError, match="figure_format"):
         amloc.localize(MAP, LOG, figures=str(figures), figure_format="eps")
 

@@ -108,7 +108,7 @@ add_test(NAME "cli: gallery"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_gallery.sh $<TARGET_FILE:amloc>
                  ${PROJECT_SOURCE_DIR} ${AMLOC_CLI_WORK}/gallery)
 
-# Figures as PDF wherever PNGs are drawn; merged shards draw the same PDF bytes.
+# Figures as PDF and SVG wherever PNGs are drawn; merged shards draw the same bytes.
 add_test(NAME "cli: figure_formats"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_figure_formats.sh $<TARGET_FILE:amloc>
                  ${PROJECT_SOURCE_DIR}/maps ${AMLOC_CLI_MAP} ${AMLOC_CLI_LOG}

@@ -7,6 +7,7 @@
 #include "engine/io/belief_picture.h"
 #include "engine/io/cairo_canvas.h"
 #include "engine/io/plot.h"
+#include "engine/io/svg_tidy.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
 
@@ -55,40 +56,78 @@ Figure SmallBeliefPicture() {
 TEST_CASE("figure file names carry the format's extension") {
   CHECK(FigureFileName("out/entropy", FigureFormat::kPng) == "out/entropy.png");
   CHECK(FigureFileName("out/entropy", FigureFormat::kPdf) == "out/entropy.pdf");
-  CHECK(ParseName("pdf", kFigureFormatNames, "figure_format").value() == FigureFormat::kPdf);
-  CHECK_FALSE(ParseName("svg", kFigureFormatNames, "figure_format").ok());
+  CHECK(FigureFileName("out/entropy", FigureFormat::kSvg) == "out/entropy.svg");
+  CHECK(ParseName("svg", kFigureFormatNames, "figure_format").value() == FigureFormat::kSvg);
+  CHECK_FALSE(ParseName("eps", kFigureFormatNames, "figure_format").ok());
 }
 
-TEST_CASE("a plot is written as vectors to PDF, with no raster in it") {
+TEST_CASE("a plot is written as vectors to PDF and SVG, with no raster in them") {
   TempDir dir;
   const Figure plot = SmallPlot();
   REQUIRE(plot.Write(dir.File("plot.pdf"), FigureFormat::kPdf).ok());
+  REQUIRE(plot.Write(dir.File("plot.svg"), FigureFormat::kSvg).ok());
   const std::string pdf = ReadBytes(dir.File("plot.pdf"));
   CHECK(pdf.compare(0, 5, "%PDF-") == 0);
   CHECK(pdf.find("/MediaBox [ 0 0 800 500 ]") != std::string::npos);  // one point per pixel
   CHECK(Occurrences(pdf, "/Subtype /Image") == 0);
   CHECK(pdf.find("DejaVu") != std::string::npos);  // the text is text, in an embedded font
+  const std::string svg = ReadBytes(dir.File("plot.svg"));
+  CHECK(svg.compare(0, 5, "<?xml") == 0);
+  CHECK(Occurrences(svg, "<svg ") == 1);
+  CHECK(svg.find("width=\"800pt\" height=\"500pt\" viewBox=\"0 0 800 500\"") !=
+        std::string::npos);  // one point per pixel
+  CHECK(svg.compare(svg.find_last_not_of("\n") - 5, 6, "</svg>") == 0);
+  CHECK(Occurrences(svg, "<image") == 0);
+  CHECK(Occurrences(svg, "<path") > 10);
+  // The text is glyph outlines defined once and placed where each letter stands.
+  CHECK(Occurrences(svg, "<symbol") > 10);
+  CHECK(Occurrences(svg, "<use xlink:href=\"#glyph") > 40);
 }
 
 TEST_CASE("the same figure gives the same bytes: no creation date in the PDF") {
   TempDir dir;
-  REQUIRE(SmallPlot().Write(dir.File("a.pdf"), FigureFormat::kPdf).ok());
-  REQUIRE(SmallPlot().Write(dir.File("b.pdf"), FigureFormat::kPdf).ok());
-  const std::string a = ReadBytes(dir.File("a.pdf"));
-  CHECK(a.find("/CreationDate") == std::string::npos);
-  CHECK(a == ReadBytes(dir.File("b.pdf")));
+  for (FigureFormat format : {FigureFormat::kPdf, FigureFormat::kSvg}) {
+    const std::string a = dir.File(FigureFileName("a", format));
+    const std::string b = dir.File(FigureFileName("b", format));
+    REQUIRE(SmallPlot().Write(a, format).ok());
+    REQUIRE(SmallPlot().Write(b, format).ok());
+    CHECK(ReadBytes(a).find("/CreationDate") == std::string::npos);
+    CHECK(ReadBytes(a) == ReadBytes(b));
+    const Figure picture = SmallBeliefPicture();
+    REQUIRE(picture.Write(a, format).ok());
+    REQUIRE(picture.Write(b, format).ok());
+    CHECK(ReadBytes(a) == ReadBytes(b));
+  }
 }
 
 TEST_CASE("a belief picture keeps its cells as one raster among the vectors") {
   TempDir dir;
   const Figure picture = SmallBeliefPicture();
   REQUIRE(picture.Write(dir.File("belief.pdf"), FigureFormat::kPdf).ok());
+  REQUIRE(picture.Write(dir.File("belief.svg"), FigureFormat::kSvg).ok());
   const std::string pdf = ReadBytes(dir.File("belief.pdf"));
   // The cells, 12 × 8 pixels, drawn unsmoothed at 10 points a cell.
   CHECK(Occurrences(pdf, "/Subtype /Image") == 1);
   CHECK(pdf.find("/Width 12") != std::string::npos);
   CHECK(pdf.find("/Height 8") != std::string::npos);
   CHECK(pdf.find("/Interpolate true") == std::string::npos);
+  const std::string svg = ReadBytes(dir.File("belief.svg"));
+  REQUIRE(Occurrences(svg, "<image") == 1);
+  const std::string image = svg.substr(svg.find("<image"), 200);
+  CHECK(image.find("width=\"12\" height=\"8\"") != std::string::npos);
+  CHECK(image.find("image-rendering:optimizeSpeed;image-rendering:pixelated") != std::string::npos);
+}
+
+TEST_CASE("SVG ids are numbered in each document, whatever the process drew before") {
+  const std::string svg =
+      "<image id=\"image17\" xlink:href=\"data:image/png;base64,image9\"/>"
+      "<g id=\"surface12\"><use xlink:href=\"#image17\"/><use xlink:href=\"#glyph0-1\"/>"
+      "<g clip-path=\"url(#clip3)\"/><use xlink:href=\"#image4\"/></g>";
+  CHECK(TidySvg(svg) ==
+        "<image style=\"image-rendering:optimizeSpeed;image-rendering:pixelated\" "
+        "id=\"image1\" xlink:href=\"data:image/png;base64,image9\"/>"
+        "<g id=\"surface1\"><use xlink:href=\"#image1\"/><use xlink:href=\"#glyph0-1\"/>"
+        "<g clip-path=\"url(#clip3)\"/><use xlink:href=\"#image2\"/></g>");
 }
 
 TEST_CASE("PNG is the figure rasterised, and a failed write names the file") {
@@ -99,7 +138,7 @@ TEST_CASE("PNG is the figure rasterised, and a failed write names the file") {
   CHECK(pixels.height() == picture.height());
   REQUIRE(picture.Write(dir.File("belief.png"), FigureFormat::kPng).ok());
   CHECK(ReadBytes(dir.File("belief.png")).compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
-  for (FigureFormat format : {FigureFormat::kPng, FigureFormat::kPdf}) {
+  for (FigureFormat format : {FigureFormat::kPng, FigureFormat::kPdf, FigureFormat::kSvg}) {
     const std::string path =
         dir.File("missing/belief." + std::string(NameOf(format, kFigureFormatNames)));
     const Status written = picture.Write(path, format);
