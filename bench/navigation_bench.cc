@@ -5,11 +5,12 @@
 // synthetic room: a multi-modal belief with as many modes as the mixture keeps.
 // The exact P_occ over the significant cells runs beside it as the reference, and
 // the lookahead policy's decision (the information rate: the same steps plus
-// B_0 and each candidate's travel time) beside eq. 9's.
+// B_0 and every candidate's travel time) beside eq. 9's.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -73,13 +74,16 @@ void Decision(benchmark::State& state, OccupancyMethod method,
   NavParams params;
   params.occupancy_method = method;
   params.criterion = criterion;
-  double components = 0, evaluated = 0, fit = 0, occ = 0, cost = 0, entropy = 0;
+  // Every candidate's travel time is computed: no gain counts as too small (the worst case).
+  params.rate.min_gain = -std::numeric_limits<double>::infinity();
+  double components = 0, evaluated = 0, fit = 0, occ = 0, cost = 0, entropy = 0, by_rate = 0;
   for (auto _ : state) {
     const NavDecision decision = DecideTarget(d.belief, *d.world->grid_map, *d.field,
                                               *d.world->model, OdometryNoise{}, params);
     benchmark::DoNotOptimize(decision.best_objective);
     components = static_cast<double>(decision.mixture.size());
     evaluated = decision.evaluated;
+    by_rate = decision.chosen_by == TargetCriterion::kInformationRate ? 1 : 0;
     fit += decision.fit_ms;
     occ += decision.occupancy_ms;
     cost += decision.cost_ms;
@@ -88,6 +92,7 @@ void Decision(benchmark::State& state, OccupancyMethod method,
   const double n = static_cast<double>(state.iterations());
   state.counters["components"] = components;
   state.counters["targets_evaluated"] = evaluated;
+  state.counters["chosen_by_rate"] = by_rate;
   state.counters["fit_ms"] = fit / n;
   state.counters["pocc_ms"] = occ / n;
   state.counters["cost_ms"] = cost / n;

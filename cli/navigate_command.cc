@@ -68,6 +68,18 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
                      "Eq. 8: cost per metre of P_occ = 1");
   command.add_option("--travel-cost", nav.cost.travel_cost_per_m,
                      "Eq. 8: cost per metre of travel");
+  command
+      .add_option("--rate-overhead", nav.rate.overhead_s,
+                  "lookahead: seconds a decision costs beyond the travel (tau)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--rate-occupancy-seconds", nav.rate.seconds_per_occupancy_cost,
+                  "lookahead: seconds per unit of the path's occupancy cost")
+      ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--rate-cruise-speed", nav.rate.cruise_speed,
+                  "lookahead: m/s the path is expected to be driven at")
+      ->check(Positive());
   command.add_option("--success-mass", o.success_mass,
                      "Success: this share of Bel within 0.5 m and 15 deg of the truth");
 }
