@@ -57,6 +57,20 @@ void SensorUpdate(benchmark::State& state, bool reference) {
   TimeFromUniform(state, world, *backend, [&] { return backend->ApplyBeams(beams); });
 }
 
+// One filter step, the motion update then a 24-sonar scan's update, on a uniform
+// belief: what the filter pays per scan, wherever a backend does its renormalisation.
+void FilterStep(benchmark::State& state, bool reference) {
+  const BenchWorld& world = WorldOf(state);
+  auto backend = MakeBackend(world, reference);
+  const MotionPlan plan = PlanMotion(IncrementBetween(Pose2{0, 0, 0}, Pose2{0.3, 0.02, 0.087}),
+                                     OdometryNoise{}, world.grid_map->geometry);
+  const std::vector<BeamLikelihood> beams = world.ScanLikelihoods();
+  TimeFromUniform(state, world, *backend, [&] {
+    backend->ApplyMotion(plan);
+    return backend->ApplyBeams(beams);
+  });
+}
+
 void Normalize(benchmark::State& state, bool reference) {
   const BenchWorld& world = WorldOf(state);
   auto backend = MakeBackend(world, reference);
@@ -99,6 +113,8 @@ void BM_MotionUpdate(benchmark::State& state) { MotionUpdate(state, false); }
 void BM_MotionUpdate_Reference(benchmark::State& state) { MotionUpdate(state, true); }
 void BM_SensorUpdate(benchmark::State& state) { SensorUpdate(state, false); }
 void BM_SensorUpdate_Reference(benchmark::State& state) { SensorUpdate(state, true); }
+void BM_FilterStep(benchmark::State& state) { FilterStep(state, false); }
+void BM_FilterStep_Reference(benchmark::State& state) { FilterStep(state, true); }
 void BM_Normalize(benchmark::State& state) { Normalize(state, false); }
 void BM_Normalize_Reference(benchmark::State& state) { Normalize(state, true); }
 void BM_Entropy(benchmark::State& state) { Entropy(state, false); }
@@ -119,6 +135,8 @@ BENCHMARK(BM_MotionUpdate)->Apply(GridSizes);
 BENCHMARK(BM_MotionUpdate_Reference)->Apply(GridSizes);
 BENCHMARK(BM_SensorUpdate)->Apply(GridSizes);
 BENCHMARK(BM_SensorUpdate_Reference)->Apply(GridSizes);
+BENCHMARK(BM_FilterStep)->Apply(GridSizes);
+BENCHMARK(BM_FilterStep_Reference)->Apply(GridSizes);
 BENCHMARK(BM_Normalize)->Apply(GridSizes);
 BENCHMARK(BM_Normalize_Reference)->Apply(GridSizes);
 BENCHMARK(BM_Entropy)->Apply(GridSizes);
