@@ -1,8 +1,10 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Sensor update, pass 2: dst (Bel) ·= exp(src (ll) − result.max_value), products below
-// kFlushToZero become 0; writes the workgroup's partial sum of dst. When max_value is
-// not finite (no cell with Bel > 0 has a finite likelihood) Bel is left unchanged.
+// Sensor update, pass 2: dst (Bel) ·= exp(min(src (ll) − result.max_value, 0)), products
+// below kFlushToZero become 0; writes the workgroup's partial sum of dst. The clamp, as
+// in the CPU's MultiplyByExp, keeps a cell without mass whose ll exceeds the maximum
+// (taken where Bel > 0) at 0 instead of 0 · inf = NaN. When max_value is not finite
+// (no cell with Bel > 0 has a finite likelihood) Bel is left unchanged.
 #include "common.glsl"
 #include "reduce.glsl"
 
@@ -19,7 +21,7 @@ void main() {
     const uint at = it * g.slice_stride + e;
     float bel = dst[at];
     if (apply) {
-      bel *= exp(src[at] - offset);
+      bel *= exp(min(src[at] - offset, 0.0));
       if (bel < FLUSH_TO_ZERO) bel = 0.0;
       dst[at] = bel;
     }

@@ -1,5 +1,6 @@
 #include "engine/backend/reference_backend.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -93,7 +94,9 @@ UpdateResult ReferenceBackend::ApplyBeams(const std::vector<BeamLikelihood>& bea
     for (int iy = 0; iy < g.ny(); ++iy) {
       for (int ix = 0; ix < g.nx(); ++ix) {
         float& bel = belief_.At(it, iy, ix);
-        bel *= std::exp(log_likelihood[g.Index(it, iy, ix)] - best);
+        // Clamped as MultiplyByExp is: a cell without mass whose log-likelihood is
+        // above `best` stays 0, not 0 · inf = NaN.
+        bel *= std::exp(std::min(log_likelihood[g.Index(it, iy, ix)] - best, 0.0f));
         if (bel < kernels::kFlushToZero) bel = 0;
         total += bel;
       }

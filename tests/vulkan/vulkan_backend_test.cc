@@ -280,6 +280,21 @@ TEST_CASE("Vulkan: edge cases match the reference") {
     CHECK(vk->GetBelief().At(0, 3, 4) == 1.0f);
     CHECK(vk->GetBelief().At(1, 5, 6) == 0.0f);
   }
+  SECTION("a cell without mass, its likelihood e^200 above the maximum, stays 0 (not NaN)") {
+    Belief belief(grid.geometry);
+    belief.At(0, 3, 4) = 1.0f;
+    const int bin_a = grid.tables->tables[0].BinAt(grid.geometry.Index(0, 3, 4));
+    std::vector<float> ll(64, 0.0f);
+    ll[bin_a] = -200.0f;  // every other cell: exp(0 − (−200)) overflows to inf
+    const std::vector<BeamLikelihood> one = {{0, 0, ll.data()}};
+    vk->SetBelief(belief);
+    reference.SetBelief(belief);
+    CHECK(vk->ApplyBeams(one).mass_kept == Approx(1.0));
+    CHECK(reference.ApplyBeams(one).mass_kept == Approx(1.0));
+    CHECK(Nmse(vk->GetBelief(), belief) == 0.0);
+    CHECK(Nmse(reference.GetBelief(), belief) == 0.0);
+    CHECK(vk->Entropy() == 0.0);
+  }
   REQUIRE(vk->status().ok());
 }
 
