@@ -54,6 +54,49 @@ void AccumulateAsDoubleT(const float* HWY_RESTRICT values, std::size_t n,
   for (; i < n; ++i) sums[i] += values[i];
 }
 
+// Lanes [j0, j0 + V·N) of one group's sums, held in registers.
+template <int V, class D>
+HWY_INLINE void AddGroupLanes(D d, const double* HWY_RESTRICT rows, std::size_t width,
+                              const std::uint32_t* HWY_RESTRICT c,
+                              const std::uint32_t* HWY_RESTRICT end, std::size_t j0, double sign,
+                              double* HWY_RESTRICT sums) {
+  const std::size_t N = hn::Lanes(d);
+  hn::Vec<D> acc[V];
+  for (int v = 0; v < V; ++v) acc[v] = hn::Zero(d);
+  for (; c != end; ++c) {
+    const double* row = rows + *c * width + j0;
+    for (int v = 0; v < V; ++v) acc[v] = hn::Add(acc[v], hn::LoadU(d, row + v * N));
+  }
+  const auto s = hn::Set(d, sign);
+  for (int v = 0; v < V; ++v) {
+    double* out = sums + j0 + v * N;
+    hn::StoreU(hn::Add(hn::LoadU(d, out), hn::Mul(s, acc[v])), d, out);
+  }
+}
+
+void AddGroupSumsT(const double* HWY_RESTRICT rows, std::size_t width,
+                   const std::uint32_t* HWY_RESTRICT cells, std::uint32_t first,
+                   const CellGroup* HWY_RESTRICT groups, std::size_t count,
+                   double* HWY_RESTRICT sums) {
+  const hn::ScalableTag<double> d;
+  const std::size_t N = hn::Lanes(d);
+  const std::uint32_t* c = cells + first;
+  for (std::size_t g = 0; g < count; ++g) {
+    const std::uint32_t* end = cells + groups[g].end;
+    double* out = sums + groups[g].bin * width;
+    const double sign = groups[g].sign;
+    std::size_t j = 0;
+    for (; j + 4 * N <= width; j += 4 * N) AddGroupLanes<4>(d, rows, width, c, end, j, sign, out);
+    for (; j + N <= width; j += N) AddGroupLanes<1>(d, rows, width, c, end, j, sign, out);
+    for (; j < width; ++j) {
+      double acc = 0;
+      for (const std::uint32_t* i = c; i != end; ++i) acc += rows[*i * width + j];
+      out[j] += sign * acc;
+    }
+    c = end;
+  }
+}
+
 }  // namespace amloc::kernels::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -63,6 +106,7 @@ namespace amloc::kernels {
 HWY_EXPORT(AccumulateHistogram8);
 HWY_EXPORT(AccumulateHistogram16);
 HWY_EXPORT(AccumulateAsDoubleT);
+HWY_EXPORT(AddGroupSumsT);
 
 void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,
                          double* hist) {
@@ -76,6 +120,11 @@ void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::si
 
 void AccumulateAsDouble(const float* values, std::size_t n, double* sums) {
   HWY_DYNAMIC_DISPATCH(AccumulateAsDoubleT)(values, n, sums);
+}
+
+void AddGroupSums(const double* rows, std::size_t width, const std::uint32_t* cells,
+                  std::uint32_t first, const CellGroup* groups, std::size_t count, double* sums) {
+  HWY_DYNAMIC_DISPATCH(AddGroupSumsT)(rows, width, cells, first, groups, count, sums);
 }
 
 }  // namespace amloc::kernels

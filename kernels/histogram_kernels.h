@@ -26,6 +26,21 @@ void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::si
 // addition, so every target gives the reference's bits.
 void AccumulateAsDouble(const float* values, std::size_t n, double* sums);
 
+// Cells [previous group's end, end) of a list add sign · their rows to bin `bin`.
+struct CellGroup {
+  std::uint32_t end;
+  std::uint16_t bin;
+  std::int16_t sign;  // +1 or −1
+};
+
+// For each of the `count` groups, the first starting at cells[first]:
+// sums[bin · width + j] += sign · Σ_{cells c of the group} rows[c · width + j] for
+// j < width, each lane's sum formed in double in the cells' order, then added (the
+// sign makes an exact product): the exact sweep's sums of every sensor of a ring at
+// once. Lanes are independent, so every target gives the reference's bits.
+void AddGroupSums(const double* rows, std::size_t width, const std::uint32_t* cells,
+                  std::uint32_t first, const CellGroup* groups, std::size_t count, double* sums);
+
 }  // namespace amloc::kernels
 
 #endif  // AMLOC_KERNELS_HISTOGRAM_KERNELS_H_

@@ -143,4 +143,17 @@ void AccumulateAsDouble(const float* values, std::size_t n, double* sums) {
   for (std::size_t i = 0; i < n; ++i) sums[i] += values[i];
 }
 
+void AddGroupSums(const double* rows, std::size_t width, const std::uint32_t* cells,
+                  std::uint32_t first, const CellGroup* groups, std::size_t count, double* sums) {
+  std::uint32_t begin = first;
+  for (std::size_t g = 0; g < count; ++g) {
+    for (std::size_t j = 0; j < width; ++j) {
+      double acc = 0;
+      for (std::uint32_t i = begin; i < groups[g].end; ++i) acc += rows[cells[i] * width + j];
+      sums[groups[g].bin * width + j] += groups[g].sign * acc;
+    }
+    begin = groups[g].end;
+  }
+}
+
 }  // namespace amloc::kernels::reference

@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "kernels/histogram_kernels.h"
+
 namespace amloc::kernels::reference {
 
 // dst[i] += weight · src[i − shift] for every i in [0, n) with 0 ≤ i − shift < n.
@@ -63,6 +65,9 @@ void AccumulateHistogram(const std::uint16_t* bins, const float* values, std::si
 
 // sums[i] += values[i] in double.
 void AccumulateAsDouble(const float* values, std::size_t n, double* sums);
+// Every group's sums, group by group and lane by lane (histogram_kernels.h).
+void AddGroupSums(const double* rows, std::size_t width, const std::uint32_t* cells,
+                  std::uint32_t first, const CellGroup* groups, std::size_t count, double* sums);
 
 }  // namespace amloc::kernels::reference
 

@@ -150,4 +150,61 @@ void AddBlockHistograms(const BinChanges& changes, int b, const RangeTable& tabl
   }
 }
 
+int RingStep(const std::vector<int>& offsets, int n) {
+  const int sensors = static_cast<int>(offsets.size());
+  if (sensors < 2 || n % sensors != 0) return 0;
+  const int step = n / sensors;
+  for (int k = 0; k < sensors; ++k) {
+    if (((offsets[k] - offsets[0] - k * step) % n + n) % n != 0) return 0;
+  }
+  return step;
+}
+
+void AddRowHistogramsOfRing(const BinChanges& changes, int b, const RangeTable& table,
+                            const GridGeometry& geometry, const float* belief,
+                            const std::vector<SliceRows>& rows, const std::vector<int>& offsets,
+                            int step, int num_bins, double* prefix, double* ring, double* hist) {
+  const int n = geometry.ntheta();
+  const std::size_t sensors = offsets.size(), cells = geometry.row_stride();
+  const std::size_t bins = static_cast<std::size_t>(num_bins);
+  // column[c] = P(β) while β advances; the store keeps it at [β mod step][c][β / step].
+  double* column = prefix + static_cast<std::size_t>(n) * cells;
+  std::fill(column, column + cells, 0.0);
+  bool any = false;
+  for (int beta = 0; beta < n; ++beta) {
+    double* store = prefix + static_cast<std::size_t>(beta % step) * cells * sensors + beta / step;
+    for (std::size_t c = 0; c < cells; ++c) store[c * sensors] = column[c];
+    if (rows[beta].first > b || rows[beta].last < b) continue;
+    kernels::AccumulateAsDouble(belief + geometry.Index(beta, b, 0), cells, column);
+    any = true;
+  }
+  if (!any) return;  // no mass in this row
+  for (std::size_t j0 = 0; j0 < sensors; ++j0) {
+    // ring[d · K + j]: the groups of bin d summed at P(r + step·j), for the lists
+    // read at β0 = r + step·j0 by sensor 0, that is at β0 − step·k by sensor k.
+    std::fill(ring, ring + bins * sensors, 0.0);
+    for (int r = 0; r < step; ++r) {
+      const int beta0 = r + step * static_cast<int>(j0);
+      const std::size_t list = changes.ListOf(b, ((beta0 + offsets[0]) % n + n) % n);
+      kernels::AddGroupSums(prefix + static_cast<std::size_t>(r) * cells * sensors, sensors,
+                            changes.cells.data(), changes.cell_starts[list],
+                            changes.groups.data() + changes.group_starts[list],
+                            changes.group_starts[list + 1] - changes.group_starts[list], ring);
+    }
+    for (std::size_t k = 0; k < sensors; ++k) {
+      const std::size_t j = (j0 + sensors - k) % sensors;
+      for (std::size_t d = 0; d < bins; ++d) hist[k * bins + d] += ring[d * sensors + j];
+    }
+  }
+  // The run through β = n − 1 (table slice o_k − 1) wraps: the column mass.
+  for (std::size_t i = 0; i < cells; ++i) {
+    if (column[i] == 0) continue;
+    const std::size_t at = geometry.Index(0, b, 0) + i;
+    for (std::size_t k = 0; k < sensors; ++k) {
+      const int slice = ((offsets[k] + n - 1) % n + n) % n;
+      hist[k * bins + table.BinAt(at + slice * geometry.slice_stride())] += column[i];
+    }
+  }
+}
+
 }  // namespace amloc

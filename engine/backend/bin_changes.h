@@ -17,6 +17,7 @@
 
 #include "engine/grid/grid_geometry.h"
 #include "engine/sensor/range_table.h"
+#include "kernels/histogram_kernels.h"
 
 namespace amloc {
 
@@ -29,11 +30,7 @@ namespace amloc {
 struct BinChanges {
   // One group: cells [previous group's end or the list's start, end) add
   // sign · P to bin `bin`.
-  struct Group {
-    std::uint32_t end;
-    std::uint16_t bin;
-    std::int16_t sign;
-  };
+  using Group = kernels::CellGroup;
 
   int block_rows = 0;  // rows per block; the last block may have fewer
   int blocks = 0;
@@ -71,6 +68,21 @@ void AddBlockHistograms(const BinChanges& changes, int b, const RangeTable& tabl
                         const GridGeometry& geometry, const float* belief,
                         const std::vector<SliceRows>& rows, const std::vector<int>& offsets,
                         int num_bins, double* prefix, double* hist);
+
+// Returns n / K when the K offsets are a full ring, offsets[k] ≡ offsets[0] + k·n/K
+// (mod n) with K > 1 dividing n (a sonar ring), else 0.
+int RingStep(const std::vector<int>& offsets, int n);
+
+// AddBlockHistograms for the sensors of a ring (step = RingStep(offsets, n) > 0)
+// over blocks of one row: sensor k reads table slice α at β = α − offsets[0] −
+// k·step, so every β a list is read at shares β mod step, and the prefix sums kept
+// for every β, K contiguous doubles per cell (β = r + step·j at [r][cell][j]), give
+// all sensors' sums of a group in one pass of vector additions. `prefix` has room
+// for (n + 1) × changes.block_stride doubles, `ring` for K × num_bins (scratch).
+void AddRowHistogramsOfRing(const BinChanges& changes, int b, const RangeTable& table,
+                            const GridGeometry& geometry, const float* belief,
+                            const std::vector<SliceRows>& rows, const std::vector<int>& offsets,
+                            int step, int num_bins, double* prefix, double* ring, double* hist);
 
 }  // namespace amloc
 

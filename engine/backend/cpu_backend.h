@@ -39,7 +39,8 @@ class CpuBackend : public ComputeBackend {
   double Entropy() override;
   // On a dense belief, sweeps θ once with prefix sums over the places where the
   // table's bin changes (bin_changes.h; found on first use, 8 bytes per change),
-  // all sensors in the same sweep; on a sparse one, scatters row spans per sensor.
+  // all sensors in the same sweep (a ring's in one vector sum per group of cells);
+  // on a sparse one, scatters row spans per sensor.
   std::vector<std::vector<double>> RangeHistograms(const RangeTable& table,
                                                    const std::vector<int>& offsets,
                                                    int num_bins) override;
@@ -59,8 +60,9 @@ class CpuBackend : public ComputeBackend {
 
   // Returns A_d for one offset by scattering each slice's row spans.
   std::vector<double> RangeHistogram(const RangeTable& table, int offset, int num_bins);
-  // Returns where the bin of `table` changes along θ, found on first use.
-  const BinChanges& BinChangesOf(const RangeTable& table, int num_bins);
+  // Returns where the bin of `table` changes along θ in blocks of `block_rows` rows,
+  // found on first use.
+  const BinChanges& BinChangesOf(const RangeTable& table, int num_bins, int block_rows);
 
   // Scales every slice by 1/total and trims zero rows off the ends of each span.
   void Renormalize(double total);

@@ -48,13 +48,13 @@ std::vector<double> CpuBackend::RangeHistogram(const RangeTable& table, int offs
   return histogram;
 }
 
-const BinChanges& CpuBackend::BinChangesOf(const RangeTable& table, int num_bins) {
+const BinChanges& CpuBackend::BinChangesOf(const RangeTable& table, int num_bins,
+                                           int block_rows) {
   for (const auto& [of, changes] : bin_changes_) {
-    if (of == &table) return *changes;
+    if (of == &table && changes->block_rows == block_rows) return *changes;
   }
   auto changes = std::make_unique<BinChanges>();
-  arena_.execute(
-      [&] { *changes = FindBinChanges(table, geometry_, kHistogramBlockRows, num_bins); });
+  arena_.execute([&] { *changes = FindBinChanges(table, geometry_, block_rows, num_bins); });
   bin_changes_.emplace_back(&table, std::move(changes));
   return *bin_changes_.back().second;
 }
@@ -71,20 +71,31 @@ std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& t
     for (int offset : offsets) histograms.push_back(RangeHistogram(table, offset, num_bins));
     return histograms;
   }
-  const BinChanges& changes = BinChangesOf(table, num_bins);
   std::vector<int> wrapped(offsets.size());
   for (std::size_t k = 0; k < offsets.size(); ++k) wrapped[k] = Wrap(offsets[k], n);
+  // A ring's sensors sum every group at once, in blocks of one row.
+  const int step = RingStep(wrapped, n);
+  const BinChanges& changes = BinChangesOf(table, num_bins, step > 0 ? 1 : kHistogramBlockRows);
   std::vector<SliceRows> rows(n);
   for (int it = 0; it < n; ++it) rows[it] = {spans_[it].first, spans_[it].last};
   const std::size_t sensors = offsets.size(), bins = static_cast<std::size_t>(num_bins);
   // Per block: every sensor's histogram of that block's rows, summed in block order.
   std::vector<double> partial(static_cast<std::size_t>(changes.blocks) * sensors * bins, 0.0);
+  const std::size_t prefix_size = changes.block_stride * (step > 0 ? n + 1 : 1);
   tbb::enumerable_thread_specific<std::vector<double>> prefix(
-      [&] { return std::vector<double>(changes.block_stride); });
+      [&] { return std::vector<double>(prefix_size); });
+  tbb::enumerable_thread_specific<std::vector<double>> ring(
+      [&] { return std::vector<double>(step > 0 ? sensors * bins : 0); });
   arena_.execute([&] {
     tbb::parallel_for(0, changes.blocks, [&](int b) {
-      AddBlockHistograms(changes, b, table, geometry_, belief_.data(), rows, wrapped, num_bins,
-                         prefix.local().data(), partial.data() + b * sensors * bins);
+      double* hist = partial.data() + b * sensors * bins;
+      if (step > 0) {
+        AddRowHistogramsOfRing(changes, b, table, geometry_, belief_.data(), rows, wrapped, step,
+                               num_bins, prefix.local().data(), ring.local().data(), hist);
+      } else {
+        AddBlockHistograms(changes, b, table, geometry_, belief_.data(), rows, wrapped, num_bins,
+                           prefix.local().data(), hist);
+      }
     });
   });
   std::vector<std::vector<double>> histograms(sensors, std::vector<double>(bins, 0.0));

@@ -164,7 +164,10 @@ TEST_CASE("RangeHistogram: CPU and reference backends agree, sparse beliefs incl
 }
 
 TEST_CASE("RangeHistograms: the θ sweep over bin changes matches each sensor's histogram") {
-  const RigWorld world(GENERATE(Rig{"sonar", 24, true}, Rig{"laser", 36, false}));
+  // The sonar ring at 24 headings (one slice apart) and at 72 (three apart: the
+  // ring sweep's lists at β mod 3), the laser's sensors not a ring.
+  const RigWorld world(
+      GENERATE(Rig{"sonar", 24, true}, Rig{"sonar", 72, true}, Rig{"laser", 36, false}));
   const auto& [rig, grid_map, model, tables, bins] = world;
   INFO(rig.name);
   // Dense beliefs take the sweep; the second also holds mass on non-free cells,

@@ -146,5 +146,48 @@ TEST_CASE("AccumulateAsDouble gives the reference's bits on every target") {
   });
 }
 
+TEST_CASE("AddGroupSums gives the reference's bits on every target") {
+  ForEachTarget([] {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> value(0.0, 1.0);
+    constexpr std::size_t kRows = 40, kBins = 5;
+    // Widths below, at and past one and four vectors of every target, and a ring's 24.
+    for (std::size_t width : {1, 3, 8, 17, 24, 32, 37}) {
+      std::vector<double> rows(kRows * width);
+      for (double& v : rows) v = value(rng);
+      // Groups of 0 to 6 cells after 3 cells that belong to no group.
+      const std::uint32_t first = 3;
+      std::vector<std::uint32_t> cells(first);
+      std::vector<CellGroup> groups;
+      for (int g = 0; g < 12; ++g) {
+        for (std::size_t i = rng() % 7; i > 0; --i) cells.push_back(rng() % kRows);
+        groups.push_back({static_cast<std::uint32_t>(cells.size()),
+                          static_cast<std::uint16_t>(rng() % kBins),
+                          static_cast<std::int16_t>(g % 2 ? -1 : 1)});
+      }
+      INFO("width " << width);
+      std::vector<double> sums(kBins * width), want(kBins * width), direct(kBins * width);
+      for (std::size_t i = 0; i < sums.size(); ++i) sums[i] = want[i] = direct[i] = value(rng);
+      AddGroupSums(rows.data(), width, cells.data(), first, groups.data(), groups.size(),
+                   sums.data());
+      reference::AddGroupSums(rows.data(), width, cells.data(), first, groups.data(),
+                              groups.size(), want.data());
+      std::uint32_t begin = first;
+      for (const CellGroup& g : groups) {
+        for (std::size_t j = 0; j < width; ++j) {
+          double acc = 0;
+          for (std::uint32_t i = begin; i < g.end; ++i) acc += rows[cells[i] * width + j];
+          direct[g.bin * width + j] += g.sign * acc;
+        }
+        begin = g.end;
+      }
+      for (std::size_t i = 0; i < sums.size(); ++i) {
+        REQUIRE(Bits(sums[i]) == Bits(want[i]));
+        REQUIRE(sums[i] == direct[i]);
+      }
+    }
+  });
+}
+
 }  // namespace
 }  // namespace amloc::kernels
