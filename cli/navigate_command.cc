@@ -138,11 +138,12 @@ int RunNavigateCommand(NavArgs& args) {
   if (s.validation) {
     const ValidationTally& v = *s.validation;
     std::printf(
-        "validation: %d decisions, %d targets; mixture - sampled E[H] %.3f nats on average, at "
-        "most %.3f in size (standard error %.3f); chosen target agrees in %d\n",
+        "validation: %d decisions, %d targets; mixture - sampled E[H] %.3f nats on average "
+        "(%.3f in size), at most %.3f in size (standard error %.3f); chosen target is the "
+        "reference's best in %d, among its best two in %d\n",
         static_cast<int>(v.per_decision.size()), v.targets_compared,
-        v.MeanDeviation().value_or(0.0), v.max_abs_deviation, v.max_deviation_standard_error,
-        v.chosen_agrees);
+        v.MeanDeviation().value_or(0.0), v.MeanAbsDeviation().value_or(0.0), v.max_abs_deviation,
+        v.max_deviation_standard_error, v.chosen_agrees, v.chosen_in_best_two);
   }
   if (s.success) {
     std::printf(

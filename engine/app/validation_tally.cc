@@ -1,5 +1,7 @@
 #include "engine/app/validation_tally.h"
 
+#include <cmath>
+
 namespace amloc {
 namespace {
 
@@ -15,15 +17,29 @@ void ValidationTally::Add(int decision, double time_s, const DecisionValidation&
     max_deviation_standard_error = validation.max_deviation_standard_error;
   }
   chosen_agrees += validation.chosen_agrees ? 1 : 0;
+  chosen_in_best_two += validation.chosen_rank <= 1 ? 1 : 0;
   targets_compared += static_cast<int>(validation.targets.size());
   time_ms += validation.time_ms;
-  for (const ValidatedTarget& t : validation.targets) deviation_sum += t.mixture - t.sampled;
+  for (const ValidatedTarget& t : validation.targets) {
+    deviation_sum += t.mixture - t.sampled;
+    abs_deviation_sum += std::fabs(t.mixture - t.sampled);
+  }
   per_decision.push_back({decision, time_s, validation});
 }
 
 std::optional<double> ValidationTally::MeanDeviation() const {
   if (targets_compared == 0) return std::nullopt;
   return deviation_sum / targets_compared;
+}
+
+std::optional<double> ValidationTally::MeanAbsDeviation() const {
+  if (targets_compared == 0) return std::nullopt;
+  return abs_deviation_sum / targets_compared;
+}
+
+std::optional<double> ValidationTally::BestTwoRate() const {
+  if (per_decision.empty()) return std::nullopt;
+  return static_cast<double>(chosen_in_best_two) / static_cast<int>(per_decision.size());
 }
 
 std::optional<double> ValidationTally::AgreementRate() const {
@@ -49,6 +65,7 @@ nlohmann::json ValidationTally::ToJson() const {
                          {"max_abs_deviation", v.max_abs_deviation},
                          {"max_deviation_standard_error", v.max_deviation_standard_error},
                          {"chosen_agrees", v.chosen_agrees},
+                         {"chosen_rank", v.chosen_rank},
                          {"targets", targets}});
   }
   return {{"decisions", static_cast<int>(per_decision.size())},
@@ -57,8 +74,11 @@ nlohmann::json ValidationTally::ToJson() const {
           {"max_abs_deviation", max_abs_deviation},
           {"max_deviation_standard_error", max_deviation_standard_error},
           {"mean_deviation", OrNull(MeanDeviation())},
+          {"mean_abs_deviation", OrNull(MeanAbsDeviation())},
           {"chosen_agrees", chosen_agrees},
           {"agreement_rate", OrNull(AgreementRate())},
+          {"chosen_in_best_two", chosen_in_best_two},
+          {"best_two_rate", OrNull(BestTwoRate())},
           {"time_ms", time_ms},
           {"per_decision", decisions}};
 }

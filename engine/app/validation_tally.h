@@ -25,7 +25,9 @@ struct ValidationTally {
   double max_abs_deviation = 0;             // over all compared targets (nats)
   double max_deviation_standard_error = 0;  // the reference's there
   double deviation_sum = 0;                 // Σ mixture − sampled over the targets
+  double abs_deviation_sum = 0;             // Σ |mixture − sampled| over the targets
   int chosen_agrees = 0;
+  int chosen_in_best_two = 0;  // decisions whose chosen target is the reference's best or second
   double time_ms = 0;
   std::vector<ValidatedDecision> per_decision;
 
@@ -33,6 +35,11 @@ struct ValidationTally {
   void Add(int decision, double time_s, const DecisionValidation& validation);
   // Returns the mean mixture − sampled deviation, or nullopt when nothing was compared.
   std::optional<double> MeanDeviation() const;
+  // Returns the mean |mixture − sampled|, or nullopt when nothing was compared.
+  std::optional<double> MeanAbsDeviation() const;
+  // Returns the share of decisions whose chosen target is among the reference's
+  // best two, or nullopt when none.
+  std::optional<double> BestTwoRate() const;
   // Returns the share of decisions whose chosen target agrees, or nullopt when none.
   std::optional<double> AgreementRate() const;
   // Returns the summary's `validation` object.

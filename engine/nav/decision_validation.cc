@@ -35,7 +35,8 @@ DecisionValidation ValidateDecision(const NavDecision& decision, const Belief& b
     if (far) picked.push_back(i);
   }
   DecisionValidation v;
-  double best_other = std::numeric_limits<double>::infinity(), chosen_objective = 0;
+  double chosen_objective = 0;
+  std::vector<double> others;  // the other targets' sampled + α·v
   for (std::size_t k = 0; k < picked.size(); ++k) {
     const std::size_t i = picked[k];
     ValidatedTarget target;
@@ -57,11 +58,13 @@ DecisionValidation ValidateDecision(const NavDecision& decision, const Belief& b
     if (k == 0) {
       chosen_objective = objective;
     } else {
-      best_other = std::min(best_other, objective);
+      others.push_back(objective);
     }
     v.targets.push_back(target);
   }
-  v.chosen_agrees = chosen_objective <= best_other;
+  v.chosen_rank = static_cast<int>(
+      std::count_if(others.begin(), others.end(), [&](double o) { return o < chosen_objective; }));
+  v.chosen_agrees = v.chosen_rank == 0;
   v.time_ms = stopwatch.Milliseconds();
   return v;
 }

@@ -35,6 +35,7 @@ struct DecisionValidation {
   double max_abs_deviation = 0;             // largest |mixture − sampled| over the targets
   double max_deviation_standard_error = 0;  // the reference's standard error there
   bool chosen_agrees = false;  // the chosen target minimises sampled + α·v among them
+  int chosen_rank = 0;         // compared targets whose sampled + α·v is below the chosen one's
   double time_ms = 0;
 };
 

@@ -19,7 +19,7 @@ file(READ "${summary}" json)
 foreach(field "decisions" "targets_compared" "samples_per_target" "max_abs_deviation"
               "mean_deviation"
               "max_deviation_standard_error" "chosen_agrees" "agreement_rate" "time_ms"
-              "per_decision")
+              "mean_abs_deviation" "chosen_in_best_two" "best_two_rate" "per_decision")
   string(JSON value ERROR_VARIABLE missing GET "${json}" validation ${field})
   if(missing)
     message(FATAL_ERROR "${summary} lacks validation.${field}: ${missing}")
@@ -52,6 +52,17 @@ endif()
 if(chosen_agrees LESS 0 OR chosen_agrees GREATER decisions OR agreement_rate LESS 0 OR
    agreement_rate GREATER 1)
   message(FATAL_ERROR "chosen agrees ${chosen_agrees} of ${decisions} (${agreement_rate})")
+endif()
+# The best is among the best two; the mean size of the deviation is at least the
+# mean deviation's size and at most the largest.
+if(chosen_in_best_two LESS chosen_agrees OR chosen_in_best_two GREATER decisions OR
+   best_two_rate LESS agreement_rate OR best_two_rate GREATER 1)
+  message(FATAL_ERROR "best two ${chosen_in_best_two} (${best_two_rate}) against best "
+                      "${chosen_agrees} of ${decisions}")
+endif()
+if(mean_abs_deviation LESS mean_size OR mean_abs_deviation GREATER max_abs_deviation)
+  message(FATAL_ERROR "mean |deviation| ${mean_abs_deviation} outside [${mean_size}, "
+                      "${max_abs_deviation}]")
 endif()
 # Each decision's chosen target comes first, with both estimates.
 math(EXPR last "${decisions} - 1")

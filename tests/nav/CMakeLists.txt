@@ -1,6 +1,7 @@
 # Active navigation: P_occ exact vs mixture, value iteration on a wall with a gap,
 # the choice of target in a symmetric map, the dynamic window, the re-plan rule,
-# a short closed loop, the paired comparison of policies, and the path figure.
+# a short closed loop, the paired comparison of policies, the validation tally and
+# the path figure.
 amloc_add_test(nav_test
   SOURCES
     nav_test_world.cc
@@ -10,6 +11,7 @@ amloc_add_test(nav_test
     dynamic_window_test.cc
     navigate_test.cc
     navigation_assembly_test.cc
+    validation_tally_test.cc
     nav_pictures_test.cc
     replan_rule_test.cc
   LIBS amloc_test_support)
