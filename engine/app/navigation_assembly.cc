@@ -12,20 +12,20 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::optional<double> Median(std::vector<double> values) {
-  if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 // Returns the q-quantile of `values` (0 ≤ q ≤ 1), interpolating between order statistics.
 double Quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const double at = q * static_cast<double>(values.size() - 1);
   const std::size_t below = static_cast<std::size_t>(at);
   const std::size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (at - static_cast<double>(below)) * (values[above] - values[below]);
+  const double f = at - static_cast<double>(below);
+  return (1 - f) * values[below] + f * values[above];  // the median of an even count: their mean
+}
+
+// Returns the median of `values`, or nullopt when there are none.
+std::optional<double> Median(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  return Quantile(values, 0.5);
 }
 
 // Returns the comparison of policies `a` and `b` over `times`: per run, each policy's

@@ -2,14 +2,9 @@
 
 #include <cmath>
 
+#include "engine/io/json_optional.h"
+
 namespace amloc {
-namespace {
-
-nlohmann::json OrNull(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-}  // namespace
 
 void ValidationTally::Add(int decision, double time_s, const DecisionValidation& validation) {
   if (per_decision.empty() || validation.max_abs_deviation > max_abs_deviation) {

@@ -48,8 +48,7 @@ std::vector<double> CpuBackend::RangeHistogram(const RangeTable& table, int offs
   return histogram;
 }
 
-const BinChanges& CpuBackend::BinChangesOf(const RangeTable& table, int num_bins,
-                                           int block_rows) {
+const BinChanges& CpuBackend::BinChangesOf(const RangeTable& table, int num_bins, int block_rows) {
   for (const auto& [of, changes] : bin_changes_) {
     if (of == &table && changes->block_rows == block_rows) return *changes;
   }

@@ -142,8 +142,9 @@ double ReferenceBackend::MixUniform(double epsilon) {
   return HostMixUniform(belief_, epsilon, free_mask_.data());
 }
 
-std::vector<std::vector<double>> ReferenceBackend::RangeHistograms(
-    const RangeTable& table, const std::vector<int>& offsets, int num_bins) {
+std::vector<std::vector<double>> ReferenceBackend::RangeHistograms(const RangeTable& table,
+                                                                   const std::vector<int>& offsets,
+                                                                   int num_bins) {
   return HostRangeHistograms(belief_, table, offsets, num_bins);
 }
 

@@ -170,8 +170,8 @@ TEST_CASE("AddGroupSums gives the reference's bits on every target") {
       for (std::size_t i = 0; i < sums.size(); ++i) sums[i] = want[i] = direct[i] = value(rng);
       AddGroupSums(rows.data(), width, cells.data(), first, groups.data(), groups.size(),
                    sums.data());
-      reference::AddGroupSums(rows.data(), width, cells.data(), first, groups.data(),
-                              groups.size(), want.data());
+      reference::AddGroupSums(rows.data(), width, cells.data(), first, groups.data(), groups.size(),
+                              want.data());
       std::uint32_t begin = first;
       for (const CellGroup& g : groups) {
         for (std::size_t j = 0; j < width; ++j) {
