@@ -64,6 +64,7 @@ std::string CpuBackend::Describe() const {
 }
 
 void CpuBackend::SetBelief(const Belief& belief) {
+  pending_total_ = 0;
   if (&belief != &belief_)
     std::memcpy(belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
   for (int it = 0; it < geometry_.ntheta(); ++it) {
@@ -81,25 +82,39 @@ double CpuBackend::SumSlices() const {
 }
 
 void CpuBackend::Renormalize(double total) {
-  const int nx = geometry_.nx();
   const std::size_t stride = geometry_.row_stride();
   const float factor = static_cast<float>(1.0 / total);
   ForEachSlice(arena_, geometry_.ntheta(), [&](int it) {
-    Span& span = spans_[it];
-    if (span.empty()) return;
-    if (slice_sums_[it] == 0) {
-      std::memset(belief_.Row(it, span.first), 0, span.rows() * stride * sizeof(float));
-      span = Span{};
-      return;
+    const Span& span = spans_[it];
+    if (!span.empty() && slice_sums_[it] != 0) {
+      kernels::Scale(belief_.Row(it, span.first), span.rows() * stride, factor);
     }
-    kernels::Scale(belief_.Row(it, span.first), span.rows() * stride, factor);
-    while (!span.empty() && RowIsZero(belief_.Row(it, span.first), nx)) ++span.first;
-    while (!span.empty() && RowIsZero(belief_.Row(it, span.last), nx)) --span.last;
+    TrimSpan(it);
   });
+  pending_total_ = 0;
+}
+
+void CpuBackend::TrimSpan(int it) {
+  const int nx = geometry_.nx();
+  Span& span = spans_[it];
+  if (span.empty()) return;
+  if (slice_sums_[it] == 0) {
+    std::memset(belief_.Row(it, span.first), 0,
+                span.rows() * geometry_.row_stride() * sizeof(float));
+    span = Span{};
+    return;
+  }
+  while (!span.empty() && RowIsZero(belief_.Row(it, span.first), nx)) ++span.first;
+  while (!span.empty() && RowIsZero(belief_.Row(it, span.last), nx)) --span.last;
+}
+
+void CpuBackend::ApplyPendingScale() {
+  if (pending_total_ > 0) Renormalize(pending_total_);
 }
 
 UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   if (plan.identity) return UpdateResult{1.0};
+  ApplyPendingScale();
   const int n = geometry_.ntheta(), ny = geometry_.ny(), nx = geometry_.nx();
   const std::size_t stride = geometry_.row_stride();
   // A whole run of rows can be shifted along x in one call when the row padding
@@ -154,6 +169,7 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
     float* out = belief_.Row(it, span.first);
     kernels::ApplyMask(out, free_mask_.data() + span.first * stride, span.rows() * stride);
     slice_sums_[it] = kernels::Sum(out, span.rows() * stride);
+    TrimSpan(it);
   };
   // Zeroes the rows of output slice `it` that held mass and are outside `mixed`.
   const auto clear_outside = [&](int it, const Span& mixed) {
@@ -283,8 +299,16 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       mix_group(group);
     }
   });
+  // The renormalisation is left to the sensor update, which scales each slice just
+  // before its exponential while the slice is in cache: the same bits, one pass
+  // over the belief fewer. Only a factor ≥ 1 waits, so no cell becomes 0 and the
+  // spans `finish` trimmed stay right; every other reader applies it first.
   const double total = SumSlices();
-  Renormalize(total > 0 ? total : 1.0);
+  if (total > 0 && total <= 1) {
+    pending_total_ = total;
+  } else {
+    Renormalize(total > 0 ? total : 1.0);
+  }
   return UpdateResult{total};
 }
 
@@ -329,28 +353,35 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
   });
   const float offset = *std::max_element(slice_max.begin(), slice_max.end());
   if (offset == kNegInf) return UpdateResult{0.0};  // no mass anywhere: unchanged
-  // Phase B: Bel ← Bel · exp(log-likelihood − max), and each slice's sum.
+  // Phase B: Bel ← Bel · exp(log-likelihood − max), and each slice's sum; a
+  // motion's pending renormalisation first (its factor ≥ 1 changes no Bel > 0 in
+  // phase A).
+  const float pending = static_cast<float>(pending_total_ > 0 ? 1.0 / pending_total_ : 1.0);
   ForEachSlice(arena_, n, [&](int it) {
     const Span& span = spans_[it];
     slice_sums_[it] = 0;
     if (span.empty()) return;
     const std::size_t count = span.rows() * stride;
     float* bel = belief_.Row(it, span.first);
+    if (pending_total_ > 0) kernels::Scale(bel, count, pending);
     kernels::MultiplyByExp(bel, scratch_.Row(it, span.first), count, offset);
     slice_sums_[it] = kernels::Sum(bel, count);
   });
+  pending_total_ = 0;
   const double total = SumSlices();
   Renormalize(total > 0 ? total : 1.0);
   return UpdateResult{total};
 }
 
 double CpuBackend::Normalize() {
+  ApplyPendingScale();
   const double total = TotalMass();
   Renormalize(total > 0 ? total : 1.0);
   return total;
 }
 
 std::size_t CpuBackend::ArgMax() {
+  ApplyPendingScale();
   const int n = geometry_.ntheta();
   const std::size_t stride = geometry_.row_stride();
   std::vector<std::pair<float, std::size_t>> best(n, {-1.0f, 0});
@@ -370,6 +401,7 @@ std::size_t CpuBackend::ArgMax() {
 }
 
 double CpuBackend::TotalMass() {
+  ApplyPendingScale();
   ForEachSlice(arena_, geometry_.ntheta(), [&](int it) {
     const Span& span = spans_[it];
     slice_sums_[it] = span.empty() ? 0.0
@@ -380,6 +412,7 @@ double CpuBackend::TotalMass() {
 }
 
 double CpuBackend::Entropy() {
+  ApplyPendingScale();
   const int n = geometry_.ntheta();
   std::vector<double> terms(n, 0.0);
   ForEachSlice(arena_, n, [&](int it) {
@@ -396,6 +429,7 @@ double CpuBackend::Entropy() {
 
 double CpuBackend::MixUniform(double epsilon) {
   if (epsilon <= 0) return 1;
+  ApplyPendingScale();
   const int ny = geometry_.ny(), nx = geometry_.nx();
   const std::size_t stride = geometry_.row_stride();
   // The rows with free cells, and how many free (x, y) cells there are.

@@ -30,7 +30,10 @@ class CpuBackend : public ComputeBackend {
   bool Supports(BackendOp) const override { return true; }
   std::string Describe() const override;
   void SetBelief(const Belief& belief) override;
-  const Belief& GetBelief() override { return belief_; }
+  const Belief& GetBelief() override {
+    ApplyPendingScale();
+    return belief_;
+  }
   UpdateResult ApplyMotion(const MotionPlan& plan) override;
   UpdateResult ApplyBeams(const std::vector<BeamLikelihood>& beams) override;
   double Normalize() override;
@@ -64,8 +67,13 @@ class CpuBackend : public ComputeBackend {
   // found on first use.
   const BinChanges& BinChangesOf(const RangeTable& table, int num_bins, int block_rows);
 
-  // Scales every slice by 1/total and trims zero rows off the ends of each span.
+  // Scales every slice by 1/total and trims zero rows off the ends of each span;
+  // clears a pending renormalisation.
   void Renormalize(double total);
+  // Trims slice `it`'s span of zero rows at its ends (all of it when its sum is 0).
+  void TrimSpan(int it);
+  // Applies the renormalisation a motion update left to the sensor update.
+  void ApplyPendingScale();
   // Returns Σ slice_sums_ in slice order.
   double SumSlices() const;
 
@@ -78,6 +86,7 @@ class CpuBackend : public ComputeBackend {
   std::vector<Span> spans_;          // per slice of belief_
   std::vector<Span> scratch_spans_;  // per slice of scratch_ during a motion update
   std::vector<double> slice_sums_;   // per slice, for fixed-order reductions
+  double pending_total_ = 0;         // > 0: belief_ still to be divided by it
   std::vector<std::pair<const RangeTable*, std::unique_ptr<BinChanges>>> bin_changes_;
   // Per worker thread: one slice between the motion update's y and x passes.
   tbb::enumerable_thread_specific<AlignedBuffer<float>> y_pass_;

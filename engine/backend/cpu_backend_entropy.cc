@@ -61,6 +61,7 @@ const BinChanges& CpuBackend::BinChangesOf(const RangeTable& table, int num_bins
 std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& table,
                                                              const std::vector<int>& offsets,
                                                              int num_bins) {
+  ApplyPendingScale();
   const int n = geometry_.ntheta();
   std::size_t busy_rows = 0;
   for (const Span& span : spans_) busy_rows += span.empty() ? 0 : span.rows();
@@ -109,6 +110,7 @@ std::vector<std::vector<double>> CpuBackend::RangeHistograms(const RangeTable& t
 
 double CpuBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int offset,
                                              const std::vector<double>& likelihood, int num_bins) {
+  ApplyPendingScale();
   const int n = geometry_.ntheta(), nx = geometry_.nx();
   const std::size_t bins = static_cast<std::size_t>(num_bins);
   // P(s | d) and ln P(s | d) by column, so the inner loop over s runs contiguously.

@@ -134,6 +134,82 @@ TEST_CASE("CpuBackend agrees with ReferenceBackend") {
   }
 }
 
+// The CPU backend leaves a motion's renormalisation to the next sensor update;
+// whatever reads the belief in between sees, bit for bit, what it would see had the
+// renormalisation been done at once (`looked`: GetBelief after each motion).
+TEST_CASE("CpuBackend: a motion's pending renormalisation changes no result") {
+  const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
+  const auto mask = test::RandomMask(g, 0.85, 61);
+  auto tables = test::RandomTables(g, mask, RangeBinning{0.1, 6.5}, 1, 24, 62);
+  const LikelihoodTable lt(tables->binning, BeamModelParams());
+  const std::vector<MotionPlan> plans = Plans(g);
+  // Plan 1 stays within the grid, plan 0 moves most mass off it; two in a row
+  // apply the first's pending factor before the second.
+  const std::vector<std::vector<int>> sequences{{1}, {0}, {1, 1}, {1, 0}, {0, 1}};
+  const auto sequence = GENERATE_COPY(from_range(sequences));
+  const int reader = GENERATE(range(0, 8));
+  INFO("plans " << sequence.front() << (sequence.size() > 1 ? " then " : "")
+                << (sequence.size() > 1 ? std::to_string(sequence.back()) : "") << ", reader "
+                << reader);
+  ReferenceBackend reference(tables, mask);
+  CpuBackend pending(tables, mask, 2), looked(tables, mask, 2);
+  const Belief start = test::RandomBelief(g, mask, 63);
+  for (FilterBackend* b : std::initializer_list<FilterBackend*>{&reference, &pending, &looked}) {
+    b->SetBelief(start);
+  }
+  for (int p : sequence) {
+    const double kept = reference.ApplyMotion(plans[p]).mass_kept;
+    CHECK(pending.ApplyMotion(plans[p]).mass_kept == Approx(kept).epsilon(1e-5));
+    looked.ApplyMotion(plans[p]);
+    looked.GetBelief();
+  }
+  const auto beams = Beams(*tables, lt, 24, 64);
+  std::vector<double> got, want, ref;
+  auto read = [&](ComputeBackend& b, std::vector<double>& out) {
+    switch (reader) {
+      case 0:
+        out.push_back(b.Entropy());
+        break;
+      case 1:
+        out.push_back(b.TotalMass());
+        break;
+      case 2:
+        out.push_back(b.Normalize());
+        break;
+      case 3:
+        out.push_back(static_cast<double>(b.ArgMax()));
+        break;
+      case 4:
+        out.push_back(b.ApplyBeams(beams).mass_kept);
+        break;
+      case 5:
+        out.push_back(b.MixUniform(0.1));
+        break;
+      case 6:
+        for (const auto& h : b.RangeHistograms(tables->tables[0], {0, 5}, lt.num_bins())) {
+          out.insert(out.end(), h.begin(), h.end());
+        }
+        break;
+      case 7:
+        out.push_back(b.ApplyMotion(plans[2]).mass_kept);
+        break;
+    }
+    out.push_back(b.ApplyBeams(beams).mass_kept);
+    out.push_back(b.Entropy());
+  };
+  read(pending, got);
+  read(looked, want);
+  read(reference, ref);
+  REQUIRE(got.size() == want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    CHECK(got[i] == want[i]);
+    CHECK(got[i] == Approx(ref[i]).epsilon(1e-5).margin(1e-9));
+  }
+  const std::size_t bytes = g.padded_size() * sizeof(float);
+  CHECK(std::memcmp(pending.GetBelief().data(), looked.GetBelief().data(), bytes) == 0);
+  CheckSame(reference, pending);
+}
+
 TEST_CASE("CpuBackend on a belief with no mass: nothing is kept") {
   const GridGeometry g = test::MakeGeometry(kNx, kNy, kNt, 0.1);
   const auto mask = test::RandomMask(g, 0.85, 21);
