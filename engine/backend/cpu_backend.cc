@@ -301,10 +301,11 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   });
   // The renormalisation is left to the sensor update, which scales each slice just
   // before its exponential while the slice is in cache: the same bits, one pass
-  // over the belief fewer. Only a factor ≥ 1 waits, so no cell becomes 0 and the
-  // spans `finish` trimmed stay right; every other reader applies it first.
+  // over the belief fewer; every other reader applies it first. Rounded to
+  // nearest, a factor above 1/2 (Σ Bel < 2; Σ Bel is 1 ± 1e-7 where nothing is
+  // lost) turns no positive cell into 0, so the spans `finish` trimmed stay right.
   const double total = SumSlices();
-  if (total > 0 && total <= 1) {
+  if (total > 0 && total < 2) {
     pending_total_ = total;
   } else {
     Renormalize(total > 0 ? total : 1.0);
@@ -354,8 +355,7 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
   const float offset = *std::max_element(slice_max.begin(), slice_max.end());
   if (offset == kNegInf) return UpdateResult{0.0};  // no mass anywhere: unchanged
   // Phase B: Bel ← Bel · exp(log-likelihood − max), and each slice's sum; a
-  // motion's pending renormalisation first (its factor ≥ 1 changes no Bel > 0 in
-  // phase A).
+  // motion's pending renormalisation first (it changes no Bel > 0 of phase A).
   const float pending = static_cast<float>(pending_total_ > 0 ? 1.0 / pending_total_ : 1.0);
   ForEachSlice(arena_, n, [&](int it) {
     const Span& span = spans_[it];

@@ -148,12 +148,16 @@ TEST_CASE("CpuBackend: a motion's pending renormalisation changes no result") {
   const std::vector<std::vector<int>> sequences{{1}, {0}, {1, 1}, {1, 0}, {0, 1}};
   const auto sequence = GENERATE_COPY(from_range(sequences));
   const int reader = GENERATE(range(0, 8));
+  // A motion from a belief of mass 1.5 leaves a factor below 1 pending; from 3,
+  // none (it renormalises at once).
+  const float mass = GENERATE(1.0f, 1.5f, 3.0f);
   INFO("plans " << sequence.front() << (sequence.size() > 1 ? " then " : "")
                 << (sequence.size() > 1 ? std::to_string(sequence.back()) : "") << ", reader "
-                << reader);
+                << reader << ", mass " << mass);
   ReferenceBackend reference(tables, mask);
   CpuBackend pending(tables, mask, 2), looked(tables, mask, 2);
-  const Belief start = test::RandomBelief(g, mask, 63);
+  Belief start = test::RandomBelief(g, mask, 63);
+  for (std::size_t i = 0; i < g.padded_size(); ++i) start.data()[i] *= mass;
   for (FilterBackend* b : std::initializer_list<FilterBackend*>{&reference, &pending, &looked}) {
     b->SetBelief(start);
   }
