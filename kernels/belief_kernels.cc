@@ -252,6 +252,53 @@ double Sum(const float* HWY_RESTRICT row, std::size_t n) {
 }
 
 // ---------------------------------------------------------------------------
+// MaskAndSum
+
+// Zeroes the masked elements of one block of row and returns it.
+template <class DF, class D8>
+HWY_INLINE hn::Vec<DF> MaskBlock(DF df, D8 d8, float* HWY_RESTRICT row,
+                                 const std::uint8_t* HWY_RESTRICT mask) {
+  const hn::RebindToSigned<DF> di;
+  const auto m = hn::PromoteTo(di, hn::LoadU(d8, mask));
+  const auto v =
+      hn::IfThenZeroElse(hn::RebindMask(df, hn::Eq(m, hn::Zero(di))), hn::LoadU(df, row));
+  hn::StoreU(v, df, row);
+  return v;
+}
+
+double MaskAndSum(float* HWY_RESTRICT row, const std::uint8_t* HWY_RESTRICT mask, std::size_t n) {
+  // Sum's blocks, accumulators and combination order, each block masked on the way.
+  const hn::ScalableTag<double> dd;
+  const hn::Rebind<float, decltype(dd)> df;
+  const hn::Rebind<std::uint8_t, decltype(dd)> d8;
+  const std::size_t N = hn::Lanes(dd);
+  auto acc0 = hn::Zero(dd);
+  auto acc1 = hn::Zero(dd);
+  auto acc2 = hn::Zero(dd);
+  auto acc3 = hn::Zero(dd);
+  std::size_t i = 0;
+  for (; i + 4 * N <= n; i += 4 * N) {
+    acc0 = hn::Add(acc0, hn::PromoteTo(dd, MaskBlock(df, d8, row + i, mask + i)));
+    acc1 = hn::Add(acc1, hn::PromoteTo(dd, MaskBlock(df, d8, row + i + N, mask + i + N)));
+    acc2 = hn::Add(acc2, hn::PromoteTo(dd, MaskBlock(df, d8, row + i + 2 * N, mask + i + 2 * N)));
+    acc3 = hn::Add(acc3, hn::PromoteTo(dd, MaskBlock(df, d8, row + i + 3 * N, mask + i + 3 * N)));
+  }
+  for (; i + N <= n; i += N) {
+    acc0 = hn::Add(acc0, hn::PromoteTo(dd, MaskBlock(df, d8, row + i, mask + i)));
+  }
+  const auto acc = hn::Add(hn::Add(acc0, acc1), hn::Add(acc2, acc3));
+  HWY_ALIGN double lanes[hn::MaxLanes(dd)];
+  hn::Store(acc, dd, lanes);
+  double total = 0.0;
+  for (std::size_t k = 0; k < N; ++k) total += lanes[k];
+  for (; i < n; ++i) {
+    if (mask[i] == 0) row[i] = 0.0f;
+    total += static_cast<double>(row[i]);
+  }
+  return total;
+}
+
+// ---------------------------------------------------------------------------
 // Scale
 
 void Scale(float* HWY_RESTRICT row, std::size_t n, float factor) {
@@ -385,6 +432,7 @@ HWY_EXPORT(SlidingWeightedSum);
 HWY_EXPORT(ShiftedWeightedSum);
 HWY_EXPORT(ApplyMask);
 HWY_EXPORT(Sum);
+HWY_EXPORT(MaskAndSum);
 HWY_EXPORT(Scale);
 HWY_EXPORT(EntropySum);
 HWY_EXPORT(MultiplyByExp);
@@ -412,6 +460,10 @@ void ShiftedWeightedSum(const float* src, std::size_t n_src, const std::ptrdiff_
 
 void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n) {
   HWY_DYNAMIC_DISPATCH(ApplyMask)(row, mask, n);
+}
+
+double MaskAndSum(float* row, const std::uint8_t* mask, std::size_t n) {
+  return HWY_DYNAMIC_DISPATCH(MaskAndSum)(row, mask, n);
 }
 
 double Sum(const float* row, std::size_t n) { return HWY_DYNAMIC_DISPATCH(Sum)(row, n); }

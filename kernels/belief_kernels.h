@@ -54,6 +54,9 @@ void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n);
 // on one SIMD target). Relative error ≤ n·2^-53 against the exact sum.
 double Sum(const float* row, std::size_t n);
 
+// ApplyMask then Sum in one pass: the same bits as the two calls.
+double MaskAndSum(float* row, const std::uint8_t* mask, std::size_t n);
+
 // row[i] *= factor.
 void Scale(float* row, std::size_t n, float factor);
 

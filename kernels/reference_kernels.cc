@@ -51,6 +51,11 @@ double Sum(const float* row, std::size_t n) {
   return total;
 }
 
+double MaskAndSum(float* row, const std::uint8_t* mask, std::size_t n) {
+  ApplyMask(row, mask, n);
+  return Sum(row, n);
+}
+
 void Scale(float* row, std::size_t n, float factor) {
   for (std::size_t i = 0; i < n; ++i) row[i] *= factor;
 }

@@ -29,6 +29,7 @@ void ApplyMask(float* row, const std::uint8_t* mask, std::size_t n);
 
 // Returns Σ row[i], accumulated in double from i = 0 upwards.
 double Sum(const float* row, std::size_t n);
+double MaskAndSum(float* row, const std::uint8_t* mask, std::size_t n);
 
 // row[i] *= factor.
 void Scale(float* row, std::size_t n, float factor);

@@ -167,8 +167,8 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   const auto finish = [&](int it) {
     const Span& span = spans_[it];
     float* out = belief_.Row(it, span.first);
-    kernels::ApplyMask(out, free_mask_.data() + span.first * stride, span.rows() * stride);
-    slice_sums_[it] = kernels::Sum(out, span.rows() * stride);
+    slice_sums_[it] =
+        kernels::MaskAndSum(out, free_mask_.data() + span.first * stride, span.rows() * stride);
     TrimSpan(it);
   };
   // Zeroes the rows of output slice `it` that held mass and are outside `mixed`.

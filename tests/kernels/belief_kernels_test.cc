@@ -279,6 +279,26 @@ TEST_CASE("Sum matches the reference within n·2^-53 and repeats bit for bit") {
   });
 }
 
+TEST_CASE("MaskAndSum gives the bits of ApplyMask then Sum, near the reference") {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> byte(0, 255);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      INFO("n " << n);
+      std::vector<std::uint8_t> mask(n);
+      for (auto& m : mask) m = byte(rng) < 80 ? 0 : static_cast<std::uint8_t>(byte(rng) | 1);
+      std::vector<float> fused = RandomFloats(rng, n, 0.0f, 1.0f);
+      std::vector<float> apart = fused, reference = fused;
+      const double got = MaskAndSum(fused.data(), mask.data(), n);
+      ApplyMask(apart.data(), mask.data(), n);
+      REQUIRE(Bits(got) == Bits(Sum(apart.data(), n)));
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(fused[i]) == Bits(apart[i]));
+      const double want = ref::MaskAndSum(reference.data(), mask.data(), n);
+      REQUIRE(std::fabs(got - want) <= 2.0 * double(n + 1) * kDoubleEps * want);
+    }
+  });
+}
+
 TEST_CASE("Sum of small integers is exact") {
   ForEachTarget([] {
     std::vector<float> row(4099);
