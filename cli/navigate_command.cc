@@ -30,8 +30,8 @@ struct NavArgs {
   CommonOptions raw;
   std::string start;
   std::string start_region;
-  std::string policies;            // of `experiment active-navigation`: comma-separated names
-  std::optional<ShardSpec> shard;  // of `experiment active-navigation`
+  std::vector<std::string> policies;  // of `experiment active-navigation`, in the order given
+  std::optional<ShardSpec> shard;     // of `experiment active-navigation`
   double scan_sigma_theta_deg = RadiansToDegrees(ScanEntropyParams{}.scan_sigma_theta);
 };
 
@@ -84,20 +84,16 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
                      "Success: this share of Bel within 0.5 m and 15 deg of the truth");
 }
 
-// Returns the policies of `--policies a,b,...`, each named once, in the order given.
-Result<std::vector<NavPolicy>> ParsePolicyList(const std::string& list) {
+// Returns the policies `--policies a,b,...` names, each once, in the order given.
+Result<std::vector<NavPolicy>> ParsePolicyList(const std::vector<std::string>& names) {
   std::vector<NavPolicy> policies;
-  std::size_t begin = 0;
-  while (begin <= list.size()) {
-    const std::size_t end = std::min(list.find(',', begin), list.size());
-    const std::string name = list.substr(begin, end - begin);
+  for (const std::string& name : names) {
     Result<NavPolicy> policy = ParseName(name, kNavPolicyNames, "--policies");
     if (!policy.ok()) return policy.error();
     if (std::find(policies.begin(), policies.end(), policy.value()) != policies.end()) {
       return MakeError("", 0, "--policies", "names '" + name + "' twice");
     }
     policies.push_back(policy.value());
-    begin = end + 1;
   }
   return policies;
 }
@@ -250,9 +246,11 @@ CommandRunner AddNavigationExperimentCommand(CLI::App& experiment) {
       "--start-region", args->start_region,
       "World box x0,y0,x1,y1 of start poses (default: the map's corridor, else the whole map)");
   command->add_option("--seed", options->seed, "Seed of the start poses and simulators");
-  command->add_option("--policies", args->policies,
-                      "Comma-separated policies to run from each start (default: "
-                      "active,wander,wall; also lookahead)");
+  command
+      ->add_option("--policies", args->policies,
+                   "Comma-separated policies to run from each start (default: "
+                   "active,wander,wall; also lookahead)")
+      ->delimiter(',');
   command->add_option("--out", options->out_dir, "Output directory")->required();
   command->add_flag("--figures", options->figures, "Decision pictures and the path of every run");
   AddShardOption(*command, args->shard);
