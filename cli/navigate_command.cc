@@ -62,6 +62,11 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
       .add_option("--scan-sigma-theta", args.scan_sigma_theta_deg,
                   "E_a[H] (mixture): degrees one full scan pins the heading down to")
       ->check(Positive());
+  AddChoice(command, "--scan-information", nav.entropy.scan_information, kScanInformationNames,
+            "E_a[H] (mixture): what a scan tells about the pose, fixed (--scan-sigma-xy, "
+            "--scan-sigma-theta) or from the map's range tables at the arrival points");
+  command.add_flag("--binned-within", nav.entropy.binned_within,
+                   "E_a[H] (mixture): each component's entropy binned into cells axis by axis");
   AddChoice(command, "--occupancy-method", nav.occupancy_method, kOccupancyMethodNames,
             "P_occ(a): mixture or exact");
   command.add_option("--occupancy-cost", nav.cost.occupancy_cost_per_m,

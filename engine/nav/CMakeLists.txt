@@ -11,6 +11,7 @@ add_library(amloc_nav
   path_cost.cc
   replan_rule.cc
   scan_entropy.cc
+  scan_information.cc
   window_controller.cc
 )
 target_link_libraries(amloc_nav PUBLIC amloc_entropy amloc_filter amloc_io amloc_control TBB::tbb)

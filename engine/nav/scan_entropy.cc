@@ -31,6 +31,7 @@ MixtureScanEntropy::MixtureScanEntropy(const std::vector<GaussianComponent>& mix
       params_(params),
       mixture_(mixture),
       points_(MixturePoses(mixture, params.unscented)) {
+  if (params.scan_information == ScanInformation::kMap) map_information_.emplace(model, grid_map);
   const LikelihoodTable& m = model.likelihood;
   num_bins_ = m.num_bins();
   // Quantile tables: s = F_d^-1((q + 0.5) / 256).
@@ -75,12 +76,14 @@ MixtureScanEntropy::MixtureScanEntropy(const std::vector<GaussianComponent>& mix
   double h = 0;
   for (std::size_t c = 0; c < mixture_.size(); ++c) {
     const double w = mixture_[c].weight;
-    if (w > 0) h += -w * std::log(w) + w * ComponentEntropy(static_cast<int>(c), 0, 0, false);
+    if (w > 0)
+      h += -w * std::log(w) + w * ComponentEntropy(static_cast<int>(c), 0, 0, false, nullptr);
   }
   prior_entropy_ = h;
 }
 
-double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn, bool scan) const {
+double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn, bool scan,
+                                            const Eigen::Matrix3d* scan_information) const {
   const GaussianComponent& comp = mixture_[static_cast<std::size_t>(c)];
   Eigen::Matrix3d sigma = comp.covariance;
   if (distance > 0 || turn != 0) {
@@ -101,10 +104,18 @@ double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn,
   }
   if (scan) {
     Eigen::Matrix3d information = sigma.inverse();
-    information(0, 0) += 1.0 / (params_.scan_sigma_xy * params_.scan_sigma_xy);
-    information(1, 1) += 1.0 / (params_.scan_sigma_xy * params_.scan_sigma_xy);
-    information(2, 2) += 1.0 / (params_.scan_sigma_theta * params_.scan_sigma_theta);
+    if (scan_information) {
+      information += *scan_information;
+    } else {
+      information(0, 0) += 1.0 / (params_.scan_sigma_xy * params_.scan_sigma_xy);
+      information(1, 1) += 1.0 / (params_.scan_sigma_xy * params_.scan_sigma_xy);
+      information(2, 2) += 1.0 / (params_.scan_sigma_theta * params_.scan_sigma_theta);
+    }
     sigma = information.inverse();
+  }
+  if (params_.binned_within) {
+    const GridGeometry& g = grid_map_.geometry;
+    return GridGaussianEntropy(sigma, Eigen::Vector3d(g.xy_res(), g.xy_res(), g.theta_res()));
   }
   return Entropy3(sigma, log_cell_volume_);
 }
@@ -136,9 +147,17 @@ double MixtureScanEntropy::EvaluateParts(double ahead, double left, double* betw
   if (!(total > 1e-12)) return std::nan("");
   const std::size_t m = mixture_.size();
   std::vector<double> component_weight(m, 0.0);
+  // With the map's scan information: its average over each component's arriving points.
+  std::vector<Eigen::Matrix3d> information(map_information_ ? m : 0, Eigen::Matrix3d::Zero());
   for (std::size_t j = 0; j < n; ++j) {
     weight[j] /= total;
-    component_weight[static_cast<std::size_t>(points_[j].component)] += weight[j];
+    const std::size_t c = static_cast<std::size_t>(points_[j].component);
+    component_weight[c] += weight[j];
+    if (map_information_ && weight[j] > 0) {
+      double x, y;
+      TargetPoint(points_[j], ahead, left, &x, &y);
+      information[c] += weight[j] * map_information_->AtPose(x, y, points_[j].theta + turn);
+    }
   }
   // Between components: the expected entropy of the posterior over components
   // after a scan drawn from each point.
@@ -182,12 +201,16 @@ double MixtureScanEntropy::EvaluateParts(double ahead, double left, double* betw
   }
   double within = 0;
   for (std::size_t c = 0; c < m; ++c) {
-    if (component_weight[c] > 0) {
-      within +=
-          component_weight[c] * (params_.within_after_move
-                                     ? ComponentEntropy(static_cast<int>(c), distance, turn, true)
-                                     : ComponentEntropy(static_cast<int>(c), 0, 0, false));
+    if (!(component_weight[c] > 0)) continue;
+    if (!params_.within_after_move) {
+      within += component_weight[c] * ComponentEntropy(static_cast<int>(c), 0, 0, false, nullptr);
+      continue;
     }
+    Eigen::Matrix3d scan_information;
+    if (map_information_) scan_information = information[c] / component_weight[c];
+    within +=
+        component_weight[c] * ComponentEntropy(static_cast<int>(c), distance, turn, true,
+                                               map_information_ ? &scan_information : nullptr);
   }
   if (between_out) *between_out = between;
   if (within_out) *within_out = within;

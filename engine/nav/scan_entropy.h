@@ -16,8 +16,10 @@
 //   E_a[H] ≈ Σ_i w_i H_i + Σ_c w'_c H_c (w'_c the arriving weights), where H_c is
 //   the entropy on the grid of component c's Gaussian, ½ ln((2πe)³ det Σ) −
 //   ln(cell volume), at least 0, with the covariance after the move (linearised,
-//   plus odometry noise) and the scan (plus an information of diag(σ_xy⁻², σ_xy⁻²,
-//   σ_θ⁻²)); without `within_after_move`, its covariance now.
+//   plus odometry noise) and the scan (plus the scan information: fixed,
+//   diag(σ_xy⁻², σ_xy⁻², σ_θ⁻²), or from the map, MapScanInformation averaged
+//   over the component's arriving points); without `within_after_move`, its
+//   covariance now. With `binned_within`, H_c is GridGaussianEntropy instead.
 //   O(R·m²·beams) per target for m points.
 // * `sampled` (the validation reference): Bel_a by the filter's own motion update
 //   of the full grid (a CPU backend copy); then, n times, l ~ Bel_a, s_k ~ P(s | l)
@@ -27,13 +29,25 @@
 #define AMLOC_ENGINE_NAV_SCAN_ENTROPY_H_
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "engine/common/enum_names.h"
 #include "engine/filter/markov_filter.h"
 #include "engine/filter/motion_model.h"
 #include "engine/nav/occupancy.h"
+#include "engine/nav/scan_information.h"
 
 namespace amloc {
+
+// What the within-component term takes a full scan to tell about the pose.
+enum class ScanInformation {
+  kFixed,  // diag(σ_xy⁻², σ_xy⁻², σ_θ⁻²) everywhere
+  kMap,    // MapScanInformation at the component's arriving points
+};
+
+inline constexpr EnumName<ScanInformation> kScanInformationNames[] = {
+    {ScanInformation::kFixed, "fixed"}, {ScanInformation::kMap, "map"}};
 
 struct ScanEntropyParams {
   bool unscented = false;         // 7 points per component instead of the mean alone
@@ -43,6 +57,10 @@ struct ScanEntropyParams {
   // (docs/evaluation.md §7). 0.1 m and 3° overestimated E_a[H] by about 2 nats.
   double scan_sigma_xy = 0.05;                      // metres
   double scan_sigma_theta = DegreesToRadians(2.0);  // radians
+  ScanInformation scan_information = ScanInformation::kFixed;
+  // H_c by GridGaussianEntropy (each axis binned into cells) instead of the
+  // differential entropy less ln(cell volume), clamped at 0.
+  bool binned_within = false;
 };
 
 // The mixture estimator, prepared once per belief: the points, the KL table and
@@ -67,13 +85,17 @@ class MixtureScanEntropy {
   double PriorEntropy() const { return prior_entropy_; }
 
  private:
-  double ComponentEntropy(int c, double distance, double turn, bool scan) const;
+  // Returns H_c after moving by `distance` with `turn`; with `scan`, after a scan
+  // of `information` (null: the fixed one).
+  double ComponentEntropy(int c, double distance, double turn, bool scan,
+                          const Eigen::Matrix3d* information) const;
 
   const SensorModel& model_;
   const GridMap& grid_map_;
   const OccupancyField& field_;
   OdometryNoise noise_;
   ScanEntropyParams params_;
+  std::optional<MapScanInformation> map_information_;  // for ScanInformation::kMap
   std::vector<GaussianComponent> mixture_;
   std::vector<WeightedPose> points_;
   int num_bins_ = 0;

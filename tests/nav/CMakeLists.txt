@@ -14,5 +14,6 @@ amloc_add_test(nav_test
     validation_tally_test.cc
     nav_pictures_test.cc
     replan_rule_test.cc
+    scan_information_test.cc
   LIBS amloc_test_support)
 target_compile_definitions(nav_test PRIVATE AMLOC_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
