@@ -65,8 +65,9 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
   AddChoice(command, "--scan-information", nav.entropy.scan_information, kScanInformationNames,
             "E_a[H] (mixture): what a scan tells about the pose, fixed (--scan-sigma-xy, "
             "--scan-sigma-theta) or from the map's range tables at the arrival points");
-  command.add_flag("--binned-within", nav.entropy.binned_within,
-                   "E_a[H] (mixture): each component's entropy binned into cells axis by axis");
+  command.add_flag("--unscented-points", nav.entropy.unscented,
+                   "E_a[H] (mixture): 7 points per component (mean and unscented) instead of its "
+                   "mean");
   AddChoice(command, "--occupancy-method", nav.occupancy_method, kOccupancyMethodNames,
             "P_occ(a): mixture or exact");
   command.add_option("--occupancy-cost", nav.cost.occupancy_cost_per_m,

@@ -113,10 +113,6 @@ double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn,
     }
     sigma = information.inverse();
   }
-  if (params_.binned_within) {
-    const GridGeometry& g = grid_map_.geometry;
-    return GridGaussianEntropy(sigma, Eigen::Vector3d(g.xy_res(), g.xy_res(), g.theta_res()));
-  }
   return Entropy3(sigma, log_cell_volume_);
 }
 

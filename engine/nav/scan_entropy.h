@@ -19,7 +19,7 @@
 //   plus odometry noise) and the scan (plus the scan information: fixed,
 //   diag(σ_xy⁻², σ_xy⁻², σ_θ⁻²), or from the map, MapScanInformation averaged
 //   over the component's arriving points); without `within_after_move`, its
-//   covariance now. With `binned_within`, H_c is GridGaussianEntropy instead.
+//   covariance now.
 //   O(R·m²·beams) per target for m points.
 // * `sampled` (the validation reference): Bel_a by the filter's own motion update
 //   of the full grid (a CPU backend copy); then, n times, l ~ Bel_a, s_k ~ P(s | l)
@@ -58,9 +58,6 @@ struct ScanEntropyParams {
   double scan_sigma_xy = 0.05;                      // metres
   double scan_sigma_theta = DegreesToRadians(2.0);  // radians
   ScanInformation scan_information = ScanInformation::kFixed;
-  // H_c by GridGaussianEntropy (each axis binned into cells) instead of the
-  // differential entropy less ln(cell volume), clamped at 0.
-  bool binned_within = false;
 };
 
 // The mixture estimator, prepared once per belief: the points, the KL table and

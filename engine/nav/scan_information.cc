@@ -1,56 +1,12 @@
 #include "engine/nav/scan_information.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace amloc {
 namespace {
 
 constexpr int kMaxTabulatedBins = 256;
-
-// h₁ tabulated over ln s ∈ [ln kMinSigma, ln kMaxSigma]; above, ½ ln(2πe s²),
-// which differs from the binned entropy by less than 1e-3 nats there.
-constexpr double kMinSigma = 0.02;
-constexpr double kMaxSigma = 6.0;
-constexpr int kSigmaSteps = 256;
-
-// Returns the entropy of N(u, s²) binned into unit cells, averaged over u ∈ [0, 1).
-double BinnedGaussianEntropy(double s) {
-  constexpr int kOffsets = 32;
-  const int reach = static_cast<int>(std::ceil(8 * s)) + 2;
-  double h = 0;
-  for (int q = 0; q < kOffsets; ++q) {
-    const double u = (q + 0.5) / kOffsets;
-    for (int k = -reach; k <= reach; ++k) {
-      const double p = 0.5 * (std::erfc(-(k + 1 - u) / (s * std::sqrt(2.0))) -
-                              std::erfc(-(k - u) / (s * std::sqrt(2.0))));
-      if (p > 1e-300) h -= p * std::log(p);
-    }
-  }
-  return h / kOffsets;
-}
-
-// Returns h₁(s) (see GridGaussianEntropy) by interpolation in the table.
-double CellEntropy(double s) {
-  static const std::array<double, kSigmaSteps + 1> table = [] {
-    std::array<double, kSigmaSteps + 1> t{};
-    for (int i = 0; i <= kSigmaSteps; ++i) {
-      const double ln_s =
-          std::log(kMinSigma) + (std::log(kMaxSigma) - std::log(kMinSigma)) * i / kSigmaSteps;
-      t[static_cast<std::size_t>(i)] = BinnedGaussianEntropy(std::exp(ln_s));
-    }
-    return t;
-  }();
-  if (!(s > kMinSigma)) return 0;  // below a fiftieth of a cell: one cell
-  if (s >= kMaxSigma) return 0.5 * std::log(2 * kPi * std::exp(1.0) * s * s);
-  const double f = (std::log(s) - std::log(kMinSigma)) /
-                   (std::log(kMaxSigma) - std::log(kMinSigma)) * kSigmaSteps;
-  const int i = std::min(kSigmaSteps - 1, static_cast<int>(f));
-  const double w = f - i;
-  return (1 - w) * table[static_cast<std::size_t>(i)] + w * table[static_cast<std::size_t>(i + 1)];
-}
 
 }  // namespace
 
@@ -126,17 +82,6 @@ Eigen::Matrix3d MapScanInformation::AtPose(double x, double y, double theta) con
   const int ix = g.ColumnOf(x), iy = g.RowOf(y);
   if (ix < 0 || iy < 0) return Eigen::Matrix3d::Zero();
   return AtCell(g.BinOf(theta), iy, ix);
-}
-
-double GridGaussianEntropy(const Eigen::Matrix3d& covariance, const Eigen::Vector3d& cell) {
-  const Eigen::Matrix3d scaled =
-      cell.cwiseInverse().asDiagonal() * covariance * cell.cwiseInverse().asDiagonal();
-  const Eigen::LLT<Eigen::Matrix3d> llt(scaled);
-  if (llt.info() != Eigen::Success) return 0;
-  const Eigen::Matrix3d l = llt.matrixL();
-  double h = 0;
-  for (int a = 0; a < 3; ++a) h += CellEntropy(l(a, a));
-  return h;
 }
 
 }  // namespace amloc

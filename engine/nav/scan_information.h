@@ -50,15 +50,6 @@ class MapScanInformation {
   std::vector<double> bhattacharyya_;  // [d0][d1], when num_bins_ ≤ 1024
 };
 
-// Returns the entropy (nats) on the grid of a Gaussian with `covariance` over
-// cells of `cell` (x, y, θ sizes): H = Σ_a h₁(s_a), with s_a the conditional
-// standard deviations (the Cholesky factor's diagonal) in cells along x, y | x
-// and θ | x, y, and h₁(s) the entropy of N(0, s²) binned into unit cells
-// (averaged over the mean's place in its cell); h₁(s) → ½ ln(2πe s²) for large s
-// and → 0 for s → 0, so an axis the scan pins below a cell counts 0 instead of
-// a negative amount that would cancel the uncertainty left along another axis.
-double GridGaussianEntropy(const Eigen::Matrix3d& covariance, const Eigen::Vector3d& cell);
-
 }  // namespace amloc
 
 #endif  // AMLOC_ENGINE_NAV_SCAN_INFORMATION_H_

@@ -2,9 +2,8 @@
 // pins the position across it and the heading but says nothing along it; in
 // open space out of sonar range it says nothing; it is symmetric positive
 // semi-definite everywhere; the step information of M is bounded by 8 and
-// grows with the step. And the binned Gaussian entropy: the differential
-// entropy for wide Gaussians, 0 for one far below a cell, and an axis pinned
-// below a cell does not cancel the uncertainty along another.
+// grows with the step; and with it the mixture's E_a[H] keeps the position
+// along a corridor open where the fixed information pins it.
 #include "engine/nav/scan_information.h"
 
 #include <Eigen/Eigenvalues>
@@ -114,28 +113,6 @@ TEST_CASE("the step information of M is 0 for equal bins, grows with the step, a
   CHECK(one < std::pow(b.bin_width / sigma, 2));
 }
 
-TEST_CASE("the binned Gaussian entropy: differential for wide, 0 for narrow, no cancelling") {
-  const Eigen::Vector3d cell(0.1, 0.1, 0.1);
-  const double s = 0.5;  // five cells
-  const Eigen::Matrix3d wide = Eigen::Vector3d::Constant(s * s).asDiagonal();
-  const double differential =
-      1.5 * std::log(2 * kPi * std::exp(1.0) * s * s) - std::log(0.1 * 0.1 * 0.1);
-  CHECK(GridGaussianEntropy(wide, cell) == Approx(differential).margin(0.01));
-  const Eigen::Matrix3d narrow = Eigen::Vector3d::Constant(1e-6).asDiagonal();
-  CHECK(GridGaussianEntropy(narrow, cell) == Approx(0.0).margin(1e-6));
-  // One axis pinned to a hundredth of a cell: the two wide axes remain, where
-  // the differential entropy would subtract ln(100) − ½ ln(2πe) ≈ 3.2 nats for it.
-  Eigen::Matrix3d pinned = wide;
-  pinned(1, 1) = 1e-6;
-  CHECK(GridGaussianEntropy(pinned, cell) == Approx(differential * 2 / 3).margin(0.01));
-  // One cell's variance (uniform in the cell, 1/12): about the entropy of a bin of a
-  // Gaussian of that width, between 0 and ln 2 per axis.
-  const Eigen::Matrix3d cellwide = Eigen::Vector3d::Constant(0.01 / 12).asDiagonal();
-  const double h = GridGaussianEntropy(cellwide, cell);
-  CHECK(h > 0.0);
-  CHECK(h < 3 * std::log(2.0));
-}
-
 TEST_CASE("with the map's scan information the corridor leaves the position along it open") {
   const World w = Corridor();
   const OccupancyField field(*w.grid_map, OccupancyFieldParams{});
@@ -151,7 +128,7 @@ TEST_CASE("with the map's scan information the corridor leaves the position alon
   const MixtureScanEntropy fixed({c}, *w.model, *w.grid_map, field, OdometryNoise{}, params);
   // A scan where the robot stands: the map's information keeps the 0.5 m along
   // x (ln(0.5·√(2πe)/0.1) ≈ 3.0 nats of it), the fixed one claims 5 cm.
-  const double h_map = map.Evaluate(0, 0);  // binned or not
+  const double h_map = map.Evaluate(0, 0);
   const double h_fixed = fixed.Evaluate(0, 0);
   INFO("map " << h_map << " fixed " << h_fixed);
   CHECK(h_map > 2.5);
