@@ -138,6 +138,16 @@ endif()
 # `amloc navigate --validate`: the sampled reference beside the mixture at every decision.
 amloc_cli_test(navigate_help EXPECT zero ARGS navigate --help
   STDOUT "--validate" "--validate-samples")
+# The scan information of the mixture's E_a[H]: from the map, validated against the
+# sampled reference; a name it does not know is refused by the option's name.
+amloc_cli_test(navigate_scan_information_map EXPECT zero
+  ARGS navigate --map ${PROJECT_SOURCE_DIR}/maps/hallway_tee.yaml --start 12,0.8,180 --seed 3
+       --budget 4 --xy-res 0.2 --angles 36 --threads 2 --validate --validate-targets 2
+       --validate-samples 4 --scan-information map --unscented-points
+  STDOUT "validation: [1-9][0-9]* decisions")
+amloc_cli_test(navigate_scan_information_bad EXPECT nonzero
+  ARGS navigate --map ${PROJECT_SOURCE_DIR}/maps/office.yaml --scan-information gradient
+  STDERR "--scan-information")
 # The simulated robot carries the sonar ring only: navigate offers no laser options.
 amloc_cli_test(navigate_sonar_only EXPECT nonzero
   ARGS navigate --map ${PROJECT_SOURCE_DIR}/maps/office.yaml --sensor laser
