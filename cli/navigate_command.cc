@@ -62,9 +62,10 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
       .add_option("--scan-sigma-theta", args.scan_sigma_theta_deg,
                   "E_a[H] (mixture): degrees one full scan pins the heading down to")
       ->check(Positive());
-  AddChoice(command, "--scan-information", nav.entropy.scan_information, kScanInformationNames,
-            "E_a[H] (mixture): what a scan tells about the pose, fixed (--scan-sigma-xy, "
-            "--scan-sigma-theta) or from the map's range tables at the arrival points");
+  AddChoice(
+      command, "--scan-information", nav.entropy.scan_information, kScanInformationNames,
+      "E_a[H] (mixture): what a scan tells about the pose, fixed (--scan-sigma-xy, "
+      "--scan-sigma-theta) or from the map's range tables over each component after the move");
   command.add_flag("--unscented-points", nav.entropy.unscented,
                    "E_a[H] (mixture): 7 points per component (mean and unscented) instead of its "
                    "mean");

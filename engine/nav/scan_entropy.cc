@@ -82,8 +82,7 @@ MixtureScanEntropy::MixtureScanEntropy(const std::vector<GaussianComponent>& mix
   prior_entropy_ = h;
 }
 
-double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn, bool scan,
-                                            const Eigen::Matrix3d* scan_information) const {
+Eigen::Matrix3d MixtureScanEntropy::MovedCovariance(int c, double distance, double turn) const {
   const GaussianComponent& comp = mixture_[static_cast<std::size_t>(c)];
   Eigen::Matrix3d sigma = comp.covariance;
   if (distance > 0 || turn != 0) {
@@ -102,6 +101,35 @@ double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn,
     sigma(1, 1) += st * st;
     sigma(2, 2) += sr * sr;
   }
+  return sigma;
+}
+
+Eigen::Matrix3d MixtureScanEntropy::MovedInformation(int c, double ahead, double left) const {
+  const GaussianComponent& comp = mixture_[static_cast<std::size_t>(c)];
+  const double distance = std::hypot(ahead, left);
+  const double turn = distance > 0 ? std::atan2(left, ahead) : 0.0;
+  const WeightedPose mean{comp.mean.x(), comp.mean.y(), comp.mean.z(), 1.0, 0};
+  GaussianComponent arrived;
+  arrived.weight = 1;
+  double x, y;
+  TargetPoint(mean, ahead, left, &x, &y);
+  arrived.mean = Eigen::Vector3d(x, y, comp.mean.z() + turn);
+  arrived.covariance = MovedCovariance(c, distance, turn);
+  const GridGeometry& g = grid_map_.geometry;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double free_weight = 0;
+  for (const WeightedPose& p : MixturePoses({arrived}, /*unscented=*/true)) {
+    const int ix = g.ColumnOf(p.x), iy = g.RowOf(p.y);
+    if (ix < 0 || iy < 0 || !grid_map_.IsFree(ix, iy)) continue;
+    information += p.weight * map_information_->AtCell(g.BinOf(p.theta), iy, ix);
+    free_weight += p.weight;
+  }
+  return free_weight > 0 ? Eigen::Matrix3d(information / free_weight) : information;
+}
+
+double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn, bool scan,
+                                            const Eigen::Matrix3d* scan_information) const {
+  Eigen::Matrix3d sigma = MovedCovariance(c, distance, turn);
   if (scan) {
     Eigen::Matrix3d information = sigma.inverse();
     if (scan_information) {
@@ -143,17 +171,9 @@ double MixtureScanEntropy::EvaluateParts(double ahead, double left, double* betw
   if (!(total > 1e-12)) return std::nan("");
   const std::size_t m = mixture_.size();
   std::vector<double> component_weight(m, 0.0);
-  // With the map's scan information: its average over each component's arriving points.
-  std::vector<Eigen::Matrix3d> information(map_information_ ? m : 0, Eigen::Matrix3d::Zero());
   for (std::size_t j = 0; j < n; ++j) {
     weight[j] /= total;
-    const std::size_t c = static_cast<std::size_t>(points_[j].component);
-    component_weight[c] += weight[j];
-    if (map_information_ && weight[j] > 0) {
-      double x, y;
-      TargetPoint(points_[j], ahead, left, &x, &y);
-      information[c] += weight[j] * map_information_->AtPose(x, y, points_[j].theta + turn);
-    }
+    component_weight[static_cast<std::size_t>(points_[j].component)] += weight[j];
   }
   // Between components: the expected entropy of the posterior over components
   // after a scan drawn from each point.
@@ -203,7 +223,7 @@ double MixtureScanEntropy::EvaluateParts(double ahead, double left, double* betw
       continue;
     }
     Eigen::Matrix3d scan_information;
-    if (map_information_) scan_information = information[c] / component_weight[c];
+    if (map_information_) scan_information = MovedInformation(static_cast<int>(c), ahead, left);
     within +=
         component_weight[c] * ComponentEntropy(static_cast<int>(c), distance, turn, true,
                                                map_information_ ? &scan_information : nullptr);

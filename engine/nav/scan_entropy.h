@@ -17,9 +17,11 @@
 //   the entropy on the grid of component c's Gaussian, ½ ln((2πe)³ det Σ) −
 //   ln(cell volume), at least 0, with the covariance after the move (linearised,
 //   plus odometry noise) and the scan (plus the scan information: fixed,
-//   diag(σ_xy⁻², σ_xy⁻², σ_θ⁻²), or from the map, MapScanInformation averaged
-//   over the component's arriving points); without `within_after_move`, its
-//   covariance now.
+//   diag(σ_xy⁻², σ_xy⁻², σ_θ⁻²), or from the map: MapScanInformation averaged
+//   over the 7 points (mean, ±2 Cholesky columns) of the component's Gaussian
+//   after the move that lie in free cells, the cells its posterior can take:
+//   the expected Fisher information of the Van Trees bound); without
+//   `within_after_move`, its covariance now.
 //   O(R·m²·beams) per target for m points.
 // * `sampled` (the validation reference): Bel_a by the filter's own motion update
 //   of the full grid (a CPU backend copy); then, n times, l ~ Bel_a, s_k ~ P(s | l)
@@ -43,7 +45,7 @@ namespace amloc {
 // What the within-component term takes a full scan to tell about the pose.
 enum class ScanInformation {
   kFixed,  // diag(σ_xy⁻², σ_xy⁻², σ_θ⁻²) everywhere
-  kMap,    // MapScanInformation at the component's arriving points
+  kMap,    // MapScanInformation averaged over the component after the move
 };
 
 inline constexpr EnumName<ScanInformation> kScanInformationNames[] = {
@@ -84,6 +86,11 @@ class MixtureScanEntropy {
  private:
   // Returns H_c after moving by `distance` with `turn`; with `scan`, after a scan
   // of `information` (null: the fixed one).
+  // Returns component c's covariance after moving by `distance` with `turn`.
+  Eigen::Matrix3d MovedCovariance(int c, double distance, double turn) const;
+  // Returns the map's scan information averaged over component c's Gaussian
+  // after the move to (ahead, left), over its points in free cells.
+  Eigen::Matrix3d MovedInformation(int c, double ahead, double left) const;
   double ComponentEntropy(int c, double distance, double turn, bool scan,
                           const Eigen::Matrix3d* information) const;
 

@@ -3,7 +3,8 @@
 // open space out of sonar range it says nothing; it is symmetric positive
 // semi-definite everywhere; the step information of M is bounded by 8 and
 // grows with the step; and with it the mixture's E_a[H] keeps the position
-// along a corridor open where the fixed information pins it.
+// along a corridor open where the fixed information pins it, and counts an end
+// wall that only part of a component's spread can see.
 #include "engine/nav/scan_information.h"
 
 #include <Eigen/Eigenvalues>
@@ -133,6 +134,30 @@ TEST_CASE("with the map's scan information the corridor leaves the position alon
   INFO("map " << h_map << " fixed " << h_fixed);
   CHECK(h_map > 2.5);
   CHECK(h_map > h_fixed + 1.0);
+}
+
+TEST_CASE("the map's information counts the cells a component can take, not its mean alone") {
+  const World w = Corridor();
+  const OccupancyField field(*w.grid_map, OccupancyFieldParams{});
+  // The corridor's east end wall is at x = 19.9; the 2 m sonars (from 0.25 m
+  // off the centre) reach it from x > 17.65. A component at x = 17.45 sees
+  // nothing along x at its mean, but its +2σ point at 18.45 sees the wall; one
+  // at x = 10 sees nothing along x anywhere.
+  const auto entropy = [&](double x) {
+    GaussianComponent c;
+    c.weight = 1;
+    c.mean = Eigen::Vector3d(x, 0.85, 0.0);
+    c.covariance = Eigen::Vector3d(0.25, 0.01, std::pow(DegreesToRadians(5.0), 2)).asDiagonal();
+    ScanEntropyParams params;
+    params.scan_information = ScanInformation::kMap;
+    return MixtureScanEntropy({c}, *w.model, *w.grid_map, field, OdometryNoise{}, params)
+        .Evaluate(0, 0);
+  };
+  const MapScanInformation info(*w.model, *w.grid_map);
+  REQUIRE(info.AtPose(17.45, 0.85, 0.0)(0, 0) == 0.0);
+  REQUIRE(info.AtPose(18.45, 0.85, 0.0)(0, 0) > 0.0);
+  INFO("x = 10: " << entropy(10.05) << ", x = 17.45: " << entropy(17.45));
+  CHECK(entropy(17.45) < entropy(10.05) - 0.1);
 }
 
 }  // namespace
