@@ -76,8 +76,9 @@ MixtureScanEntropy::MixtureScanEntropy(const std::vector<GaussianComponent>& mix
   double h = 0;
   for (std::size_t c = 0; c < mixture_.size(); ++c) {
     const double w = mixture_[c].weight;
-    if (w > 0)
+    if (w > 0) {
       h += -w * std::log(w) + w * ComponentEntropy(static_cast<int>(c), 0, 0, false, nullptr);
+    }
   }
   prior_entropy_ = h;
 }

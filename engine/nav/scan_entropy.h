@@ -84,13 +84,13 @@ class MixtureScanEntropy {
   double PriorEntropy() const { return prior_entropy_; }
 
  private:
-  // Returns H_c after moving by `distance` with `turn`; with `scan`, after a scan
-  // of `information` (null: the fixed one).
   // Returns component c's covariance after moving by `distance` with `turn`.
   Eigen::Matrix3d MovedCovariance(int c, double distance, double turn) const;
   // Returns the map's scan information averaged over component c's Gaussian
   // after the move to (ahead, left), over its points in free cells.
   Eigen::Matrix3d MovedInformation(int c, double ahead, double left) const;
+  // Returns H_c after moving by `distance` with `turn`; with `scan`, after a scan
+  // of `information` (null: the fixed one).
   double ComponentEntropy(int c, double distance, double turn, bool scan,
                           const Eigen::Matrix3d* information) const;
 

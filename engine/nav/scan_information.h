@@ -47,7 +47,7 @@ class MapScanInformation {
   const SensorModel& model_;
   const GridMap& grid_map_;
   int num_bins_ = 0;
-  std::vector<double> bhattacharyya_;  // [d0][d1], when num_bins_ ≤ 1024
+  std::vector<double> bhattacharyya_;  // [d0][d1], when num_bins_ ≤ 256
 };
 
 }  // namespace amloc
