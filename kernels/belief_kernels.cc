@@ -221,11 +221,13 @@ void ApplyMask(float* HWY_RESTRICT row, const std::uint8_t* HWY_RESTRICT mask, s
 }
 
 // ---------------------------------------------------------------------------
-// Sum
+// Sum, MaskAndSum
 
-double Sum(const float* HWY_RESTRICT row, std::size_t n) {
+// Returns Σ of n floats in double in a fixed order; block(d, i) returns elements
+// i … i + Lanes(d) − 1 widened to double (d a full vector, then one lane for the tail).
+template <class Block>
+HWY_INLINE double SumInBlocks(std::size_t n, const Block& block) {
   const hn::ScalableTag<double> dd;
-  const hn::Rebind<float, decltype(dd)> df;  // half-width float vector, one per double lane
   const std::size_t N = hn::Lanes(dd);
   // Four independent accumulators: a double add has 3-4 cycles of latency and two
   // ports issue one each per cycle, so a single chain would run at 1/8 of peak.
@@ -235,67 +237,41 @@ double Sum(const float* HWY_RESTRICT row, std::size_t n) {
   auto acc3 = hn::Zero(dd);
   std::size_t i = 0;
   for (; i + 4 * N <= n; i += 4 * N) {
-    acc0 = hn::Add(acc0, hn::PromoteTo(dd, hn::LoadU(df, row + i)));
-    acc1 = hn::Add(acc1, hn::PromoteTo(dd, hn::LoadU(df, row + i + N)));
-    acc2 = hn::Add(acc2, hn::PromoteTo(dd, hn::LoadU(df, row + i + 2 * N)));
-    acc3 = hn::Add(acc3, hn::PromoteTo(dd, hn::LoadU(df, row + i + 3 * N)));
+    acc0 = hn::Add(acc0, block(dd, i));
+    acc1 = hn::Add(acc1, block(dd, i + N));
+    acc2 = hn::Add(acc2, block(dd, i + 2 * N));
+    acc3 = hn::Add(acc3, block(dd, i + 3 * N));
   }
-  for (; i + N <= n; i += N) acc0 = hn::Add(acc0, hn::PromoteTo(dd, hn::LoadU(df, row + i)));
+  for (; i + N <= n; i += N) acc0 = hn::Add(acc0, block(dd, i));
   // Fixed combination order: the result depends only on n and the values.
   const auto acc = hn::Add(hn::Add(acc0, acc1), hn::Add(acc2, acc3));
   HWY_ALIGN double lanes[hn::MaxLanes(dd)];
   hn::Store(acc, dd, lanes);
   double total = 0.0;
   for (std::size_t k = 0; k < N; ++k) total += lanes[k];
-  for (; i < n; ++i) total += static_cast<double>(row[i]);
+  const hn::CappedTag<double, 1> d1;
+  for (; i < n; ++i) total += hn::GetLane(block(d1, i));
   return total;
 }
 
-// ---------------------------------------------------------------------------
-// MaskAndSum
-
-// Zeroes the masked elements of one block of row and returns it.
-template <class DF, class D8>
-HWY_INLINE hn::Vec<DF> MaskBlock(DF df, D8 d8, float* HWY_RESTRICT row,
-                                 const std::uint8_t* HWY_RESTRICT mask) {
-  const hn::RebindToSigned<DF> di;
-  const auto m = hn::PromoteTo(di, hn::LoadU(d8, mask));
-  const auto v =
-      hn::IfThenZeroElse(hn::RebindMask(df, hn::Eq(m, hn::Zero(di))), hn::LoadU(df, row));
-  hn::StoreU(v, df, row);
-  return v;
+double Sum(const float* HWY_RESTRICT row, std::size_t n) {
+  return SumInBlocks(n, [row](auto d, std::size_t i) {
+    const hn::Rebind<float, decltype(d)> df;  // half-width float vector, one per double lane
+    return hn::PromoteTo(d, hn::LoadU(df, row + i));
+  });
 }
 
 double MaskAndSum(float* HWY_RESTRICT row, const std::uint8_t* HWY_RESTRICT mask, std::size_t n) {
-  // Sum's blocks, accumulators and combination order, each block masked on the way.
-  const hn::ScalableTag<double> dd;
-  const hn::Rebind<float, decltype(dd)> df;
-  const hn::Rebind<std::uint8_t, decltype(dd)> d8;
-  const std::size_t N = hn::Lanes(dd);
-  auto acc0 = hn::Zero(dd);
-  auto acc1 = hn::Zero(dd);
-  auto acc2 = hn::Zero(dd);
-  auto acc3 = hn::Zero(dd);
-  std::size_t i = 0;
-  for (; i + 4 * N <= n; i += 4 * N) {
-    acc0 = hn::Add(acc0, hn::PromoteTo(dd, MaskBlock(df, d8, row + i, mask + i)));
-    acc1 = hn::Add(acc1, hn::PromoteTo(dd, MaskBlock(df, d8, row + i + N, mask + i + N)));
-    acc2 = hn::Add(acc2, hn::PromoteTo(dd, MaskBlock(df, d8, row + i + 2 * N, mask + i + 2 * N)));
-    acc3 = hn::Add(acc3, hn::PromoteTo(dd, MaskBlock(df, d8, row + i + 3 * N, mask + i + 3 * N)));
-  }
-  for (; i + N <= n; i += N) {
-    acc0 = hn::Add(acc0, hn::PromoteTo(dd, MaskBlock(df, d8, row + i, mask + i)));
-  }
-  const auto acc = hn::Add(hn::Add(acc0, acc1), hn::Add(acc2, acc3));
-  HWY_ALIGN double lanes[hn::MaxLanes(dd)];
-  hn::Store(acc, dd, lanes);
-  double total = 0.0;
-  for (std::size_t k = 0; k < N; ++k) total += lanes[k];
-  for (; i < n; ++i) {
-    if (mask[i] == 0) row[i] = 0.0f;
-    total += static_cast<double>(row[i]);
-  }
-  return total;
+  return SumInBlocks(n, [row, mask](auto d, std::size_t i) {
+    const hn::Rebind<float, decltype(d)> df;
+    const hn::Rebind<std::int32_t, decltype(d)> di;
+    const hn::Rebind<std::uint8_t, decltype(d)> d8;
+    const auto m = hn::PromoteTo(di, hn::LoadU(d8, mask + i));
+    const auto v =
+        hn::IfThenZeroElse(hn::RebindMask(df, hn::Eq(m, hn::Zero(di))), hn::LoadU(df, row + i));
+    hn::StoreU(v, df, row + i);
+    return hn::PromoteTo(d, v);
+  });
 }
 
 // ---------------------------------------------------------------------------

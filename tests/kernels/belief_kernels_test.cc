@@ -33,6 +33,14 @@ std::vector<float> RandomFloats(std::mt19937& rng, std::size_t n, float lo, floa
   return v;
 }
 
+// Returns n mask bytes, about 30 % of them 0 and the rest odd values in [1, 255].
+std::vector<std::uint8_t> RandomMask(std::mt19937& rng, std::size_t n) {
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint8_t> mask(n);
+  for (auto& m : mask) m = byte(rng) < 80 ? 0 : static_cast<std::uint8_t>(byte(rng) | 1);
+  return mask;
+}
+
 // Sets about `fraction` of the elements to zero.
 void SprinkleZeros(std::mt19937& rng, std::vector<float>& v, double fraction) {
   std::bernoulli_distribution zero(fraction);
@@ -226,12 +234,10 @@ TEST_CASE("WeightedSum matches the reference and overwrites dst") {
 
 TEST_CASE("ApplyMask zeroes exactly the masked elements") {
   std::mt19937 rng(2);
-  std::uniform_int_distribution<int> byte(0, 255);
   ForEachTarget([&] {
     for (const std::size_t n : kSizes) {
       INFO("n " << n);
-      std::vector<std::uint8_t> mask(n);
-      for (auto& m : mask) m = byte(rng) < 80 ? 0 : static_cast<std::uint8_t>(byte(rng) | 1);
+      const std::vector<std::uint8_t> mask = RandomMask(rng, n);
       std::vector<float> got = RandomFloats(rng, n, -1.0f, 1.0f);
       std::vector<float> want = got;
       ApplyMask(got.data(), mask.data(), n);
@@ -281,12 +287,10 @@ TEST_CASE("Sum matches the reference within n·2^-53 and repeats bit for bit") {
 
 TEST_CASE("MaskAndSum gives the bits of ApplyMask then Sum, near the reference") {
   std::mt19937 rng(5);
-  std::uniform_int_distribution<int> byte(0, 255);
   ForEachTarget([&] {
     for (const std::size_t n : kSizes) {
       INFO("n " << n);
-      std::vector<std::uint8_t> mask(n);
-      for (auto& m : mask) m = byte(rng) < 80 ? 0 : static_cast<std::uint8_t>(byte(rng) | 1);
+      const std::vector<std::uint8_t> mask = RandomMask(rng, n);
       std::vector<float> fused = RandomFloats(rng, n, 0.0f, 1.0f);
       std::vector<float> apart = fused, reference = fused;
       const double got = MaskAndSum(fused.data(), mask.data(), n);
