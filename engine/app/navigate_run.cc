@@ -187,6 +187,7 @@ Result<NavigateSummary> RunNavigate(const NavigateOptions& options, const NavWor
   summary.budget_s = options.budget_s;
   summary.success_mass = options.success_mass;
   summary.tolerance = options.tolerance;
+  summary.decision = options.nav;
   if (!summary.success) summary.distance_m = sim.stats().distance_m;
   summary.scans = scan.scan;
   if (active) {

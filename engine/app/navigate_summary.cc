@@ -9,6 +9,26 @@ nlohmann::json PoseJson(const Pose2& p) {
 
 }  // namespace
 
+nlohmann::json DecisionJson(const NavParams& nav) {
+  const ScanEntropyParams& e = nav.entropy;
+  return {{"alpha", nav.alpha},
+          {"target_spacing_m", nav.target_spacing},
+          {"target_reach_m", nav.target_reach},
+          {"entropy_stride", nav.entropy_stride},
+          {"components", nav.mixture.components},
+          {"scan_information", NameOf(e.scan_information, kScanInformationNames)},
+          {"scan_sigma_xy_m", e.scan_sigma_xy},
+          {"scan_sigma_theta_deg", RadiansToDegrees(e.scan_sigma_theta)},
+          {"unscented_points", e.unscented},
+          {"occupancy_method", NameOf(nav.occupancy_method, kOccupancyMethodNames)},
+          {"occupancy_cost_per_m", nav.cost.occupancy_cost_per_m},
+          {"travel_cost_per_m", nav.cost.travel_cost_per_m},
+          {"rate",
+           {{"overhead_s", nav.rate.overhead_s},
+            {"seconds_per_occupancy_cost", nav.rate.seconds_per_occupancy_cost},
+            {"cruise_speed_m_s", nav.rate.cruise_speed}}}};
+}
+
 nlohmann::json NavigateSummary::ToJson() const {
   const NavigateFinal& f = final_state;
   nlohmann::json out = {
@@ -50,6 +70,7 @@ nlohmann::json NavigateSummary::ToJson() const {
   };
   if (!backend_warnings.empty()) out["backend_warnings"] = backend_warnings;
   if (validation) out["validation"] = validation->ToJson();
+  out["decision"] = DecisionJson(decision);
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "engine/common/pose.h"
 #include "engine/eval/localization_metrics.h"
 #include "engine/grid/grid_geometry.h"
+#include "engine/nav/active_navigator.h"
 #include "engine/sim/robot_simulator.h"
 
 namespace amloc {
@@ -53,12 +54,19 @@ struct NavigateSummary {
   std::string representation;  // "dense" or "adaptive"
   std::vector<std::string> backend_warnings;
   std::optional<ValidationTally> validation;  // with NavigateOptions::validate
+  NavParams decision;                         // how the active policies chose their targets
 
   // Returns the summary JSON: `policy`, `success`, `time_s` (null without
   // success), `distance_m`, `scans`, `decisions`, `decision_ms_mean`/`_max`,
-  // `final`, `sim`, `grid`, `backend`, and `validation` when validated.
+  // `final`, `sim`, `grid`, `backend`, `validation` when validated, and `decision`
+  // (DecisionJson).
   nlohmann::json ToJson() const;
 };
+
+// Returns the decision parameters the command line sets (eq. 9's weight, the
+// targets, the mixture's E_a[H], the path cost, the information rate), so a
+// summary says how its targets were chosen.
+nlohmann::json DecisionJson(const NavParams& nav);
 
 }  // namespace amloc
 

@@ -41,7 +41,7 @@ nlohmann::json NavigationExperimentSummary::ToJson() const {
             {"ny", grid.ny()},
             {"ntheta", grid.ntheta()},
             {"xy_res_m", grid.xy_res()}}},
-          {"alpha", alpha},
+          {"decision", DecisionJson(decision)},
           {"policies", PoliciesJson(policies)},
           {"paired", PairedJson(paired)}};
 }
@@ -98,7 +98,7 @@ Result<NavigationExperimentSummary> RunNavigationExperiment(
   summary.success_mass = options.base.success_mass;
   summary.tolerance = options.base.tolerance;
   summary.grid = world.value().grid_map->geometry;
-  summary.alpha = options.base.nav.alpha;
+  summary.decision = options.base.nav;
   const nlohmann::json settings = summary.ToJson();
   Result<ShardRecorder> shard = ShardRecorder::Begin(options.shard, options.out_dir, summary.map,
                                                      summary.seed, options.runs, "{runs}");

@@ -44,7 +44,7 @@ struct NavigationExperimentSummary {
   double success_mass = 0;
   Tolerance tolerance;
   GridGeometry grid;
-  double alpha = 0;
+  NavParams decision;                           // of the active policies
   std::map<std::string, PolicyTally> policies;  // by NavPolicyName
   std::vector<PairedComparison> paired;         // every pair of policies, same starts
 

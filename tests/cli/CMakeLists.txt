@@ -145,6 +145,12 @@ amloc_cli_test(navigate_scan_information_map EXPECT zero
        --budget 4 --xy-res 0.2 --angles 36 --threads 2 --validate --validate-targets 2
        --validate-samples 4 --scan-information map --unscented-points
   STDOUT "validation: [1-9][0-9]* decisions")
+# The navigate and experiment summaries record the decision parameters given.
+add_test(NAME "cli: navigate_decision"
+         COMMAND ${CMAKE_COMMAND} -DAMLOC=$<TARGET_FILE:amloc>
+                 -DMAP=${PROJECT_SOURCE_DIR}/maps/hallway_tee.yaml
+                 -DWORK_DIR=${AMLOC_CLI_WORK}/navigate_decision
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_navigate_decision.cmake)
 amloc_cli_test(navigate_scan_information_bad EXPECT nonzero
   ARGS navigate --map ${PROJECT_SOURCE_DIR}/maps/office.yaml --scan-information gradient
   STDERR "--scan-information")
