@@ -360,10 +360,12 @@ HWY_INLINE hn::Vec<D> ExpNonPositive(D d, hn::Vec<D> x) {
   return hn::Mul(y, impl.Pow2I(d, q));
 }
 
-// Stores and returns bel · exp(log_lik − offset), flushed to zero below kFlushToZero.
+// Stores and returns (bel · scale) · exp(log_lik − offset), flushed to zero below
+// kFlushToZero.
 template <class D>
 HWY_INLINE hn::Vec<D> MultiplyByExpStep(D d, float* HWY_RESTRICT bel,
-                                        const float* HWY_RESTRICT log_lik, hn::Vec<D> offset) {
+                                        const float* HWY_RESTRICT log_lik, hn::Vec<D> offset,
+                                        hn::Vec<D> scale) {
   // Above 0 (outside the contract: cells whose bel is 0 may have any log_lik) the
   // argument is clamped to 0, so 0 · exp never becomes 0 · inf = NaN.
   const auto x = hn::Min(hn::Sub(hn::LoadU(d, log_lik), offset), hn::Zero(d));
@@ -372,24 +374,26 @@ HWY_INLINE hn::Vec<D> MultiplyByExpStep(D d, float* HWY_RESTRICT bel,
   // and the select turns those factors into exact zeros.
   const auto factor =
       hn::IfThenZeroElse(hn::Lt(x, min_arg), ExpNonPositive(d, hn::Max(x, min_arg)));
-  const auto product = hn::Mul(hn::LoadU(d, bel), factor);
+  const auto product = hn::Mul(hn::Mul(hn::LoadU(d, bel), scale), factor);
   const auto kept = hn::IfThenZeroElse(hn::Lt(product, hn::Set(d, kFlushToZero)), product);
   hn::StoreU(kept, d, bel);
   return kept;
 }
 
 void MultiplyByExp(float* HWY_RESTRICT bel, const float* HWY_RESTRICT log_lik, std::size_t n,
-                   float offset) {
+                   float offset, float scale) {
   const hn::ScalableTag<float> d;
   const std::size_t N = hn::Lanes(d);
   const auto off = hn::Set(d, offset);
+  const auto s = hn::Set(d, scale);
   std::size_t i = 0;
   // Exp is a ~15-op dependency chain per vector; independent iterations overlap
   // in the out-of-order window, so the loop stays throughput-bound.
-  for (; i + N <= n; i += N) MultiplyByExpStep(d, bel + i, log_lik + i, off);
+  for (; i + N <= n; i += N) MultiplyByExpStep(d, bel + i, log_lik + i, off, s);
   const hn::CappedTag<float, 1> d1;
   const auto off1 = hn::Set(d1, offset);
-  for (; i < n; ++i) MultiplyByExpStep(d1, bel + i, log_lik + i, off1);
+  const auto s1 = hn::Set(d1, scale);
+  for (; i < n; ++i) MultiplyByExpStep(d1, bel + i, log_lik + i, off1, s1);
 }
 
 // ---------------------------------------------------------------------------
@@ -448,8 +452,8 @@ void Scale(float* row, std::size_t n, float factor) { HWY_DYNAMIC_DISPATCH(Scale
 
 double EntropySum(const float* p, std::size_t n) { return HWY_DYNAMIC_DISPATCH(EntropySum)(p, n); }
 
-void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset) {
-  HWY_DYNAMIC_DISPATCH(MultiplyByExp)(bel, log_lik, n, offset);
+void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset, float scale) {
+  HWY_DYNAMIC_DISPATCH(MultiplyByExp)(bel, log_lik, n, offset, scale);
 }
 
 const char* ActiveTargetName() { return HWY_DYNAMIC_DISPATCH(TargetNameOfThisCode)(); }

@@ -90,7 +90,10 @@ float MaxWherePositive(const float* values, const float* weights, std::size_t n)
 // Callers pass offset ≥ max log_lik where bel > 0, so the factor is at most 1;
 // elsewhere log_lik − offset is taken as at most 0, so a zero bel stays 0. Relative error of
 // each product ≤ 1e-6 (float exponential).
-void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset);
+// With `scale`, bel is first multiplied by it (rounded, as Scale would): the bits
+// of Scale then MultiplyByExp in one pass.
+void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset,
+                   float scale = 1.0f);
 
 // Returns the name of the SIMD target the dispatcher picks on this machine.
 const char* ActiveTargetName();

@@ -96,9 +96,10 @@ float MaxWherePositive(const float* values, const float* weights, std::size_t n)
   return result;
 }
 
-void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset) {
+void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset, float scale) {
   for (std::size_t i = 0; i < n; ++i) {
-    const float product = bel[i] * std::exp(log_lik[i] - offset);
+    const float scaled = bel[i] * scale;
+    const float product = scaled * std::exp(log_lik[i] - offset);
     bel[i] = product < kFlushToZero ? 0.0f : product;
   }
 }

@@ -56,7 +56,8 @@ float MaxWherePositive(const float* values, const float* weights, std::size_t n)
 
 // bel[i] *= std::exp(log_lik[i] − offset) in float; results below kFlushToZero
 // become 0.
-void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset);
+void MultiplyByExp(float* bel, const float* log_lik, std::size_t n, float offset,
+                   float scale = 1.0f);
 
 // hist[bins[i]] += values[i] in double, in index order, skipping zero values.
 void AccumulateHistogram(const std::uint8_t* bins, const float* values, std::size_t n,

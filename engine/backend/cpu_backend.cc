@@ -363,8 +363,7 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
     if (span.empty()) return;
     const std::size_t count = span.rows() * stride;
     float* bel = belief_.Row(it, span.first);
-    if (pending_total_ > 0) kernels::Scale(bel, count, pending);
-    kernels::MultiplyByExp(bel, scratch_.Row(it, span.first), count, offset);
+    kernels::MultiplyByExp(bel, scratch_.Row(it, span.first), count, offset, pending);
     slice_sums_[it] = kernels::Sum(bel, count);
   });
   pending_total_ = 0;

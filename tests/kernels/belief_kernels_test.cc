@@ -494,6 +494,32 @@ TEST_CASE("MultiplyByExp matches the reference on random inputs") {
   });
 }
 
+TEST_CASE("MultiplyByExp with a scale gives the bits of Scale then MultiplyByExp") {
+  std::mt19937 rng(10);
+  ForEachTarget([&] {
+    for (const std::size_t n : kSizes) {
+      for (const float scale : {1.0f, 1.0000001f, 0.9999999f, 1.7f, 3e5f}) {
+        INFO("n " << n << " scale " << scale);
+        std::vector<float> fused = RandomFloats(rng, n, 0.0f, 1e-5f);
+        SprinkleZeros(rng, fused, 0.1);
+        const std::vector<float> log_lik = RandomFloats(rng, n, -90.0f, 0.0f);
+        std::vector<float> apart = fused, reference = fused;
+        MultiplyByExp(fused.data(), log_lik.data(), n, 0.0f, scale);
+        Scale(apart.data(), n, scale);
+        MultiplyByExp(apart.data(), log_lik.data(), n, 0.0f);
+        for (std::size_t i = 0; i < n; ++i) REQUIRE(Bits(fused[i]) == Bits(apart[i]));
+        ref::MultiplyByExp(reference.data(), log_lik.data(), n, 0.0f, scale);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (fused[i] != 0.0f && reference[i] != 0.0f) {
+            REQUIRE(std::fabs(double(fused[i]) - double(reference[i])) <=
+                    1e-6 * double(reference[i]));
+          }
+        }
+      }
+    }
+  });
+}
+
 TEST_CASE("MultiplyByExp with very negative log-likelihoods and at the flush threshold") {
   const float kInf = std::numeric_limits<float>::infinity();
   const float special[] = {-kInf,  -1e30f, -1000.0f, -200.0f, -104.5f, -88.0f, -87.4f,
