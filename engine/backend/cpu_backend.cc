@@ -299,9 +299,9 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       mix_group(group);
     }
   });
-  // The renormalisation is left to the sensor update, which scales each slice just
-  // before its exponential while the slice is in cache: the same bits, one pass
-  // over the belief fewer; every other reader applies it first. Rounded to
+  // The renormalisation is left to the sensor update, which multiplies each cell by
+  // the same factor in its exponential pass: the same bits, one pass over the
+  // belief fewer; every other reader applies it first. Rounded to
   // nearest, a factor above 1/2 (Σ Bel < 2; Σ Bel is 1 ± 1e-7 where nothing is
   // lost) turns no positive cell into 0, so the spans `finish` trimmed stay right.
   const double total = SumSlices();
@@ -354,8 +354,9 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
   });
   const float offset = *std::max_element(slice_max.begin(), slice_max.end());
   if (offset == kNegInf) return UpdateResult{0.0};  // no mass anywhere: unchanged
-  // Phase B: Bel ← Bel · exp(log-likelihood − max), and each slice's sum; a
-  // motion's pending renormalisation first (it changes no Bel > 0 of phase A).
+  // Phase B: Bel ← Bel · exp(log-likelihood − max), and each slice's sum; Bel
+  // scaled first by a motion's pending renormalisation (which changes no Bel > 0
+  // of phase A).
   const float pending = static_cast<float>(pending_total_ > 0 ? 1.0 / pending_total_ : 1.0);
   ForEachSlice(arena_, n, [&](int it) {
     const Span& span = spans_[it];
@@ -373,8 +374,7 @@ UpdateResult CpuBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams) {
 }
 
 double CpuBackend::Normalize() {
-  ApplyPendingScale();
-  const double total = TotalMass();
+  const double total = TotalMass();  // applies a pending renormalisation first
   Renormalize(total > 0 ? total : 1.0);
   return total;
 }
