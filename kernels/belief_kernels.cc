@@ -204,17 +204,25 @@ void ShiftedWeightedSum(const float* HWY_RESTRICT src, std::size_t n_src,
 // ---------------------------------------------------------------------------
 // ApplyMask
 
+// Zeroes the elements of row[0 … Lanes(df)) whose mask byte is 0; stores and
+// returns them.
+template <class DF>
+HWY_INLINE hn::Vec<DF> MaskStep(DF df, float* HWY_RESTRICT row,
+                                const std::uint8_t* HWY_RESTRICT mask) {
+  const hn::RebindToSigned<DF> di;
+  const hn::Rebind<std::uint8_t, decltype(di)> d8;  // one byte per float lane
+  const auto m = hn::PromoteTo(di, hn::LoadU(d8, mask));
+  const auto v =
+      hn::IfThenZeroElse(hn::RebindMask(df, hn::Eq(m, hn::Zero(di))), hn::LoadU(df, row));
+  hn::StoreU(v, df, row);
+  return v;
+}
+
 void ApplyMask(float* HWY_RESTRICT row, const std::uint8_t* HWY_RESTRICT mask, std::size_t n) {
   const hn::ScalableTag<float> df;
-  const hn::RebindToSigned<decltype(df)> di;
-  const hn::Rebind<std::uint8_t, decltype(di)> d8;  // one byte per float lane
   const std::size_t N = hn::Lanes(df);
   std::size_t i = 0;
-  for (; i + N <= n; i += N) {
-    const auto m = hn::PromoteTo(di, hn::LoadU(d8, mask + i));
-    const auto is_zero = hn::RebindMask(df, hn::Eq(m, hn::Zero(di)));
-    hn::StoreU(hn::IfThenZeroElse(is_zero, hn::LoadU(df, row + i)), df, row + i);
-  }
+  for (; i + N <= n; i += N) MaskStep(df, row + i, mask + i);
   for (; i < n; ++i) {
     if (mask[i] == 0) row[i] = 0.0f;
   }
@@ -264,13 +272,7 @@ double Sum(const float* HWY_RESTRICT row, std::size_t n) {
 double MaskAndSum(float* HWY_RESTRICT row, const std::uint8_t* HWY_RESTRICT mask, std::size_t n) {
   return SumInBlocks(n, [row, mask](auto d, std::size_t i) {
     const hn::Rebind<float, decltype(d)> df;
-    const hn::Rebind<std::int32_t, decltype(d)> di;
-    const hn::Rebind<std::uint8_t, decltype(d)> d8;
-    const auto m = hn::PromoteTo(di, hn::LoadU(d8, mask + i));
-    const auto v =
-        hn::IfThenZeroElse(hn::RebindMask(df, hn::Eq(m, hn::Zero(di))), hn::LoadU(df, row + i));
-    hn::StoreU(v, df, row + i);
-    return hn::PromoteTo(d, v);
+    return hn::PromoteTo(d, MaskStep(df, row + i, mask + i));
   });
 }
 

@@ -32,6 +32,10 @@ MixtureScanEntropy::MixtureScanEntropy(const std::vector<GaussianComponent>& mix
       mixture_(mixture),
       points_(MixturePoses(mixture, params.unscented)) {
   if (params.scan_information == ScanInformation::kMap) map_information_.emplace(model, grid_map);
+  const double xy = 1.0 / (params.scan_sigma_xy * params.scan_sigma_xy);
+  fixed_information_ =
+      Eigen::Vector3d(xy, xy, 1.0 / (params.scan_sigma_theta * params.scan_sigma_theta))
+          .asDiagonal();
   const LikelihoodTable& m = model.likelihood;
   num_bins_ = m.num_bins();
   // Quantile tables: s = F_d^-1((q + 0.5) / 256).
@@ -77,7 +81,7 @@ MixtureScanEntropy::MixtureScanEntropy(const std::vector<GaussianComponent>& mix
   for (std::size_t c = 0; c < mixture_.size(); ++c) {
     const double w = mixture_[c].weight;
     if (w > 0) {
-      h += -w * std::log(w) + w * ComponentEntropy(static_cast<int>(c), 0, 0, false, nullptr);
+      h += -w * std::log(w) + w * ComponentEntropy(static_cast<int>(c), 0, 0, nullptr);
     }
   }
   prior_entropy_ = h;
@@ -128,20 +132,10 @@ Eigen::Matrix3d MixtureScanEntropy::MovedInformation(int c, double ahead, double
   return free_weight > 0 ? Eigen::Matrix3d(information / free_weight) : information;
 }
 
-double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn, bool scan,
+double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn,
                                             const Eigen::Matrix3d* scan_information) const {
   Eigen::Matrix3d sigma = MovedCovariance(c, distance, turn);
-  if (scan) {
-    Eigen::Matrix3d information = sigma.inverse();
-    if (scan_information) {
-      information += *scan_information;
-    } else {
-      information(0, 0) += 1.0 / (params_.scan_sigma_xy * params_.scan_sigma_xy);
-      information(1, 1) += 1.0 / (params_.scan_sigma_xy * params_.scan_sigma_xy);
-      information(2, 2) += 1.0 / (params_.scan_sigma_theta * params_.scan_sigma_theta);
-    }
-    sigma = information.inverse();
-  }
+  if (scan_information) sigma = (sigma.inverse() + *scan_information).inverse();
   return Entropy3(sigma, log_cell_volume_);
 }
 
@@ -220,14 +214,13 @@ double MixtureScanEntropy::EvaluateParts(double ahead, double left, double* betw
   for (std::size_t c = 0; c < m; ++c) {
     if (!(component_weight[c] > 0)) continue;
     if (!params_.within_after_move) {
-      within += component_weight[c] * ComponentEntropy(static_cast<int>(c), 0, 0, false, nullptr);
+      within += component_weight[c] * ComponentEntropy(static_cast<int>(c), 0, 0, nullptr);
       continue;
     }
-    Eigen::Matrix3d scan_information;
-    if (map_information_) scan_information = MovedInformation(static_cast<int>(c), ahead, left);
-    within +=
-        component_weight[c] * ComponentEntropy(static_cast<int>(c), distance, turn, true,
-                                               map_information_ ? &scan_information : nullptr);
+    const Eigen::Matrix3d scan_information =
+        map_information_ ? MovedInformation(static_cast<int>(c), ahead, left) : fixed_information_;
+    within += component_weight[c] *
+              ComponentEntropy(static_cast<int>(c), distance, turn, &scan_information);
   }
   if (between_out) *between_out = between;
   if (within_out) *within_out = within;

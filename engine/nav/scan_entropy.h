@@ -89,10 +89,10 @@ class MixtureScanEntropy {
   // Returns the map's scan information averaged over component c's Gaussian
   // after the move to (ahead, left), over its points in free cells.
   Eigen::Matrix3d MovedInformation(int c, double ahead, double left) const;
-  // Returns H_c after moving by `distance` with `turn`; with `scan`, after a scan
-  // of `information` (null: the fixed one).
-  double ComponentEntropy(int c, double distance, double turn, bool scan,
-                          const Eigen::Matrix3d* information) const;
+  // Returns H_c after moving by `distance` with `turn`, and after a scan of
+  // `scan_information` unless it is null.
+  double ComponentEntropy(int c, double distance, double turn,
+                          const Eigen::Matrix3d* scan_information) const;
 
   const SensorModel& model_;
   const GridMap& grid_map_;
@@ -100,6 +100,7 @@ class MixtureScanEntropy {
   OdometryNoise noise_;
   ScanEntropyParams params_;
   std::optional<MapScanInformation> map_information_;  // for ScanInformation::kMap
+  Eigen::Matrix3d fixed_information_;                  // diag(σ_xy⁻², σ_xy⁻², σ_θ⁻²)
   std::vector<GaussianComponent> mixture_;
   std::vector<WeightedPose> points_;
   int num_bins_ = 0;

@@ -17,24 +17,22 @@ MapScanInformation::MapScanInformation(const SensorModel& model, const GridMap& 
   bhattacharyya_.assign(n * n, 0.0);
   for (int d0 = 0; d0 < num_bins_; ++d0) {
     for (int d1 = d0; d1 < num_bins_; ++d1) {
-      double bc = 0;
-      for (int s = 0; s < num_bins_; ++s) {
-        bc += std::sqrt(model.likelihood.Probability(s, d0) * model.likelihood.Probability(s, d1));
-      }
-      bhattacharyya_[d0 * n + d1] = bhattacharyya_[d1 * n + d0] = bc;
+      bhattacharyya_[d0 * n + d1] = bhattacharyya_[d1 * n + d0] = BhattacharyyaSum(d0, d1);
     }
   }
 }
 
-double MapScanInformation::Bhattacharyya(int d0, int d1) const {
-  if (!bhattacharyya_.empty()) {
-    return bhattacharyya_[static_cast<std::size_t>(d0) * num_bins_ + d1];
-  }
+double MapScanInformation::BhattacharyyaSum(int d0, int d1) const {
   double bc = 0;
   for (int s = 0; s < num_bins_; ++s) {
     bc += std::sqrt(model_.likelihood.Probability(s, d0) * model_.likelihood.Probability(s, d1));
   }
   return bc;
+}
+
+double MapScanInformation::Bhattacharyya(int d0, int d1) const {
+  if (bhattacharyya_.empty()) return BhattacharyyaSum(d0, d1);
+  return bhattacharyya_[static_cast<std::size_t>(d0) * num_bins_ + d1];
 }
 
 double MapScanInformation::StepInformation(int d0, int d1) const {

@@ -42,7 +42,10 @@ class MapScanInformation {
   double StepInformation(int d0, int d1) const;
 
  private:
+  // Returns Σ_s √(P(s | d0) P(s | d1)), from the table where there is one.
   double Bhattacharyya(int d0, int d1) const;
+  // Returns the same sum computed afresh.
+  double BhattacharyyaSum(int d0, int d1) const;
 
   const SensorModel& model_;
   const GridMap& grid_map_;
