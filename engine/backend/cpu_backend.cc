@@ -122,7 +122,11 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   const std::ptrdiff_t padding = static_cast<std::ptrdiff_t>(stride) - nx;
 
   // Phase 1, per source slice: the separable shift-and-blur, y first, then x.
-  const auto shift_slice = [&](int it) {
+  // Where each source slice's shifted rows are (row 0 of the slice).
+  std::vector<float*> shifted_at(n, nullptr);
+  const auto shifted_row = [&](int it, int iy) { return shifted_at[it] + iy * stride; };
+  const auto shift_slice = [&](int it, float* slot) {
+    shifted_at[it] = slot;
     const Span in = spans_[it];
     const ShiftKernel& ky = plan.y_kernels[it];
     const ShiftKernel& kx = plan.x_kernels[it];
@@ -140,7 +144,7 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
     for (int j = 0; j < taps_y; ++j) shifts[j] = (ky.first + j + in.first - out.first) * row;
     kernels::ShiftedWeightedSum(belief_.Row(it, in.first), in.rows() * stride, shifts.data(),
                                 ky.weights.data(), ky.weights.size(), out.rows() * stride, between);
-    float* shifted = scratch_.Row(it, out.first);
+    float* shifted = slot + out.first * stride;
     std::ptrdiff_t largest = 0;
     for (std::size_t j = 0; j < kx.weights.size(); ++j) {
       shifts[j] = kx.first + static_cast<std::ptrdiff_t>(j);
@@ -226,7 +230,7 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
         const int source = source_of(it, j);
         const Span& src = scratch_spans_[source];
         if (src.empty() || src.first > first || src.last < last) continue;
-        rows.push_back(scratch_.Row(source, first));
+        rows.push_back(shifted_row(source, first));
         weights.push_back(plan.theta.weights[j]);
       }
       kernels::WeightedSum(rows.data(), weights.data(), rows.size(), (last - first + 1) * stride,
@@ -255,7 +259,7 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
     if (!common.empty()) {
       std::vector<const float*> window(window_size);
       for (int m = 0; m < window_size; ++m) {
-        window[m] = scratch_.Row(source_of(first_out + m, taps - 1), common.first);
+        window[m] = shifted_row(source_of(first_out + m, taps - 1), common.first);
       }
       std::vector<float*> dsts(outputs);
       for (int g = 0; g < outputs; ++g) dsts[g] = belief_.Row(first_out + g, common.first);
@@ -285,16 +289,40 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       halo.push_back(source);
     }
   }
-  ForEachSlice(arena_, static_cast<int>(halo.size()), [&](int k) { shift_slice(halo[k]); });
+  // The halo slices are shifted into scratch_ (slice for slice); a chunk's own
+  // slices into a ring of `ring_slots` slices of its thread, each slot reused once no
+  // later group of the chunk reads it, so they stay in cache instead of going to
+  // memory (into scratch_ too when the ring would not be shorter than the chunk).
+  const std::size_t slice = geometry_.slice_stride();
+  int longest_chunk = 0;
+  for (int c = 0; c < chunks; ++c) {
+    longest_chunk = std::max(longest_chunk, first_output(c + 1) - first_output(c));
+  }
+  // A slot is rewritten ring_slots slices on, after every output that reads its
+  // slice (up to slice + first + taps − 1) is mixed.
+  const int ring_slots = kMixGroup + taps - 1 + std::max(plan.theta.first, 0);
+  const bool use_ring = ring_slots < longest_chunk;
+  ForEachSlice(arena_, static_cast<int>(halo.size()),
+               [&](int k) { shift_slice(halo[k], scratch_.Row(halo[k], 0)); });
   ForEachSlice(arena_, chunks, [&](int c) {
-    const int end = first_output(c + 1);
-    int next = first_output(c);  // own slices below `next` are shifted
+    const int begin = first_output(c), end = first_output(c + 1);
+    float* ring = nullptr;
+    if (use_ring) {
+      AlignedBuffer<float>& buffer = motion_ring_.local();
+      const std::size_t size = static_cast<std::size_t>(ring_slots) * slice;
+      if (buffer.size() < size) buffer = AlignedBuffer<float>(size);
+      ring = buffer.data();
+    }
+    const auto slot = [&](int it) {
+      return use_ring ? ring + ((it - begin) % ring_slots) * slice : scratch_.Row(it, 0);
+    };
+    int next = begin;  // own slices below `next` are shifted
     for (int group = first_group(c); group < first_group(c + 1); ++group) {
       // The group overwrites slices up to `last` and reads sources up to last − first.
       const int last = std::min(n, (group + 1) * kMixGroup) - 1;
       const int needed = std::min(end - 1, std::max(last, last - plan.theta.first));
       for (; next <= needed; ++next) {
-        if (!shifted[next]) shift_slice(next);
+        if (!shifted[next]) shift_slice(next, slot(next));
       }
       mix_group(group);
     }
