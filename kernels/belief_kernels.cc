@@ -20,6 +20,8 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 // foreach_target.h must come before highway.h and contrib math, which it
 // re-includes once per target.
@@ -84,16 +86,37 @@ HWY_INLINE void WeightedSumStep(D d, const float* const* HWY_RESTRICT sources,
   hn::StoreU(sum, d, dst + i);
 }
 
+// Calls f(std::integral_constant<std::size_t, count>) when 1 ≤ count ≤ kMaxUnrolled
+// and returns whether it did: kernels unroll their taps for the counts the motion
+// plans have, so the weights are broadcast once and the loads of successive
+// vectors overlap.
+constexpr std::size_t kMaxUnrolled = 16;
+template <class F, std::size_t... K>
+bool WithCountImpl(std::size_t count, F&& f, std::index_sequence<K...>) {
+  return ((count == K + 1 ? (f(std::integral_constant<std::size_t, K + 1>{}), true) : false) ||
+          ...);
+}
+template <class F>
+bool WithCount(std::size_t count, F&& f) {
+  return WithCountImpl(count, f, std::make_index_sequence<kMaxUnrolled>{});
+}
+// Whether a count passed on by WithCount is known at compile time.
+template <class Count>
+constexpr bool kUnrolled = !std::is_same_v<Count, std::size_t>;
+
 void WeightedSum(const float* const* HWY_RESTRICT sources, const float* HWY_RESTRICT weights,
                  std::size_t count, std::size_t n, float* HWY_RESTRICT dst) {
   const hn::ScalableTag<float> d;
+  const hn::CappedTag<float, 1> d1;
   const std::size_t N = hn::Lanes(d);
-  std::size_t i = 0;
   // The sum stays in a register across all sources: each source is read once and
   // dst written once, instead of `count` read-modify-write passes over dst.
-  for (; i + N <= n; i += N) WeightedSumStep(d, sources, weights, count, i, dst);
-  const hn::CappedTag<float, 1> d1;
-  for (; i < n; ++i) WeightedSumStep(d1, sources, weights, count, i, dst);
+  const auto run = [&](auto taps) {
+    std::size_t i = 0;
+    for (; i + N <= n; i += N) WeightedSumStep(d, sources, weights, taps, i, dst);
+    for (; i < n; ++i) WeightedSumStep(d1, sources, weights, taps, i, dst);
+  };
+  if (!WithCount(count, run)) run(count);
 }
 
 // ---------------------------------------------------------------------------
@@ -114,17 +137,56 @@ HWY_INLINE void SlidingWeightedSumStep(D d, const float* const* HWY_RESTRICT sou
   }
 }
 
+// Four outputs of a window of kTaps + 3 sources at one vector position, each
+// source loaded once: window index m (m = g + kTaps − 1 − j for output g, tap j)
+// runs down from kTaps + 2, so every output adds its taps in order j = 0, 1, …,
+// the bits of SlidingWeightedSumStep.
+template <std::size_t kTaps, class D, std::size_t... M>
+HWY_INLINE void SlidingFourStep(D d, const float* const* HWY_RESTRICT sources,
+                                const float* HWY_RESTRICT weights, std::size_t i,
+                                float* const* HWY_RESTRICT dsts, std::index_sequence<M...>) {
+  hn::Vec<D> sum0 = hn::Zero(d), sum1 = sum0, sum2 = sum0, sum3 = sum0;
+  const auto add = [&](auto step) {
+    constexpr std::size_t m = kTaps + 2 - decltype(step)::value;
+    const auto v = hn::LoadU(d, sources[m] + i);
+    if constexpr (m <= kTaps - 1) sum0 = hn::MulAdd(hn::Set(d, weights[kTaps - 1 - m]), v, sum0);
+    if constexpr (m >= 1 && m <= kTaps) sum1 = hn::MulAdd(hn::Set(d, weights[kTaps - m]), v, sum1);
+    if constexpr (m >= 2 && m <= kTaps + 1) {
+      sum2 = hn::MulAdd(hn::Set(d, weights[kTaps + 1 - m]), v, sum2);
+    }
+    if constexpr (m >= 3) sum3 = hn::MulAdd(hn::Set(d, weights[kTaps + 2 - m]), v, sum3);
+  };
+  (add(std::integral_constant<std::size_t, M>{}), ...);
+  hn::StoreU(sum0, d, dsts[0] + i);
+  hn::StoreU(sum1, d, dsts[1] + i);
+  hn::StoreU(sum2, d, dsts[2] + i);
+  hn::StoreU(sum3, d, dsts[3] + i);
+}
+
 void SlidingWeightedSum(const float* const* HWY_RESTRICT sources, const float* HWY_RESTRICT weights,
                         std::size_t taps, std::size_t outputs, std::size_t n,
                         float* const* HWY_RESTRICT dsts) {
   const hn::ScalableTag<float> d;
-  const std::size_t N = hn::Lanes(d);
-  std::size_t i = 0;
-  // The outputs of one vector position share their sources' cache lines, which
-  // stay in L1 while every output reads them.
-  for (; i + N <= n; i += N) SlidingWeightedSumStep(d, sources, weights, taps, outputs, i, dsts);
   const hn::CappedTag<float, 1> d1;
-  for (; i < n; ++i) SlidingWeightedSumStep(d1, sources, weights, taps, outputs, i, dsts);
+  const std::size_t N = hn::Lanes(d);
+  // The outputs of one vector position share their sources' cache lines, which
+  // stay in L1 while every output reads them; four outputs with an unrolled count
+  // load each source once.
+  const auto run = [&](auto count) {
+    std::size_t i = 0;
+    if constexpr (kUnrolled<decltype(count)>) {
+      if (outputs == 4) {
+        constexpr std::size_t kTaps = decltype(count)::value;
+        for (; i + N <= n; i += N) {
+          SlidingFourStep<kTaps>(d, sources, weights, i, dsts,
+                                 std::make_index_sequence<kTaps + 3>{});
+        }
+      }
+    }
+    for (; i + N <= n; i += N) SlidingWeightedSumStep(d, sources, weights, count, outputs, i, dsts);
+    for (; i < n; ++i) SlidingWeightedSumStep(d1, sources, weights, count, outputs, i, dsts);
+  };
+  if (!WithCount(taps, run)) run(taps);
 }
 
 // ---------------------------------------------------------------------------
@@ -147,7 +209,6 @@ void ShiftedWeightedSum(const float* HWY_RESTRICT src, std::size_t n_src,
                         const std::ptrdiff_t* HWY_RESTRICT shifts,
                         const float* HWY_RESTRICT weights, std::size_t count, std::size_t n,
                         float* HWY_RESTRICT dst) {
-  const hn::ScalableTag<float> d;
   const hn::CappedTag<float, 1> d1;
   const auto sn_src = static_cast<std::ptrdiff_t>(n_src);
   if (count > kMaxShiftTaps) {
@@ -192,12 +253,7 @@ void ShiftedWeightedSum(const float* HWY_RESTRICT src, std::size_t n_src,
       row_weights[taps] = weights[k];
       ++taps;
     }
-    float* out = dst + begin;
-    const std::size_t length = end - begin;
-    const std::size_t N = hn::Lanes(d);
-    std::size_t i = 0;
-    for (; i + N <= length; i += N) WeightedSumStep(d, rows, row_weights, taps, i, out);
-    for (; i < length; ++i) WeightedSumStep(d1, rows, row_weights, taps, i, out);
+    WeightedSum(rows, row_weights, taps, end - begin, dst + begin);
   }
 }
 

@@ -21,7 +21,8 @@ using cpu::RowIsZero;
 using cpu::Wrap;
 
 // Output slices per sliding-window θ mix of the motion update: 4 outputs read
-// 4 + taps − 1 sources (15 for the bench's 12 taps) instead of 4 · taps.
+// 4 + taps − 1 sources (15 for the bench's 12 taps) instead of 4 · taps, each
+// once per vector (SlidingWeightedSum's fast path for four outputs).
 constexpr int kMixGroup = 4;
 
 // Chunks of θ per thread in the motion update: more than one, so a thread slowed
