@@ -2,37 +2,59 @@
 #extension GL_GOOGLE_include_directive : require
 // Motion update, pass 3: dst[it][e] = Σ_j w_j · src[(it − (first + j)) mod ntheta][e],
 // zero where the free mask (binding 2, [y][x] bytes) is 0 and in the padding; writes
-// the workgroup's partial sum of dst.
+// each output slice's workgroup partial sum. Workgroup row gy mixes the four output
+// slices 4·gy … 4·gy + 3 (those below ntheta) from one window of taps + 3 source
+// values per cell, each read once.
 #include "common.glsl"
 #include "motion_plan.glsl"
 #include "reduce.glsl"
 
 layout(push_constant) uniform PushBlock { GridPush g; };
 
+const uint OUTPUTS = 4u;  // engine/vulkan/vulkan_backend.cc: kThetaOutputs
+
 void main() {
-  const uint it = gl_WorkGroupID.y;
+  const uint first_out = gl_WorkGroupID.y * OUTPUTS;
   const uint h = 2u * g.ntheta;
   const int first = KernelFirst(h);
   const uint taps = KernelTaps(h);
   const int n = int(g.ntheta);
-  // Source slice of tap 0, (it − first) mod n, once per workgroup; tap j's is one less.
-  const uint s0 = uint(((int(it) - first) % n + n) % n);
-  PARTIAL sum = PARTIAL(0);
+  // Window index m feeds output o (0 … 3) as tap j = o + taps − 1 − m; it is source
+  // slice first_out − first − (taps − 1) + m (mod n). The walk starts at the top,
+  // m = taps + 2, so every output adds its taps in order j = 0, 1, …
+  const uint top = uint(((int(first_out) - first + 3) % n + n) % n);
+  PARTIAL sums[OUTPUTS];
+  for (uint o = 0; o < OUTPUTS; ++o) sums[o] = PARTIAL(0);
   Cursor c = FirstCell(g);
   for (uint k = 0; k < ITEMS; ++k, NextCell(g, c)) {
     const uint e = c.e;
     if (e >= g.slice_stride) break;
-    float value = 0.0;
+    float values[OUTPUTS];
+    for (uint o = 0; o < OUTPUTS; ++o) values[o] = 0.0;
     if (c.ix < g.nx && ByteAt(e) != 0u) {
-      uint s = s0;
-      for (uint j = 0; j < taps; ++j) {
-        value += KernelWeight(h, j) * src[s * g.slice_stride + e];
+      uint s = top;
+      for (uint step = 0; step < taps + 3u; ++step) {
+        const int m = int(taps) + 2 - int(step);
+        const float v = src[s * g.slice_stride + e];
+        for (uint o = 0; o < OUTPUTS; ++o) {
+          const int j = int(o) + int(taps) - 1 - m;
+          if (j >= 0 && j < int(taps)) values[o] += KernelWeight(h, uint(j)) * v;
+        }
         s = s == 0u ? g.ntheta - 1u : s - 1u;
       }
     }
-    dst[it * g.slice_stride + e] = value;
-    sum += PARTIAL(value);
+    for (uint o = 0; o < OUTPUTS; ++o) {
+      if (first_out + o < g.ntheta) {
+        dst[(first_out + o) * g.slice_stride + e] = values[o];
+        sums[o] += PARTIAL(values[o]);
+      }
+    }
   }
-  const PARTIAL total = WorkgroupSum(sum);
-  if (gl_LocalInvocationID.x == 0) partials[PartialIndex(g)] = total;
+  for (uint o = 0; o < OUTPUTS; ++o) {
+    const PARTIAL total = WorkgroupSum(sums[o]);
+    if (gl_LocalInvocationID.x == 0 && first_out + o < g.ntheta) {
+      partials[(first_out + o) * g.groups_x + gl_WorkGroupID.x] = total;
+    }
+    barrier();  // thread 0 reads the shared total before the next sum overwrites it
+  }
 }

@@ -10,6 +10,10 @@
 namespace amloc::vulkan {
 namespace {
 
+// Output slices per workgroup row of motion_theta.comp (its OUTPUTS).
+constexpr std::uint32_t kThetaOutputs = 4;
+
+
 std::uint32_t FloatBits(float value) {
   std::uint32_t bits;
   std::memcpy(&bits, &value, sizeof(bits));
@@ -228,7 +232,11 @@ UpdateResult VulkanBackend::ApplyMotion(const MotionPlan& plan) {
   if (!Note(recorder_.Begin())) return UpdateResult{0.0};
   DispatchGrid(kMotionY, set_belief_to_scratch_, &grid_push_, sizeof(grid_push_));
   DispatchGrid(kMotionX, set_scratch_to_belief_, &grid_push_, sizeof(grid_push_));
-  DispatchGrid(kMotionTheta, set_belief_to_scratch_, &grid_push_, sizeof(grid_push_));
+  // motion_theta.comp mixes kThetaOutputs output slices per workgroup row.
+  recorder_.Dispatch(pipelines_[kMotionTheta], set_belief_to_scratch_, &grid_push_,
+                     sizeof(grid_push_), grid_push_.groups_x,
+                     (grid_push_.ntheta + kThetaOutputs - 1) / kThetaOutputs);
+  recorder_.Barrier();
   if (use_float64_) {
     DispatchReduce(kReduceSum, kReduceNormalize);
     DispatchScaleFromResult(set_scratch_to_belief_);

@@ -101,7 +101,10 @@ TEST_CASE("Vulkan: its belief, changed in place and handed back, is uploaded") {
 
 TEST_CASE("Vulkan: motion update matches the reference") {
   AMLOC_SKIP_WITHOUT_VULKAN();
-  const SyntheticGrid grid = MakeSyntheticGrid(37, 23, 12, 64, 1, 2);
+  // 14 headings: the θ pass's last group of four output slices holds two.
+  const int ntheta = GENERATE(12, 14);
+  INFO(ntheta << " headings");
+  const SyntheticGrid grid = MakeSyntheticGrid(37, 23, ntheta, 64, 1, 2);
   ReferenceBackend reference(grid.tables, grid.free_mask);
   CpuBackend cpu(grid.tables, grid.free_mask, 1);
   const OdometryNoise noise;
