@@ -290,11 +290,11 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
       halo.push_back(source);
     }
   }
-  // The halo slices are shifted into scratch_ (slice for slice); a chunk's own
-  // slices into a ring of `ring_slots` slices of its thread, each slot reused once no
-  // later group of the chunk reads it, so they stay in cache instead of going to
-  // memory (into scratch_ too when the ring would not be shorter than the chunk).
-  const std::size_t slice = geometry_.slice_stride();
+  // The halo slices go to the first slices of scratch_, and a chunk's own slices to
+  // a ring of `ring_slots` slices of scratch_ that belongs to its thread, each slot
+  // reused once no later group of the chunk reads it, so they stay in cache instead
+  // of going to memory. Where the rings would not be shorter than the chunks or
+  // not fit, every slice goes to its own slice of scratch_.
   int longest_chunk = 0;
   for (int c = 0; c < chunks; ++c) {
     longest_chunk = std::max(longest_chunk, first_output(c + 1) - first_output(c));
@@ -302,20 +302,16 @@ UpdateResult CpuBackend::ApplyMotion(const MotionPlan& plan) {
   // A slot is rewritten ring_slots slices on, after every output that reads its
   // slice (up to slice + first + taps − 1) is mixed.
   const int ring_slots = kMixGroup + taps - 1 + std::max(plan.theta.first, 0);
-  const bool use_ring = ring_slots < longest_chunk;
-  ForEachSlice(arena_, static_cast<int>(halo.size()),
-               [&](int k) { shift_slice(halo[k], scratch_.Row(halo[k], 0)); });
+  const int halo_slices = static_cast<int>(halo.size());
+  const bool use_ring =
+      ring_slots < longest_chunk && halo_slices + arena_.max_concurrency() * ring_slots <= n;
+  ForEachSlice(arena_, halo_slices,
+               [&](int k) { shift_slice(halo[k], scratch_.Row(use_ring ? k : halo[k], 0)); });
   ForEachSlice(arena_, chunks, [&](int c) {
     const int begin = first_output(c), end = first_output(c + 1);
-    float* ring = nullptr;
-    if (use_ring) {
-      AlignedBuffer<float>& buffer = motion_ring_.local();
-      const std::size_t size = static_cast<std::size_t>(ring_slots) * slice;
-      if (buffer.size() < size) buffer = AlignedBuffer<float>(size);
-      ring = buffer.data();
-    }
+    const int ring = halo_slices + tbb::this_task_arena::current_thread_index() * ring_slots;
     const auto slot = [&](int it) {
-      return use_ring ? ring + ((it - begin) % ring_slots) * slice : scratch_.Row(it, 0);
+      return scratch_.Row(use_ring ? ring + (it - begin) % ring_slots : it, 0);
     };
     int next = begin;  // own slices below `next` are shifted
     for (int group = first_group(c); group < first_group(c + 1); ++group) {

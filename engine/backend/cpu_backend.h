@@ -82,7 +82,7 @@ class CpuBackend : public ComputeBackend {
   GridGeometry geometry_;
   tbb::task_arena arena_;
   Belief belief_;
-  Belief scratch_;                   // motion: halo slices; sensor: log-likelihoods
+  Belief scratch_;                   // motion: shifted slices; sensor: log-likelihoods
   std::vector<Span> spans_;          // per slice of belief_
   std::vector<Span> scratch_spans_;  // per shifted slice during a motion update
   std::vector<double> slice_sums_;   // per slice, for fixed-order reductions
@@ -90,8 +90,6 @@ class CpuBackend : public ComputeBackend {
   std::vector<std::pair<const RangeTable*, std::unique_ptr<BinChanges>>> bin_changes_;
   // Per worker thread: one slice between the motion update's y and x passes.
   tbb::enumerable_thread_specific<AlignedBuffer<float>> y_pass_;
-  // Per worker thread: the motion update's ring of a θ chunk's shifted slices.
-  tbb::enumerable_thread_specific<AlignedBuffer<float>> motion_ring_;
 };
 
 }  // namespace amloc
