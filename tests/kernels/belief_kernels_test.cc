@@ -108,37 +108,6 @@ TEST_CASE("AddShiftedScaled with a delta source moves the delta") {
   });
 }
 
-TEST_CASE("WeightedSum of every count gives the bits of its chained multiply-adds") {
-  std::mt19937 rng(18);
-  ForEachTarget([&] {
-    // Up to 8 sources the count is unrolled at compile time; more take the loop.
-    for (std::size_t count = 0; count <= 10; ++count) {
-      for (const std::size_t n : kSizes) {
-        INFO("count " << count << " n " << n);
-        std::vector<std::vector<float>> rows(count);
-        std::vector<const float*> sources;
-        for (auto& row : rows) {
-          row = RandomFloats(rng, n, 0.0f, 1.0f);
-          sources.push_back(row.data());
-        }
-        const std::vector<float> weights = RandomFloats(rng, count, 0.0f, 1.0f);
-        std::vector<float> got(n, 5.0f), chained(n, 0.0f), want(n, -1.0f);
-        WeightedSum(sources.data(), weights.data(), count, n, got.data());
-        for (std::size_t k = 0; k < count; ++k) {
-          AddShiftedScaled(sources[k], chained.data(), n, 0, weights[k]);
-        }
-        ref::WeightedSum(sources.data(), weights.data(), count, n, want.data());
-        for (std::size_t i = 0; i < n; ++i) {
-          INFO("i " << i);
-          REQUIRE(Bits(got[i]) == Bits(chained[i]));
-          REQUIRE(std::fabs(double(got[i]) - double(want[i])) <=
-                  4 * kFloatEps * double(count) * (std::fabs(want[i]) + 1e-30));
-        }
-      }
-    }
-  });
-}
-
 TEST_CASE("SlidingWeightedSum equals WeightedSum per output, bit for bit") {
   std::mt19937 rng(17);
   ForEachTarget([&] {
@@ -239,10 +208,11 @@ TEST_CASE("ShiftedWeightedSum with a shorter source and many taps matches the re
   });
 }
 
-TEST_CASE("WeightedSum matches the reference and overwrites dst") {
+TEST_CASE("WeightedSum matches the reference, overwrites dst, and chains multiply-adds") {
   std::mt19937 rng(11);
   ForEachTarget([&] {
-    for (std::size_t count : {0u, 1u, 3u, 14u}) {
+    // Counts up to 16 are unrolled at compile time; more take the loop.
+    for (std::size_t count = 0; count <= 17; ++count) {
       for (std::size_t n : kSizes) {
         std::vector<std::vector<float>> rows(count);
         std::vector<const float*> sources;
@@ -251,11 +221,15 @@ TEST_CASE("WeightedSum matches the reference and overwrites dst") {
           sources.push_back(row.data());
         }
         const std::vector<float> weights = RandomFloats(rng, count, 0.0f, 1.0f);
-        std::vector<float> got(n, 123.0f), want(n, -5.0f);
+        std::vector<float> got(n, 123.0f), chained(n, 0.0f), want(n, -5.0f);
         WeightedSum(sources.data(), weights.data(), count, n, got.data());
+        for (std::size_t k = 0; k < count; ++k) {
+          AddShiftedScaled(sources[k], chained.data(), n, 0, weights[k]);
+        }
         ref::WeightedSum(sources.data(), weights.data(), count, n, want.data());
         INFO("count " << count << " n " << n);
         for (std::size_t i = 0; i < n; ++i) {
+          REQUIRE(Bits(got[i]) == Bits(chained[i]));
           // Fused multiply-adds round once per term instead of twice.
           REQUIRE(got[i] == Approx(want[i]).epsilon(4 * count * kFloatEps).margin(1e-30));
         }
