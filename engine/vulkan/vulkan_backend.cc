@@ -13,7 +13,6 @@ namespace {
 // Output slices per workgroup row of motion_theta.comp (its OUTPUTS).
 constexpr std::uint32_t kThetaOutputs = 4;
 
-
 std::uint32_t FloatBits(float value) {
   std::uint32_t bits;
   std::memcpy(&bits, &value, sizeof(bits));
