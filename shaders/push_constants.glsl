@@ -25,7 +25,8 @@ struct BeamPush {
   uint accumulate;  // 0: start from 0; 1: add to the values already in dst
 };
 
-// Scaling pass (mirrors amloc::vulkan::ScalePush).
+// Scaling pass, and the sensor update's last pass (beam_apply.comp: factor only)
+// (mirrors amloc::vulkan::ScalePush).
 struct ScalePush {
   GridPush grid;
   float factor;     // used when use_result == 0

@@ -80,6 +80,8 @@ double RunOp(vulkan::VulkanBackend& backend, const BenchWorld& world, Op op,
   plan = &found->second;
   switch (op) {
     case Op::kMotion:
+      // Repeated alone, each motion first applies the renormalisation the one before
+      // left to the scan (a `scale` pass); in kCycle the scan takes it over.
       backend.ApplyMotion(*plan);
       return ShaderMilliseconds(backend, shader);
     case Op::kBeams:

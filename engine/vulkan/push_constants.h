@@ -30,7 +30,7 @@ struct BeamPush {
 };
 static_assert(sizeof(BeamPush) == 48, "mirror of BeamPush in push_constants.glsl");
 
-// The scaling pass.
+// The scaling pass, and the sensor update's last pass (beam_apply.comp: factor only).
 struct ScalePush {
   GridPush grid;
   float factor = 1;

@@ -92,20 +92,7 @@ Status VulkanBackend::EnsureParams(std::size_t words) {
       *device_, std::max(bytes, 2 * params_buffer_.size()), MemoryKind::kHostVisible);
   if (!bigger.ok()) return bigger.error();
   params_buffer_ = std::move(bigger).value();
-  auto rebind = [&](VkDescriptorSet set, VkBuffer src, VkBuffer dst, VkBuffer data) {
-    layout_.WriteSet(
-        set, BindingBuffers{src, dst, data, params_buffer_.handle(), partials_buffer_.handle(),
-                            maxima_buffer_.handle(), result_buffer_.handle()});
-  };
-  const VkBuffer bel = belief_buffer_.handle(), scr = scratch_buffer_.handle(),
-                 mask = mask_buffer_.handle();
-  rebind(set_belief_to_scratch_, bel, scr, mask);
-  rebind(set_scratch_to_belief_, scr, bel, mask);
-  rebind(set_belief_in_place_, bel, bel, mask);
-  for (std::size_t t = 0; t < table_sets_.size(); ++t) {
-    rebind(table_sets_[t], bel, scr, table_buffers_[t].handle());
-  }
-  return Status();
+  return BindSets(/*allocate=*/false);
 }
 
 void VulkanBackend::DispatchGrid(PipelineId id, VkDescriptorSet set, const void* push,
@@ -116,7 +103,7 @@ void VulkanBackend::DispatchGrid(PipelineId id, VkDescriptorSet set, const void*
 
 void VulkanBackend::DispatchReduce(PipelineId id, ReduceMode mode) {
   const ReducePush push{partial_count_, mode, 0, 0};
-  recorder_.Dispatch(pipelines_[id], set_belief_in_place_, &push, sizeof(push), 1, 1);
+  recorder_.Dispatch(pipelines_[id], sets().belief_in_place, &push, sizeof(push), 1, 1);
   recorder_.Barrier();
 }
 
@@ -127,6 +114,22 @@ void VulkanBackend::DispatchScaleFromResult(VkDescriptorSet set) {
   DispatchGrid(kScale, set, &push, sizeof(push));
 }
 
+void VulkanBackend::RecordPendingScale() {
+  if (pending_scale_ == 1.0f) return;
+  ScalePush push;
+  push.grid = grid_push_;
+  push.factor = pending_scale_;
+  DispatchGrid(kScale, sets().belief_in_place, &push, sizeof(push));
+  pending_scale_ = 1.0f;
+}
+
+Status VulkanBackend::FlushPendingScale() {
+  if (pending_scale_ == 1.0f) return Status();
+  AMLOC_RETURN_IF_ERROR(recorder_.Begin());
+  RecordPendingScale();
+  return Submit();
+}
+
 double VulkanBackend::HostSumPartials() const {
   const auto* partials = static_cast<const float*>(partials_buffer_.mapped());
   double total = 0;
@@ -134,12 +137,12 @@ double VulkanBackend::HostSumPartials() const {
   return total;
 }
 
-Status VulkanBackend::ScaleOnHostFactor(VkDescriptorSet set, double total) {
+Status VulkanBackend::ScaleOnHostFactor(double total) {
   ScalePush push;
   push.grid = grid_push_;
   push.factor = total > 0 ? static_cast<float>(1.0 / total) : 1.0f;
   AMLOC_RETURN_IF_ERROR(recorder_.Begin());
-  DispatchGrid(kScale, set, &push, sizeof(push));
+  DispatchGrid(kScale, sets().belief_in_place, &push, sizeof(push));
   AMLOC_RETURN_IF_ERROR(Submit());
   timings_.insert(timings_.end(), recorder_.timings().begin(), recorder_.timings().end());
   return Status();
@@ -192,18 +195,19 @@ void VulkanBackend::SetBelief(const Belief& belief) {
     std::memcpy(host_belief_.data(), belief.data(), geometry_.padded_size() * sizeof(float));
   host_valid_ = true;
   journal_.Clear();
-  Note(Upload(host_belief_.data(), geometry_.padded_size() * sizeof(float), belief_buffer_));
+  pending_scale_ = 1.0f;
+  Note(Upload(host_belief_.data(), geometry_.padded_size() * sizeof(float), belief_buffer()));
 }
 
 const Belief& VulkanBackend::GetBelief() {
-  if (!host_valid_ && status_.ok()) {
+  if (!host_valid_ && status_.ok() && Note(FlushPendingScale())) {
     // A download in one staging chunk copies nothing unless it succeeded; one in
     // several goes through a spare belief, so a failure keeps the recovery point.
     const VkDeviceSize bytes = geometry_.padded_size() * sizeof(float);
     const bool chunked = bytes > staging_buffer_.size();
     if (chunked && download_.geometry().padded_size() == 0) download_ = Belief(geometry_);
     Belief& target = chunked ? download_ : host_belief_;
-    if (Note(Download(belief_buffer_, bytes, target.data()))) {
+    if (Note(Download(belief_buffer(), bytes, target.data()))) {
       if (chunked) std::swap(host_belief_, download_);
       host_valid_ = true;
       journal_.Clear();
@@ -229,24 +233,25 @@ UpdateResult VulkanBackend::ApplyMotion(const MotionPlan& plan) {
   timings_.clear();
   host_valid_ = false;
   if (!Note(recorder_.Begin())) return UpdateResult{0.0};
-  DispatchGrid(kMotionY, set_belief_to_scratch_, &grid_push_, sizeof(grid_push_));
-  DispatchGrid(kMotionX, set_scratch_to_belief_, &grid_push_, sizeof(grid_push_));
+  RecordPendingScale();
+  const GridSets& passes = sets();
+  DispatchGrid(kMotionY, passes.belief_to_scratch, &grid_push_, sizeof(grid_push_));
+  DispatchGrid(kMotionX, passes.scratch_to_belief, &grid_push_, sizeof(grid_push_));
   // motion_theta.comp mixes kThetaOutputs output slices per workgroup row.
-  recorder_.Dispatch(pipelines_[kMotionTheta], set_belief_to_scratch_, &grid_push_,
+  recorder_.Dispatch(pipelines_[kMotionTheta], passes.belief_to_scratch, &grid_push_,
                      sizeof(grid_push_), grid_push_.groups_x,
                      (grid_push_.ntheta + kThetaOutputs - 1) / kThetaOutputs);
   recorder_.Barrier();
-  if (use_float64_) {
-    DispatchReduce(kReduceSum, kReduceNormalize);
-    DispatchScaleFromResult(set_scratch_to_belief_);
-  }
+  if (use_float64_) DispatchReduce(kReduceSum, kReduceNormalize);
   if (!SubmitTimed()) return UpdateResult{0.0};
-  double total = 0;
-  if (use_float64_) {
-    total = ReadResult().total;
-  } else {
-    total = HostSumPartials();
-    if (!Note(ScaleOnHostFactor(set_scratch_to_belief_, total))) return UpdateResult{0.0};
+  belief_at_ = 1 - belief_at_;  // the θ pass's output is the belief now
+  const double total = use_float64_ ? ReadResult().total : HostSumPartials();
+  // Only a factor above ½ waits: rounded to nearest it turns no positive cell into
+  // 0, so the sensor update's Bel > 0 test sees the cells the reference's does.
+  if (total > 0 && total < 2) {
+    pending_scale_ = static_cast<float>(1.0 / total);
+  } else if (!Note(ScaleOnHostFactor(total))) {
+    return UpdateResult{0.0};
   }
   journal_.AddMotion(plan);
   AfterJournal();
@@ -290,14 +295,19 @@ UpdateResult VulkanBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams)
     push.num_bins = static_cast<std::uint32_t>(num_bins);
     push.accumulate = first > 0 ? 1 : 0;
     const PipelineId id = tables_->tables[table].wide() ? kBeamLoglik16 : kBeamLoglik8;
-    DispatchGrid(id, table_sets_[table], &push, sizeof(push));
+    DispatchGrid(id, sets().tables[table], &push, sizeof(push));
     first = last;
   }
   DispatchReduce(kReduceMax, kReduceNormalize);
-  DispatchGrid(kBeamApply, set_scratch_to_belief_, &grid_push_, sizeof(grid_push_));
+  // The motion's pending renormalisation is applied in the same pass.
+  ScalePush apply;
+  apply.grid = grid_push_;
+  apply.factor = pending_scale_;
+  pending_scale_ = 1.0f;
+  DispatchGrid(kBeamApply, sets().scratch_to_belief, &apply, sizeof(apply));
   if (use_float64_) {
     DispatchReduce(kReduceSum, kReduceBeams);
-    DispatchScaleFromResult(set_belief_in_place_);
+    DispatchScaleFromResult(sets().belief_in_place);
   }
   if (!SubmitTimed()) return UpdateResult{0.0};
   const ResultBlock result = ReadResult();
@@ -307,7 +317,7 @@ UpdateResult VulkanBackend::ApplyBeams(const std::vector<BeamLikelihood>& beams)
       total = result.total;
     } else {
       total = HostSumPartials();
-      if (!Note(ScaleOnHostFactor(set_belief_in_place_, total))) return UpdateResult{0.0};
+      if (!Note(ScaleOnHostFactor(total))) return UpdateResult{0.0};
     }
   }
   journal_.AddBeams(beams, static_cast<int>(num_bins));
@@ -320,10 +330,11 @@ double VulkanBackend::Normalize() {
   timings_.clear();
   host_valid_ = false;
   if (!Note(recorder_.Begin())) return 0.0;
-  DispatchGrid(kSum, set_belief_in_place_, &grid_push_, sizeof(grid_push_));
+  RecordPendingScale();
+  DispatchGrid(kSum, sets().belief_in_place, &grid_push_, sizeof(grid_push_));
   if (use_float64_) {
     DispatchReduce(kReduceSum, kReduceNormalize);
-    DispatchScaleFromResult(set_belief_in_place_);
+    DispatchScaleFromResult(sets().belief_in_place);
   }
   if (!SubmitTimed()) return 0.0;
   double total = 0;
@@ -331,7 +342,7 @@ double VulkanBackend::Normalize() {
     total = ReadResult().total;
   } else {
     total = HostSumPartials();
-    if (!Note(ScaleOnHostFactor(set_belief_in_place_, total))) return 0.0;
+    if (!Note(ScaleOnHostFactor(total))) return 0.0;
   }
   journal_.AddNormalize();
   AfterJournal();
@@ -342,7 +353,8 @@ double VulkanBackend::Entropy() {
   if (!status_.ok()) return 0.0;
   timings_.clear();
   if (!Note(recorder_.Begin())) return 0.0;
-  DispatchGrid(kEntropy, set_belief_in_place_, &grid_push_, sizeof(grid_push_));
+  RecordPendingScale();
+  DispatchGrid(kEntropy, sets().belief_in_place, &grid_push_, sizeof(grid_push_));
   if (use_float64_) DispatchReduce(kReduceSum, kReduceEntropy);
   if (!SubmitTimed()) return 0.0;
   return use_float64_ ? ReadResult().entropy : HostSumPartials();

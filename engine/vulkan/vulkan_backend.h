@@ -6,6 +6,12 @@
 // few bytes of the reduction results come down. SetBelief uploads; GetBelief
 // downloads only when the device's belief changed since the last download.
 //
+// The belief and the scratch are two grid buffers that swap roles: the motion's
+// three passes end in the scratch, which then becomes the belief. The motion leaves
+// its renormalisation to the sensor update, which scales each cell in the pass that
+// multiplies in the likelihoods (as the CPU backend does); every other reader
+// applies the factor first.
+//
 // Reductions accumulate per workgroup in a fixed order, then in one workgroup
 // (double where the device has shaderFloat64, else float partials summed on the
 // host in double), so every result repeats bit for bit from run to run.
@@ -29,8 +35,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/common/status.h"
 #include "engine/backend/filter_backend.h"
+#include "engine/common/status.h"
 #include "engine/sensor/range_table.h"
 #include "engine/vulkan/buffers.h"
 #include "engine/vulkan/commands.h"
@@ -149,10 +155,14 @@ class VulkanBackend : public ComputeBackend {
   void DispatchReduce(PipelineId id, ReduceMode mode);
   // Records the scaling pass src → dst by the factor of the result buffer.
   void DispatchScaleFromResult(VkDescriptorSet set);
+  // Records the scaling of the belief by a motion's pending renormalisation, if any.
+  void RecordPendingScale();
+  // Applies a motion's pending renormalisation in a submission of its own.
+  Status FlushPendingScale();
   // Returns Σ of the float partials, in order, in double (the non-f64 path).
   double HostSumPartials() const;
-  // Scales in place by `factor` in a submission of its own (the non-f64 path).
-  Status ScaleOnHostFactor(VkDescriptorSet set, double total);
+  // Scales the belief in place by 1 / `total` in a submission of its own.
+  Status ScaleOnHostFactor(double total);
   // Submits what was recorded and waits (with the fault-injection hook).
   Status Submit();
   // Submits an operation's passes and keeps their timings; false (noted) on failure.
@@ -180,9 +190,28 @@ class VulkanBackend : public ComputeBackend {
   GridPush grid_push_;
   std::uint32_t partial_count_ = 0;
 
+  // The descriptor sets of one assignment of the two grid buffers to belief and
+  // scratch: (src, dst, bytes) = (belief, scratch, mask), (scratch, belief, mask),
+  // (belief, belief, mask), and (belief, scratch, table t) per table.
+  struct GridSets {
+    VkDescriptorSet belief_to_scratch = VK_NULL_HANDLE;
+    VkDescriptorSet scratch_to_belief = VK_NULL_HANDLE;
+    VkDescriptorSet belief_in_place = VK_NULL_HANDLE;
+    std::vector<VkDescriptorSet> tables;
+  };
+
+  // Returns the grid buffer that holds the belief.
+  const VulkanBuffer& belief_buffer() const { return grid_buffers_[belief_at_]; }
+  // Returns the other grid buffer (motion: intermediate passes; sensor: log-likelihoods).
+  const VulkanBuffer& scratch_buffer() const { return grid_buffers_[1 - belief_at_]; }
+  // Returns the descriptor sets of the current assignment.
+  const GridSets& sets() const { return sets_[belief_at_]; }
+  // Binds (or, with `allocate`, allocates) both assignments' descriptor sets.
+  Status BindSets(bool allocate);
+
   // Device buffers (declared after device_, so destroyed before it).
-  VulkanBuffer belief_buffer_;
-  VulkanBuffer scratch_buffer_;  // motion: intermediate passes; sensor: log-likelihoods
+  VulkanBuffer grid_buffers_[2];
+  int belief_at_ = 0;  // which grid buffer holds the belief
   VulkanBuffer mask_buffer_;
   AlignedBuffer<std::uint8_t> host_free_mask_;  // for MixUniform on the host
   std::vector<VulkanBuffer> table_buffers_;
@@ -195,12 +224,9 @@ class VulkanBackend : public ComputeBackend {
   PipelineLayout layout_;
   std::vector<ComputePipeline> pipelines_;
   CommandRecorder recorder_;
-  // Descriptor sets: (src, dst, bytes) = (belief, scratch, mask), (scratch, belief,
-  // mask), (belief, belief, mask), and (belief, scratch, table t) per table.
-  VkDescriptorSet set_belief_to_scratch_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_scratch_to_belief_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_belief_in_place_ = VK_NULL_HANDLE;
-  std::vector<VkDescriptorSet> table_sets_;
+  GridSets sets_[2];  // by belief_at_
+  // The factor the last motion left for the next reader of the belief (1: none).
+  float pending_scale_ = 1.0f;
 
   Belief host_belief_;  // the recovery point: the belief at the last sync
   Belief download_;     // chunked downloads land here first (allocated when needed)

@@ -86,8 +86,9 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
     *out = std::move(buffer).value();
     return Status();
   };
-  AMLOC_RETURN_IF_ERROR(make(&belief_buffer_, grid_bytes, MemoryKind::kDeviceLocal));
-  AMLOC_RETURN_IF_ERROR(make(&scratch_buffer_, grid_bytes, MemoryKind::kDeviceLocal));
+  for (VulkanBuffer& grid : grid_buffers_) {
+    AMLOC_RETURN_IF_ERROR(make(&grid, grid_bytes, MemoryKind::kDeviceLocal));
+  }
   AMLOC_RETURN_IF_ERROR(make(&mask_buffer_, free_mask.size(), MemoryKind::kDeviceLocal));
   table_buffers_.resize(tables_->tables.size());
   for (std::size_t t = 0; t < tables_->tables.size(); ++t) {
@@ -108,7 +109,7 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
 
   // Pipelines.
   Result<PipelineLayout> layout = PipelineLayout::Create(
-      device_->handle(), 3 + static_cast<std::uint32_t>(table_buffers_.size()));
+      device_->handle(), 2 * (3 + static_cast<std::uint32_t>(table_buffers_.size())));
   if (!layout.ok()) return layout.error();
   layout_ = std::move(layout).value();
   const std::string variant = use_float64_ ? "_f64" : "_f32";
@@ -152,32 +153,7 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
     pipelines_[spec.id] = std::move(pipeline).value();
   }
 
-  // Descriptor sets.
-  auto bindings = [&](VkBuffer src, VkBuffer dst, VkBuffer bytes) {
-    return BindingBuffers{src,
-                          dst,
-                          bytes,
-                          params_buffer_.handle(),
-                          partials_buffer_.handle(),
-                          maxima_buffer_.handle(),
-                          result_buffer_.handle()};
-  };
-  auto allocate = [&](VkDescriptorSet* out, const BindingBuffers& buffers) -> Status {
-    Result<VkDescriptorSet> set = layout_.AllocateSet(buffers);
-    if (!set.ok()) return set.error();
-    *out = set.value();
-    return Status();
-  };
-  const VkBuffer bel = belief_buffer_.handle(), scr = scratch_buffer_.handle(),
-                 mask = mask_buffer_.handle();
-  AMLOC_RETURN_IF_ERROR(allocate(&set_belief_to_scratch_, bindings(bel, scr, mask)));
-  AMLOC_RETURN_IF_ERROR(allocate(&set_scratch_to_belief_, bindings(scr, bel, mask)));
-  AMLOC_RETURN_IF_ERROR(allocate(&set_belief_in_place_, bindings(bel, bel, mask)));
-  table_sets_.resize(table_buffers_.size());
-  for (std::size_t t = 0; t < table_buffers_.size(); ++t) {
-    AMLOC_RETURN_IF_ERROR(
-        allocate(&table_sets_[t], bindings(bel, scr, table_buffers_[t].handle())));
-  }
+  AMLOC_RETURN_IF_ERROR(BindSets(/*allocate=*/true));
 
   Result<CommandRecorder> recorder = CommandRecorder::Create(*device_, kMaxTimedDispatches);
   if (!recorder.ok()) return recorder.error();
@@ -196,9 +172,43 @@ Status VulkanBackend::Init(std::shared_ptr<const RangeTableSet> tables,
     }
   }
   host_belief_ = Belief(geometry_);
-  AMLOC_RETURN_IF_ERROR(Upload(host_belief_.data(), grid_bytes, belief_buffer_));
+  AMLOC_RETURN_IF_ERROR(Upload(host_belief_.data(), grid_bytes, belief_buffer()));
   host_valid_ = true;
   setup_done_ = true;  // the fault-injection hook counts from here
+  return Status();
+}
+
+Status VulkanBackend::BindSets(bool allocate) {
+  auto bind = [&](VkDescriptorSet& set, const VulkanBuffer& src, const VulkanBuffer& dst,
+                  const VulkanBuffer& bytes) -> Status {
+    const BindingBuffers buffers{src.handle(),
+                                 dst.handle(),
+                                 bytes.handle(),
+                                 params_buffer_.handle(),
+                                 partials_buffer_.handle(),
+                                 maxima_buffer_.handle(),
+                                 result_buffer_.handle()};
+    if (!allocate) {
+      layout_.WriteSet(set, buffers);
+      return Status();
+    }
+    Result<VkDescriptorSet> made = layout_.AllocateSet(buffers);
+    if (!made.ok()) return made.error();
+    set = made.value();
+    return Status();
+  };
+  for (int at = 0; at < 2; ++at) {
+    const VulkanBuffer& bel = grid_buffers_[at];
+    const VulkanBuffer& scr = grid_buffers_[1 - at];
+    GridSets& sets = sets_[at];
+    AMLOC_RETURN_IF_ERROR(bind(sets.belief_to_scratch, bel, scr, mask_buffer_));
+    AMLOC_RETURN_IF_ERROR(bind(sets.scratch_to_belief, scr, bel, mask_buffer_));
+    AMLOC_RETURN_IF_ERROR(bind(sets.belief_in_place, bel, bel, mask_buffer_));
+    sets.tables.resize(table_buffers_.size());
+    for (std::size_t t = 0; t < table_buffers_.size(); ++t) {
+      AMLOC_RETURN_IF_ERROR(bind(sets.tables[t], bel, scr, table_buffers_[t]));
+    }
+  }
   return Status();
 }
 

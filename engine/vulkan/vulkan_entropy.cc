@@ -29,7 +29,8 @@ int VulkanBackend::TableIndex(const RangeTable& table) const {
 
 Result<double> VulkanBackend::DeviceTotal() {
   AMLOC_RETURN_IF_ERROR(recorder_.Begin());
-  DispatchGrid(kSum, set_belief_in_place_, &grid_push_, sizeof(grid_push_));
+  RecordPendingScale();
+  DispatchGrid(kSum, sets().belief_in_place, &grid_push_, sizeof(grid_push_));
   if (use_float64_) DispatchReduce(kReduceSum, kReduceNormalize);
   AMLOC_RETURN_IF_ERROR(Submit());
   timings_.insert(timings_.end(), recorder_.timings().begin(), recorder_.timings().end());
@@ -105,13 +106,13 @@ Status VulkanBackend::HistogramBatch(int table, const std::vector<int>& offsets,
   const PipelineId id = tables_->tables[table].wide() ? kRangeHistogram16 : kRangeHistogram8;
   const std::uint32_t wg = options_.workgroup_size;
   AMLOC_RETURN_IF_ERROR(recorder_.Begin());
-  recorder_.Dispatch(pipelines_[id], table_sets_[table], &push, sizeof(push), count,
+  recorder_.Dispatch(pipelines_[id], sets().tables[table], &push, sizeof(push), count,
                      static_cast<std::uint32_t>(n));
   recorder_.Barrier();
-  recorder_.Dispatch(pipelines_[kHistogramReduce], table_sets_[table], &push, sizeof(push),
+  recorder_.Dispatch(pipelines_[kHistogramReduce], sets().tables[table], &push, sizeof(push),
                      (count * bins + wg - 1) / wg, 1);
   recorder_.Barrier();
-  recorder_.Copy(scratch_buffer_.handle(), sums_at, staging_buffer_.handle(), 0, sums_bytes);
+  recorder_.Copy(scratch_buffer().handle(), sums_at, staging_buffer_.handle(), 0, sums_bytes);
   recorder_.Barrier();
   AMLOC_RETURN_IF_ERROR(Submit());
   timings_.insert(timings_.end(), recorder_.timings().begin(), recorder_.timings().end());
@@ -136,7 +137,7 @@ double VulkanBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int off
   const std::size_t groups = partial_count_;
   const VkDeviceSize word = use_float64_ ? sizeof(double) : sizeof(float);
   // Scratch: p(s) and H(Bel_s), then the partials of `batch` readings per dispatch.
-  const std::size_t scratch_words = scratch_buffer_.size() / word;
+  const std::size_t scratch_words = scratch_buffer().size() / word;
   const std::size_t batch =
       scratch_words > 2 * bins ? std::min(bins, (scratch_words - 2 * bins) / groups) : 0;
   if (t < 0 || bins == 0 || num_bins > tables_->binning.num_bins() ||
@@ -177,7 +178,7 @@ double VulkanBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int off
   push.groups = g_count;
   push.offset = WrapOffset(offset, geometry_.ntheta());
   const PipelineId id = table.wide() ? kExhaustive16 : kExhaustive8;
-  const VkDescriptorSet set = table_sets_[t];
+  const VkDescriptorSet set = sets().tables[t];
   if (!Note(recorder_.Begin())) return 0.0;
   // Every p(s) first (the entropy pass divides by it), then every H(Bel_s).
   for (std::uint32_t pass : {kPassEvidence, kPassEntropy}) {
@@ -191,7 +192,7 @@ double VulkanBackend::ExhaustiveExpectedEntropy(const RangeTable& table, int off
       recorder_.Barrier();
     }
   }
-  recorder_.Copy(scratch_buffer_.handle(), 0, staging_buffer_.handle(), 0, 2 * bins * word);
+  recorder_.Copy(scratch_buffer().handle(), 0, staging_buffer_.handle(), 0, 2 * bins * word);
   recorder_.Barrier();
   if (!Note(Submit())) return 0.0;
   timings_.insert(timings_.end(), recorder_.timings().begin(), recorder_.timings().end());

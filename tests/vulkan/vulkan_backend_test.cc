@@ -1,6 +1,7 @@
 // Every operation of the Vulkan backend against the ReferenceBackend (and the
 // CpuBackend), by normalized error per case, on random, sparse and peaked beliefs,
 // with double reductions on the device and with float partials summed on the host.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -122,6 +123,110 @@ TEST_CASE("Vulkan: motion update matches the reference") {
         CheckUpdate(
             "motion " + start.name + " plan " + std::to_string(k) + " " + Partials(float_partials),
             reference, *vk, cpu, [&](FilterBackend& backend) { return backend.ApplyMotion(plan); });
+      }
+    }
+    REQUIRE(vk->status().ok());
+  }
+}
+
+TEST_CASE("Vulkan: a motion's pending renormalisation reaches every reader") {
+  AMLOC_SKIP_WITHOUT_VULKAN();
+  const int bins = 64;
+  const SyntheticGrid grid = MakeSyntheticGrid(31, 19, 12, bins, 1, 57);
+  ReferenceBackend reference(grid.tables, grid.free_mask);
+  const OdometryNoise noise;
+  // Plan 0 moves most of the mass off the grid; plan 1 keeps most of it.
+  const std::vector<MotionPlan> plans = {PlanMotion({0.0, 2.0, 0.3}, noise, grid.geometry),
+                                         PlanMotion({0.2, 0.3, -0.1}, noise, grid.geometry)};
+  const std::vector<std::vector<float>> rows = LogRows(6, bins, 59);
+  std::vector<BeamLikelihood> beams;
+  for (int k = 0; k < 6; ++k) beams.push_back(BeamLikelihood{0, 2 * k, rows[k].data()});
+  std::vector<double> likelihood(bins * bins, 0.0);
+  for (int d = 0; d < bins; ++d) {
+    for (int s = std::max(0, d - 1); s <= std::min(bins - 1, d + 1); ++s) {
+      likelihood[s * bins + d] = d == s ? 0.5 : 0.25;
+    }
+  }
+  const RangeTable& table = grid.tables->tables[0];
+  // What each reader returns, then what a scan and the entropy after it return.
+  auto read = [&](ComputeBackend& b, int reader) {
+    std::vector<double> out;
+    switch (reader) {
+      case 0:
+        out.push_back(b.Entropy());
+        break;
+      case 1:
+        out.push_back(b.TotalMass());
+        break;
+      case 2:
+        out.push_back(b.Normalize());
+        break;
+      case 3: {
+        const Belief& belief = b.GetBelief();
+        out.push_back(belief.data()[b.ArgMax()]);
+        break;
+      }
+      case 4:
+        out.push_back(b.ApplyBeams(beams).mass_kept);
+        break;
+      case 5:
+        out.push_back(b.MixUniform(0.1));
+        break;
+      case 6:
+        for (const auto& h : b.RangeHistograms(table, {0, 5}, bins)) {
+          out.insert(out.end(), h.begin(), h.end());
+        }
+        break;
+      case 7:
+        out.push_back(b.ExhaustiveExpectedEntropy(table, 3, likelihood, bins));
+        break;
+      case 8:
+        out.push_back(b.ApplyMotion(plans[1]).mass_kept);
+        break;
+    }
+    out.push_back(b.ApplyBeams(beams).mass_kept);
+    out.push_back(b.Entropy());
+    return out;
+  };
+  const std::vector<std::vector<int>> sequences{{0}, {1}, {0, 1}};
+  for (bool float_partials : {false, true}) {
+    auto vk = MakeVulkan(grid, float_partials, /*profile=*/true);
+    // The motion ends without a scaling pass, and the scan after it needs one only
+    // for its own renormalisation.
+    auto scale_passes = [&] {
+      int count = 0;
+      for (const vulkan::DispatchTiming& t : vk->last_timings()) count += t.shader == "scale";
+      return count;
+    };
+    vk->SetBelief(RandomBelief(grid, 61));
+    vk->ApplyMotion(plans[1]);
+    CHECK(scale_passes() == 0);
+    vk->ApplyBeams(beams);
+    CHECK(scale_passes() == 1);
+    for (const std::vector<int>& sequence : sequences) {
+      // From mass 1.5 the factor left pending is below 1; from 3 there is none (the
+      // motion renormalises at once).
+      for (float mass : {1.0f, 1.5f, 3.0f}) {
+        for (int reader = 0; reader < 9; ++reader) {
+          INFO("plans " << sequence.front() << (sequence.size() > 1 ? " then 1" : "") << ", mass "
+                        << mass << ", reader " << reader << " " << Partials(float_partials));
+          Belief start = RandomBelief(grid, 61);
+          for (std::size_t i = 0; i < grid.geometry.padded_size(); ++i) start.data()[i] *= mass;
+          reference.SetBelief(start);
+          vk->SetBelief(start);
+          for (int p : sequence) {
+            const double kept = reference.ApplyMotion(plans[p]).mass_kept;
+            CheckClose(vk->ApplyMotion(plans[p]).mass_kept, kept, 1e-5, "motion's mass kept");
+          }
+          const std::vector<double> want = read(reference, reader);
+          const std::vector<double> got = read(*vk, reader);
+          REQUIRE(got.size() == want.size());
+          for (std::size_t i = 0; i < got.size(); ++i) {
+            INFO("value " << i);
+            CHECK(got[i] == Approx(want[i]).epsilon(1e-5).margin(1e-9));
+          }
+          CHECK(Nmse(vk->GetBelief(), reference.GetBelief()) < kMaxNmse);
+        }
       }
     }
     REQUIRE(vk->status().ok());
