@@ -225,9 +225,11 @@ Belief AdaptiveFilter::PictureMarginal(const PictureGrid& picture_grid) const {
     const float rho = static_cast<float>(
         sparse_.free_cells() > 0 ? sparse_.remainder() / sparse_.free_cells() : 0.0);
     if (rho > 0) {
-      for (int py = 0; py < pg.ny(); ++py) {
-        for (int px = 0; px < pg.nx(); ++px) {
-          if (picture.IsFree(px, py)) out.At(0, py, px) = rho;
+      // Wherever the block holds a free fine cell (the map's own free test of the
+      // coarser picture cell may say otherwise).
+      for (int iy = 0; iy < fine_->geometry.ny(); ++iy) {
+        for (int ix = 0; ix < fine_->geometry.nx(); ++ix) {
+          if (fine_->IsFree(ix, iy)) raise(to_picture.Column(ix), to_picture.Row(iy), rho);
         }
       }
     }
@@ -402,7 +404,11 @@ void AdaptiveFilter::TryHandoff() {
   std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
     return tile_mass[a] != tile_mass[b] ? tile_mass[a] > tile_mass[b] : a < b;
   });
-  const double target = 1 - params_.handoff_leftover - 2 * last_epsilon_;
+  // Measured against the coarse grid's own total: its float cells sum to 1 only
+  // within rounding, far coarser than the leftover.
+  double total = 0;
+  for (double m : tile_mass) total += m;
+  const double target = total * (1 - params_.handoff_leftover) - 2 * last_epsilon_;
   double held = 0;
   std::vector<std::int64_t> chosen;
   for (std::int64_t id : order) {
