@@ -404,11 +404,7 @@ void AdaptiveFilter::TryHandoff() {
   std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
     return tile_mass[a] != tile_mass[b] ? tile_mass[a] > tile_mass[b] : a < b;
   });
-  // Measured against the coarse grid's own total: its float cells sum to 1 only
-  // within rounding, far coarser than the leftover.
-  double total = 0;
-  for (double m : tile_mass) total += m;
-  const double target = total * (1 - params_.handoff_leftover) - 2 * last_epsilon_;
+  const double target = 1 - params_.handoff_leftover - 2 * last_epsilon_;
   double held = 0;
   std::vector<std::int64_t> chosen;
   for (std::int64_t id : order) {

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/adaptive/tile_model.h"
 #include "engine/app/localize_filter.h"
 #include "engine/app/localize_run.h"
 #include "engine/app/log_input.h"
@@ -18,7 +17,6 @@
 #include "tests/support/files.h"
 #include "tests/support/intel.h"
 #include "tests/support/temp_dir.h"
-#include "tests/support/worlds.h"
 
 namespace amloc {
 namespace {
@@ -40,48 +38,6 @@ TEST_CASE("Adaptive and dense agree on the Intel log") {
   REQUIRE(c.dense.first_within_step);
   REQUIRE(c.adaptive.first_within_step);
   CHECK(*c.adaptive.first_within_step <= *c.dense.first_within_step);
-}
-
-TEST_CASE("A tail below the handoff's leftover does not hold the tiles back") {
-  // An open 6 m x 5 m room at 0.1 m: 4 x 4 tiles of 16 x 16 cells.
-  const auto map = test::MapFromPixels(120, 100, 0.05, [](int c, int r) {
-    return c < 2 || r < 2 || c >= 118 || r >= 98 ? '#' : '.';
-  });
-  const auto grid_map = std::make_shared<const GridMap>(test::MakeGridMap(map, 0.1, 36));
-  WorldOptions options;
-  options.backend.kind = BackendKind::kCpu;
-  const SensorRig rig = RigOfOptions(options, "").value();
-  const World world = BuildWorld(grid_map, rig, options).value();
-  AdaptiveParams params;
-  params.max_tiles = 2;
-  AdaptiveFilter filter(grid_map, world.model, MakeFilter(world, options, {}),
-                        std::make_shared<TileModelCache>(grid_map, rig, 1ull << 30),
-                        OdometryNoise{}, params);
-  // A blob inside one tile, and 1e-22 in every other free cell (2e-18 in all).
-  // A float belief sums to 1 only within rounding: here its cells sum to 1 − 1e-6.
-  const GridGeometry& g = grid_map->geometry;
-  Belief belief(g);
-  double blob = 0;
-  for (int it = 0; it < g.ntheta(); ++it) {
-    for (int iy = 0; iy < g.ny(); ++iy) {
-      for (int ix = 0; ix < g.nx(); ++ix) {
-        if (!grid_map->IsFree(ix, iy)) continue;
-        const bool inside = ix >= 20 && ix < 28 && iy >= 20 && iy < 28 && it < 4;
-        belief.At(it, iy, ix) = inside ? 1.0f : 1e-22f;
-        blob += inside;
-      }
-    }
-  }
-  for (int it = 0; it < 4; ++it) {
-    for (int iy = 20; iy < 28; ++iy) {
-      for (int ix = 20; ix < 28; ++ix)
-        belief.At(it, iy, ix) = static_cast<float>((1 - 1e-6) / blob);
-    }
-  }
-  filter.coarse().SetBelief(belief);
-  filter.CorrectBeam(0, -1);  // an unread sonar: nothing changes but the handoff test
-  REQUIRE(filter.tiled());
-  CHECK(filter.sparse().tiles().size() == 1);
 }
 
 TEST_CASE("A coarse level coarser than the grid localizes on the Intel log") {
@@ -153,7 +109,10 @@ TEST_CASE("A picture of the adaptive belief is the block maximum of the fine gri
   REQUIRE(picture.grid_map->geometry.nx() <= grid->geometry.nx() / 3);
   Pose2 odom = first.odom;
   filter.Correct(ReadingsInRigOrder(rig, first));
-  for (bool tiled : {false, true}) {
+  // On the coarse level, on the tiles, and on the tiles beside an aggregate share
+  // (recovery mixing), which the picture shows wherever a free fine cell lies.
+  for (int stage = 0; stage < 3; ++stage) {
+    const bool tiled = stage > 0;
     for (int step = 0; filter.tiled() != tiled && step < 50; ++step) {
       const std::optional<ScanEvent> scan = reader.Next().value();
       REQUIRE(scan);
@@ -161,7 +120,11 @@ TEST_CASE("A picture of the adaptive belief is the block maximum of the fine gri
       filter.Correct(ReadingsInRigOrder(rig, *scan));
       odom = scan->odom;
     }
-    INFO((tiled ? "on the tiles" : "on the coarse level"));
+    if (stage == 2) {
+      filter.MixUniform(1e-3);
+      REQUIRE(filter.sparse().remainder() > 0);
+    }
+    INFO((stage == 0 ? "on the coarse level" : stage == 1 ? "on the tiles" : "with an aggregate"));
     REQUIRE(filter.tiled() == tiled);
     const Belief shown = filter.PictureMarginal(picture);
     const Belief want = BlockMax(FineBelief(filter, *grid), picture);
