@@ -12,6 +12,7 @@
 #include "engine/backend/reference_backend.h"
 #include "engine/filter/motion_model.h"
 #include "engine/sensor/beam_model.h"
+#include "tests/support/belief_readers.h"
 #include "tests/support/belief_stats.h"
 #include "tests/support/grids.h"
 
@@ -147,7 +148,7 @@ TEST_CASE("CpuBackend: a motion's pending renormalisation changes no result") {
   // apply the first's pending factor before the second.
   const std::vector<std::vector<int>> sequences{{1}, {0}, {1, 1}, {1, 0}, {0, 1}};
   const auto sequence = GENERATE_COPY(from_range(sequences));
-  const int reader = GENERATE(range(0, 8));
+  const int reader = GENERATE(range(0, test::kBeliefReaders));
   // A motion from a belief of mass 1.5 leaves a factor below 1 pending; from 3,
   // none (it renormalises at once).
   const float mass = GENERATE(1.0f, 1.5f, 3.0f);
@@ -167,43 +168,19 @@ TEST_CASE("CpuBackend: a motion's pending renormalisation changes no result") {
     looked.ApplyMotion(plans[p]);
     looked.GetBelief();
   }
-  const auto beams = Beams(*tables, lt, 24, 64);
-  std::vector<double> got, want, ref;
-  auto read = [&](ComputeBackend& b, std::vector<double>& out) {
-    switch (reader) {
-      case 0:
-        out.push_back(b.Entropy());
-        break;
-      case 1:
-        out.push_back(b.TotalMass());
-        break;
-      case 2:
-        out.push_back(b.Normalize());
-        break;
-      case 3:
-        out.push_back(static_cast<double>(b.ArgMax()));
-        break;
-      case 4:
-        out.push_back(b.ApplyBeams(beams).mass_kept);
-        break;
-      case 5:
-        out.push_back(b.MixUniform(0.1));
-        break;
-      case 6:
-        for (const auto& h : b.RangeHistograms(tables->tables[0], {0, 5}, lt.num_bins())) {
-          out.insert(out.end(), h.begin(), h.end());
-        }
-        break;
-      case 7:
-        out.push_back(b.ApplyMotion(plans[2]).mass_kept);
-        break;
-    }
-    out.push_back(b.ApplyBeams(beams).mass_kept);
-    out.push_back(b.Entropy());
-  };
-  read(pending, got);
-  read(looked, want);
-  read(reference, ref);
+  test::ReaderInputs in;
+  in.beams = Beams(*tables, lt, 24, 64);
+  in.table = &tables->tables[0];
+  in.offsets = {0, 5};
+  in.num_bins = lt.num_bins();
+  for (int s = 0; s < lt.num_bins(); ++s) {
+    for (int d = 0; d < lt.num_bins(); ++d) in.likelihood.push_back(lt.Probability(s, d));
+  }
+  in.exhaustive_offset = 3;
+  in.motion = plans[2];
+  const std::vector<double> got = test::ReadThenScan(pending, reader, in);
+  const std::vector<double> want = test::ReadThenScan(looked, reader, in);
+  const std::vector<double> ref = test::ReadThenScan(reference, reader, in);
   REQUIRE(got.size() == want.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
     CHECK(got[i] == want[i]);

@@ -2,6 +2,7 @@
 # grids, beliefs and worlds, the CPU backends by name, and the Intel data setup.
 add_library(amloc_test_support STATIC
   backends.cc
+  belief_readers.cc
   belief_stats.cc
   files.cc
   grids.cc

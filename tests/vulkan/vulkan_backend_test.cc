@@ -14,6 +14,7 @@
 #include "engine/backend/reference_backend.h"
 #include "engine/filter/motion_model.h"
 #include "engine/registry/backend_registry.h"
+#include "tests/support/belief_readers.h"
 #include "tests/vulkan/vulkan_test_util.h"
 
 namespace amloc::testing {
@@ -147,47 +148,14 @@ TEST_CASE("Vulkan: a motion's pending renormalisation reaches every reader") {
       likelihood[s * bins + d] = d == s ? 0.5 : 0.25;
     }
   }
-  const RangeTable& table = grid.tables->tables[0];
-  // What each reader returns, then what a scan and the entropy after it return.
-  auto read = [&](ComputeBackend& b, int reader) {
-    std::vector<double> out;
-    switch (reader) {
-      case 0:
-        out.push_back(b.Entropy());
-        break;
-      case 1:
-        out.push_back(b.TotalMass());
-        break;
-      case 2:
-        out.push_back(b.Normalize());
-        break;
-      case 3: {
-        const Belief& belief = b.GetBelief();
-        out.push_back(belief.data()[b.ArgMax()]);
-        break;
-      }
-      case 4:
-        out.push_back(b.ApplyBeams(beams).mass_kept);
-        break;
-      case 5:
-        out.push_back(b.MixUniform(0.1));
-        break;
-      case 6:
-        for (const auto& h : b.RangeHistograms(table, {0, 5}, bins)) {
-          out.insert(out.end(), h.begin(), h.end());
-        }
-        break;
-      case 7:
-        out.push_back(b.ExhaustiveExpectedEntropy(table, 3, likelihood, bins));
-        break;
-      case 8:
-        out.push_back(b.ApplyMotion(plans[1]).mass_kept);
-        break;
-    }
-    out.push_back(b.ApplyBeams(beams).mass_kept);
-    out.push_back(b.Entropy());
-    return out;
-  };
+  test::ReaderInputs in;
+  in.beams = beams;
+  in.table = &grid.tables->tables[0];
+  in.offsets = {0, 5};
+  in.num_bins = bins;
+  in.likelihood = likelihood;
+  in.exhaustive_offset = 3;
+  in.motion = plans[1];
   const std::vector<std::vector<int>> sequences{{0}, {1}, {0, 1}};
   for (bool float_partials : {false, true}) {
     auto vk = MakeVulkan(grid, float_partials, /*profile=*/true);
@@ -207,7 +175,7 @@ TEST_CASE("Vulkan: a motion's pending renormalisation reaches every reader") {
       // From mass 1.5 the factor left pending is below 1; from 3 there is none (the
       // motion renormalises at once).
       for (float mass : {1.0f, 1.5f, 3.0f}) {
-        for (int reader = 0; reader < 9; ++reader) {
+        for (int reader = 0; reader < test::kBeliefReaders; ++reader) {
           INFO("plans " << sequence.front() << (sequence.size() > 1 ? " then 1" : "") << ", mass "
                         << mass << ", reader " << reader << " " << Partials(float_partials));
           Belief start = RandomBelief(grid, 61);
@@ -218,8 +186,8 @@ TEST_CASE("Vulkan: a motion's pending renormalisation reaches every reader") {
             const double kept = reference.ApplyMotion(plans[p]).mass_kept;
             CheckClose(vk->ApplyMotion(plans[p]).mass_kept, kept, 1e-5, "motion's mass kept");
           }
-          const std::vector<double> want = read(reference, reader);
-          const std::vector<double> got = read(*vk, reader);
+          const std::vector<double> want = test::ReadThenScan(reference, reader, in);
+          const std::vector<double> got = test::ReadThenScan(*vk, reader, in);
           REQUIRE(got.size() == want.size());
           for (std::size_t i = 0; i < got.size(); ++i) {
             INFO("value " << i);
