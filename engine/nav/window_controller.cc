@@ -57,11 +57,12 @@ class WindowPathController : public Controller {
 }  // namespace
 
 SonarObstacleMemory::SonarObstacleMemory(const SensorRig& rig, double max_range, int scans_kept,
-                                         int points_per_reading)
+                                         int points_per_reading, double confirm_radius)
     : beams_(rig.beams),
       max_range_(max_range),
       scans_kept_(std::max(1, scans_kept)),
-      points_per_reading_(std::max(1, points_per_reading)) {}
+      points_per_reading_(std::max(1, points_per_reading)),
+      confirm_radius_(confirm_radius) {}
 
 void SonarObstacleMemory::AddScan(const std::vector<double>& ranges, const Pose2& odom) {
   Scan scan;
@@ -71,12 +72,14 @@ void SonarObstacleMemory::AddScan(const std::vector<double>& ranges, const Pose2
     const double r = ranges[k];
     if (r < 0 || r >= max_range_ - 0.01) continue;
     const Pose2 sensor = Compose(odom, beams_[k].mount);
+    const int reading = static_cast<int>(scan.echoes.size());
     scan.echoes.push_back({sensor, r, beams_[k].cone_width / 2});
     for (int j = 0; j < m; ++j) {
       const double a =
           m == 1 ? 0.0 : beams_[k].cone_width * (static_cast<double>(j) / (m - 1) - 0.5);
       const Pose2 hit = Compose(sensor, Pose2{r * std::cos(a), r * std::sin(a), 0});
       scan.points.push_back({hit.x, hit.y});
+      scan.reading_of.push_back(reading);
     }
   }
   scans_.push_back(std::move(scan));
@@ -94,9 +97,17 @@ void SonarObstacleMemory::AddContact(const Pose2& odom, double bearing, double r
 }
 
 void SonarObstacleMemory::Carve() {
-  carved_.clear();
-  for (const Scan& scan : scans_) {
-    for (const ObstaclePoint& p : scan.points) {
+  // The points no echo carves, each with its scan and reading.
+  struct Survivor {
+    ObstaclePoint point;
+    std::size_t scan = 0;
+    int reading = 0;
+  };
+  std::vector<Survivor> survivors;
+  for (std::size_t s = 0; s < scans_.size(); ++s) {
+    const Scan& scan = scans_[s];
+    for (std::size_t q = 0; q < scan.points.size(); ++q) {
+      const ObstaclePoint& p = scan.points[q];
       bool empty = false;
       for (const Scan& other : scans_) {
         for (const Echo& e : other.echoes) {
@@ -110,8 +121,20 @@ void SonarObstacleMemory::Carve() {
         }
         if (empty) break;
       }
-      if (!empty) carved_.push_back(p);
+      if (!empty) survivors.push_back({p, s, scan.reading_of[q]});
     }
+  }
+  carved_.clear();
+  const std::size_t newest = scans_.size() - 1;
+  for (const Survivor& p : survivors) {
+    bool confirmed = confirm_radius_ <= 0 || p.scan == newest;
+    for (std::size_t o = 0; o < survivors.size() && !confirmed; ++o) {
+      const Survivor& other = survivors[o];
+      if (other.scan == p.scan && other.reading == p.reading) continue;
+      confirmed =
+          std::hypot(p.point.x - other.point.x, p.point.y - other.point.y) < confirm_radius_;
+    }
+    if (confirmed) carved_.push_back(p.point);
   }
 }
 

@@ -15,6 +15,14 @@
 // scans open the door that earlier arcs closed, and the true jamb, which no
 // cone sees past, stays. Where the bumper stopped the robot (an obstacle up
 // close between two cones, which neither sonar sees) a contact point is kept.
+//
+// A sonar also reads short now and then (crosstalk, a random echo): an arc up
+// close where there is nothing, which no later echo carves when the sonars
+// ahead see nothing within their range, and which would hold the robot for as
+// long as the scan is kept. A wall repeats: another sonar or a later scan puts
+// points beside it. So a point of an older scan counts only where a point of
+// another reading lies within kConfirmRadius; the newest scan's points count at
+// once.
 #ifndef AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
 #define AMLOC_ENGINE_NAV_WINDOW_CONTROLLER_H_
 
@@ -33,9 +41,10 @@ class SonarObstacleMemory {
  public:
   // Keeps the points of the last `scans_kept` scans of `rig`, `points_per_reading`
   // spread evenly across each cone (1: on its axis); readings at or beyond
-  // `max_range` − 1 cm (no echo) give none.
+  // `max_range` − 1 cm (no echo) give none. Points of older scans need another
+  // reading's point within `confirm_radius` (0: every point counts).
   SonarObstacleMemory(const SensorRig& rig, double max_range, int scans_kept = 6,
-                      int points_per_reading = 5);
+                      int points_per_reading = 5, double confirm_radius = kConfirmRadius);
 
   // Adds the readings `ranges` (one per beam of the rig; negative = not read)
   // taken at the odometry pose `odom`, dropping the oldest scan when full.
@@ -50,6 +59,8 @@ class SonarObstacleMemory {
   std::vector<ObstaclePoint> InRobotFrame(const Pose2& odom) const;
 
   static constexpr int kContactScansKept = 20;
+  // Metres: a point of an older scan counts where another reading put one this near.
+  static constexpr double kConfirmRadius = 0.15;
 
   // An echo carves a point nearer than its range less this (metres: range noise)…
   static constexpr double kCarveRangeMargin = 0.1;
@@ -64,19 +75,22 @@ class SonarObstacleMemory {
   };
   struct Scan {
     std::vector<ObstaclePoint> points;  // odometry frame
+    std::vector<int> reading_of;        // per point: its reading's number in the scan
     std::vector<Echo> echoes;
   };
   struct Contact {
     ObstaclePoint point;  // odometry frame
     int scans_left = 0;
   };
-  // Recomputes carved_ from scans_.
+  // Recomputes carved_ from scans_: the points no echo carves, of the newest
+  // scan or confirmed.
   void Carve();
 
   std::vector<BeamMount> beams_;
   double max_range_;
   int scans_kept_;
   int points_per_reading_;
+  double confirm_radius_;
   std::deque<Scan> scans_;
   std::vector<ObstaclePoint> carved_;  // odometry frame: the points that survive
   std::vector<Contact> contacts_;

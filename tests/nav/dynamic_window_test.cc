@@ -4,6 +4,7 @@
 // diameters wide, and in front of a wall the sonars see but the path ignores.
 #include "engine/nav/dynamic_window.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -77,7 +78,7 @@ TEST_CASE("a later echo carves the arc points that lie inside its cone, nearer t
   SensorRig rig;
   rig.beams = {BeamMount{Pose2{0, 0, 0}, DegreesToRadians(15)},
                BeamMount{Pose2{0, 0, DegreesToRadians(7.5)}, DegreesToRadians(15)}};
-  SonarObstacleMemory memory(rig, 6.5, 6, 5);
+  SonarObstacleMemory memory(rig, 6.5, 6, 5, /*confirm_radius=*/0);
   memory.AddScan({1.0, -1}, Pose2{});  // an arc of 5 points at 1 m, −7.5° … 7.5°
   CHECK(memory.InRobotFrame(Pose2{}).size() == 5);
   // The second sonar then reads 3 m: nothing is in its cone nearer than that, so
@@ -95,9 +96,44 @@ TEST_CASE("a later echo carves the arc points that lie inside its cone, nearer t
   }
   CHECK(near == 3);
   // A max-range reading (no echo: maybe a specular miss) carves nothing.
-  SonarObstacleMemory missed(rig, 6.5, 6, 5);
+  SonarObstacleMemory missed(rig, 6.5, 6, 5, /*confirm_radius=*/0);
   missed.AddScan({1.0, 6.5}, Pose2{});
   CHECK(missed.InRobotFrame(Pose2{}).size() == 5);
+}
+
+TEST_CASE("a point of an older scan counts only where another reading confirms it") {
+  // Two sonars 15° apart with 15° cones: their arcs at one range meet at 7.5°.
+  SensorRig rig;
+  rig.beams = {BeamMount{Pose2{0, 0, 0}, DegreesToRadians(15)},
+               BeamMount{Pose2{0, 0, DegreesToRadians(15)}, DegreesToRadians(15)},
+               BeamMount{Pose2{0, 0, kPi}, DegreesToRadians(15)}};
+  SonarObstacleMemory memory(rig, 6.5, 6, 5);
+  // A lone short reading counts while its scan is the newest…
+  memory.AddScan({0.4, -1, -1}, Pose2{});
+  CHECK(memory.InRobotFrame(Pose2{}).size() == 5);
+  // …and not once a scan without it follows: nothing else put a point near it.
+  memory.AddScan({-1, -1, -1}, Pose2{});
+  CHECK(memory.InRobotFrame(Pose2{}).empty());
+  // A wall both front sonars see at 1 m: arcs of points 3.75° (6.5 cm) apart at
+  // −7.5° … 7.5° and 7.5° … 22.5°. A point counts where the other arc has one
+  // within 0.15 m (8.6°): 0°, 3.75° and 7.5° of the first, 7.5°, 11.25° and 15°
+  // of the second; the same arc's own points do not confirm each other.
+  memory.AddScan({1.0, 1.0, -1}, Pose2{});
+  CHECK(memory.InRobotFrame(Pose2{}).size() == 10);
+  memory.AddScan({-1, -1, -1}, Pose2{});
+  CHECK(memory.InRobotFrame(Pose2{}).size() == 6);
+  // The first sonar sees the wall again from 5 cm further back: its new arc
+  // counts at once and confirms the whole of its old one.
+  memory.AddScan({1.05, -1, -1}, Pose2{-0.05, 0, 0});
+  CHECK(memory.InRobotFrame(Pose2{}).size() == 5 + 3 + 5);
+  // The rear sonar's lone reading is confirmed by nothing.
+  memory.AddScan({-1, -1, 0.5}, Pose2{});
+  const std::vector<ObstaclePoint> points = memory.InRobotFrame(Pose2{});
+  CHECK(std::count_if(points.begin(), points.end(),
+                      [](const ObstaclePoint& p) { return p.x < 0; }) == 5);
+  memory.AddScan({-1, -1, -1}, Pose2{});
+  const std::vector<ObstaclePoint> later = memory.InRobotFrame(Pose2{});
+  CHECK(std::none_of(later.begin(), later.end(), [](const ObstaclePoint& p) { return p.x < 0; }));
 }
 
 TEST_CASE("a bumper contact blocks driving on into it, and is not carved") {
