@@ -72,14 +72,12 @@ void SonarObstacleMemory::AddScan(const std::vector<double>& ranges, const Pose2
     const double r = ranges[k];
     if (r < 0 || r >= max_range_ - 0.01) continue;
     const Pose2 sensor = Compose(odom, beams_[k].mount);
-    const int reading = static_cast<int>(scan.echoes.size());
     scan.echoes.push_back({sensor, r, beams_[k].cone_width / 2});
     for (int j = 0; j < m; ++j) {
       const double a =
           m == 1 ? 0.0 : beams_[k].cone_width * (static_cast<double>(j) / (m - 1) - 0.5);
       const Pose2 hit = Compose(sensor, Pose2{r * std::cos(a), r * std::sin(a), 0});
       scan.points.push_back({hit.x, hit.y});
-      scan.reading_of.push_back(reading);
     }
   }
   scans_.push_back(std::move(scan));
@@ -121,7 +119,7 @@ void SonarObstacleMemory::Carve() {
         }
         if (empty) break;
       }
-      if (!empty) survivors.push_back({p, s, scan.reading_of[q]});
+      if (!empty) survivors.push_back({p, s, static_cast<int>(q) / points_per_reading_});
     }
   }
   carved_.clear();

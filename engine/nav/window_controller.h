@@ -74,8 +74,8 @@ class SonarObstacleMemory {
     double half_cone = 0;
   };
   struct Scan {
-    std::vector<ObstaclePoint> points;  // odometry frame
-    std::vector<int> reading_of;        // per point: its reading's number in the scan
+    // Odometry frame; points_per_reading_ per reading, in reading order.
+    std::vector<ObstaclePoint> points;
     std::vector<Echo> echoes;
   };
   struct Contact {

@@ -31,10 +31,8 @@ std::vector<double> ReadThenScan(ComputeBackend& backend, int reader, const Read
       }
       break;
     case 7:
-      if (!in.likelihood.empty()) {
-        out.push_back(backend.ExhaustiveExpectedEntropy(*in.table, in.exhaustive_offset,
-                                                        in.likelihood, in.num_bins));
-      }
+      out.push_back(backend.ExhaustiveExpectedEntropy(*in.table, in.exhaustive_offset,
+                                                      in.likelihood, in.num_bins));
       break;
     case 8:
       out.push_back(backend.ApplyMotion(in.motion).mass_kept);

@@ -11,7 +11,7 @@
 namespace amloc::test {
 
 // What the readers read with: the scan, the histograms' table and offsets, the
-// exhaustive sum's likelihood (empty: that reader is skipped) and a second motion.
+// exhaustive sum's likelihood and a second motion.
 struct ReaderInputs {
   std::vector<BeamLikelihood> beams;
   const RangeTable* table = nullptr;
