@@ -137,30 +137,48 @@ HWY_INLINE void SlidingWeightedSumStep(D d, const float* const* HWY_RESTRICT sou
   }
 }
 
-// Four outputs of a window of kTaps + 3 sources at one vector position, each
-// source loaded once: window index m (m = g + kTaps − 1 − j for output g, tap j)
-// runs down from kTaps + 2, so every output adds its taps in order j = 0, 1, …,
-// the bits of SlidingWeightedSumStep.
-template <std::size_t kTaps, class D, std::size_t... M>
-HWY_INLINE void SlidingFourStep(D d, const float* const* HWY_RESTRICT sources,
-                                const float* HWY_RESTRICT weights, std::size_t i,
-                                float* const* HWY_RESTRICT dsts, std::index_sequence<M...>) {
-  hn::Vec<D> sum0 = hn::Zero(d), sum1 = sum0, sum2 = sum0, sum3 = sum0;
+// Adds v, the source at window index kM, into output kG's sum when output kG reads
+// it (tap j = kG + kTaps − 1 − kM in [0, kTaps)).
+template <std::size_t kTaps, std::size_t kOutputs, std::size_t kM, std::size_t kG, class D>
+HWY_INLINE void AddIfTapOf(D d, hn::Vec<D> v, const float* HWY_RESTRICT weights, hn::Vec<D>& sum) {
+  if constexpr (kG < kOutputs && kM >= kG && kM <= kG + kTaps - 1) {
+    sum = hn::MulAdd(hn::Set(d, weights[kG + kTaps - 1 - kM]), v, sum);
+  }
+}
+
+// kOutputs (4 or 8) outputs of a window of kTaps + kOutputs − 1 sources at one
+// vector position, each source loaded once: window index m (m = g + kTaps − 1 − j
+// for output g, tap j) runs down from the top, so every output adds its taps in
+// order j = 0, 1, …, the bits of SlidingWeightedSumStep.
+template <std::size_t kTaps, std::size_t kOutputs, class D, std::size_t... M>
+HWY_INLINE void SlidingGroupStep(D d, const float* const* HWY_RESTRICT sources,
+                                 const float* HWY_RESTRICT weights, std::size_t i,
+                                 float* const* HWY_RESTRICT dsts, std::index_sequence<M...>) {
+  static_assert(kOutputs == 4 || kOutputs == 8);
+  hn::Vec<D> s0 = hn::Zero(d), s1 = s0, s2 = s0, s3 = s0, s4 = s0, s5 = s0, s6 = s0, s7 = s0;
   const auto add = [&](auto step) {
-    constexpr std::size_t m = kTaps + 2 - decltype(step)::value;
+    constexpr std::size_t m = kTaps + kOutputs - 2 - decltype(step)::value;
     const auto v = hn::LoadU(d, sources[m] + i);
-    if constexpr (m <= kTaps - 1) sum0 = hn::MulAdd(hn::Set(d, weights[kTaps - 1 - m]), v, sum0);
-    if constexpr (m >= 1 && m <= kTaps) sum1 = hn::MulAdd(hn::Set(d, weights[kTaps - m]), v, sum1);
-    if constexpr (m >= 2 && m <= kTaps + 1) {
-      sum2 = hn::MulAdd(hn::Set(d, weights[kTaps + 1 - m]), v, sum2);
-    }
-    if constexpr (m >= 3) sum3 = hn::MulAdd(hn::Set(d, weights[kTaps + 2 - m]), v, sum3);
+    AddIfTapOf<kTaps, kOutputs, m, 0>(d, v, weights, s0);
+    AddIfTapOf<kTaps, kOutputs, m, 1>(d, v, weights, s1);
+    AddIfTapOf<kTaps, kOutputs, m, 2>(d, v, weights, s2);
+    AddIfTapOf<kTaps, kOutputs, m, 3>(d, v, weights, s3);
+    AddIfTapOf<kTaps, kOutputs, m, 4>(d, v, weights, s4);
+    AddIfTapOf<kTaps, kOutputs, m, 5>(d, v, weights, s5);
+    AddIfTapOf<kTaps, kOutputs, m, 6>(d, v, weights, s6);
+    AddIfTapOf<kTaps, kOutputs, m, 7>(d, v, weights, s7);
   };
   (add(std::integral_constant<std::size_t, M>{}), ...);
-  hn::StoreU(sum0, d, dsts[0] + i);
-  hn::StoreU(sum1, d, dsts[1] + i);
-  hn::StoreU(sum2, d, dsts[2] + i);
-  hn::StoreU(sum3, d, dsts[3] + i);
+  hn::StoreU(s0, d, dsts[0] + i);
+  hn::StoreU(s1, d, dsts[1] + i);
+  hn::StoreU(s2, d, dsts[2] + i);
+  hn::StoreU(s3, d, dsts[3] + i);
+  if constexpr (kOutputs == 8) {
+    hn::StoreU(s4, d, dsts[4] + i);
+    hn::StoreU(s5, d, dsts[5] + i);
+    hn::StoreU(s6, d, dsts[6] + i);
+    hn::StoreU(s7, d, dsts[7] + i);
+  }
 }
 
 void SlidingWeightedSum(const float* const* HWY_RESTRICT sources, const float* HWY_RESTRICT weights,
@@ -170,16 +188,21 @@ void SlidingWeightedSum(const float* const* HWY_RESTRICT sources, const float* H
   const hn::CappedTag<float, 1> d1;
   const std::size_t N = hn::Lanes(d);
   // The outputs of one vector position share their sources' cache lines, which
-  // stay in L1 while every output reads them; four outputs with an unrolled count
-  // load each source once.
+  // stay in L1 while every output reads them; four or eight outputs with an
+  // unrolled count load each source once.
   const auto run = [&](auto count) {
     std::size_t i = 0;
     if constexpr (kUnrolled<decltype(count)>) {
+      constexpr std::size_t kTaps = decltype(count)::value;
       if (outputs == 4) {
-        constexpr std::size_t kTaps = decltype(count)::value;
         for (; i + N <= n; i += N) {
-          SlidingFourStep<kTaps>(d, sources, weights, i, dsts,
-                                 std::make_index_sequence<kTaps + 3>{});
+          SlidingGroupStep<kTaps, 4>(d, sources, weights, i, dsts,
+                                     std::make_index_sequence<kTaps + 3>{});
+        }
+      } else if (outputs == 8) {
+        for (; i + N <= n; i += N) {
+          SlidingGroupStep<kTaps, 8>(d, sources, weights, i, dsts,
+                                     std::make_index_sequence<kTaps + 7>{});
         }
       }
     }

@@ -20,10 +20,12 @@ using cpu::ForEachSliceInOrder;
 using cpu::RowIsZero;
 using cpu::Wrap;
 
-// Output slices per sliding-window θ mix of the motion update: 4 outputs read
-// 4 + taps − 1 sources (15 for the bench's 12 taps) instead of 4 · taps, each
-// once per vector (SlidingWeightedSum's fast path for four outputs).
-constexpr int kMixGroup = 4;
+// Output slices per sliding-window θ mix of the motion update: 8 outputs read
+// 8 + taps − 1 sources (19 for the bench's 12 taps) instead of 8 · taps, each
+// once per vector (SlidingWeightedSum's fast path for eight outputs). A source is
+// then read about (taps + 7) / 8 times instead of (taps + 3) / 4 (2.4 instead of
+// 3.75 times for 12 taps), from L3 where a thread's ring outgrows its L2.
+constexpr int kMixGroup = 8;
 
 // Chunks of θ per thread in the motion update: more than one, so a thread slowed
 // by other work hands chunks to the others.

@@ -111,9 +111,9 @@ TEST_CASE("AddShiftedScaled with a delta source moves the delta") {
 TEST_CASE("SlidingWeightedSum equals WeightedSum per output, bit for bit") {
   std::mt19937 rng(17);
   ForEachTarget([&] {
-    // Up to 16 taps are unrolled, and four outputs load each source once.
+    // Up to 16 taps are unrolled, and four or eight outputs load each source once.
     for (const std::size_t taps : {1u, 2u, 3u, 12u, 16u, 17u}) {
-      for (const std::size_t outputs : {1u, 3u, 4u}) {
+      for (const std::size_t outputs : {1u, 3u, 4u, 7u, 8u}) {
         for (const std::size_t n : kSizes) {
           INFO("taps " << taps << " outputs " << outputs << " n " << n);
           std::vector<std::vector<float>> rows(outputs + taps - 1);
