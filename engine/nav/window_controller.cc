@@ -124,13 +124,15 @@ void SonarObstacleMemory::Carve() {
   }
   carved_.clear();
   const std::size_t newest = scans_.size() - 1;
+  const double radius_squared = confirm_radius_ * confirm_radius_;
   for (const Survivor& p : survivors) {
     bool confirmed = confirm_radius_ <= 0 || p.scan == newest;
     for (std::size_t o = 0; o < survivors.size() && !confirmed; ++o) {
       const Survivor& other = survivors[o];
       if (other.scan == p.scan && other.reading == p.reading) continue;
-      confirmed =
-          std::hypot(p.point.x - other.point.x, p.point.y - other.point.y) < confirm_radius_;
+      // Squared distances: this is the memory's inner loop, once per pair of points.
+      const double dx = p.point.x - other.point.x, dy = p.point.y - other.point.y;
+      confirmed = dx * dx + dy * dy < radius_squared;
     }
     if (confirmed) carved_.push_back(p.point);
   }
