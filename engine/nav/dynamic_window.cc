@@ -22,6 +22,29 @@ std::vector<double> Samples(double lo, double hi, int n) {
   return values;
 }
 
+// Returns the bearing nearest `preferred` (in steps of 5° either way) along
+// which the disc could drive straight on for at least `room` metres, or
+// `preferred` when there is none.
+double EscapeBearing(const std::vector<ObstaclePoint>& obstacles, double preferred, double radius,
+                     double body, double room) {
+  const double step = kPi / 36;
+  for (int k = 0; k <= 36; ++k) {
+    for (int side : {1, -1}) {
+      const double bearing = WrapAngle(preferred + side * k * step);
+      const double c = std::cos(bearing), s = std::sin(bearing);
+      double distance = kNoObstacle;
+      for (const ObstaclePoint& p : obstacles) {
+        // The point in the frame of the robot turned to `bearing`.
+        const ObstaclePoint turned{c * p.x + s * p.y, -s * p.x + c * p.y};
+        distance = std::min(distance, ArcDistanceToPoint(1.0, 0.0, radius, turned, body));
+      }
+      if (distance >= room) return bearing;
+      if (k == 0) break;
+    }
+  }
+  return preferred;
+}
+
 }  // namespace
 
 double ArcDistanceToPoint(double v, double w, double radius, const ObstaclePoint& point,
@@ -81,38 +104,57 @@ DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
   const double w_lo = std::max(-robot.max_turn_rate, w_now - robot.max_turn_accel * dt);
   const double w_hi = std::min(robot.max_turn_rate, w_now + robot.max_turn_accel * dt);
   const double radius = robot.radius + params.safety_margin;
+  // Obstacles beyond what the window's top speed drives in clearance_horizon_s do
+  // not tell its arcs apart: a crawling robot would otherwise prefer tight circles
+  // that meet nothing to the straight arc toward a wall far ahead, and never speed up.
+  const double clearance_cap =
+      std::clamp(v_hi * params.clearance_horizon_s, params.clearance_floor, params.clearance_cap);
 
   double standing_room = kNoObstacle;
   for (const ObstaclePoint& p : obstacles) {
     standing_room = std::min(standing_room, std::max(0.0, std::hypot(p.x, p.y) - radius));
   }
-  DynamicWindowChoice choice;
-  choice.velocity = {v_lo, w_now};
-  double best = -std::numeric_limits<double>::infinity();
-  for (double v : Samples(v_lo, v_hi, params.speed_samples)) {
-    for (double w : Samples(w_lo, w_hi, params.turn_samples)) {
-      const double distance =
-          ArcDistanceToObstacles(v, w, radius, obstacles, robot.radius + params.inner_margin);
-      if (!AdmissibleSpeed(v, distance, robot.max_accel)) continue;
-      ++choice.admissible;
-      const Pose2 ahead = ArcPose(v, w, params.heading_lookahead_s);
-      const double bearing =
-          WrapAngle(std::atan2(target.y - ahead.y, target.x - ahead.x) - ahead.theta);
-      const double heading = 1 - std::fabs(bearing) / kPi;
-      // Turning in place drives no arc: its clearance is the room around the robot.
-      const double room = v > 0 ? distance : standing_room;
-      const double clearance = std::min(room, params.clearance_cap) / params.clearance_cap;
-      const double speed = robot.max_speed > 0 ? v / robot.max_speed : 0;
-      const double score = params.heading_weight * heading + params.clearance_weight * clearance +
-                           params.speed_weight * speed;
-      if (score > best) {
-        best = score;
-        choice.velocity = {v, w};
-        choice.found = true;
+  const double body = robot.radius + params.inner_margin;
+  bool drives = false;  // some admissible pair drives at least safety_margin
+  auto choose = [&](const ObstaclePoint& aim) {
+    DynamicWindowChoice choice;
+    choice.velocity = {v_lo, w_now};
+    double best = -std::numeric_limits<double>::infinity();
+    for (double v : Samples(v_lo, v_hi, params.speed_samples)) {
+      for (double w : Samples(w_lo, w_hi, params.turn_samples)) {
+        const double distance = ArcDistanceToObstacles(v, w, radius, obstacles, body);
+        if (!AdmissibleSpeed(v, distance, robot.max_accel)) continue;
+        ++choice.admissible;
+        drives = drives || (v > 0 && distance >= params.safety_margin);
+        const Pose2 ahead = ArcPose(v, w, params.heading_lookahead_s);
+        const double bearing =
+            WrapAngle(std::atan2(aim.y - ahead.y, aim.x - ahead.x) - ahead.theta);
+        const double heading = 1 - std::fabs(bearing) / kPi;
+        // Turning in place drives no arc: its clearance is the room around the robot.
+        const double room = v > 0 ? distance : standing_room;
+        const double clearance = std::min(room, clearance_cap) / clearance_cap;
+        const double speed = robot.max_speed > 0 ? v / robot.max_speed : 0;
+        const double score = params.heading_weight * heading + params.clearance_weight * clearance +
+                             params.speed_weight * speed;
+        if (score > best) {
+          best = score;
+          choice.velocity = {v, w};
+          choice.found = true;
+        }
       }
     }
-  }
-  return choice;
+    return choice;
+  };
+  const DynamicWindowChoice choice = choose(target);
+  if (drives || v_hi <= 0 || !choice.found) return choice;
+  // Wedged: the window could drive, but every arc soon nears a point the robot
+  // is already beside, so it would only ever turn back to face the target. Turn
+  // instead toward the nearest heading it can drive off along.
+  const double to_target = std::atan2(target.y, target.x);
+  const double escape = EscapeBearing(obstacles, to_target, radius, body, params.safety_margin);
+  if (escape == to_target) return choice;
+  const double reach = std::hypot(target.x, target.y);
+  return choose({reach * std::cos(escape), reach * std::sin(escape)});
 }
 
 }  // namespace amloc

@@ -10,10 +10,15 @@
 // and the chosen pair maximises
 //   G(v, ω) = heading_weight · heading + clearance_weight · clearance + speed_weight · speed,
 // heading = 1 − |angle to the target from the pose after heading_lookahead_s| / π,
-// clearance = min(dist, clearance_cap) / clearance_cap (for v = 0, which drives
-// no arc, dist is the room around the robot: otherwise standing would always look
-// safest), speed = v / max_speed, each in [0, 1]. Obstacles are points in the
-// robot frame (x ahead, y left), e.g. the live sonar readings.
+// clearance = min(dist, cap) / cap (for v = 0, which drives no arc, dist is the
+// room around the robot: otherwise standing would always look safest), where cap
+// is the distance the window's top speed covers in clearance_horizon_s, between
+// clearance_floor and clearance_cap, and speed = v / max_speed, each in [0, 1].
+// A robot wedged beside an obstacle (the window could drive, but no admissible
+// arc runs safety_margin before touching) judges the heading toward the nearest
+// bearing it could drive straight off along instead of the target's: facing the
+// target would only hold it there. Obstacles are points in the robot frame
+// (x ahead, y left), e.g. the live sonar readings.
 #ifndef AMLOC_ENGINE_NAV_DYNAMIC_WINDOW_H_
 #define AMLOC_ENGINE_NAV_DYNAMIC_WINDOW_H_
 
@@ -38,10 +43,14 @@ struct DynamicWindowParams {
   // Metres added for points already within the safety margin (beside a door jamb):
   // arcs that keep at least this are still allowed, so the robot can move on.
   double inner_margin = 0.02;
-  double heading_weight = 2.0;       // the paper's α
-  double clearance_weight = 0.2;     // β
-  double speed_weight = 0.2;         // γ
-  double clearance_cap = 2.0;        // metres: obstacles farther along the arc count as this far
+  double heading_weight = 2.0;    // the paper's α
+  double clearance_weight = 0.2;  // β
+  double speed_weight = 0.2;      // γ
+  double clearance_cap = 2.0;     // metres: obstacles farther along the arc count as this far
+  // Seconds at the window's top speed: obstacles farther along the arc count as
+  // that far (at least clearance_floor metres, at most clearance_cap).
+  double clearance_horizon_s = 4.0;
+  double clearance_floor = 0.3;
   double heading_lookahead_s = 1.0;  // seconds driven along the arc before the heading is judged
 };
 

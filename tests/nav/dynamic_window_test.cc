@@ -73,6 +73,56 @@ TEST_CASE("the window brakes hard when no pair is admissible, and steers round o
   CHECK(around.velocity.v > 0.45);
 }
 
+TEST_CASE("a crawling robot speeds up toward a wall far ahead instead of circling") {
+  RobotSpec robot;  // 0.8 m/s²: the window from 0.02 m/s reaches 0.06 m/s
+  DynamicWindowParams params;
+  // The hallway's end 1.5 m ahead, its walls 0.8 m either side, the aim 0.8 m ahead.
+  std::vector<ObstaclePoint> hallway;
+  for (double y = -0.8; y <= 0.8; y += 0.05) hallway.push_back({1.5, y});
+  for (double x = -1; x <= 1.5; x += 0.05) {
+    hallway.push_back({x, 0.8});
+    hallway.push_back({x, -0.8});
+  }
+  const Velocity crawl{0.02, 0.03};
+  // Judged out to the window's top speed for 4 s (0.3 m), every arc is clear of
+  // the end wall, and the fastest one toward the aim wins.
+  const DynamicWindowChoice faster =
+      ChooseDynamicWindowVelocity(crawl, hallway, {0.8, 0}, 0.5, robot, params);
+  CHECK(faster.velocity.v == Approx(0.06));
+  // Judged out to 2 m at every speed, the slow tight circles that meet nothing in
+  // a revolution beat the straight arc that meets the wall, and the robot crawls on.
+  params.clearance_horizon_s = 1e9;
+  const DynamicWindowChoice crawls =
+      ChooseDynamicWindowVelocity(crawl, hallway, {0.8, 0}, 0.5, robot, params);
+  CHECK(crawls.velocity.v < 0.03);
+}
+
+TEST_CASE("a robot wedged against a wall turns away from it, not back to the target") {
+  RobotSpec robot;
+  DynamicWindowParams params;
+  // A wall ahead and to the right, 0.29 m from the centre at its nearest (inside
+  // the 0.31 m margin), meeting the heading at 27°; the target lies straight ahead.
+  std::vector<ObstaclePoint> wall;
+  for (double x = -1; x <= 2; x += 0.02) wall.push_back({x, -0.29 * std::sqrt(1.25) + 0.5 * x});
+  const ObstaclePoint target{0.5, 0};
+  const DynamicWindowChoice turn =
+      ChooseDynamicWindowVelocity({0, 0}, wall, target, 0.5, robot, params);
+  // Every arc forward meets the wall within millimetres, so the robot all but
+  // stands and turns left as fast as it can, toward the heading along the wall;
+  // facing the target would hold it there.
+  CHECK(turn.found);
+  CHECK(turn.velocity.v < 0.01);
+  CHECK(turn.velocity.w == Approx(robot.max_turn_accel * params.step_s));
+  // Turned 30° to the left, it drives off along the wall.
+  std::vector<ObstaclePoint> turned;
+  const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);
+  for (const ObstaclePoint& p : wall) turned.push_back({c * p.x + s * p.y, -s * p.x + c * p.y});
+  const ObstaclePoint target_turned{c * target.x + s * target.y, -s * target.x + c * target.y};
+  const DynamicWindowChoice drive =
+      ChooseDynamicWindowVelocity({0, 0}, turned, target_turned, 0.5, robot, params);
+  CHECK(drive.velocity.v > 0);
+}
+
 TEST_CASE("a later echo carves the arc points that lie inside its cone, nearer than it") {
   // Two sonars at the origin, 7.5° apart, 15° cones: their cones overlap in 0°…7.5°.
   SensorRig rig;
