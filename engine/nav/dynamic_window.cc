@@ -114,33 +114,42 @@ DynamicWindowChoice ChooseDynamicWindowVelocity(const Velocity& current,
   for (const ObstaclePoint& p : obstacles) {
     standing_room = std::min(standing_room, std::max(0.0, std::hypot(p.x, p.y) - radius));
   }
+  // The admissible pairs and their arc distances, which do not depend on the aim.
+  struct Candidate {
+    double v = 0;
+    double w = 0;
+    double distance = 0;
+  };
   const double body = robot.radius + params.inner_margin;
+  std::vector<Candidate> candidates;
   bool drives = false;  // some admissible pair drives at least safety_margin
+  for (double v : Samples(v_lo, v_hi, params.speed_samples)) {
+    for (double w : Samples(w_lo, w_hi, params.turn_samples)) {
+      const double distance = ArcDistanceToObstacles(v, w, radius, obstacles, body);
+      if (!AdmissibleSpeed(v, distance, robot.max_accel)) continue;
+      candidates.push_back({v, w, distance});
+      drives = drives || (v > 0 && distance >= params.safety_margin);
+    }
+  }
   auto choose = [&](const ObstaclePoint& aim) {
     DynamicWindowChoice choice;
     choice.velocity = {v_lo, w_now};
+    choice.admissible = static_cast<int>(candidates.size());
     double best = -std::numeric_limits<double>::infinity();
-    for (double v : Samples(v_lo, v_hi, params.speed_samples)) {
-      for (double w : Samples(w_lo, w_hi, params.turn_samples)) {
-        const double distance = ArcDistanceToObstacles(v, w, radius, obstacles, body);
-        if (!AdmissibleSpeed(v, distance, robot.max_accel)) continue;
-        ++choice.admissible;
-        drives = drives || (v > 0 && distance >= params.safety_margin);
-        const Pose2 ahead = ArcPose(v, w, params.heading_lookahead_s);
-        const double bearing =
-            WrapAngle(std::atan2(aim.y - ahead.y, aim.x - ahead.x) - ahead.theta);
-        const double heading = 1 - std::fabs(bearing) / kPi;
-        // Turning in place drives no arc: its clearance is the room around the robot.
-        const double room = v > 0 ? distance : standing_room;
-        const double clearance = std::min(room, clearance_cap) / clearance_cap;
-        const double speed = robot.max_speed > 0 ? v / robot.max_speed : 0;
-        const double score = params.heading_weight * heading + params.clearance_weight * clearance +
-                             params.speed_weight * speed;
-        if (score > best) {
-          best = score;
-          choice.velocity = {v, w};
-          choice.found = true;
-        }
+    for (const Candidate& c : candidates) {
+      const Pose2 ahead = ArcPose(c.v, c.w, params.heading_lookahead_s);
+      const double bearing = WrapAngle(std::atan2(aim.y - ahead.y, aim.x - ahead.x) - ahead.theta);
+      const double heading = 1 - std::fabs(bearing) / kPi;
+      // Turning in place drives no arc: its clearance is the room around the robot.
+      const double room = c.v > 0 ? c.distance : standing_room;
+      const double clearance = std::min(room, clearance_cap) / clearance_cap;
+      const double speed = robot.max_speed > 0 ? c.v / robot.max_speed : 0;
+      const double score = params.heading_weight * heading + params.clearance_weight * clearance +
+                           params.speed_weight * speed;
+      if (score > best) {
+        best = score;
+        choice.velocity = {c.v, c.w};
+        choice.found = true;
       }
     }
     return choice;
