@@ -69,11 +69,12 @@ const DecisionWorld& GetDecisionWorld(const benchmark::State& state) {
 }
 
 void Decision(benchmark::State& state, OccupancyMethod method,
-              TargetCriterion criterion = TargetCriterion::kEntropyPlusCost) {
+              TargetCriterion criterion = TargetCriterion::kEntropyPlusCost, int horizon = 1) {
   const DecisionWorld& d = GetDecisionWorld(state);
   NavParams params;
   params.occupancy_method = method;
   params.criterion = criterion;
+  params.rate.horizon = horizon;
   // Every candidate's travel time is computed: no gain counts as too small (the worst case).
   params.rate.min_gain = -std::numeric_limits<double>::infinity();
   double components = 0, evaluated = 0, fit = 0, occ = 0, cost = 0, entropy = 0, by_rate = 0;
@@ -109,6 +110,10 @@ void BM_ActiveNavigationDecision_ExactOccupancy(benchmark::State& state) {
 void BM_ActiveNavigationDecision_Lookahead(benchmark::State& state) {
   Decision(state, OccupancyMethod::kMixture, TargetCriterion::kInformationRate);
 }
+// With every pair of the 8 best targets and a second one rated (--rate-horizon 2).
+void BM_ActiveNavigationDecision_LookaheadPairs(benchmark::State& state) {
+  Decision(state, OccupancyMethod::kMixture, TargetCriterion::kInformationRate, 2);
+}
 
 void Sizes(benchmark::internal::Benchmark* b) {
   b->Args({100, 100, 360})->ArgNames({"nx", "ny", "ntheta"});
@@ -118,6 +123,7 @@ void Sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_ActiveNavigationDecision)->Apply(Sizes);
 BENCHMARK(BM_ActiveNavigationDecision_ExactOccupancy)->Apply(Sizes);
 BENCHMARK(BM_ActiveNavigationDecision_Lookahead)->Apply(Sizes);
+BENCHMARK(BM_ActiveNavigationDecision_LookaheadPairs)->Apply(Sizes);
 
 }  // namespace
 }  // namespace amloc::bench

@@ -87,6 +87,11 @@ void AddNavOptions(CLI::App& command, NavArgs& args) {
       .add_option("--rate-cruise-speed", nav.rate.cruise_speed,
                   "lookahead: m/s the path is expected to be driven at")
       ->check(Positive());
+  command
+      .add_option("--rate-horizon", nav.rate.horizon,
+                  "lookahead: targets planned ahead; 2 also rates pairs of targets, a scan at "
+                  "each, and drives to the first of the best")
+      ->check(CLI::Range(1, kMaxScanStops));
   command.add_option("--success-mass", o.success_mass,
                      "Success: this share of Bel within 0.5 m and 15 deg of the truth");
 }

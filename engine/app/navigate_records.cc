@@ -30,8 +30,8 @@ NavigateRecords::NavigateRecords()
           "near_truth,mode_mass\n"),
       decisions_csv_(
           "decision,time_s,reason,ahead_m,left_m,expected_entropy,cost,objective,prior_entropy,"
-          "entropy_now,components,evaluated,chosen_by,stay_expected_entropy,rate,travel_s,fit_ms,"
-          "occupancy_ms,cost_ms,entropy_ms,total_ms\n") {}
+          "entropy_now,components,evaluated,chosen_by,stay_expected_entropy,rate,travel_s,"
+          "then_ahead_m,then_left_m,fit_ms,occupancy_ms,cost_ms,entropy_ms,total_ms\n") {}
 
 void NavigateRecords::AddScan(const ScanRecord& r) {
   const Pose2& t = r.truth;
@@ -57,13 +57,16 @@ void NavigateRecords::AddDecision(int decision, double time_s, ReplanReason reas
     const Pose2 target = Compose(truth_grid, Pose2{d.ahead, d.left, 0});
     targets_.push_back({{truth_grid.x, truth_grid.y}, {target.x, target.y}});
   }
+  // The second target of a planned pair; empty when the target was chosen alone.
+  const std::string then =
+      d.then_planned ? Fmt("%.2f,%.2f", d.then_ahead, d.then_left) : std::string(",");
   decisions_csv_ += Fmt(
-      "%d,%.2f,%s,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%d,%s,%.4f,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,"
-      "%.2f\n",
+      "%d,%.2f,%s,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%zu,%d,%s,%.4f,%.4f,%.2f,%s,%.2f,%.2f,%.2f,"
+      "%.2f,%.2f\n",
       decision, time_s, ReplanReasonName(reason).c_str(), d.ahead, d.left, d.best_expected_entropy,
       d.best_cost, d.best_objective, d.prior_entropy, entropy, d.mixture.size(), d.evaluated,
       TargetCriterionName(d.chosen_by).c_str(), d.stay_expected_entropy, d.best_rate,
-      d.best_travel_s, d.fit_ms, d.occupancy_ms, d.cost_ms, d.entropy_ms, d.total_ms);
+      d.best_travel_s, then.c_str(), d.fit_ms, d.occupancy_ms, d.cost_ms, d.entropy_ms, d.total_ms);
 }
 
 Status NavigateRecords::WriteCsvs(const std::string& path_csv, const std::string& belief_csv,

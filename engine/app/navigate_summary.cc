@@ -26,7 +26,8 @@ nlohmann::json DecisionJson(const NavParams& nav) {
           {"rate",
            {{"overhead_s", nav.rate.overhead_s},
             {"seconds_per_occupancy_cost", nav.rate.seconds_per_occupancy_cost},
-            {"cruise_speed_m_s", nav.rate.cruise_speed}}}};
+            {"cruise_speed_m_s", nav.rate.cruise_speed},
+            {"horizon", nav.rate.horizon}}}};
 }
 
 nlohmann::json NavigateSummary::ToJson() const {

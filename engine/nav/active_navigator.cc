@@ -37,6 +37,95 @@ double TravelSeconds(const NavDecision& d, const NavParams& params, int ia, int 
          params.rate.seconds_per_occupancy_cost * occupancy_cost;
 }
 
+// Returns the seconds to drive straight on from `a` to `b` (robot frame), turning
+// at a from the heading it arrived with, and the leg's occupancy part as in
+// TravelSeconds; infinity when a point of the leg is blocked or off the grid.
+double LegSeconds(const NavDecision& d, const NavParams& params, const ScanStop& a,
+                  const ScanStop& b) {
+  const TargetGrid& t = d.targets;
+  const double length = std::hypot(b.ahead - a.ahead, b.left - a.left);
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / t.spacing())));
+  double occupancy_cost = 0;
+  for (int k = 1; k <= steps; ++k) {
+    const double f = static_cast<double>(k) / steps;
+    const int ia = t.center() +
+                   static_cast<int>(std::lround((a.ahead + f * (b.ahead - a.ahead)) / t.spacing()));
+    const int il =
+        t.center() + static_cast<int>(std::lround((a.left + f * (b.left - a.left)) / t.spacing()));
+    if (ia < 0 || il < 0 || ia >= t.n() || il >= t.n()) return kUnreachable;
+    const double p = d.occupancy[t.Index(ia, il)];
+    if (!(p < params.cost.blocked_occupancy)) return kUnreachable;
+    occupancy_cost += length / steps * params.cost.occupancy_cost_per_m * p;
+  }
+  const double arrival = std::atan2(a.left, a.ahead);
+  const double turn = std::abs(WrapAngle(std::atan2(b.left - a.left, b.ahead - a.ahead) - arrival));
+  return length / params.rate.cruise_speed + turn / params.rate.turn_rate +
+         params.rate.seconds_per_occupancy_cost * occupancy_cost;
+}
+
+// With a horizon of two, replaces the target chosen by its rate in `d` by the
+// first target of the pair of the highest information rate when that beats
+// d.best_rate; `travel` holds each candidate's T(a).
+void ChoosePairByInformationRate(const MixtureScanEntropy& estimator,
+                                 const std::vector<std::size_t>& candidates,
+                                 const std::vector<double>& travel, const NavParams& params,
+                                 NavDecision& d) {
+  const TargetGrid& t = d.targets;
+  const InformationRateParams& rate = params.rate;
+  // The first stops: the candidates of the highest single rates.
+  std::vector<std::size_t> order;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    if (std::isfinite(d.rate[candidates[c]])) order.push_back(c);
+  }
+  const std::size_t firsts = std::min<std::size_t>(order.size(), std::max(0, rate.first_stops));
+  std::partial_sort(order.begin(), order.begin() + firsts, order.end(),
+                    [&](std::size_t x, std::size_t y) {
+                      const float rx = d.rate[candidates[x]], ry = d.rate[candidates[y]];
+                      return rx > ry || (rx == ry && x < y);
+                    });
+  order.resize(firsts);
+  // The second stops: every second_stride-th candidate each way.
+  const int stride = std::max(1, params.entropy_stride) * std::max(1, rate.second_stride);
+  std::vector<std::size_t> seconds;
+  for (std::size_t i : candidates) {
+    const int ia = static_cast<int>(i % t.n()), il = static_cast<int>(i / t.n());
+    if ((ia - t.center()) % stride == 0 && (il - t.center()) % stride == 0) seconds.push_back(i);
+  }
+  const auto stop_of = [&](std::size_t i) {
+    return ScanStop{t.Ahead(static_cast<int>(i % t.n())), t.Left(static_cast<int>(i / t.n()))};
+  };
+  std::vector<double> pair_rate(firsts * seconds.size(), -1);
+  tbb::parallel_for(std::size_t{0}, pair_rate.size(), [&](std::size_t k) {
+    const std::size_t c = order[k / seconds.size()];
+    const ScanStop a = stop_of(candidates[c]), b = stop_of(seconds[k % seconds.size()]);
+    if (std::hypot(b.ahead - a.ahead, b.left - a.left) < params.min_target_distance) return;
+    const double leg = LegSeconds(d, params, a, b);
+    if (!std::isfinite(leg)) return;
+    const double gain = d.stay_expected_entropy - estimator.BetweenAfterScans({a, b});
+    if (!(gain >= rate.min_gain)) return;
+    pair_rate[k] = gain / (2 * rate.overhead_s + travel[c] + leg);
+  });
+  double best = d.best_rate;
+  std::size_t chosen = pair_rate.size();
+  for (std::size_t k = 0; k < pair_rate.size(); ++k) {
+    if (pair_rate[k] > best) {
+      best = pair_rate[k];
+      chosen = k;
+    }
+  }
+  if (chosen == pair_rate.size()) return;
+  const std::size_t c = order[chosen / seconds.size()];
+  const std::size_t i = candidates[c];
+  const ScanStop then = stop_of(seconds[chosen % seconds.size()]);
+  d.best_rate = best;
+  d.best_travel_s = travel[c];
+  d.best_ia = static_cast<int>(i % t.n());
+  d.best_il = static_cast<int>(i / t.n());
+  d.then_planned = true;
+  d.then_ahead = then.ahead;
+  d.then_left = then.left;
+}
+
 // Replaces eq. 9's choice in `d` by the candidate of the highest information
 // rate, when one gains at least min_gain over a scan where the robot stands;
 // `between` holds each candidate's expected entropy over the components.
@@ -65,7 +154,10 @@ void ChooseByInformationRate(const MixtureScanEntropy& estimator,
     d.best_ia = static_cast<int>(i % t.n());
     d.best_il = static_cast<int>(i / t.n());
   }
-  if (chosen) d.chosen_by = TargetCriterion::kInformationRate;
+  if (!chosen) return;
+  d.chosen_by = TargetCriterion::kInformationRate;
+  if (params.rate.horizon >= 2)
+    ChoosePairByInformationRate(estimator, candidates, travel, params, d);
 }
 
 }  // namespace

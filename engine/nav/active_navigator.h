@@ -17,6 +17,12 @@
 // the time it takes, and where no target gains min_gain
 // the choice falls back to eq. 9.
 //
+// With a horizon of two, a pair of targets (a, b), a scan at each, is rated
+// (B_0 − B_ab) / (2τ + T(a) + T(a → b)), T(a → b) for driving straight on from a
+// (the leg's length, the turn at a and its occupancy part as above). The target
+// chosen is the first of the best pair when that beats every single target: it
+// is worth going to a first where b will tell apart what a leaves open.
+//
 // Stalls: a path planned on P_occ averaged over an uncertain belief can cut a door
 // jamb or an alcove corner that the dynamic window then (rightly) refuses to pass.
 // A re-plan on the barely changed belief would pick the same target again, so the
@@ -76,6 +82,12 @@ struct InformationRateParams {
   // stalls at jambs, so a path near obstacles takes longer than its length says.
   double seconds_per_occupancy_cost = 30.0;
   double min_gain = 0.05;  // nats: less counts as no gain
+  // Targets planned ahead: 1 rates single targets; 2 also rates each of the
+  // first_stops best single targets followed by a second one (a receding
+  // horizon: the robot drives to the first and decides again there).
+  int horizon = 1;
+  int first_stops = 8;
+  int second_stride = 2;  // second targets on every second_stride-th candidate each way
 };
 
 struct NavParams {
@@ -120,6 +132,8 @@ struct NavDecision {
   double best_expected_entropy = 0, best_cost = 0, best_objective = 0;
   double stay_expected_entropy = 0;         // B_0: a scan where the robot stands (information rate)
   double best_rate = 0, best_travel_s = 0;  // the chosen target's (information rate)
+  bool then_planned = false;                // the target is the first of a pair (horizon 2)
+  double then_ahead = 0, then_left = 0;     // the pair's second target, metres
   double prior_entropy = 0;                 // the mixture's entropy estimate before moving
   std::vector<TargetIndex> path;            // origin … a*
   int evaluated = 0;                        // targets whose E_a[H] was computed

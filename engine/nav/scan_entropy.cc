@@ -53,13 +53,13 @@ MixtureScanEntropy::MixtureScanEntropy(const std::vector<GaussianComponent>& mix
           static_cast<std::uint8_t>(std::min(s, 255));
     }
   }
-  // Stratified uniforms per point, scan and beam, fixed for every target.
+  // Stratified uniforms per stop, point, scan and beam, fixed for every target.
   const int beams = static_cast<int>(model.rig.beams.size());
   const int r = std::max(1, params.scans_per_point);
-  draws_.resize(points_.size() * static_cast<std::size_t>(r) * beams);
+  draws_.resize(kMaxScanStops * points_.size() * static_cast<std::size_t>(r) * beams);
   std::mt19937_64 engine(0x9E3779B97F4A7C15ull);
   std::vector<int> strata(static_cast<std::size_t>(r));
-  for (std::size_t i = 0; i < points_.size(); ++i) {
+  for (std::size_t i = 0; i < kMaxScanStops * points_.size(); ++i) {
     for (int k = 0; k < beams; ++k) {
       for (int j = 0; j < r; ++j) strata[static_cast<std::size_t>(j)] = j;
       for (int j = r - 1; j > 0; --j) {  // Fisher-Yates with the engine's raw output
@@ -141,57 +141,102 @@ double MixtureScanEntropy::ComponentEntropy(int c, double distance, double turn,
 
 double MixtureScanEntropy::EvaluateParts(double ahead, double left, double* between_out,
                                          double* within_out) const {
+  const std::size_t m = mixture_.size();
+  std::vector<double> component_weight(m, 0.0);
+  const double between = Between({ScanStop{ahead, left}}, &component_weight);
+  if (std::isnan(between)) return between;
+  const double distance = std::hypot(ahead, left);
+  const double turn = distance > 0 ? std::atan2(left, ahead) : 0.0;
+  double within = 0;
+  for (std::size_t c = 0; c < m; ++c) {
+    if (!(component_weight[c] > 0)) continue;
+    if (!params_.within_after_move) {
+      within += component_weight[c] * ComponentEntropy(static_cast<int>(c), 0, 0, nullptr);
+      continue;
+    }
+    const Eigen::Matrix3d scan_information =
+        map_information_ ? MovedInformation(static_cast<int>(c), ahead, left) : fixed_information_;
+    within += component_weight[c] *
+              ComponentEntropy(static_cast<int>(c), distance, turn, &scan_information);
+  }
+  if (between_out) *between_out = between;
+  if (within_out) *within_out = within;
+  return between + within;
+}
+
+double MixtureScanEntropy::Between(const std::vector<ScanStop>& stops,
+                                   std::vector<double>* component_weight) const {
   const GridGeometry& g = grid_map_.geometry;
   const RangeTableSet& tables = *model_.tables;
   const int beams = static_cast<int>(model_.rig.beams.size());
   const std::size_t n = points_.size();
-  const double distance = std::hypot(ahead, left);
-  const double turn = distance > 0 ? std::atan2(left, ahead) : 0.0;
+  const int num_stops = std::min(static_cast<int>(stops.size()), kMaxScanStops);
+  const std::size_t per_stop = n * static_cast<std::size_t>(beams);
   std::vector<double> weight(n, 0.0);
-  std::vector<int> bins(n * static_cast<std::size_t>(beams), 0);
+  // bins[s · per_stop + j · beams + k]: beam k's expected bin for point j at stop s.
+  std::vector<int> bins(num_stops * per_stop, 0);
   double total = 0;
   for (std::size_t j = 0; j < n; ++j) {
     const WeightedPose& p = points_[j];
-    double x, y;
-    TargetPoint(p, ahead, left, &x, &y);
-    const int ix = g.ColumnOf(x), iy = g.RowOf(y);
-    if (ix < 0 || iy < 0 || !grid_map_.IsFree(ix, iy)) continue;
-    const double w = p.weight * (1.0 - field_.At(x, y));
+    double w = p.weight;
+    double from_ahead = 0, from_left = 0, heading = 0;
+    for (int s = 0; s < num_stops && w > 0; ++s) {
+      const ScanStop& stop = stops[static_cast<std::size_t>(s)];
+      // The robot turns toward the stop, then drives there (standing keeps the heading).
+      if (stop.ahead != from_ahead || stop.left != from_left) {
+        heading = std::atan2(stop.left - from_left, stop.ahead - from_ahead);
+      }
+      from_ahead = stop.ahead;
+      from_left = stop.left;
+      double x, y;
+      TargetPoint(p, stop.ahead, stop.left, &x, &y);
+      const int ix = g.ColumnOf(x), iy = g.RowOf(y);
+      if (ix < 0 || iy < 0 || !grid_map_.IsFree(ix, iy)) {
+        w = 0;
+        break;
+      }
+      w *= 1.0 - field_.At(x, y);
+      const int it = g.BinOf(p.theta + heading);
+      int* b = &bins[s * per_stop + j * beams];
+      for (int k = 0; k < beams; ++k) b[k] = tables.ExpectedBin(k, it, iy, ix);
+    }
     if (!(w > 0)) continue;
     weight[j] = w;
     total += w;
-    const int it = g.BinOf(p.theta + turn);
-    for (int k = 0; k < beams; ++k) bins[j * beams + k] = tables.ExpectedBin(k, it, iy, ix);
   }
   if (!(total > 1e-12)) return std::nan("");
-  const std::size_t m = mixture_.size();
-  std::vector<double> component_weight(m, 0.0);
   for (std::size_t j = 0; j < n; ++j) {
     weight[j] /= total;
-    component_weight[static_cast<std::size_t>(points_[j].component)] += weight[j];
+    if (component_weight) {
+      (*component_weight)[static_cast<std::size_t>(points_[j].component)] += weight[j];
+    }
   }
-  // Between components: the expected entropy of the posterior over components
-  // after a scan drawn from each point.
+  // The expected entropy of the posterior over components after the scans drawn
+  // from each point.
+  const std::size_t m = mixture_.size();
   const int r = std::max(1, params_.scans_per_point);
   double between = 0;
   std::vector<double> log_post(n), post_c(m);
-  std::vector<int> reading(static_cast<std::size_t>(beams));
+  std::vector<int> reading(num_stops * static_cast<std::size_t>(beams));
   for (std::size_t i = 0; i < n; ++i) {
     if (weight[i] == 0) continue;
     double h_i = 0;
     for (int draw = 0; draw < r; ++draw) {
-      const std::uint8_t* u = &draws_[(i * r + draw) * beams];
-      for (int k = 0; k < beams; ++k) {
-        reading[static_cast<std::size_t>(k)] =
-            quantile_[static_cast<std::size_t>(bins[i * beams + k]) * 256 + u[k]];
+      for (int s = 0; s < num_stops; ++s) {
+        const std::uint8_t* u = &draws_[((s * n + i) * r + draw) * beams];
+        const int* b = &bins[s * per_stop + i * beams];
+        for (int k = 0; k < beams; ++k) {
+          reading[s * beams + k] = quantile_[static_cast<std::size_t>(b[k]) * 256 + u[k]];
+        }
       }
       double best = -1e300;
       for (std::size_t j = 0; j < n; ++j) {
         if (weight[j] == 0) continue;
         double l = std::log(weight[j]);
-        const int* bj = &bins[j * beams];
-        for (int k = 0; k < beams; ++k) {
-          l += model_.likelihood.LogRow(reading[static_cast<std::size_t>(k)])[bj[k]];
+        for (int s = 0; s < num_stops; ++s) {
+          const int* bj = &bins[s * per_stop + j * beams];
+          const int* sk = &reading[s * beams];
+          for (int k = 0; k < beams; ++k) l += model_.likelihood.LogRow(sk[k])[bj[k]];
         }
         log_post[j] = l;
         best = std::max(best, l);
@@ -210,21 +255,7 @@ double MixtureScanEntropy::EvaluateParts(double ahead, double left, double* betw
     }
     between += weight[i] * h_i / r;
   }
-  double within = 0;
-  for (std::size_t c = 0; c < m; ++c) {
-    if (!(component_weight[c] > 0)) continue;
-    if (!params_.within_after_move) {
-      within += component_weight[c] * ComponentEntropy(static_cast<int>(c), 0, 0, nullptr);
-      continue;
-    }
-    const Eigen::Matrix3d scan_information =
-        map_information_ ? MovedInformation(static_cast<int>(c), ahead, left) : fixed_information_;
-    within += component_weight[c] *
-              ComponentEntropy(static_cast<int>(c), distance, turn, &scan_information);
-  }
-  if (between_out) *between_out = between;
-  if (within_out) *within_out = within;
-  return between + within;
+  return between;
 }
 
 SampledScanEntropy SampleScanEntropy(const Belief& belief, const GridMap& grid_map,

@@ -62,6 +62,14 @@ struct ScanEntropyParams {
   ScanInformation scan_information = ScanInformation::kFixed;
 };
 
+// A stop of a planned sequence of scans: a target point in the robot frame now.
+struct ScanStop {
+  double ahead = 0, left = 0;  // metres
+};
+
+// The most stops MixtureScanEntropy::BetweenAfterScans takes.
+inline constexpr int kMaxScanStops = 2;
+
 // The mixture estimator, prepared once per belief: the points, the KL table and
 // the components' covariances.
 class MixtureScanEntropy {
@@ -80,10 +88,20 @@ class MixtureScanEntropy {
   // As Evaluate, also returning the two terms: the expected entropy over
   // components (`between`) and the components' own (`within`); either may be null.
   double EvaluateParts(double ahead, double left, double* between, double* within) const;
+  // Returns the expected entropy over components after a scan at each of `stops`
+  // in turn (at most kMaxScanStops), the robot turning toward each and driving
+  // straight to it; NaN when no point of the mixture can arrive at every stop.
+  // One stop gives EvaluateParts' `between` to the bit. Thread-safe.
+  double BetweenAfterScans(const std::vector<ScanStop>& stops) const {
+    return Between(stops, nullptr);
+  }
   // Returns the mixture's own entropy estimate now (no move, no scan).
   double PriorEntropy() const { return prior_entropy_; }
 
  private:
+  // BetweenAfterScans, also adding each component's share of the arriving
+  // weight into `component_weight` (sized to the mixture) unless it is null.
+  double Between(const std::vector<ScanStop>& stops, std::vector<double>* component_weight) const;
   // Returns component c's covariance after moving by `distance` with `turn`.
   Eigen::Matrix3d MovedCovariance(int c, double distance, double turn) const;
   // Returns the map's scan information averaged over component c's Gaussian
@@ -105,7 +123,7 @@ class MixtureScanEntropy {
   std::vector<WeightedPose> points_;
   int num_bins_ = 0;
   std::vector<std::uint8_t> quantile_;  // per d: 256 quantiles of P(s | d) (bins < 256)
-  std::vector<std::uint8_t> draws_;     // per point, scan, beam: the uniform's byte
+  std::vector<std::uint8_t> draws_;     // per stop, point, scan, beam: the uniform's byte
   double log_cell_volume_ = 0;
   double prior_entropy_ = 0;
 };

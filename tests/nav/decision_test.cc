@@ -3,8 +3,9 @@
 // twin, the chosen target is the one that brings the niche into sonar range.
 // After a stall the next decision picks a target away from the stalled one. The
 // information rate picks a target that tells the twins apart too, and falls back
-// to eq. 9 where no target gains anything. Also the mixture E_a[H] against the
-// sampled full-grid reference.
+// to eq. 9 where no target gains anything; with a horizon of two it keeps the one
+// target that decides. Also the mixture E_a[H] against the sampled full-grid
+// reference, and its expected entropy after scans at two stops.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
@@ -102,6 +103,63 @@ TEST_CASE(
         Approx(d.best_expected_entropy + params.alpha * d.best_cost).margin(1e-4));
 }
 
+TEST_CASE("with a horizon of two, one target that tells the twins apart beats every pair") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  const Belief belief = test::TwinBelief(w);
+  NavParams params = DecisionParams();
+  params.criterion = TargetCriterion::kInformationRate;
+  const NavDecision single = Decide(w, belief, params);
+  REQUIRE(single.found);
+  CHECK_FALSE(single.then_planned);
+  params.rate.horizon = 2;
+  const NavDecision d = Decide(w, belief, params);
+  REQUIRE(d.found);
+  // Two twins hold log 2 to gain, which the niche's scan gains alone; a second
+  // target adds a decision's overhead and its leg for nothing.
+  INFO("pair planned " << d.then_planned << " then " << d.then_ahead << ", " << d.then_left);
+  CHECK_FALSE(d.then_planned);
+  CHECK(d.ahead == single.ahead);
+  CHECK(d.left == single.left);
+  CHECK(d.best_rate == single.best_rate);
+}
+
+TEST_CASE("with a horizon of two and no overhead, two scans on the way to the niche win") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  const Belief belief = test::TwinBelief(w);
+  NavParams params = DecisionParams();
+  params.criterion = TargetCriterion::kInformationRate;
+  // Decisions cost nothing and the robot drives at 1 m/s: a scan on the way
+  // straight ahead is worth a stop of its own.
+  params.rate.overhead_s = 0;
+  params.rate.cruise_speed = 1.0;
+  const NavDecision single = Decide(w, belief, params);
+  params.rate.horizon = 2;
+  const NavDecision d = Decide(w, belief, params);
+  REQUIRE(single.found);
+  REQUIRE(d.found);
+  INFO("single " << single.ahead << ", " << single.left << " at " << single.best_rate
+                 << " nats/s; pair " << d.ahead << ", " << d.left << " then " << d.then_ahead
+                 << ", " << d.then_left << " at " << d.best_rate);
+  REQUIRE(d.then_planned);
+  CHECK(d.chosen_by == TargetCriterion::kInformationRate);
+  CHECK(d.best_rate > single.best_rate);
+  const double leg = std::hypot(d.then_ahead - d.ahead, d.then_left - d.left);
+  CHECK(leg >= params.min_target_distance);
+  // The pair's rate: its gain over standing, over the travel to the first target
+  // and at least the leg's length at the cruise speed (its turn and occupancy add).
+  const MixtureScanEntropy estimator(d.mixture, *w.model, *w.grid_map, *w.field, OdometryNoise{},
+                                     params.entropy);
+  const double gain = d.stay_expected_entropy -
+                      estimator.BetweenAfterScans({{d.ahead, d.left}, {d.then_ahead, d.then_left}});
+  CHECK(gain > 0);
+  CHECK(d.best_rate <= gain / (d.best_travel_s + leg / params.rate.cruise_speed) + 1e-9);
+  // The first target is the pair's, which alone is rated below the pair.
+  const TargetGrid& t = d.targets;
+  const int ia = t.center() + static_cast<int>(std::lround(d.ahead / t.spacing()));
+  const int il = t.center() + static_cast<int>(std::lround(d.left / t.spacing()));
+  CHECK(d.rate[t.Index(ia, il)] < d.best_rate);
+}
+
 TEST_CASE("the information rate falls back to eq. 9 where no target gains anything") {
   const test::NicheWorld w = test::MakeNicheWorld();
   // One pose, no twin: there is no hypothesis left to tell apart.
@@ -154,6 +212,35 @@ TEST_CASE("mixture E_a[H] tracks the sampled full-grid estimate") {
   // position along it free, which a fixed isotropic scan information cannot know.
   CHECK(std::fabs(fast_ahead - ref_ahead.mean) < 2.0);
   CHECK(std::fabs(fast_back - ref_back.mean) < 2.0);
+}
+
+TEST_CASE("a scan at each of two stops tells the twins apart where the first alone does not") {
+  const test::NicheWorld w = test::MakeNicheWorld();
+  const Belief belief = test::TwinBelief(w);
+  NavParams params;
+  const std::vector<GaussianComponent> mixture = FitGaussianMixture(belief, params.mixture);
+  REQUIRE(mixture.size() == 2);
+  const MixtureScanEntropy fast(mixture, *w.model, *w.grid_map, *w.field, OdometryNoise{},
+                                params.entropy);
+  // One stop is the single target's between term, to the bit.
+  for (const ScanStop& stop :
+       {ScanStop{2.4, 0}, ScanStop{-2.6, 0}, ScanStop{1.2, 0.6}, ScanStop{0, 0}}) {
+    double between = 0;
+    fast.EvaluateParts(stop.ahead, stop.left, &between, nullptr);
+    CHECK(fast.BetweenAfterScans({stop}) == between);
+  }
+  const double ahead = fast.BetweenAfterScans({{2.4, 0}});
+  const double back = fast.BetweenAfterScans({{-2.6, 0}});
+  const double ahead_then_back = fast.BetweenAfterScans({{2.4, 0}, {-2.6, 0}});
+  const double back_then_ahead = fast.BetweenAfterScans({{-2.6, 0}, {2.4, 0}});
+  INFO("ahead " << ahead << ", back " << back << ", ahead then back " << ahead_then_back
+                << ", back then ahead " << back_then_ahead);
+  CHECK(ahead > std::log(2.0) - 0.1);  // plain corridor: the twins stay
+  CHECK(ahead - back > 0.4);           // the niche decides
+  // Driving ahead first, then back past the start to the niche, still decides.
+  CHECK(ahead - ahead_then_back > 0.4);
+  CHECK(ahead_then_back <= back + 0.1);
+  CHECK(back_then_ahead <= back + 0.1);
 }
 
 }  // namespace
