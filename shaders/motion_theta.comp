@@ -2,16 +2,16 @@
 #extension GL_GOOGLE_include_directive : require
 // Motion update, pass 3: dst[it][e] = Σ_j w_j · src[(it − (first + j)) mod ntheta][e],
 // zero where the free mask (binding 2, [y][x] bytes) is 0 and in the padding; writes
-// each output slice's workgroup partial sum. Workgroup row gy mixes the four output
-// slices 4·gy … 4·gy + 3 (those below ntheta) from one window of taps + 3 source
-// values per cell, each read once.
+// each output slice's workgroup partial sum. Workgroup row gy mixes the eight output
+// slices 8·gy … 8·gy + 7 (those below ntheta) from one window of taps + 7 source
+// values per cell, each read once (as the CPU backend's sliding mix).
 #include "common.glsl"
 #include "motion_plan.glsl"
 #include "reduce.glsl"
 
 layout(push_constant) uniform PushBlock { GridPush g; };
 
-const uint OUTPUTS = 4u;  // engine/vulkan/vulkan_backend.cc: kThetaOutputs
+const uint OUTPUTS = 8u;  // engine/vulkan/vulkan_backend.cc: kThetaOutputs
 
 void main() {
   const uint first_out = gl_WorkGroupID.y * OUTPUTS;
@@ -19,10 +19,10 @@ void main() {
   const int first = KernelFirst(h);
   const uint taps = KernelTaps(h);
   const int n = int(g.ntheta);
-  // Window index m feeds output o (0 … 3) as tap j = o + taps − 1 − m; it is source
-  // slice first_out − first − (taps − 1) + m (mod n). The walk starts at the top,
-  // m = taps + 2, so every output adds its taps in order j = 0, 1, …
-  const uint top = uint(((int(first_out) - first + 3) % n + n) % n);
+  // Window index m feeds output o (0 … OUTPUTS − 1) as tap j = o + taps − 1 − m; it
+  // is source slice first_out − first − (taps − 1) + m (mod n). The walk starts at
+  // the top, m = taps + OUTPUTS − 2, so every output adds its taps in order j = 0, 1, …
+  const uint top = uint(((int(first_out) - first + int(OUTPUTS) - 1) % n + n) % n);
   PARTIAL sums[OUTPUTS];
   for (uint o = 0; o < OUTPUTS; ++o) sums[o] = PARTIAL(0);
   Cursor c = FirstCell(g);
@@ -33,8 +33,8 @@ void main() {
     for (uint o = 0; o < OUTPUTS; ++o) values[o] = 0.0;
     if (c.ix < g.nx && ByteAt(e) != 0u) {
       uint s = top;
-      for (uint step = 0; step < taps + 3u; ++step) {
-        const int m = int(taps) + 2 - int(step);
+      for (uint step = 0; step < taps + OUTPUTS - 1u; ++step) {
+        const int m = int(taps + OUTPUTS) - 2 - int(step);
         const float v = src[s * g.slice_stride + e];
         for (uint o = 0; o < OUTPUTS; ++o) {
           const int j = int(o) + int(taps) - 1 - m;

@@ -11,7 +11,7 @@ namespace amloc::vulkan {
 namespace {
 
 // Output slices per workgroup row of motion_theta.comp (its OUTPUTS).
-constexpr std::uint32_t kThetaOutputs = 4;
+constexpr std::uint32_t kThetaOutputs = 8;
 
 std::uint32_t FloatBits(float value) {
   std::uint32_t bits;

@@ -103,8 +103,9 @@ TEST_CASE("Vulkan: its belief, changed in place and handed back, is uploaded") {
 
 TEST_CASE("Vulkan: motion update matches the reference") {
   AMLOC_SKIP_WITHOUT_VULKAN();
-  // 14 headings: the θ pass's last group of four output slices holds two.
-  const int ntheta = GENERATE(12, 14);
+  // The θ pass mixes groups of eight output slices: with 12 and 14 headings the
+  // last group holds four and six, with 16 both are full.
+  const int ntheta = GENERATE(12, 14, 16);
   INFO(ntheta << " headings");
   const SyntheticGrid grid = MakeSyntheticGrid(37, 23, ntheta, 64, 1, 2);
   ReferenceBackend reference(grid.tables, grid.free_mask);
