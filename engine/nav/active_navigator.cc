@@ -21,6 +21,14 @@ bool NearStalledTarget(const std::vector<NavStall>& stalls, double ahead, double
   return false;
 }
 
+// Returns the seconds the rate's time model gives a drive of `length` metres after
+// a turn of `turn` radians, crossing `occupancy_cost` of eq. 8's occupancy part.
+double DriveSeconds(double length, double turn, double occupancy_cost,
+                    const InformationRateParams& rate) {
+  return length / rate.cruise_speed + turn / rate.turn_rate +
+         rate.seconds_per_occupancy_cost * occupancy_cost;
+}
+
 // Returns the seconds to reach target (ia, il) of `d`: its cost-optimal path's
 // length at the cruise speed and the turn toward it at the turn rate.
 double TravelSeconds(const NavDecision& d, const NavParams& params, int ia, int il) {
@@ -33,8 +41,7 @@ double TravelSeconds(const NavDecision& d, const NavParams& params, int ia, int 
   const double turn = std::abs(std::atan2(t.Left(il), t.Ahead(ia)));
   const double occupancy_cost =
       std::max(0.0, d.cost[t.Index(ia, il)] - params.cost.travel_cost_per_m * length);
-  return length / params.rate.cruise_speed + turn / params.rate.turn_rate +
-         params.rate.seconds_per_occupancy_cost * occupancy_cost;
+  return DriveSeconds(length, turn, occupancy_cost, params.rate);
 }
 
 // Returns the seconds to drive straight on from `a` to `b` (robot frame), turning
@@ -59,8 +66,7 @@ double LegSeconds(const NavDecision& d, const NavParams& params, const ScanStop&
   }
   const double arrival = std::atan2(a.left, a.ahead);
   const double turn = std::abs(WrapAngle(std::atan2(b.left - a.left, b.ahead - a.ahead) - arrival));
-  return length / params.rate.cruise_speed + turn / params.rate.turn_rate +
-         params.rate.seconds_per_occupancy_cost * occupancy_cost;
+  return DriveSeconds(length, turn, occupancy_cost, params.rate);
 }
 
 // With a horizon of two, replaces the target chosen by its rate in `d` by the

@@ -26,6 +26,15 @@ NavParams DecisionParams() {
   return params;
 }
 
+// Returns the default mixture estimator of `belief`, the twins of `w` (two components).
+MixtureScanEntropy TwinEstimator(const test::NicheWorld& w, const Belief& belief) {
+  const NavParams params;
+  const std::vector<GaussianComponent> mixture = FitGaussianMixture(belief, params.mixture);
+  REQUIRE(mixture.size() == 2);
+  return MixtureScanEntropy(mixture, *w.model, *w.grid_map, *w.field, OdometryNoise{},
+                            params.entropy);
+}
+
 // Returns the decision on `belief` in `w` with `params`, after the robot stalled at `stalls`.
 NavDecision Decide(const test::NicheWorld& w, const Belief& belief, const NavParams& params,
                    const std::vector<NavStall>& stalls = {}) {
@@ -184,11 +193,8 @@ TEST_CASE("the information rate falls back to eq. 9 where no target gains anythi
 TEST_CASE("mixture E_a[H] tracks the sampled full-grid estimate") {
   const test::NicheWorld w = test::MakeNicheWorld();
   const Belief belief = test::TwinBelief(w);
-  NavParams params;
-  const std::vector<GaussianComponent> mixture = FitGaussianMixture(belief, params.mixture);
-  REQUIRE(mixture.size() == 2);
   const OdometryNoise noise{};
-  const MixtureScanEntropy fast(mixture, *w.model, *w.grid_map, *w.field, noise, params.entropy);
+  const MixtureScanEntropy fast = TwinEstimator(w, belief);
   // Ahead: both twins see plain corridor — the ambiguity stays (≈ log 2 more than
   // back); back: the niche decides.
   double between_ahead, within_ahead, between_back, within_back;
@@ -217,11 +223,7 @@ TEST_CASE("mixture E_a[H] tracks the sampled full-grid estimate") {
 TEST_CASE("a scan at each of two stops tells the twins apart where the first alone does not") {
   const test::NicheWorld w = test::MakeNicheWorld();
   const Belief belief = test::TwinBelief(w);
-  NavParams params;
-  const std::vector<GaussianComponent> mixture = FitGaussianMixture(belief, params.mixture);
-  REQUIRE(mixture.size() == 2);
-  const MixtureScanEntropy fast(mixture, *w.model, *w.grid_map, *w.field, OdometryNoise{},
-                                params.entropy);
+  const MixtureScanEntropy fast = TwinEstimator(w, belief);
   // One stop is the single target's between term, to the bit.
   for (const ScanStop& stop :
        {ScanStop{2.4, 0}, ScanStop{-2.6, 0}, ScanStop{1.2, 0.6}, ScanStop{0, 0}}) {
